@@ -1,0 +1,28 @@
+// The subcommands of `omnilrf`. Each lives in its own <name>_command.cc and is added to the
+// program by one line in main.cc. A subcommand reports a mistake (bad option, malformed file) by
+// throwing an omnilrf::core::Error; main prints it as one line "omnilrf: error: ..." and exits 2.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace omnilrf::experiments::cli {
+
+// Adds `--data-dir DIR` to `command`, defaulting to $OMNILRF_DATA, else ../shared/data beside the
+// project root. The value is resolved (but not required to exist) after parsing.
+void AddDataDirOption(CLI::App* command, std::string* data_dir);
+std::string DefaultDataDir();
+
+// The whole command line as typed, for manifests (set once by main).
+std::string& CommandLine();
+
+// True when stderr is a terminal: long work then shows progress there.
+bool ShowProgress();
+
+void AddReproduceCommand(CLI::App& app);
+void AddSimulateCommand(CLI::App& app);
+void AddInspectCommand(CLI::App& app);
+void AddMatchCommand(CLI::App& app);
+void AddSolversCommand(CLI::App& app);
+
+}  // namespace omnilrf::experiments::cli

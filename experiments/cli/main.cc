@@ -1,0 +1,56 @@
+// omnilrf: the one command-line program. Each subcommand lives in its own *_command.cc.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "experiments/cli/command.h"
+#include "models/core/error.h"
+#include "omnilrf/build_info.h"
+
+namespace {
+
+int PrintError(const std::string& message) {
+  std::string line = message;
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::fprintf(stderr, "omnilrf: error: %s\n", line.c_str());
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace cli = omnilrf::experiments::cli;
+  CLI::App app{
+      "omnilrf — scan matching, mapping, omnidirectional-camera calibration and pedestrian "
+      "tracking for indoor robots with a 2D laser range finder.\nRun `omnilrf <command> --help` "
+      "for a command's options.",
+      "omnilrf"};
+  app.set_version_flag("--version", std::string("omnilrf ") + OMNILRF_VERSION + " (" +
+                                        OMNILRF_BUILD_TYPE + ", " + OMNILRF_COMPILER + ")");
+  for (int i = 0; i < argc; ++i) {
+    cli::CommandLine() += (i ? " " : "") + std::string(i ? argv[i] : "omnilrf");
+  }
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  cli::AddReproduceCommand(app);
+  cli::AddSimulateCommand(app);
+  cli::AddInspectCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return PrintError(e.what() + std::string(" (see omnilrf --help)"));
+  } catch (const std::exception& e) {
+    return PrintError(e.what());
+  }
+  return 0;
+}

@@ -1,0 +1,40 @@
+// `omnilrf solvers`: every registered scan matcher, a one-line description, and its options
+// with default and unit (the same text the registry validates against).
+#include <cstdio>
+
+#include "experiments/cli/command.h"
+#include "solvers/registry.h"
+
+namespace omnilrf::experiments::cli {
+
+void AddSolversCommand(CLI::App& app) {
+  auto name = std::make_shared<std::string>();
+  CLI::App* command = app.add_subcommand(
+      "solvers", "List the scan matchers (registry names), their options, defaults and units");
+  command->add_option("name", *name, "show only this solver (any registry name, e.g. "
+                                     "nlopt:LN_SBPLX or pso+ceres)");
+  command->callback([name] {
+    std::vector<solvers::SolverInfo> infos;
+    if (name->empty()) {
+      infos = solvers::DescribeSolvers();
+    } else {
+      solvers::CreateScanMatcher(*name);  // throws, listing the known names, when unknown
+      infos.push_back(solvers::DescribeSolver(*name));
+    }
+    for (const solvers::SolverInfo& info : infos) {
+      std::printf("%s — %s\n", info.name.c_str(), info.description.c_str());
+      for (const solvers::OptionDoc& doc : info.options) {
+        const std::string value = doc.default_value + (doc.unit.empty() ? "" : " " + doc.unit);
+        std::printf("    %-32s %-18s %s\n", doc.key.c_str(), value.c_str(),
+                    doc.description.c_str());
+      }
+    }
+    if (name->empty()) {
+      std::printf("\nAlso: nlopt:<ALGORITHM> for any NLopt algorithm name, and hybrids a+b[+c] "
+                  "whose options are prefixed by the stage name (e.g. pso.swarm_size=20).\n"
+                  "Options are given as key=value,key=value.\n");
+    }
+  });
+}
+
+}  // namespace omnilrf::experiments::cli

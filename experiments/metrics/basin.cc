@@ -1,0 +1,137 @@
+#include "experiments/metrics/basin.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "models/core/angles.h"
+#include "models/core/error.h"
+#include "models/core/rng.h"
+#include "models/core/timer.h"
+
+namespace omnilrf::experiments::metrics {
+
+void BasinProtocol::Validate() const {
+  if (stride < 1) {
+    throw core::InvalidOptions("BasinProtocol::stride = " + std::to_string(stride) +
+                               "; must be >= 1");
+  }
+  if (translations_meters.empty() || rotations_degrees.empty()) {
+    throw core::InvalidOptions("BasinProtocol: the grid of initial errors is empty");
+  }
+  if (!(success_translation_meters > 0.0) || !(success_rotation_degrees > 0.0)) {
+    throw core::InvalidOptions("BasinProtocol: success bounds must be > 0");
+  }
+  if (max_pairs < 0) {
+    throw core::InvalidOptions("BasinProtocol::max_pairs = " + std::to_string(max_pairs) +
+                               "; must be >= 0");
+  }
+}
+
+std::vector<BasinPair> MakeBasinPairs(const std::vector<PosedScan>& scans,
+                                      const BasinProtocol& protocol) {
+  protocol.Validate();
+  std::vector<BasinPair> pairs;
+  for (size_t i = 0; i + 1 < scans.size(); i += static_cast<size_t>(protocol.stride)) {
+    if (protocol.max_pairs > 0 && pairs.size() >= static_cast<size_t>(protocol.max_pairs)) break;
+    BasinPair pair;
+    pair.index = static_cast<int>(i);
+    pair.reference = &scans[i].scan;
+    pair.source = &scans[i + 1].scan;
+    pair.truth = core::Pose2::Between(scans[i].truth_pose, scans[i + 1].truth_pose);
+    pairs.push_back(pair);
+  }
+  return pairs;
+}
+
+core::Pose2 BasinInitialGuess(const core::Pose2& truth, const BasinProtocol& protocol, size_t pair,
+                              size_t t_index, size_t r_index) {
+  const size_t cells = protocol.translations_meters.size() * protocol.rotations_degrees.size();
+  const size_t cell = t_index * protocol.rotations_degrees.size() + r_index;
+  core::Rng rng(core::DeriveSeed(protocol.seed, "basin", pair * cells + cell));
+  const double phi = rng.Uniform(0.0, 2.0 * core::kPi);
+  const double sign = rng.Bernoulli(0.5) ? 1.0 : -1.0;
+  const double t = protocol.translations_meters[t_index];
+  const double r = core::DegreesToRadians(protocol.rotations_degrees[r_index]);
+  return core::Pose2(truth.x() + t * std::cos(phi), truth.y() + t * std::sin(phi),
+                     truth.theta() + sign * r);
+}
+
+const BasinCell* BasinSolverResult::Cell(double t_m, double r_deg) const {
+  for (const BasinCell& cell : cells) {
+    if (std::abs(cell.t_m - t_m) < 1e-9 && std::abs(cell.r_deg - r_deg) < 1e-9) return &cell;
+  }
+  return nullptr;
+}
+
+BasinSolverResult RunBasin(solvers::ScanMatcher& matcher, const std::vector<BasinPair>& pairs,
+                           const BasinProtocol& protocol,
+                           const std::function<void(size_t, size_t)>& progress) {
+  protocol.Validate();
+  const size_t nt = protocol.translations_meters.size();
+  const size_t nr = protocol.rotations_degrees.size();
+  BasinSolverResult result;
+  result.name = matcher.name();
+  result.pairs = static_cast<int>(pairs.size());
+  result.cells.resize(nt * nr);
+  std::vector<double> sum_error_m(nt * nr, 0.0), sum_error_deg(nt * nr, 0.0);
+  std::vector<double> times_ms;
+  times_ms.reserve(pairs.size() * nt * nr);
+  const size_t total = pairs.size() * nt * nr;
+  size_t done = 0;
+  for (size_t p = 0; p < pairs.size(); ++p) {
+    const BasinPair& pair = pairs[p];
+    for (size_t ti = 0; ti < nt; ++ti) {
+      for (size_t ri = 0; ri < nr; ++ri) {
+        const size_t cell = ti * nr + ri;
+        const core::Pose2 guess = BasinInitialGuess(pair.truth, protocol, p, ti, ri);
+        matcher.set_seed(core::DeriveSeed(protocol.seed, "basin-solver", p * nt * nr + cell));
+        BasinCell& c = result.cells[cell];
+        ++c.trials;
+        core::Stopwatch stopwatch;
+        try {
+          const solvers::MatchResult match = matcher.Match(*pair.reference, *pair.source, guess);
+          times_ms.push_back(stopwatch.ElapsedSeconds() * 1e3);
+          const double error_m = match.pose.TranslationDistance(pair.truth);
+          const double error_deg = core::RadiansToDegrees(match.pose.RotationDistance(pair.truth));
+          if (error_m <= protocol.success_translation_meters &&
+              error_deg <= protocol.success_rotation_degrees) {
+            ++c.successes;
+            sum_error_m[cell] += error_m;
+            sum_error_deg[cell] += error_deg;
+          }
+        } catch (const core::Error& e) {
+          // e.g. a scan with fewer than two valid beams: a failed trial, not a failed run.
+          times_ms.push_back(stopwatch.ElapsedSeconds() * 1e3);
+          if (result.errors++ == 0) result.first_error = e.what();
+        }
+        if (progress && (++done % 512 == 0 || done == total)) progress(done, total);
+      }
+    }
+  }
+  double sum_rates = 0.0;
+  for (size_t ti = 0; ti < nt; ++ti) {
+    for (size_t ri = 0; ri < nr; ++ri) {
+      BasinCell& c = result.cells[ti * nr + ri];
+      c.t_m = protocol.translations_meters[ti];
+      c.r_deg = protocol.rotations_degrees[ri];
+      c.success_rate = c.trials ? static_cast<double>(c.successes) / c.trials : 0.0;
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      c.mean_error_m = c.successes ? sum_error_m[ti * nr + ri] / c.successes : nan;
+      c.mean_error_deg = c.successes ? sum_error_deg[ti * nr + ri] / c.successes : nan;
+      sum_rates += c.success_rate;
+    }
+  }
+  result.grid_average = sum_rates / static_cast<double>(nt * nr);
+  if (!times_ms.empty()) {
+    double sum = 0.0;
+    for (double t : times_ms) sum += t;
+    result.mean_ms_per_pair = sum / static_cast<double>(times_ms.size());
+    const size_t mid = times_ms.size() / 2;
+    std::nth_element(times_ms.begin(), times_ms.begin() + static_cast<long>(mid), times_ms.end());
+    result.median_ms_per_pair = times_ms[mid];
+  }
+  return result;
+}
+
+}  // namespace omnilrf::experiments::metrics

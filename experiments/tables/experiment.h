@@ -1,0 +1,59 @@
+// The experiment registry behind `omnilrf reproduce`. An experiment has an id (`table-5.1`,
+// `fig-5.6`, ...), a title, and a run function that measures with the library's public
+// interfaces and returns a ResultTable (our numbers beside the thesis' published ones). Figures
+// are written by the run function into the output directory and named in the result.
+// A new experiment is one file plus one line in registry.cc.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "experiments/io/result_table.h"
+
+namespace omnilrf::experiments::tables {
+
+struct RunContext {
+  std::string out_dir;    // where figures go; the runner writes the tables
+  std::string data_dir;   // real public data (../shared/data); may be absent
+  bool quick = false;     // fewer trials, for smoke tests
+  std::uint64_t seed = 1; // base seed; trials derive theirs with core::DeriveSeed(seed, id, i)
+  // Reports progress of long work (fraction in [0, 1]); never null inside a run.
+  std::function<void(double fraction)> progress = [](double) {};
+};
+
+struct Experiment {
+  std::string id;
+  std::string title;
+  std::function<io::ResultTable(const RunContext&)> run;
+};
+
+// Every registered experiment, in report order.
+const std::vector<Experiment>& Registry();
+
+// Parses "id,id,..." (empty = all). Throws core::InvalidInput naming an unknown id and listing
+// the known ones; duplicates are ignored.
+std::vector<const Experiment*> SelectExperiments(const std::string& ids);
+
+struct ReproduceOptions {
+  std::string out_dir = "results";
+  std::string data_dir;
+  bool quick = false;
+  std::uint64_t seed = 1;
+  std::string command_line;  // recorded in manifest.json
+  // Called before each experiment starts (index, count, experiment) and with its progress.
+  std::function<void(size_t index, size_t count, const Experiment&)> on_start =
+      [](size_t, size_t, const Experiment&) {};
+  std::function<void(double fraction)> on_progress = [](double) {};
+};
+
+// Runs the experiments and writes DIR/<id>.json, DIR/<id>.csv, figures, DIR/REPORT.md and
+// DIR/manifest.json (each file atomically). Returns the results in run order.
+std::vector<io::ResultTable> Reproduce(const std::vector<const Experiment*>& experiments,
+                                       const ReproduceOptions& options);
+
+// REPORT.md for a set of results (figures referenced relative to the report).
+std::string RenderReport(const std::vector<io::ResultTable>& results, const ReproduceOptions& options);
+
+}  // namespace omnilrf::experiments::tables

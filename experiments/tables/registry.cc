@@ -1,0 +1,13 @@
+#include "experiments/tables/experiment.h"
+#include "experiments/tables/registry_entries.h"
+
+namespace omnilrf::experiments::tables {
+
+const std::vector<Experiment>& Registry() {
+  static const std::vector<Experiment> registry = {
+      Table51(), Table52(), Table53(), Fig54(), Fig56(), Fig58(), Fig59(),
+  };
+  return registry;
+}
+
+}  // namespace omnilrf::experiments::tables

@@ -1,0 +1,16 @@
+// One factory per experiment file; registry.cc lists them in report order.
+#pragma once
+
+#include "experiments/tables/experiment.h"
+
+namespace omnilrf::experiments::tables {
+
+Experiment Table51();
+Experiment Table52();
+Experiment Table53();
+Experiment Fig54();
+Experiment Fig56();
+Experiment Fig58();
+Experiment Fig59();
+
+}  // namespace omnilrf::experiments::tables

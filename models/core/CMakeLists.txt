@@ -1,0 +1,1 @@
+omnilrf_add_library(core PUBLIC_DEPS Eigen3::Eigen)

@@ -1,0 +1,1 @@
+omnilrf_add_library(sensors PUBLIC_DEPS omnilrf::core)

@@ -1,0 +1,157 @@
+#include "solvers/ceres_matcher.h"
+
+#include <ceres/ceres.h>
+
+#include <cmath>
+
+#include "solvers/option_schema.h"
+
+namespace omnilrf::solvers {
+namespace {
+
+struct PointResidualFunctor {
+  const Objective* objective;
+  size_t index;
+  template <typename T>
+  bool operator()(const T* pose, T* residual) const {
+    residual[0] = objective->PointResidual(pose, index);
+    return true;
+  }
+};
+
+// Counts one pose evaluation per evaluation of the whole problem.
+class CountingCallback : public ceres::EvaluationCallback {
+ public:
+  explicit CountingCallback(const Objective* objective) : objective_(objective) {}
+  void PrepareForEvaluation(bool /*evaluate_jacobians*/, bool /*new_evaluation_point*/) override {
+    objective_->CountEvaluation();
+  }
+
+ private:
+  const Objective* objective_;
+};
+
+TerminationReason FromCeres(ceres::TerminationType type) {
+  switch (type) {
+    case ceres::CONVERGENCE:
+    case ceres::USER_SUCCESS:
+      return TerminationReason::kConverged;
+    case ceres::NO_CONVERGENCE:
+      return TerminationReason::kMaxIterations;
+    case ceres::FAILURE:
+    case ceres::USER_FAILURE:
+      return TerminationReason::kNumericalFailure;
+  }
+  return TerminationReason::kSolverFailure;
+}
+
+SearchOutcome SolveStage(const Objective& objective, const core::Pose2& start,
+                         const CeresOptions& options) {
+  double pose[3] = {start.x(), start.y(), start.theta()};
+  CountingCallback callback(&objective);
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.evaluation_callback = &callback;
+  ceres::Problem problem(problem_options);
+  std::unique_ptr<ceres::LossFunction> loss;
+  if (options.loss == RobustLoss::kHuber) {
+    loss = std::make_unique<ceres::HuberLoss>(options.loss_scale_meters);
+  } else if (options.loss == RobustLoss::kCauchy) {
+    loss = std::make_unique<ceres::CauchyLoss>(options.loss_scale_meters);
+  }
+  for (size_t i = 0; i < objective.source_size(); ++i) {
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<PointResidualFunctor, 1, 3>(
+            new PointResidualFunctor{&objective, i}),
+        loss.get(), pose);
+  }
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = ceres::DENSE_QR;
+  solver_options.max_num_iterations = options.max_iterations;
+  solver_options.function_tolerance = options.function_tolerance;
+  solver_options.parameter_tolerance = options.parameter_tolerance;
+  solver_options.num_threads = 1;
+  solver_options.logging_type = ceres::SILENT;
+  solver_options.minimizer_progress_to_stdout = false;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options, &problem, &summary);
+  SearchOutcome outcome;
+  outcome.pose = core::Pose2(pose[0], pose[1], pose[2]);
+  outcome.iterations = static_cast<int>(summary.iterations.size());
+  outcome.termination = FromCeres(summary.termination_type);
+  outcome.converged = summary.termination_type == ceres::CONVERGENCE;
+  if (summary.termination_type != ceres::CONVERGENCE) outcome.message = summary.message;
+  return outcome;
+}
+
+}  // namespace
+
+const char* ToString(RobustLoss loss) {
+  switch (loss) {
+    case RobustLoss::kNone:
+      return "none";
+    case RobustLoss::kHuber:
+      return "huber";
+    case RobustLoss::kCauchy:
+      return "cauchy";
+  }
+  return "?";
+}
+
+bool FromString(std::string_view text, RobustLoss* loss) {
+  for (RobustLoss candidate : {RobustLoss::kNone, RobustLoss::kHuber, RobustLoss::kCauchy}) {
+    if (text == ToString(candidate)) {
+      *loss = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string KnownValues(RobustLoss) { return "none, huber, cauchy"; }
+
+void CeresOptions::Validate() const {
+  using internal::Require;
+  constexpr std::string_view kOwner = "CeresOptions";
+  Require(max_iterations >= 1, kOwner, "max_iterations", max_iterations, ">= 1");
+  Require(loss_scale_meters > 0.0, kOwner, "loss_scale_meters", loss_scale_meters, "> 0");
+  Require(function_tolerance >= 0.0, kOwner, "function_tolerance", function_tolerance, ">= 0");
+  Require(parameter_tolerance >= 0.0, kOwner, "parameter_tolerance", parameter_tolerance, ">= 0");
+  Require(coarse_truncation_meters >= 0.0, kOwner, "coarse_truncation_meters",
+          coarse_truncation_meters, ">= 0");
+  Require(coarse_resolution_meters > 0.0, kOwner, "coarse_resolution_meters",
+          coarse_resolution_meters, "> 0");
+}
+
+CeresScanMatcher::CeresScanMatcher(const CeresOptions& options) : options_(options) {
+  options_.Validate();
+}
+
+SearchOutcome CeresScanMatcher::DoMatch(const MatchProblem& problem, const core::Pose2& start) {
+  SearchOutcome total;
+  total.pose = start;
+  if (options_.coarse_truncation_meters > 0.0) {
+    ObjectiveOptions coarse = problem.objective().options();
+    coarse.resolution_meters = options_.coarse_resolution_meters;
+    coarse.truncation_meters =
+        std::max(options_.coarse_truncation_meters, options_.coarse_resolution_meters);
+    const Objective objective = problem.MakeObjective(coarse, problem.source());
+    const SearchOutcome outcome = SolveStage(objective, total.pose, options_);
+    total.pose = outcome.pose;
+    total.iterations = outcome.iterations;
+  }
+  const SearchOutcome fine = SolveStage(problem.objective(), total.pose, options_);
+  total.pose = fine.pose;
+  total.iterations += fine.iterations;
+  total.converged = fine.converged;
+  total.termination = fine.termination;
+  total.message = fine.message;
+  return total;
+}
+
+std::unique_ptr<ScanMatcher> MakeCeresMatcher(core::OptionMap* options, const std::string& prefix,
+                                              const CeresOptions& defaults) {
+  return std::make_unique<CeresScanMatcher>(ReadOptions(options, defaults, prefix));
+}
+
+}  // namespace omnilrf::solvers

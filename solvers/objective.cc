@@ -1,0 +1,417 @@
+#include "solvers/objective.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "models/core/error.h"
+#include "solvers/option_schema.h"
+
+namespace omnilrf::solvers {
+namespace {
+
+constexpr size_t kLanes = 8;
+
+// Catmull–Rom weights for fractional offset t in [0, 1) and their derivatives.
+void CubicWeights(double t, double w[4], double dw[4]) {
+  const double t2 = t * t, t3 = t2 * t;
+  w[0] = 0.5 * (-t3 + 2.0 * t2 - t);
+  w[1] = 0.5 * (3.0 * t3 - 5.0 * t2 + 2.0);
+  w[2] = 0.5 * (-3.0 * t3 + 4.0 * t2 + t);
+  w[3] = 0.5 * (t3 - t2);
+  dw[0] = 0.5 * (-3.0 * t2 + 4.0 * t - 1.0);
+  dw[1] = 0.5 * (9.0 * t2 - 10.0 * t);
+  dw[2] = 0.5 * (-9.0 * t2 + 8.0 * t + 1.0);
+  dw[3] = 0.5 * (3.0 * t2 - 2.0 * t);
+}
+
+}  // namespace
+
+const char* ToString(Interpolation interpolation) {
+  switch (interpolation) {
+    case Interpolation::kNearest:
+      return "nearest";
+    case Interpolation::kBilinear:
+      return "bilinear";
+    case Interpolation::kBicubic:
+      return "bicubic";
+  }
+  return "?";
+}
+
+bool FromString(std::string_view text, Interpolation* interpolation) {
+  for (Interpolation candidate :
+       {Interpolation::kNearest, Interpolation::kBilinear, Interpolation::kBicubic}) {
+    if (text == ToString(candidate)) {
+      *interpolation = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string KnownValues(Interpolation) { return "nearest, bilinear, bicubic"; }
+
+void ObjectiveOptions::Validate() const {
+  using internal::Require;
+  constexpr std::string_view kOwner = "ObjectiveOptions";
+  Require(std::isfinite(resolution_meters) && resolution_meters > 0.0, kOwner,
+          "resolution_meters", resolution_meters, "> 0");
+  Require(std::isfinite(truncation_meters) && truncation_meters >= resolution_meters, kOwner,
+          "truncation_meters", truncation_meters, ">= resolution_meters");
+  Require(std::isfinite(max_segment_gap_meters) && max_segment_gap_meters >= 0.0, kOwner,
+          "max_segment_gap_meters", max_segment_gap_meters, ">= 0");
+  Require(max_range_meters > 0.0, kOwner, "max_range_meters", max_range_meters, "> 0");
+  Require(max_cells >= 64, kOwner, "max_cells", max_cells, ">= 64");
+}
+
+DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
+                             const ObjectiveOptions& options)
+    : truncation_(options.truncation_meters) {
+  options.Validate();
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(reference.size());
+  const double max_range2 = options.max_range_meters * options.max_range_meters;
+  for (const Eigen::Vector2d& p : reference) {
+    if (std::isfinite(p.x()) && std::isfinite(p.y()) && p.squaredNorm() <= max_range2) {
+      points.push_back(p);
+    }
+  }
+  if (points.empty()) {
+    throw core::InvalidInput("DistanceField: no finite reference point within max_range");
+  }
+  Eigen::Vector2d low = points.front(), high = points.front();
+  for (const Eigen::Vector2d& p : points) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  resolution_ = options.resolution_meters;
+  auto size_for = [&](double resolution, int* w, int* h) {
+    const double margin = truncation_ + 2.0 * resolution;
+    *w = static_cast<int>(std::ceil((high.x() - low.x() + 2.0 * margin) / resolution)) + 1;
+    *h = static_cast<int>(std::ceil((high.y() - low.y() + 2.0 * margin) / resolution)) + 1;
+  };
+  size_for(resolution_, &width_, &height_);
+  while (static_cast<double>(width_) * height_ > options.max_cells) {
+    resolution_ *= std::sqrt(static_cast<double>(width_) * height_ / options.max_cells) * 1.01;
+    size_for(resolution_, &width_, &height_);
+  }
+  const double margin = truncation_ + 2.0 * resolution_;
+  origin_x_ = low.x() - margin;
+  origin_y_ = low.y() - margin;
+
+  const float tau2 = static_cast<float>(truncation_ * truncation_);
+  values_.assign(static_cast<size_t>(width_) * height_, tau2);
+  const double inv_res = 1.0 / resolution_;
+  const double gap2 = options.max_segment_gap_meters * options.max_segment_gap_meters;
+
+  // Squared distance to segment a–b (a point when a == b) for the nodes within τ of its box.
+  auto rasterise = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const int i0 = std::max(0, static_cast<int>(std::floor(
+                                   (std::min(a.x(), b.x()) - truncation_ - origin_x_) * inv_res)));
+    const int i1 = std::min(width_ - 1, static_cast<int>(std::ceil(
+                                            (std::max(a.x(), b.x()) + truncation_ - origin_x_) *
+                                            inv_res)));
+    const int j0 = std::max(0, static_cast<int>(std::floor(
+                                   (std::min(a.y(), b.y()) - truncation_ - origin_y_) * inv_res)));
+    const int j1 = std::min(height_ - 1, static_cast<int>(std::ceil(
+                                             (std::max(a.y(), b.y()) + truncation_ - origin_y_) *
+                                             inv_res)));
+    const float ax = static_cast<float>(a.x() - origin_x_), ay = static_cast<float>(a.y() - origin_y_);
+    const float ex = static_cast<float>(b.x() - a.x()), ey = static_cast<float>(b.y() - a.y());
+    const float e2 = ex * ex + ey * ey;
+    const float inv_e2 = e2 > 0.0f ? 1.0f / e2 : 0.0f;
+    const float res = static_cast<float>(resolution_);
+    for (int j = j0; j <= j1; ++j) {
+      float* row = values_.data() + static_cast<size_t>(j) * width_;
+      const float qy = static_cast<float>(j) * res - ay;
+      for (int i = i0; i <= i1; ++i) {
+        const float qx = static_cast<float>(i) * res - ax;
+        const float t = std::clamp((qx * ex + qy * ey) * inv_e2, 0.0f, 1.0f);
+        const float dx = qx - t * ex, dy = qy - t * ey;
+        row[i] = std::min(row[i], dx * dx + dy * dy);
+      }
+    }
+  };
+  const size_t n = points.size();
+  std::vector<char> joined(n, 0);
+  for (size_t k = 0; k + 1 < n; ++k) {
+    if ((points[k + 1] - points[k]).squaredNorm() <= gap2) {
+      rasterise(points[k], points[k + 1]);
+      joined[k] = joined[k + 1] = 1;
+    }
+  }
+  for (size_t k = 0; k < n; ++k) {
+    if (!joined[k]) rasterise(points[k], points[k]);
+  }
+  for (float& value : values_) value = std::sqrt(value);
+}
+
+DistanceField DistanceField::FromValues(int width, int height, double resolution_meters,
+                                        const Eigen::Vector2d& origin, double truncation_meters,
+                                        std::vector<float> values) {
+  if (width < 2 || height < 2 || values.size() != static_cast<size_t>(width) * height ||
+      !(resolution_meters > 0.0) || !(truncation_meters > 0.0)) {
+    throw core::InvalidInput("DistanceField::FromValues: need width, height >= 2, width*height "
+                             "values, positive resolution and truncation");
+  }
+  DistanceField field;
+  field.width_ = width;
+  field.height_ = height;
+  field.resolution_ = resolution_meters;
+  field.truncation_ = truncation_meters;
+  field.origin_x_ = origin.x();
+  field.origin_y_ = origin.y();
+  const float tau = static_cast<float>(truncation_meters);
+  for (float& value : values) value = std::clamp(value, 0.0f, tau);
+  field.values_ = std::move(values);
+  return field;
+}
+
+const std::vector<float>& DistanceField::PaddedSquaredValues(int pad) const {
+  if (pad != padded_pad_) {
+    const int pw = width_ + 2 * pad;
+    const float tau2 = static_cast<float>(truncation_ * truncation_);
+    padded_squared_.assign(static_cast<size_t>(pw) * (height_ + 2 * pad), tau2);
+    for (int j = 0; j < height_; ++j) {
+      const float* row = values_.data() + static_cast<size_t>(j) * width_;
+      float* out = padded_squared_.data() + static_cast<size_t>(j + pad) * pw + pad;
+      for (int i = 0; i < width_; ++i) out[i] = row[i] * row[i];
+    }
+    padded_pad_ = pad;
+  }
+  return padded_squared_;
+}
+
+double DistanceField::Interpolate(double x, double y, Interpolation interpolation, double* d_dx,
+                                  double* d_dy) const {
+  const double u = (x - origin_x_) / resolution_;
+  const double v = (y - origin_y_) / resolution_;
+  if (d_dx) *d_dx = 0.0;
+  if (d_dy) *d_dy = 0.0;
+  if (!(u >= 0.0 && v >= 0.0 && u < width_ - 1 && v < height_ - 1)) return truncation_;
+  const int i = static_cast<int>(u);
+  const int j = static_cast<int>(v);
+  const double fu = u - i, fv = v - j;
+  if (interpolation == Interpolation::kNearest) {
+    return At(fu < 0.5 ? i : i + 1, fv < 0.5 ? j : j + 1);
+  }
+  if (interpolation == Interpolation::kBicubic && i >= 1 && j >= 1 && i + 2 < width_ &&
+      j + 2 < height_) {
+    double wu[4], dwu[4], wv[4], dwv[4];
+    CubicWeights(fu, wu, dwu);
+    CubicWeights(fv, wv, dwv);
+    double value = 0.0, du = 0.0, dv = 0.0;
+    for (int b = 0; b < 4; ++b) {
+      double row = 0.0, drow = 0.0;
+      for (int a = 0; a < 4; ++a) {
+        const double node = At(i - 1 + a, j - 1 + b);
+        row += wu[a] * node;
+        drow += dwu[a] * node;
+      }
+      value += wv[b] * row;
+      du += wv[b] * drow;
+      dv += dwv[b] * row;
+    }
+    // Catmull–Rom overshoots near the surface and the truncation; clamped values are flat.
+    const bool clamped = value < 0.0 || value > truncation_;
+    if (d_dx) *d_dx = clamped ? 0.0 : du / resolution_;
+    if (d_dy) *d_dy = clamped ? 0.0 : dv / resolution_;
+    return std::clamp(value, 0.0, truncation_);
+  }
+  const double d00 = At(i, j), d10 = At(i + 1, j), d01 = At(i, j + 1), d11 = At(i + 1, j + 1);
+  if (d_dx) *d_dx = ((1.0 - fv) * (d10 - d00) + fv * (d11 - d01)) / resolution_;
+  if (d_dy) *d_dy = ((1.0 - fu) * (d01 - d00) + fu * (d11 - d10)) / resolution_;
+  return (1.0 - fv) * ((1.0 - fu) * d00 + fu * d10) + fv * ((1.0 - fu) * d01 + fu * d11);
+}
+
+Objective::Objective(std::span<const Eigen::Vector2d> reference,
+                     std::span<const Eigen::Vector2d> source, const ObjectiveOptions& options,
+                     EvaluationCounter* counter)
+    : options_(options),
+      owned_field_(std::make_unique<DistanceField>(reference, options)),
+      field_(owned_field_.get()),
+      counter_(counter) {
+  options_.truncation_meters = field_->truncation_meters();
+  SetSource(source);
+}
+
+Objective::Objective(const DistanceField* field, std::span<const Eigen::Vector2d> source,
+                     const ObjectiveOptions& options, EvaluationCounter* counter)
+    : options_(options), field_(field), counter_(counter) {
+  options_.truncation_meters = field_->truncation_meters();
+  SetSource(source);
+}
+
+void Objective::SetSource(std::span<const Eigen::Vector2d> source) {
+  source_.clear();
+  for (const Eigen::Vector2d& p : source) {
+    if (std::isfinite(p.x()) && std::isfinite(p.y())) source_.push_back(p);
+  }
+  if (source_.empty()) throw core::InvalidInput("Objective: no finite source point");
+  const size_t padded = (source_.size() + kLanes - 1) / kLanes * kLanes;
+  source_x_.assign(padded, 0.0f);
+  source_y_.assign(padded, 0.0f);
+  source_weight_.assign(padded, 0.0f);
+  for (size_t i = 0; i < source_.size(); ++i) {
+    source_x_[i] = static_cast<float>(source_[i].x());
+    source_y_[i] = static_cast<float>(source_[i].y());
+    source_weight_[i] = 1.0f;
+  }
+}
+
+void Objective::CountEvaluation(std::int64_t poses) const {
+  own_evaluations_ += poses;
+  if (counter_) {
+    counter_->pose_evaluations += poses;
+    counter_->point_evaluations += poses * static_cast<std::int64_t>(source_.size());
+  }
+}
+
+double Objective::Evaluate(const core::Pose2& pose) const {
+  CountEvaluation();
+  const double c = std::cos(pose.theta()), s = std::sin(pose.theta());
+  double sum = 0.0;
+  for (const Eigen::Vector2d& p : source_) {
+    const double d = field_->Interpolate(c * p.x() - s * p.y() + pose.x(),
+                                         s * p.x() + c * p.y() + pose.y(), options_.interpolation);
+    sum += d * d;
+  }
+  return sum / static_cast<double>(source_.size());
+}
+
+void Objective::EvaluateBatch(std::span<const double> x, std::span<const double> y,
+                              std::span<const double> theta, std::span<double> costs) const {
+  if (y.size() != x.size() || theta.size() != x.size() || costs.size() != x.size()) {
+    throw core::InvalidInput("Objective::EvaluateBatch: spans of different lengths");
+  }
+  CountEvaluation(static_cast<std::int64_t>(x.size()));
+  const float* __restrict px = source_x_.data();
+  const float* __restrict py = source_y_.data();
+  const float* __restrict pw = source_weight_.data();
+  const float* __restrict f = field_->values().data();
+  const int w = field_->width();
+  const float u_max = static_cast<float>(field_->width() - 1);
+  const float v_max = static_cast<float>(field_->height() - 1);
+  const float tau = static_cast<float>(field_->truncation_meters());
+  const double inv_res = 1.0 / field_->resolution_meters();
+  const Eigen::Vector2d origin = field_->origin();
+  const size_t n = source_x_.size();
+  const bool nearest = options_.interpolation == Interpolation::kNearest;
+  const float rounding = nearest ? 0.5f : 0.0f;
+  const double inv_count = 1.0 / static_cast<double>(source_.size());
+  for (size_t k = 0; k < x.size(); ++k) {
+    const float a = static_cast<float>(std::cos(theta[k]) * inv_res);
+    const float b = static_cast<float>(std::sin(theta[k]) * inv_res);
+    const float tu = static_cast<float>((x[k] - origin.x()) * inv_res) + rounding;
+    const float tv = static_cast<float>((y[k] - origin.y()) * inv_res) + rounding;
+    float acc[kLanes] = {};
+    for (size_t i0 = 0; i0 < n; i0 += kLanes) {
+      for (size_t l = 0; l < kLanes; ++l) {
+        const size_t i = i0 + l;
+        const float u = a * px[i] - b * py[i] + tu;
+        const float v = b * px[i] + a * py[i] + tv;
+        const bool inside = (u >= 0.0f) & (v >= 0.0f) & (u < u_max) & (v < v_max);
+        const float uc = inside ? u : 0.0f;
+        const float vc = inside ? v : 0.0f;
+        const int iu = static_cast<int>(uc);
+        const int iv = static_cast<int>(vc);
+        const int idx = iv * w + iu;
+        float d;
+        if (nearest) {
+          d = f[idx];
+        } else {
+          const float fu = uc - static_cast<float>(iu);
+          const float fv = vc - static_cast<float>(iv);
+          const float d0 = f[idx] + fu * (f[idx + 1] - f[idx]);
+          const float d1 = f[idx + w] + fu * (f[idx + w + 1] - f[idx + w]);
+          d = d0 + fv * (d1 - d0);
+        }
+        d = inside ? d : tau;
+        acc[l] += pw[i] * d * d;
+      }
+    }
+    float sum = 0.0f;
+    for (size_t l = 0; l < kLanes; ++l) sum += acc[l];
+    costs[k] = static_cast<double>(sum) * inv_count;
+  }
+}
+
+void Objective::EvaluateLattice(const core::Pose2& center, int half_cells,
+                                std::span<double> costs) const {
+  const int h = half_cells;
+  const int side = 2 * h + 1;
+  if (h < 0 || costs.size() != static_cast<size_t>(side) * side) {
+    throw core::InvalidInput("Objective::EvaluateLattice: costs must hold (2h+1)^2 values");
+  }
+  CountEvaluation(static_cast<std::int64_t>(side) * side);
+  const DistanceField& field = *field_;
+  const std::vector<float>& padded = field.PaddedSquaredValues(h);
+  const int pw = field.width() + 2 * h;
+  const double inv_res = 1.0 / field.resolution_meters();
+  const double c = std::cos(center.theta()), s = std::sin(center.theta());
+  const float tau2 = static_cast<float>(max_cost());
+  std::vector<float> acc(static_cast<size_t>(side) * side, 0.0f);
+  float outside = 0.0f;  // points whose every lattice pose is off the field
+  for (const Eigen::Vector2d& p : source_) {
+    const double u = (c * p.x() - s * p.y() + center.x() - field.origin().x()) * inv_res;
+    const double v = (s * p.x() + c * p.y() + center.y() - field.origin().y()) * inv_res;
+    const long iu = std::lround(u), iv = std::lround(v);
+    // Within the unpadded grid the whole (2h+1)² block lies inside the padded one.
+    if (iu < 0 || iv < 0 || iu >= field.width() || iv >= field.height()) {
+      outside += tau2;  // approximation: treated as off the field for the whole block
+      continue;
+    }
+    const float* base = padded.data() + static_cast<size_t>(iv) * pw + static_cast<size_t>(iu);
+    for (int j = 0; j < side; ++j) {
+      const float* row = base + static_cast<size_t>(j) * pw;
+      float* out = acc.data() + static_cast<size_t>(j) * side;
+      for (int i = 0; i < side; ++i) out[i] += row[i];
+    }
+  }
+  const double inv_n = 1.0 / static_cast<double>(source_.size());
+  for (size_t k = 0; k < acc.size(); ++k) costs[k] = (acc[k] + outside) * inv_n;
+}
+
+double Objective::EvaluateWithGradient(const core::Pose2& pose, Eigen::Vector3d* gradient) const {
+  CountEvaluation();
+  const double c = std::cos(pose.theta()), s = std::sin(pose.theta());
+  double sum = 0.0;
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector2d& p : source_) {
+    double ddx, ddy;
+    const double d = field_->Interpolate(c * p.x() - s * p.y() + pose.x(),
+                                         s * p.x() + c * p.y() + pose.y(), options_.interpolation,
+                                         &ddx, &ddy);
+    sum += d * d;
+    g.x() += d * ddx;
+    g.y() += d * ddy;
+    g.z() += d * (ddx * (-s * p.x() - c * p.y()) + ddy * (c * p.x() - s * p.y()));
+  }
+  const double inv_n = 1.0 / static_cast<double>(source_.size());
+  if (gradient) *gradient = (2.0 * inv_n) * g;
+  return sum * inv_n;
+}
+
+void Objective::Residuals(const core::Pose2& pose, Eigen::VectorXd* residuals,
+                          Eigen::MatrixX3d* jacobian) const {
+  CountEvaluation();
+  const double c = std::cos(pose.theta()), s = std::sin(pose.theta());
+  const Eigen::Index n = static_cast<Eigen::Index>(source_.size());
+  residuals->resize(n);
+  if (jacobian) jacobian->resize(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Vector2d& p = source_[static_cast<size_t>(i)];
+    double ddx, ddy;
+    (*residuals)(i) = field_->Interpolate(c * p.x() - s * p.y() + pose.x(),
+                                          s * p.x() + c * p.y() + pose.y(),
+                                          options_.interpolation, &ddx, &ddy);
+    if (jacobian) {
+      (*jacobian)(i, 0) = ddx;
+      (*jacobian)(i, 1) = ddy;
+      (*jacobian)(i, 2) = ddx * (-s * p.x() - c * p.y()) + ddy * (c * p.x() - s * p.y());
+    }
+  }
+}
+
+}  // namespace omnilrf::solvers

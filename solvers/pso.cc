@@ -1,0 +1,229 @@
+#include "solvers/pso.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "models/core/angles.h"
+#include "models/core/error.h"
+#include "solvers/option_schema.h"
+
+namespace omnilrf::solvers {
+
+const char* ToString(PsoTopology topology) {
+  return topology == PsoTopology::kGlobal ? "global" : "ring";
+}
+
+bool FromString(std::string_view text, PsoTopology* topology) {
+  if (text == "global") {
+    *topology = PsoTopology::kGlobal;
+  } else if (text == "ring") {
+    *topology = PsoTopology::kRing;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::string KnownValues(PsoTopology) { return "global, ring"; }
+
+void PsoOptions::Validate() const {
+  using internal::Require;
+  constexpr std::string_view kOwner = "PsoOptions";
+  Require(swarm_size >= 2, kOwner, "swarm_size", swarm_size, ">= 2");
+  Require(max_iterations >= 1, kOwner, "max_iterations", max_iterations, ">= 1");
+  Require(max_evaluations == 0 || max_evaluations >= swarm_size, kOwner, "max_evaluations",
+          max_evaluations, "0 or >= swarm_size");
+  Require(std::isfinite(inertia) && inertia >= 0.0 && inertia < 1.5, kOwner, "inertia", inertia,
+          "in [0, 1.5)");
+  Require(std::isfinite(final_inertia) && final_inertia >= 0.0 && final_inertia < 1.5, kOwner,
+          "final_inertia", final_inertia, "in [0, 1.5)");
+  Require(std::isfinite(cognitive) && cognitive >= 0.0, kOwner, "cognitive", cognitive, ">= 0");
+  Require(std::isfinite(social) && social >= 0.0, kOwner, "social", social, ">= 0");
+  if (constriction) {
+    Require(cognitive + social > 4.0, kOwner, "cognitive + social", cognitive + social,
+            "> 4 with constriction");
+  }
+  Require(ring_neighbours >= 1 && ring_neighbours < swarm_size, kOwner, "ring_neighbours",
+          ring_neighbours, "in [1, swarm_size)");
+  Require(window_xy_meters >= 0.0 && std::isfinite(window_xy_meters), kOwner,
+          "window_xy_meters", window_xy_meters, ">= 0");
+  Require(window_theta_degrees >= 0.0 && window_theta_degrees <= 180.0, kOwner,
+          "window_theta_degrees", window_theta_degrees, "in [0, 180]");
+  Require(max_velocity_fraction > 0.0 && max_velocity_fraction <= 1.0, kOwner,
+          "max_velocity_fraction", max_velocity_fraction, "in (0, 1]");
+  Require(time_step > 0.0 && std::isfinite(time_step), kOwner, "time_step", time_step, "> 0");
+  Require(still_tolerance >= 0.0, kOwner, "still_tolerance", still_tolerance, ">= 0");
+  Require(still_iterations >= 1, kOwner, "still_iterations", still_iterations, ">= 1");
+  Require(field_resolution_meters >= 0.0, kOwner, "field_resolution_meters",
+          field_resolution_meters, ">= 0");
+  Require(field_truncation_meters >= 0.0, kOwner, "field_truncation_meters",
+          field_truncation_meters, ">= 0");
+  Require(max_points >= 0, kOwner, "max_points", max_points, ">= 0");
+}
+
+std::int64_t PsoOptions::EvaluationBudget() const {
+  const std::int64_t full = static_cast<std::int64_t>(swarm_size) * (max_iterations + 1);
+  return max_evaluations > 0 ? std::min(max_evaluations, full) : full;
+}
+
+SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double, 3>& lower,
+                              const std::array<double, 3>& upper,
+                              const std::array<double, 3>& start, const SwarmBatchCost& evaluate) {
+  options.Validate();
+  constexpr int kDims = 3;
+  const size_t n = static_cast<size_t>(options.swarm_size);
+  core::Rng rng(options.seed);
+  std::array<double, kDims> width{}, v_max{};
+  for (int d = 0; d < kDims; ++d) {
+    width[d] = upper[d] - lower[d];
+    v_max[d] = options.max_velocity_fraction * width[d];
+  }
+  // Structure of arrays: position, velocity, personal best per dimension.
+  std::array<std::vector<double>, kDims> x, v, pbest;
+  for (int d = 0; d < kDims; ++d) {
+    x[d].resize(n);
+    v[d].resize(n);
+    pbest[d].resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      x[d][i] = rng.Uniform(lower[d], upper[d]);
+      v[d][i] = rng.Uniform(-v_max[d], v_max[d]) * 0.5;
+    }
+    if (options.seed_initial_guess) x[d][0] = std::clamp(start[d], lower[d], upper[d]);
+  }
+  std::vector<double> cost(n), pbest_cost(n);
+  std::vector<size_t> guide(n, 0);  // index of the pbest each particle follows (gbest or lbest)
+
+  SwarmResult result;
+  const std::int64_t budget = options.EvaluationBudget();
+  evaluate(x[0], x[1], x[2], cost);
+  result.evaluations = static_cast<std::int64_t>(n);
+  for (int d = 0; d < kDims; ++d) pbest[d] = x[d];
+  pbest_cost = cost;
+
+  double chi = 1.0;
+  if (options.constriction) {
+    const double phi = options.cognitive + options.social;
+    chi = 2.0 / std::abs(2.0 - phi - std::sqrt(phi * phi - 4.0 * phi));
+  }
+  int still = 0;
+  result.termination = TerminationReason::kMaxIterations;
+  for (int t = 0; t < options.max_iterations; ++t) {
+    if (result.evaluations + static_cast<std::int64_t>(n) > budget) {
+      result.termination = TerminationReason::kMaxEvaluations;
+      break;
+    }
+    // Guides: the global best, or the best personal best among ring neighbours.
+    const size_t global_best = static_cast<size_t>(
+        std::min_element(pbest_cost.begin(), pbest_cost.end()) - pbest_cost.begin());
+    if (options.topology == PsoTopology::kGlobal) {
+      std::fill(guide.begin(), guide.end(), global_best);
+    } else {
+      const int k = options.ring_neighbours;
+      for (size_t i = 0; i < n; ++i) {
+        size_t best = i;
+        for (int o = -k; o <= k; ++o) {
+          const size_t j = (i + n + static_cast<size_t>(o + static_cast<int>(n))) % n;
+          if (pbest_cost[j] < pbest_cost[best]) best = j;
+        }
+        guide[i] = best;
+      }
+    }
+    const double progress =
+        options.max_iterations > 1 ? static_cast<double>(t) / (options.max_iterations - 1) : 0.0;
+    const double omega = options.constriction
+                             ? 1.0
+                             : options.inertia + (options.final_inertia - options.inertia) * progress;
+    double largest_move = 0.0;
+    for (int d = 0; d < kDims; ++d) {
+      std::vector<double>& xd = x[d];
+      std::vector<double>& vd = v[d];
+      const std::vector<double>& pd = pbest[d];
+      for (size_t i = 0; i < n; ++i) {
+        const double r1 = rng.Uniform(), r2 = rng.Uniform();
+        double velocity = chi * (omega * vd[i] + options.cognitive * r1 * (pd[i] - xd[i]) +
+                                 options.social * r2 * (pd[guide[i]] - xd[i]));
+        velocity = std::clamp(velocity, -v_max[d], v_max[d]);
+        double next = xd[i] + velocity * options.time_step;
+        if (next < lower[d]) {
+          next = lower[d];
+          velocity = 0.0;
+        } else if (next > upper[d]) {
+          next = upper[d];
+          velocity = 0.0;
+        }
+        if (width[d] > 0.0) largest_move = std::max(largest_move, std::abs(next - xd[i]) / width[d]);
+        vd[i] = velocity;
+        xd[i] = next;
+      }
+    }
+    evaluate(x[0], x[1], x[2], cost);
+    result.evaluations += static_cast<std::int64_t>(n);
+    result.iterations = t + 1;
+    for (size_t i = 0; i < n; ++i) {
+      if (cost[i] < pbest_cost[i]) {
+        pbest_cost[i] = cost[i];
+        for (int d = 0; d < kDims; ++d) pbest[d][i] = x[d][i];
+      }
+    }
+    still = largest_move < options.still_tolerance ? still + 1 : 0;
+    if (still >= options.still_iterations) {
+      result.termination = TerminationReason::kSwarmStill;
+      break;
+    }
+  }
+  const size_t best = static_cast<size_t>(
+      std::min_element(pbest_cost.begin(), pbest_cost.end()) - pbest_cost.begin());
+  for (int d = 0; d < kDims; ++d) result.best[d] = pbest[d][best];
+  result.best_cost = pbest_cost[best];
+  return result;
+}
+
+PsoScanMatcher::PsoScanMatcher(const PsoOptions& options) : options_(options) {
+  options_.Validate();
+}
+
+SolverBudget PsoScanMatcher::budget() const {
+  return {.max_iterations = options_.max_iterations,
+          .max_evaluations = options_.EvaluationBudget()};
+}
+
+SearchOutcome PsoScanMatcher::DoMatch(const MatchProblem& problem, const core::Pose2& start) {
+  ObjectiveOptions field_options = scoring_options();
+  if (options_.field_resolution_meters > 0.0) {
+    field_options.resolution_meters = options_.field_resolution_meters;
+  }
+  if (options_.field_truncation_meters > 0.0) {
+    field_options.truncation_meters =
+        std::max(options_.field_truncation_meters, field_options.resolution_meters);
+  }
+  const std::vector<Eigen::Vector2d> points = Subsample(problem.source(), options_.max_points);
+  const Objective objective = problem.MakeObjective(field_options, points);
+
+  const double window_theta = core::DegreesToRadians(options_.window_theta_degrees);
+  const std::array<double, 3> lower = {start.x() - options_.window_xy_meters,
+                                       start.y() - options_.window_xy_meters,
+                                       start.theta() - window_theta};
+  const std::array<double, 3> upper = {start.x() + options_.window_xy_meters,
+                                       start.y() + options_.window_xy_meters,
+                                       start.theta() + window_theta};
+  const SwarmResult swarm = MinimizeWithSwarm(
+      options_, lower, upper, {start.x(), start.y(), start.theta()},
+      [&objective](std::span<const double> x, std::span<const double> y,
+                   std::span<const double> theta, std::span<double> costs) {
+        objective.EvaluateBatch(x, y, theta, costs);
+      });
+  SearchOutcome outcome;
+  outcome.pose = core::Pose2(swarm.best[0], swarm.best[1], swarm.best[2]);
+  outcome.iterations = swarm.iterations;
+  outcome.termination = swarm.termination;
+  outcome.converged = swarm.termination == TerminationReason::kSwarmStill;
+  return outcome;
+}
+
+std::unique_ptr<ScanMatcher> MakePsoMatcher(core::OptionMap* options, const std::string& prefix,
+                                            const PsoOptions& defaults) {
+  return std::make_unique<PsoScanMatcher>(ReadOptions(options, defaults, prefix));
+}
+
+}  // namespace omnilrf::solvers

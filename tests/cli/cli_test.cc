@@ -1,0 +1,211 @@
+// End-to-end tests of the `omnilrf` program: the smoke test of `reproduce --quick` over every
+// registered experiment, determinism, and the one-line errors on bad input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "experiments/tables/experiment.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+fs::path TempDir(const std::string& name) {
+  const char* base = std::getenv("OMNILRF_TEST_TMP");
+  fs::path dir = fs::path(base ? base : fs::temp_directory_path().string()) / ("cli_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+struct Run {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs omnilrf with `args` (shell words), capturing stdout and stderr.
+Run Omnilrf(const std::string& args, const fs::path& scratch) {
+  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  const std::string command = std::string("'") + OMNILRF_BINARY + "' " + args + " >'" +
+                              out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  Run run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  run.out = Slurp(out);
+  run.err = Slurp(err);
+  return run;
+}
+
+void ExpectOneLineError(const Run& run, const std::string& fragment) {
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_THAT(run.err, StartsWith("omnilrf: error: "));
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_THAT(run.err, HasSubstr(fragment));
+}
+
+double LastShare(const nlohmann::json& table) { return table["rows"].back().back().get<double>(); }
+
+nlohmann::json WithoutTiming(nlohmann::json j) {
+  j.erase("wall_time_seconds");
+  return j;
+}
+
+TEST(Cli, ReproduceQuickWritesEveryExperimentInTheResultsFormat) {
+  const fs::path dir = TempDir("quick");
+  const Run run = Omnilrf("reproduce --quick --out '" + (dir / "out").string() + "'", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string report = Slurp(dir / "out" / "REPORT.md");
+  for (const auto& e : omnilrf::experiments::tables::Registry()) {
+    SCOPED_TRACE(e.id);
+    const fs::path json_path = dir / "out" / (e.id + ".json");
+    ASSERT_TRUE(fs::exists(json_path));
+    ASSERT_TRUE(fs::exists(dir / "out" / (e.id + ".csv")));
+    const nlohmann::json j = nlohmann::json::parse(Slurp(json_path));
+    for (const char* key : {"id", "title", "columns", "rows", "thesis", "notes", "config", "seeds"}) {
+      EXPECT_TRUE(j.contains(key)) << key;
+    }
+    EXPECT_EQ(j["id"], e.id);
+    EXPECT_FALSE(j["rows"].empty());
+    for (const auto& row : j["rows"]) EXPECT_EQ(row.size(), j["columns"].size());
+    for (const auto& figure : j["figures"]) {
+      EXPECT_TRUE(fs::exists(dir / "out" / figure.get<std::string>())) << figure;
+      EXPECT_THAT(figure.get<std::string>(), StartsWith(e.id + "-"));
+    }
+    EXPECT_THAT(report, HasSubstr("## " + e.id));
+  }
+  EXPECT_TRUE(fs::exists(dir / "out" / "manifest.json"));
+  const auto t51 = nlohmann::json::parse(Slurp(dir / "out" / "table-5.1.json"));
+  const auto t52 = nlohmann::json::parse(Slurp(dir / "out" / "table-5.2.json"));
+  EXPECT_GE(LastShare(t51), 90.0);
+  EXPECT_LE(LastShare(t51), 99.0);
+  EXPECT_GE(LastShare(t52), 40.0);
+  EXPECT_LE(LastShare(t52), 70.0);
+  double total = 0;
+  for (const auto& row : t51["rows"]) total += row[2].get<double>();
+  EXPECT_NEAR(total, 100.0, 1e-9);
+}
+
+TEST(Cli, SameCommandTwiceGivesIdenticalTables) {
+  const fs::path dir = TempDir("twice");
+  for (const char* out : {"a", "b"}) {
+    const Run run =
+        Omnilrf("reproduce --only table-5.1,table-5.2 --out '" + (dir / out).string() + "'", dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+  }
+  for (const char* id : {"table-5.1", "table-5.2"}) {
+    const auto a = nlohmann::json::parse(Slurp(dir / "a" / (std::string(id) + ".json")));
+    const auto b = nlohmann::json::parse(Slurp(dir / "b" / (std::string(id) + ".json")));
+    EXPECT_EQ(WithoutTiming(a), WithoutTiming(b)) << id;
+    EXPECT_EQ(Slurp(dir / "a" / (std::string(id) + ".csv")), Slurp(dir / "b" / (std::string(id) + ".csv")));
+  }
+}
+
+TEST(Cli, UnknownExperimentIdIsOneLineAndWritesNothing) {
+  const fs::path dir = TempDir("bad_id");
+  const Run run = Omnilrf("reproduce --only no-such-id --out '" + (dir / "out").string() + "'", dir);
+  ExpectOneLineError(run, "unknown experiment id 'no-such-id'");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Cli, BadSceneFilesNameFileAndLine) {
+  const fs::path dir = TempDir("bad_scene");
+  struct Case {
+    std::string name, text, fragment;
+  };
+  const std::vector<Case> cases = {
+      {"unknown_key.json",
+       "{\n  \"name\": \"x\",\n  \"colour\": \"red\",\n  \"elements\": []\n}\n", "colour"},
+      {"negative_radius.json",
+       "{\n  \"name\": \"x\",\n  \"elements\": [\n    {\"type\": \"circle\", \"center\": [0, 0], "
+       "\"radius_meters\": -1, \"height_meters\": 2, \"material\": \"matte\"}\n  ]\n}\n",
+       "radius"},
+      {"truncated.json", "{\n  \"name\": \"x\",\n  \"elements\": [\n", "truncated.json:"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    std::ofstream(dir / c.name) << c.text;
+    const fs::path out = dir / ("out_" + c.name);
+    const Run run =
+        Omnilrf("simulate --scene '" + (dir / c.name).string() + "' --out '" + out.string() + "'", dir);
+    ExpectOneLineError(run, c.fragment);
+    EXPECT_THAT(run.err, ::testing::ContainsRegex(c.name + ":[0-9]+: "));
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+TEST(Cli, MissingFileIsOneLineError) {
+  const fs::path dir = TempDir("missing");
+  ExpectOneLineError(Omnilrf("inspect --log '" + (dir / "absent.log").string() + "'", dir),
+                     "absent.log");
+  ExpectOneLineError(Omnilrf("simulate --scene '" + (dir / "absent.json").string() + "' --out '" +
+                                 (dir / "o").string() + "'",
+                             dir),
+                     "absent.json");
+  EXPECT_FALSE(fs::exists(dir / "o"));
+}
+
+TEST(Cli, TruncatedFlaserAndShortRelationNameFileAndLine) {
+  const fs::path dir = TempDir("bad_logs");
+  std::ofstream(dir / "bad.log") << "# comment\nODOM 0 0 0 0 0 0 1.0 host 1.0\n"
+                                    "FLASER 3 1.0 2.0 3.0 0 0 0 0 0 0 1.5 host 1.5\n"
+                                    "FLASER 3 1.0 2.0\n";
+  ExpectOneLineError(Omnilrf("inspect --log '" + (dir / "bad.log").string() + "'", dir),
+                     "bad.log:4: ");
+  std::ofstream(dir / "bad.relations") << "1.0 2.0 0.1 0.2 0 0 0 0.01\n1.0 2.0 0.1 0.2 0 0 0\n";
+  ExpectOneLineError(Omnilrf("inspect --relations '" + (dir / "bad.relations").string() + "'", dir),
+                     "bad.relations:2: ");
+}
+
+TEST(Cli, SimulateWritesALogThatInspectReadsBack) {
+  const fs::path dir = TempDir("simulate");
+  const Run sim = Omnilrf("simulate --scene ncslab --scans 3 --out '" + (dir / "s").string() + "'", dir);
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const Run inspect = Omnilrf("inspect --log '" + (dir / "s" / "scans.log").string() + "'", dir);
+  ASSERT_EQ(inspect.exit_code, 0) << inspect.err;
+  EXPECT_THAT(inspect.out, HasSubstr("3 scans"));
+  const auto truth = nlohmann::json::parse(Slurp(dir / "s" / "truth.json"));
+  EXPECT_EQ(truth["scans"], 3);
+}
+
+TEST(Cli, EverySubcommandHasHelp) {
+  const fs::path dir = TempDir("help");
+  const Run top = Omnilrf("--help", dir);
+  ASSERT_EQ(top.exit_code, 0);
+  std::vector<std::string> commands;
+  // CLI11 lists subcommands under "SUBCOMMANDS:" as indented names.
+  std::istringstream lines(top.out.substr(top.out.find("SUBCOMMANDS:")));
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    std::smatch m;
+    if (std::regex_search(line, m, std::regex("^  ([a-z-]+)"))) commands.push_back(m[1]);
+  }
+  EXPECT_GE(commands.size(), 3u);
+  for (const auto& c : commands) {
+    const Run help = Omnilrf(c + " --help", dir);
+    EXPECT_EQ(help.exit_code, 0) << c;
+    EXPECT_THAT(help.out, HasSubstr("--help")) << c;
+  }
+  EXPECT_EQ(Omnilrf("--version", dir).exit_code, 0);
+  ExpectOneLineError(Omnilrf("no-such-command", dir), "no-such-command");
+}
+
+}  // namespace

@@ -1,0 +1,1 @@
+omnilrf_add_test(core_test DEPS omnilrf::core)

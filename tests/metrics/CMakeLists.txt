@@ -1,0 +1,1 @@
+omnilrf_add_test(metrics_test DEPS omnilrf::metrics omnilrf::io)

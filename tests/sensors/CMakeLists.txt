@@ -1,0 +1,1 @@
+omnilrf_add_test(sensors_test DEPS omnilrf::sensors omnilrf::world)

@@ -1,0 +1,1 @@
+omnilrf_add_test(solvers_test DEPS omnilrf::solvers)

@@ -1,0 +1,209 @@
+#include "solvers/objective.h"
+
+#include <ceres/jet.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "models/core/error.h"
+#include "models/core/rng.h"
+#include "tests/solvers/synthetic_scans.h"
+
+namespace omnilrf::solvers {
+namespace {
+
+using testing::LRoom;
+using testing::MakePair;
+
+double DistanceToSegment(const Eigen::Vector2d& q, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
+  const Eigen::Vector2d e = b - a;
+  const double t = e.squaredNorm() > 0 ? std::clamp((q - a).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0;
+  return (q - a - t * e).norm();
+}
+
+TEST(DistanceField, BilinearIsExactOnAnAffineField) {
+  const int w = 20, h = 15;
+  const double res = 0.05;
+  const Eigen::Vector2d origin(-0.3, 0.2);
+  std::vector<float> values(static_cast<size_t>(w * h));
+  auto affine = [&](double x, double y) { return 0.2 + 0.3 * (x - origin.x()) + 0.1 * (y - origin.y()); };
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      values[static_cast<size_t>(j * w + i)] =
+          static_cast<float>(affine(origin.x() + i * res, origin.y() + j * res));
+    }
+  }
+  const DistanceField field = DistanceField::FromValues(w, h, res, origin, 10.0, values);
+  core::Rng rng(3);
+  for (int k = 0; k < 200; ++k) {
+    const double x = origin.x() + rng.Uniform(0, (w - 1) * res * 0.999);
+    const double y = origin.y() + rng.Uniform(0, (h - 1) * res * 0.999);
+    double dx, dy;
+    EXPECT_NEAR(field.Interpolate(x, y, Interpolation::kBilinear, &dx, &dy), affine(x, y), 1e-6);
+    EXPECT_NEAR(dx, 0.3, 1e-4);
+    EXPECT_NEAR(dy, 0.1, 1e-4);
+    EXPECT_NEAR(field.InterpolateBilinear(x, y), affine(x, y), 1e-6);
+  }
+  // Outside the grid: the truncation.
+  EXPECT_EQ(field.Interpolate(origin.x() - 1.0, 0.5, Interpolation::kBilinear), 10.0);
+}
+
+TEST(DistanceField, NodesHoldTheTruncatedDistanceToTheJoinedReference) {
+  const std::vector<Eigen::Vector2d> points = {{1.0, 0.0}, {1.0, 0.1}, {1.0, 0.2}, {3.0, 0.2}};
+  const ObjectiveOptions options{.resolution_meters = 0.05, .truncation_meters = 0.3,
+                                 .max_segment_gap_meters = 0.4};
+  const DistanceField field(points, options);
+  for (int j = 0; j < field.height(); ++j) {
+    for (int i = 0; i < field.width(); ++i) {
+      const Eigen::Vector2d q = field.origin() + Eigen::Vector2d(i, j) * field.resolution_meters();
+      // Segments 0–1 and 1–2 are joined; point 3 is 2 m away, alone.
+      const double truth = std::min({DistanceToSegment(q, points[0], points[1]),
+                                     DistanceToSegment(q, points[1], points[2]),
+                                     (q - points[3]).norm(), 0.3});
+      ASSERT_NEAR(field.At(i, j), truth, 1e-5) << i << "," << j;
+    }
+  }
+}
+
+TEST(DistanceField, RejectsReferencesWithoutFinitePoints) {
+  const std::vector<Eigen::Vector2d> none = {{NAN, 0.0}};
+  EXPECT_THROW(DistanceField(none, {}), core::InvalidInput);
+}
+
+TEST(ObjectiveOptions, ValidateNamesFieldValueAndRule) {
+  try {
+    ObjectiveOptions{.resolution_meters = 0.0}.Validate();
+    FAIL();
+  } catch (const core::InvalidOptions& e) {
+    EXPECT_STREQ(e.what(), "ObjectiveOptions::resolution_meters = 0; must be > 0");
+  }
+}
+
+class ObjectiveOnRoom : public ::testing::Test {
+ protected:
+  testing::ScanPair pair_ = MakePair(LRoom(), core::Pose2(0.5, 0.3, 0.2), core::Pose2(0.3, -0.2, 0.1));
+};
+
+TEST_F(ObjectiveOnRoom, IsSmallAtTheTruthAndLargerAway) {
+  const Objective objective(pair_.reference, pair_.source);
+  const double at_truth = objective.Evaluate(pair_.truth);
+  // Not zero: points seen from one pose only (occlusions) cost up to τ².
+  EXPECT_LT(at_truth, 3e-3);
+  EXPECT_GT(objective.Evaluate(core::Pose2(0.5, -0.2, 0.1)), 10 * at_truth);
+  EXPECT_LE(objective.Evaluate(core::Pose2(50, 50, 0)), objective.max_cost() + 1e-12);
+  EXPECT_NEAR(objective.Evaluate(core::Pose2(50, 50, 0)), objective.max_cost(), 1e-12);
+}
+
+TEST_F(ObjectiveOnRoom, CountsEveryEvaluationInTheSharedCounter) {
+  EvaluationCounter counter;
+  const Objective objective(pair_.reference, pair_.source, {}, &counter);
+  objective.Evaluate(pair_.truth);
+  Eigen::Vector3d g;
+  objective.EvaluateWithGradient(pair_.truth, &g);
+  std::vector<double> x(5, 0.1), y(5, 0.0), t(5, 0.0), c(5);
+  objective.EvaluateBatch(x, y, t, c);
+  std::vector<double> lattice(9);
+  objective.EvaluateLattice(pair_.truth, 1, lattice);
+  Eigen::VectorXd r;
+  objective.Residuals(pair_.truth, &r);
+  EXPECT_EQ(counter.pose_evaluations, 1 + 1 + 5 + 9 + 1);
+  EXPECT_EQ(objective.evaluations(), counter.pose_evaluations);
+  EXPECT_EQ(counter.point_evaluations,
+            counter.pose_evaluations * static_cast<std::int64_t>(objective.source_size()));
+}
+
+TEST_F(ObjectiveOnRoom, BatchAgreesWithSingleEvaluations) {
+  for (Interpolation interpolation : {Interpolation::kBilinear, Interpolation::kNearest}) {
+    const Objective objective(pair_.reference, pair_.source,
+                              ObjectiveOptions{.interpolation = interpolation});
+    core::Rng rng(5);
+    std::vector<double> x, y, t, costs(64);
+    for (int k = 0; k < 64; ++k) {
+      x.push_back(pair_.truth.x() + rng.Uniform(-0.5, 0.5));
+      y.push_back(pair_.truth.y() + rng.Uniform(-0.5, 0.5));
+      t.push_back(pair_.truth.theta() + rng.Uniform(-0.5, 0.5));
+    }
+    objective.EvaluateBatch(x, y, t, costs);
+    for (int k = 0; k < 64; ++k) {
+      const double single = objective.Evaluate(core::Pose2(x[k], y[k], t[k]));
+      EXPECT_NEAR(costs[static_cast<size_t>(k)], single, 1e-4 * objective.max_cost() + 1e-6)
+          << ToString(interpolation) << " pose " << k;
+    }
+  }
+}
+
+TEST_F(ObjectiveOnRoom, LatticeAgreesWithNearestEvaluations) {
+  const Objective objective(pair_.reference, pair_.source,
+                            ObjectiveOptions{.resolution_meters = 0.1, .truncation_meters = 0.5,
+                                             .interpolation = Interpolation::kNearest});
+  const int h = 3;
+  std::vector<double> costs((2 * h + 1) * (2 * h + 1));
+  const core::Pose2 center(0.27, -0.18, 0.12);
+  objective.EvaluateLattice(center, h, costs);
+  const double res = objective.field().resolution_meters();
+  for (int j = -h; j <= h; ++j) {
+    for (int i = -h; i <= h; ++i) {
+      const double single = objective.Evaluate(
+          core::Pose2(center.x() + i * res, center.y() + j * res, center.theta()));
+      EXPECT_NEAR(costs[static_cast<size_t>((j + h) * (2 * h + 1) + i + h)], single, 1e-5);
+    }
+  }
+}
+
+TEST_F(ObjectiveOnRoom, GradientMatchesCentralDifferences) {
+  for (Interpolation interpolation : {Interpolation::kBilinear, Interpolation::kBicubic}) {
+    const Objective objective(pair_.reference, pair_.source,
+                              ObjectiveOptions{.interpolation = interpolation});
+    for (const core::Pose2& pose :
+         {core::Pose2(0.33, -0.17, 0.12), core::Pose2(0.2, -0.3, 0.05)}) {
+      Eigen::Vector3d g;
+      objective.EvaluateWithGradient(pose, &g);
+      const double h = 1e-6;
+      const Eigen::Vector3d numeric(
+          (objective.Evaluate(core::Pose2(pose.x() + h, pose.y(), pose.theta())) -
+           objective.Evaluate(core::Pose2(pose.x() - h, pose.y(), pose.theta()))) / (2 * h),
+          (objective.Evaluate(core::Pose2(pose.x(), pose.y() + h, pose.theta())) -
+           objective.Evaluate(core::Pose2(pose.x(), pose.y() - h, pose.theta()))) / (2 * h),
+          (objective.Evaluate(core::Pose2(pose.x(), pose.y(), pose.theta() + h)) -
+           objective.Evaluate(core::Pose2(pose.x(), pose.y(), pose.theta() - h))) / (2 * h));
+      EXPECT_NEAR((g - numeric).norm(), 0.0, 1e-4 * (1.0 + numeric.norm()))
+          << ToString(interpolation) << " analytic " << g.transpose() << " numeric "
+          << numeric.transpose();
+    }
+  }
+}
+
+TEST_F(ObjectiveOnRoom, JetResidualsMatchCentralDifferences) {
+  const Objective objective(pair_.reference, pair_.source);
+  using Jet = ceres::Jet<double, 3>;
+  const double base[3] = {0.31, -0.16, 0.11};
+  const Jet pose[3] = {Jet(base[0], 0), Jet(base[1], 1), Jet(base[2], 2)};
+  for (size_t i = 0; i < objective.source_size(); i += 7) {
+    const Jet r = objective.PointResidual(pose, i);
+    EXPECT_NEAR(r.a, objective.PointResidual(base, i), 1e-12);
+    for (int d = 0; d < 3; ++d) {
+      double plus[3] = {base[0], base[1], base[2]}, minus[3] = {base[0], base[1], base[2]};
+      plus[d] += 1e-7;
+      minus[d] -= 1e-7;
+      const double numeric =
+          (objective.PointResidual(plus, i) - objective.PointResidual(minus, i)) / 2e-7;
+      EXPECT_NEAR(r.v[d], numeric, 1e-4) << "point " << i << " dim " << d;
+    }
+  }
+}
+
+TEST_F(ObjectiveOnRoom, ResidualJacobianMatchesGradient) {
+  const Objective objective(pair_.reference, pair_.source);
+  const core::Pose2 pose(0.31, -0.16, 0.11);
+  Eigen::VectorXd r;
+  Eigen::MatrixX3d j;
+  objective.Residuals(pose, &r, &j);
+  Eigen::Vector3d g;
+  const double cost = objective.EvaluateWithGradient(pose, &g);
+  EXPECT_NEAR(r.squaredNorm() / static_cast<double>(r.size()), cost, 1e-12);
+  EXPECT_NEAR((2.0 / static_cast<double>(r.size()) * j.transpose() * r - g).norm(), 0.0, 1e-10);
+}
+
+}  // namespace
+}  // namespace omnilrf::solvers

@@ -1,0 +1,96 @@
+#include "solvers/pso.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "models/core/error.h"
+#include "solvers/registry.h"
+#include "tests/solvers/synthetic_scans.h"
+
+namespace omnilrf::solvers {
+namespace {
+
+TEST(PsoOptions, ValidateNamesFieldValueAndRule) {
+  try {
+    PsoOptions{.swarm_size = 0}.Validate();
+    FAIL();
+  } catch (const core::InvalidOptions& e) {
+    EXPECT_STREQ(e.what(), "PsoOptions::swarm_size = 0; must be >= 2");
+  }
+  EXPECT_THROW((PsoOptions{.constriction = true}.Validate()), core::InvalidOptions);
+  EXPECT_NO_THROW((PsoOptions{.cognitive = 2.05, .social = 2.05, .constriction = true}.Validate()));
+}
+
+// A smooth bowl with its minimum at (0.3, -0.2, 0.1).
+void Bowl(std::span<const double> x, std::span<const double> y, std::span<const double> t,
+          std::span<double> costs) {
+  for (size_t i = 0; i < x.size(); ++i) {
+    costs[i] = std::pow(x[i] - 0.3, 2) + std::pow(y[i] + 0.2, 2) + 4 * std::pow(t[i] - 0.1, 2);
+  }
+}
+
+TEST(MinimizeWithSwarm, FindsTheMinimumOfABowlWithEveryVariant) {
+  for (const PsoOptions& options :
+       {PsoOptions::Thesis(), PsoOptions{.final_inertia = 0.4},
+        PsoOptions{.cognitive = 2.05, .social = 2.05, .constriction = true},
+        PsoOptions{.topology = PsoTopology::kRing}}) {
+    const SwarmResult r = MinimizeWithSwarm(options, {-1, -1, -1}, {1, 1, 1}, {0, 0, 0}, Bowl);
+    EXPECT_NEAR(r.best[0], 0.3, 1e-2);
+    EXPECT_NEAR(r.best[1], -0.2, 1e-2);
+    EXPECT_NEAR(r.best[2], 0.1, 1e-2);
+    EXPECT_LE(r.evaluations, options.EvaluationBudget());
+  }
+}
+
+TEST(MinimizeWithSwarm, StopsWhenTheSwarmStandsStill) {
+  const SwarmResult r = MinimizeWithSwarm(PsoOptions{.max_iterations = 2000}, {-1, -1, -1},
+                                          {1, 1, 1}, {0, 0, 0}, Bowl);
+  EXPECT_EQ(r.termination, TerminationReason::kSwarmStill);
+  EXPECT_LT(r.iterations, 2000);
+}
+
+TEST(MinimizeWithSwarm, RespectsTheEvaluationBudget) {
+  const PsoOptions options{.swarm_size = 10, .max_evaluations = 95};
+  const SwarmResult r = MinimizeWithSwarm(options, {-1, -1, -1}, {1, 1, 1}, {0, 0, 0}, Bowl);
+  EXPECT_LE(r.evaluations, 95);
+  EXPECT_EQ(r.termination, TerminationReason::kMaxEvaluations);
+}
+
+// Oracle: on a tiny window the swarm's best is no worse than an exhaustive grid's.
+TEST(PsoScanMatcher, BestIsNoWorseThanAGridSearchOnATinyWindow) {
+  const auto pair = testing::MakePair(testing::LRoom(), core::Pose2(0.2, 0.1, 0.3),
+                                      core::Pose2(0.12, -0.05, 0.04));
+  const core::Pose2 guess(0.1, -0.03, 0.03);
+  const PsoOptions options{.swarm_size = 20, .max_iterations = 80, .window_xy_meters = 0.05,
+                           .window_theta_degrees = 2.0};
+  PsoScanMatcher pso(options);
+  const MatchResult result = pso.Match(pair.reference, pair.source, guess);
+  const Objective objective(pair.reference, pair.source);
+  double grid_best = std::numeric_limits<double>::infinity();
+  const int steps = 20;
+  for (int i = 0; i <= steps; ++i) {
+    for (int j = 0; j <= steps; ++j) {
+      for (int k = 0; k <= steps; ++k) {
+        const core::Pose2 pose(guess.x() - 0.05 + 0.1 * i / steps, guess.y() - 0.05 + 0.1 * j / steps,
+                               guess.theta() + (-2.0 + 4.0 * k / steps) * M_PI / 180);
+        grid_best = std::min(grid_best, objective.Evaluate(pose));
+      }
+    }
+  }
+  // Batch evaluation is single precision: allow its rounding.
+  EXPECT_LE(result.cost, grid_best + 1e-6);
+}
+
+TEST(PsoScanMatcher, RecoversALargeOffsetInTheRoom) {
+  const auto pair = testing::MakePair(testing::LRoom(), core::Pose2(0.0, 0.0, 0.0),
+                                      core::Pose2(0.1, 0.05, 0.05));
+  const core::Pose2 guess(0.9, -0.4, 0.05 + 0.5);  // 1 m, ~29° off
+  auto matcher = CreateScanMatcher("pso+field-lm");
+  const MatchResult result = matcher->Match(pair.reference, pair.source, guess);
+  EXPECT_LT(result.pose.TranslationDistance(pair.truth), 0.02) << result.BriefReport();
+  EXPECT_LT(result.pose.RotationDistance(pair.truth), 0.01) << result.BriefReport();
+}
+
+}  // namespace
+}  // namespace omnilrf::solvers

@@ -1,0 +1,1 @@
+omnilrf_add_test(tables_test DEPS omnilrf::tables omnilrf::io)
