@@ -53,10 +53,10 @@ TEST(DeriveSeed, DependsOnBaseKeyAndIndexOnly) {
 
 // Pins the generator: a change here would silently change every published number.
 TEST(Rng, StreamIsStableAcrossBuilds) {
+  EXPECT_EQ(DeriveSeed(1, "pin", 0), 15760622463399065765ULL);
   Rng rng(DeriveSeed(1, "pin", 0));
-  const std::uint64_t first = rng.NextU64();
-  Rng again(DeriveSeed(1, "pin", 0));
-  EXPECT_EQ(first, again.NextU64());
+  EXPECT_EQ(rng.NextU64(), 15979603040209427131ULL);
+  EXPECT_DOUBLE_EQ(rng.Normal(), 0.11561586974057762);
 }
 
 }  // namespace
