@@ -9,11 +9,12 @@
 // incidence lets the surface behind it answer. The echoes of one surface merge (an oblique wall
 // stretches the pulse but stays one echo), and so do surfaces whose depths lie within
 // mixed_pixel_depth_threshold of each other (a concave corner); the depth of a merged echo is
-// its energy-weighted mean. Each merged
-// echo is detected when its energy, times a per-shot log-normal fluctuation, reaches the spec's
-// detection threshold. The reading is then the nearest detected echo (kFirstStrongEcho) or, when
-// several echoes at different depths are detected (an edge or corner, kUnstable), per shot one of
-// them, a value in between, or nothing. Gaussian range noise σ(r) is added; readings outside
+// its energy-weighted mean. kFirstStrongEcho (LMS-100): each merged echo is detected when its
+// energy, times a per-shot log-normal fluctuation, reaches the spec's detection threshold, and
+// the nearest detected echo is the reading. kUnstable (URG-04LX): the summed energy is tested;
+// when two or more echoes at different depths each carry a significant share of it (an edge or a
+// corner), the reading is per shot one of them, a value in between, or nothing. Gaussian range
+// noise σ(r) is added; readings outside
 // [range_min, range_max] and beams without a detected echo are +infinity.
 //
 // Deviations: no multipath (a mirror-reflected beam is not followed), no motion during a scan,
