@@ -1,3 +1,5 @@
 add_subdirectory(core)
 add_subdirectory(sensors)
 add_subdirectory(world)
+add_subdirectory(maps)
+add_subdirectory(camera)

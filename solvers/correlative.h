@@ -33,8 +33,8 @@ struct CorrelativeOptions {
   double angular_step_degrees = 1.5;
   int max_points = 90;  // source points scored in stage 1 (evenly strided)
   int candidates = 4;   // lattice poses refined in stage 2
-  // Refinement: the middle and fine stages (the lattice pose is already within a cell).
-  FieldLmOptions refine = {.coarse_truncation_meters = 0.0};
+  // Refinement on the fine field only: the lattice pose is already within a cell.
+  FieldLmOptions refine = FieldLmOptions::FineOnly();
 
   template <typename Visitor>
   void Visit(Visitor& v) {

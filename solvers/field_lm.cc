@@ -149,9 +149,9 @@ SearchOutcome FieldLmScanMatcher::DoMatch(const MatchProblem& problem, const cor
 }
 
 std::unique_ptr<ScanMatcher> MakeFieldLmMatcher(core::OptionMap* options,
-                                                const std::string& prefix) {
-  return std::make_unique<FieldLmScanMatcher>(
-      ReadOptions(options, FieldLmOptions::Default(), prefix));
+                                                const std::string& prefix,
+                                                const FieldLmOptions& defaults) {
+  return std::make_unique<FieldLmScanMatcher>(ReadOptions(options, defaults, prefix));
 }
 
 }  // namespace omnilrf::solvers

@@ -74,7 +74,8 @@ class FieldLmScanMatcher : public ScanMatcher {
   FieldLmOptions options_;
 };
 
-std::unique_ptr<ScanMatcher> MakeFieldLmMatcher(core::OptionMap* options,
-                                                const std::string& prefix);
+std::unique_ptr<ScanMatcher> MakeFieldLmMatcher(
+    core::OptionMap* options, const std::string& prefix,
+    const FieldLmOptions& defaults = FieldLmOptions::Default());
 
 }  // namespace omnilrf::solvers

@@ -80,6 +80,8 @@ void NloptOptions::Validate() const {
                                "; must be an NLopt algorithm: " + JoinedNames());
   }
   Require(max_evaluations >= 1, kOwner, "max_evaluations", max_evaluations, ">= 1");
+  Require(polish_evaluations >= 0 && polish_evaluations < max_evaluations, kOwner,
+          "polish_evaluations", polish_evaluations, "in [0, max_evaluations)");
   Require(local_max_evaluations >= 1, kOwner, "local_max_evaluations", local_max_evaluations,
           ">= 1");
   Require(window_xy_meters > 0.0, kOwner, "window_xy_meters", window_xy_meters, "> 0");
@@ -115,20 +117,22 @@ SearchOutcome NloptScanMatcher::DoMatch(const MatchProblem& problem, const core:
   nlopt::algorithm algorithm = nlopt::GN_DIRECT_L, local_algorithm = nlopt::LN_BOBYQA;
   ParseAlgorithm(options_.algorithm, &algorithm);
   ParseAlgorithm(options_.local_algorithm, &local_algorithm);
-  CallbackState state{&objective, options_.max_evaluations};
+  const bool global = options_.algorithm.rfind("G", 0) == 0;
+  const std::int64_t polish = global ? options_.polish_evaluations : 0;
+  CallbackState state{&objective, options_.max_evaluations - polish};
+  const double wt = core::DegreesToRadians(options_.window_theta_degrees);
+  const std::vector<double> lower = {start.x() - options_.window_xy_meters,
+                                     start.y() - options_.window_xy_meters, start.theta() - wt};
+  const std::vector<double> upper = {start.x() + options_.window_xy_meters,
+                                     start.y() + options_.window_xy_meters, start.theta() + wt};
   try {
     nlopt::srand(options_.seed);
     nlopt::opt opt(algorithm, 3);
-    const double wt = core::DegreesToRadians(options_.window_theta_degrees);
-    const std::vector<double> lower = {start.x() - options_.window_xy_meters,
-                                       start.y() - options_.window_xy_meters, start.theta() - wt};
-    const std::vector<double> upper = {start.x() + options_.window_xy_meters,
-                                       start.y() + options_.window_xy_meters, start.theta() + wt};
     opt.set_lower_bounds(lower);
     opt.set_upper_bounds(upper);
     opt.set_min_objective(Callback, &state);
-    opt.set_maxeval(static_cast<int>(std::min<std::int64_t>(options_.max_evaluations,
-                                                            std::numeric_limits<int>::max())));
+    opt.set_maxeval(static_cast<int>(
+        std::min<std::int64_t>(state.budget, std::numeric_limits<int>::max())));
     opt.set_xtol_abs(options_.xtol_abs);
     if (options_.population > 0) opt.set_population(static_cast<unsigned>(options_.population));
     nlopt::opt local(local_algorithm, 3);
@@ -166,6 +170,22 @@ SearchOutcome NloptScanMatcher::DoMatch(const MatchProblem& problem, const core:
   } catch (const std::runtime_error& e) {
     outcome.termination = TerminationReason::kSolverFailure;
     outcome.message = std::string("NLopt: failure: ") + e.what();
+  }
+  if (polish > 0 && !state.best.empty() && outcome.termination != TerminationReason::kSolverFailure) {
+    state.budget = options_.max_evaluations;
+    try {
+      nlopt::opt local(local_algorithm, 3);
+      local.set_lower_bounds(lower);
+      local.set_upper_bounds(upper);
+      local.set_min_objective(Callback, &state);
+      local.set_maxeval(static_cast<int>(polish));
+      local.set_xtol_abs(options_.xtol_abs);
+      std::vector<double> x = state.best;
+      double cost = 0.0;
+      local.optimize(x, cost);
+    } catch (const std::exception&) {
+      // The polish is best effort: the global result stands.
+    }
   }
   if (!state.best.empty()) outcome.pose = core::Pose2(state.best[0], state.best[1], state.best[2]);
   outcome.iterations = static_cast<int>(state.evaluations);

@@ -6,6 +6,7 @@
 // gradient-based (LD_/GD_) algorithms get Objective::EvaluateWithGradient. NLopt's global random
 // generator is seeded from `seed` before each run, so stochastic algorithms repeat. Every NLopt
 // exception is caught and mapped to a TerminationReason; the best point seen is returned.
+// Global algorithms are followed by a short local polish (see polish_evaluations).
 // NLopt types stay in the .cc. Not thread-safe (NLopt's RNG is global).
 #pragma once
 
@@ -25,6 +26,10 @@ struct NloptOptions {
   // 2000 evaluations ≈ 1 ms on 180 beams; DIRECT-L resolves a 2 m × 90° box to ~2 cm with it.
   std::int64_t max_evaluations = 2000;
   int local_max_evaluations = 200;  // per local search of MLSL
+  // Global algorithms (GN_/GD_) stop coarse — DIRECT and ISRES at a few centimetres after 2000
+  // evaluations — so NLopt's advice is followed: polish the best point with `local_algorithm`
+  // for this many evaluations (taken from max_evaluations). 0: the bare algorithm.
+  int polish_evaluations = 150;
   double window_xy_meters = 1.2;
   double window_theta_degrees = 50.0;
   double xtol_abs = 1e-5;  // per-parameter step (m / rad) below which NLopt stops
@@ -40,6 +45,8 @@ struct NloptOptions {
     v("local_algorithm", local_algorithm, "", "NLopt local method for MLSL/AUGLAG");
     v("max_evaluations", max_evaluations, "evaluations", "NLopt maxeval");
     v("local_max_evaluations", local_max_evaluations, "evaluations", "per local search");
+    v("polish_evaluations", polish_evaluations, "evaluations",
+      "local polish after a global algorithm (0: none)");
     v("window_xy", window_xy_meters, "m", "half-width of the x/y box");
     v("window_theta", window_theta_degrees, "deg", "half-width of the heading box");
     v("xtol_abs", xtol_abs, "m|rad", "NLopt xtol_abs per parameter");

@@ -7,6 +7,12 @@
 #include "models/core/error.h"
 #include "solvers/option_schema.h"
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#define OMNILRF_TARGET_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define OMNILRF_TARGET_CLONES
+#endif
+
 namespace omnilrf::solvers {
 namespace {
 
@@ -23,6 +29,42 @@ void CubicWeights(double t, double w[4], double dw[4]) {
   dw[1] = 0.5 * (9.0 * t2 - 10.0 * t);
   dw[2] = 0.5 * (-9.0 * t2 + 8.0 * t + 1.0);
   dw[3] = 0.5 * (3.0 * t2 - 2.0 * t);
+}
+
+// The point loop of EvaluateBatch: Σ w_i d_i² in grid units. Branch-free so that it vectorises
+// (`omp simd` needs only -fopenmp-simd, no OpenMP runtime); the four node loads become gathers.
+// On x86-64 an AVX2 clone is chosen at load time when the CPU has it (no -march needed).
+template <bool kNearest>
+OMNILRF_TARGET_CLONES float BatchKernel(const float* __restrict px, const float* __restrict py,
+                                        const float* __restrict pw, size_t n,
+                                        const float* __restrict f, int w, float u_max, float v_max,
+                                        float a, float b, float tu, float tv, float tau) {
+  float sum = 0.0f;
+#pragma omp simd reduction(+ : sum)
+  for (size_t i = 0; i < n; ++i) {
+    const float u = a * px[i] - b * py[i] + tu;
+    const float v = b * px[i] + a * py[i] + tv;
+    const bool inside = (u >= 0.0f) & (v >= 0.0f) & (u < u_max) & (v < v_max);
+    const float uc = inside ? u : 0.0f;
+    const float vc = inside ? v : 0.0f;
+    const int iu = static_cast<int>(uc);
+    const int iv = static_cast<int>(vc);
+    const int idx = iv * w + iu;
+    float d;
+    if constexpr (kNearest) {
+      d = f[idx];
+    } else {
+      const float fu = uc - static_cast<float>(iu);
+      const float fv = vc - static_cast<float>(iv);
+      const float f00 = f[idx], f01 = f[idx + 1], f10 = f[idx + w], f11 = f[idx + w + 1];
+      const float d0 = f00 + fu * (f01 - f00);
+      const float d1 = f10 + fu * (f11 - f10);
+      d = d0 + fv * (d1 - d0);
+    }
+    d = inside ? d : tau;
+    sum += pw[i] * d * d;
+  }
+  return sum;
 }
 
 }  // namespace
@@ -61,6 +103,8 @@ void ObjectiveOptions::Validate() const {
           "truncation_meters", truncation_meters, ">= resolution_meters");
   Require(std::isfinite(max_segment_gap_meters) && max_segment_gap_meters >= 0.0, kOwner,
           "max_segment_gap_meters", max_segment_gap_meters, ">= 0");
+  Require(std::isfinite(simplify_tolerance_meters) && simplify_tolerance_meters >= 0.0, kOwner,
+          "simplify_tolerance_meters", simplify_tolerance_meters, ">= 0");
   Require(max_range_meters > 0.0, kOwner, "max_range_meters", max_range_meters, "> 0");
   Require(max_cells >= 64, kOwner, "max_cells", max_cells, ">= 64");
 }
@@ -105,24 +149,38 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
   const double inv_res = 1.0 / resolution_;
   const double gap2 = options.max_segment_gap_meters * options.max_segment_gap_meters;
 
-  // Squared distance to segment a–b (a point when a == b) for the nodes within τ of its box.
+  // Squared distance to segment a–b (a point when a == b) for the nodes within τ of it: per row,
+  // only the x-interval the capsule can reach (a long diagonal wall would otherwise sweep its
+  // whole bounding box).
   auto rasterise = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    const int i0 = std::max(0, static_cast<int>(std::floor(
-                                   (std::min(a.x(), b.x()) - truncation_ - origin_x_) * inv_res)));
-    const int i1 = std::min(width_ - 1, static_cast<int>(std::ceil(
-                                            (std::max(a.x(), b.x()) + truncation_ - origin_x_) *
-                                            inv_res)));
+    const double tau = truncation_;
     const int j0 = std::max(0, static_cast<int>(std::floor(
-                                   (std::min(a.y(), b.y()) - truncation_ - origin_y_) * inv_res)));
+                                   (std::min(a.y(), b.y()) - tau - origin_y_) * inv_res)));
     const int j1 = std::min(height_ - 1, static_cast<int>(std::ceil(
-                                             (std::max(a.y(), b.y()) + truncation_ - origin_y_) *
-                                             inv_res)));
+                                             (std::max(a.y(), b.y()) + tau - origin_y_) * inv_res)));
     const float ax = static_cast<float>(a.x() - origin_x_), ay = static_cast<float>(a.y() - origin_y_);
     const float ex = static_cast<float>(b.x() - a.x()), ey = static_cast<float>(b.y() - a.y());
     const float e2 = ex * ex + ey * ey;
     const float inv_e2 = e2 > 0.0f ? 1.0f / e2 : 0.0f;
     const float res = static_cast<float>(resolution_);
+    const double dy_seg = b.y() - a.y();
     for (int j = j0; j <= j1; ++j) {
+      const double y = origin_y_ + j * resolution_;
+      // Parameter range of the segment within τ of this row, then its x-range ± τ.
+      double s0 = 0.0, s1 = 1.0;
+      if (std::abs(dy_seg) > 1e-12) {
+        s0 = (y - tau - a.y()) / dy_seg;
+        s1 = (y + tau - a.y()) / dy_seg;
+        if (s0 > s1) std::swap(s0, s1);
+        s0 = std::max(s0, 0.0);
+        s1 = std::min(s1, 1.0);
+        if (s0 > s1) continue;
+      }
+      const double xa = a.x() + s0 * (b.x() - a.x()), xb = a.x() + s1 * (b.x() - a.x());
+      const int i0 = std::max(0, static_cast<int>(std::floor(
+                                     (std::min(xa, xb) - tau - origin_x_) * inv_res)));
+      const int i1 = std::min(width_ - 1, static_cast<int>(std::ceil(
+                                              (std::max(xa, xb) + tau - origin_x_) * inv_res)));
       float* row = values_.data() + static_cast<size_t>(j) * width_;
       const float qy = static_cast<float>(j) * res - ay;
       for (int i = i0; i <= i1; ++i) {
@@ -133,16 +191,36 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
       }
     }
   };
+  // Runs of consecutive points closer than the gap, simplified greedily into segments that stay
+  // within `simplify_tolerance_meters` of every point they replace: indoor walls become a few long
+  // segments, and each node is computed a few times instead of once per beam.
   const size_t n = points.size();
-  std::vector<char> joined(n, 0);
-  for (size_t k = 0; k + 1 < n; ++k) {
-    if ((points[k + 1] - points[k]).squaredNorm() <= gap2) {
-      rasterise(points[k], points[k + 1]);
-      joined[k] = joined[k + 1] = 1;
+  const double tolerance2 = options.simplify_tolerance_meters * options.simplify_tolerance_meters;
+  auto within = [&](size_t first, size_t last) {
+    const Eigen::Vector2d e = points[last] - points[first];
+    const double e2 = e.squaredNorm();
+    for (size_t k = first + 1; k < last; ++k) {
+      const Eigen::Vector2d q = points[k] - points[first];
+      const double t = e2 > 0.0 ? std::clamp(q.dot(e) / e2, 0.0, 1.0) : 0.0;
+      if ((q - t * e).squaredNorm() > tolerance2) return false;
     }
-  }
-  for (size_t k = 0; k < n; ++k) {
-    if (!joined[k]) rasterise(points[k], points[k]);
+    return true;
+  };
+  size_t k = 0;
+  while (k < n) {
+    if (k + 1 >= n || (points[k + 1] - points[k]).squaredNorm() > gap2) {
+      rasterise(points[k], points[k]);  // an isolated point
+      ++k;
+      continue;
+    }
+    size_t end = k + 1;
+    while (end + 1 < n && (points[end + 1] - points[end]).squaredNorm() <= gap2 &&
+           within(k, end + 1)) {
+      ++end;
+    }
+    rasterise(points[k], points[end]);
+    k = end;  // the next run starts at this run's end point
+    if (k + 1 >= n || (points[k + 1] - points[k]).squaredNorm() > gap2) ++k;
   }
   for (float& value : values_) value = std::sqrt(value);
 }
@@ -269,6 +347,13 @@ void Objective::CountEvaluation(std::int64_t poses) const {
 }
 
 double Objective::Evaluate(const core::Pose2& pose) const {
+  if (options_.interpolation != Interpolation::kBicubic) {
+    // The batch kernel, so that single and batch evaluations agree exactly.
+    const double x = pose.x(), y = pose.y(), theta = pose.theta();
+    double cost = 0.0;
+    EvaluateBatch({&x, 1}, {&y, 1}, {&theta, 1}, {&cost, 1});
+    return cost;
+  }
   CountEvaluation();
   const double c = std::cos(pose.theta()), s = std::sin(pose.theta());
   double sum = 0.0;
@@ -305,34 +390,8 @@ void Objective::EvaluateBatch(std::span<const double> x, std::span<const double>
     const float b = static_cast<float>(std::sin(theta[k]) * inv_res);
     const float tu = static_cast<float>((x[k] - origin.x()) * inv_res) + rounding;
     const float tv = static_cast<float>((y[k] - origin.y()) * inv_res) + rounding;
-    float acc[kLanes] = {};
-    for (size_t i0 = 0; i0 < n; i0 += kLanes) {
-      for (size_t l = 0; l < kLanes; ++l) {
-        const size_t i = i0 + l;
-        const float u = a * px[i] - b * py[i] + tu;
-        const float v = b * px[i] + a * py[i] + tv;
-        const bool inside = (u >= 0.0f) & (v >= 0.0f) & (u < u_max) & (v < v_max);
-        const float uc = inside ? u : 0.0f;
-        const float vc = inside ? v : 0.0f;
-        const int iu = static_cast<int>(uc);
-        const int iv = static_cast<int>(vc);
-        const int idx = iv * w + iu;
-        float d;
-        if (nearest) {
-          d = f[idx];
-        } else {
-          const float fu = uc - static_cast<float>(iu);
-          const float fv = vc - static_cast<float>(iv);
-          const float d0 = f[idx] + fu * (f[idx + 1] - f[idx]);
-          const float d1 = f[idx + w] + fu * (f[idx + w + 1] - f[idx + w]);
-          d = d0 + fv * (d1 - d0);
-        }
-        d = inside ? d : tau;
-        acc[l] += pw[i] * d * d;
-      }
-    }
-    float sum = 0.0f;
-    for (size_t l = 0; l < kLanes; ++l) sum += acc[l];
+    const float sum = nearest ? BatchKernel<true>(px, py, pw, n, f, w, u_max, v_max, a, b, tu, tv, tau)
+                              : BatchKernel<false>(px, py, pw, n, f, w, u_max, v_max, a, b, tu, tv, tau);
     costs[k] = static_cast<double>(sum) * inv_count;
   }
 }

@@ -57,6 +57,9 @@ struct ObjectiveOptions {
   // Consecutive reference points at most this far apart are joined by a segment; larger gaps are
   // depth discontinuities (joining them would invent walls). 1° beams at 10 m are 0.17 m apart.
   double max_segment_gap_meters = 0.4;
+  // Runs of joined points are simplified into segments within this distance of every point (the
+  // field is then built from ~30 segments instead of ~180): 1 cm, the range noise of the LRFs.
+  double simplify_tolerance_meters = 0.01;
   // Reference points farther than this from the reference sensor are not rasterised: they bound
   // the field's area (and its preparation time) and are too sparse to help.
   double max_range_meters = 40.0;
@@ -70,6 +73,8 @@ struct ObjectiveOptions {
     v("interpolation", interpolation, "", "nearest | bilinear | bicubic");
     v("max_segment_gap", max_segment_gap_meters, "m",
       "join consecutive reference points closer than this");
+    v("simplify_tolerance", simplify_tolerance_meters, "m",
+      "joined points merge into segments within this");
     v("max_range", max_range_meters, "m", "ignore reference points farther than this");
     v("max_cells", max_cells, "nodes", "grid size bound; resolution is coarsened to fit");
   }
@@ -161,11 +166,12 @@ class Objective {
   Objective& operator=(const Objective&) = delete;
   Objective(Objective&&) = default;
 
-  // F(pose), see the file comment. Counts one evaluation.
+  // F(pose), see the file comment. Counts one evaluation. Nearest and bilinear use the batch
+  // kernel (single precision, so equal to EvaluateBatch at the same pose); bicubic is double.
   double Evaluate(const core::Pose2& pose) const;
   // F at poses (x[k], y[k], theta[k]) into costs[k]; all spans of equal length. Counts
-  // x.size() evaluations. Bilinear (or nearest when so configured) regardless of bicubic,
-  // in single precision: the swarm path, written so the compiler vectorises the point loop.
+  // x.size() evaluations. Bilinear (nearest when so configured; bilinear also for bicubic) in
+  // single precision: the swarm path, written so the compiler vectorises the point loop.
   void EvaluateBatch(std::span<const double> x, std::span<const double> y,
                      std::span<const double> theta, std::span<double> costs) const;
   // F with nearest-node lookups at the (2h+1)² poses (center.x + i·res, center.y + j·res,

@@ -15,43 +15,54 @@
 namespace omnilrf::solvers {
 namespace {
 
-// How a base solver is made: `stage` is true inside a hybrid, where a global method uses its
-// global-stage preset and a local one its refinement preset.
+// Where a base solver runs: alone, as the first stage of a hybrid (a global method then uses its
+// global-stage preset), or as a later stage (a local method then refines on the fine field only).
+enum class Role { kAlone, kFirstStage, kLaterStage };
+
 struct Entry {
   std::string name;
   std::string description;
-  std::function<std::unique_ptr<ScanMatcher>(core::OptionMap*, const std::string& prefix,
-                                             bool first_of_several)>
+  std::function<std::unique_ptr<ScanMatcher>(core::OptionMap*, const std::string& prefix, Role)>
       make;
-  std::function<std::vector<OptionDoc>(const std::string& prefix, bool first_of_several)> docs;
+  std::function<std::vector<OptionDoc>(const std::string& prefix, Role)> docs;
 };
+
+PsoOptions PsoPreset(Role role) {
+  return role == Role::kFirstStage ? PsoOptions::Global() : PsoOptions::Thesis();
+}
+FieldLmOptions FieldLmPreset(Role role) {
+  return role == Role::kLaterStage ? FieldLmOptions::FineOnly() : FieldLmOptions::Default();
+}
+CeresOptions CeresPreset(Role role) {
+  return role == Role::kLaterStage ? CeresOptions::Refinement() : CeresOptions::Default();
+}
 
 const std::vector<Entry>& BaseSolvers() {
   static const std::vector<Entry> entries = {
       {"pso", "particle swarm, thesis Eq. 3.1-3.4 (global, stochastic)",
-       [](core::OptionMap* o, const std::string& p, bool first) {
-         return MakePsoMatcher(o, p, first ? PsoOptions::Global() : PsoOptions::Thesis());
+       [](core::OptionMap* o, const std::string& p, Role r) {
+         return MakePsoMatcher(o, p, PsoPreset(r));
        },
-       [](const std::string& p, bool first) {
-         return DocumentOptions(first ? PsoOptions::Global() : PsoOptions::Thesis(), p);
-       }},
+       [](const std::string& p, Role r) { return DocumentOptions(PsoPreset(r), p); }},
       {"icp-point", "point-to-point ICP, Besl-McKay with kd-tree and trimming (local)",
-       [](core::OptionMap* o, const std::string& p, bool) { return MakeIcpPointMatcher(o, p); },
-       [](const std::string& p, bool) { return DocumentOptions(IcpPointOptions::Default(), p); }},
+       [](core::OptionMap* o, const std::string& p, Role) { return MakeIcpPointMatcher(o, p); },
+       [](const std::string& p, Role) { return DocumentOptions(IcpPointOptions::Default(), p); }},
       {"icp-line", "point-to-line ICP, Censi's PLICP closed-form step (local)",
-       [](core::OptionMap* o, const std::string& p, bool) { return MakeIcpLineMatcher(o, p); },
-       [](const std::string& p, bool) { return DocumentOptions(IcpLineOptions::Default(), p); }},
+       [](core::OptionMap* o, const std::string& p, Role) { return MakeIcpLineMatcher(o, p); },
+       [](const std::string& p, Role) { return DocumentOptions(IcpLineOptions::Default(), p); }},
       {"field-lm", "Levenberg-Marquardt on the distance field, coarse to fine (local)",
-       [](core::OptionMap* o, const std::string& p, bool) { return MakeFieldLmMatcher(o, p); },
-       [](const std::string& p, bool) { return DocumentOptions(FieldLmOptions::Default(), p); }},
-      {"ceres", "Ceres least squares on the distance field, robust loss (local)",
-       [](core::OptionMap* o, const std::string& p, bool first) {
-         return MakeCeresMatcher(o, p, first ? CeresOptions::Default() : CeresOptions::Default());
+       [](core::OptionMap* o, const std::string& p, Role r) {
+         return MakeFieldLmMatcher(o, p, FieldLmPreset(r));
        },
-       [](const std::string& p, bool) { return DocumentOptions(CeresOptions::Default(), p); }},
+       [](const std::string& p, Role r) { return DocumentOptions(FieldLmPreset(r), p); }},
+      {"ceres", "Ceres least squares on the distance field, robust loss (local)",
+       [](core::OptionMap* o, const std::string& p, Role r) {
+         return MakeCeresMatcher(o, p, CeresPreset(r));
+       },
+       [](const std::string& p, Role r) { return DocumentOptions(CeresPreset(r), p); }},
       {"correlative", "exhaustive lattice on a coarse field + field refinement (global)",
-       [](core::OptionMap* o, const std::string& p, bool) { return MakeCorrelativeMatcher(o, p); },
-       [](const std::string& p, bool) {
+       [](core::OptionMap* o, const std::string& p, Role) { return MakeCorrelativeMatcher(o, p); },
+       [](const std::string& p, Role) {
          return DocumentOptions(CorrelativeOptions::Default(), p);
        }},
   };
@@ -100,25 +111,25 @@ std::vector<std::string> SplitStages(std::string_view name) {
 }
 
 std::unique_ptr<ScanMatcher> MakeBase(const std::string& name, core::OptionMap* options,
-                                      const std::string& prefix, bool first_of_several) {
+                                      const std::string& prefix, Role role) {
   if (name.rfind(kNloptPrefix, 0) == 0) {
     return MakeNloptMatcher(name.substr(kNloptPrefix.size()), options, prefix);
   }
   for (const Entry& entry : BaseSolvers()) {
-    if (entry.name == name) return entry.make(options, prefix, first_of_several);
+    if (entry.name == name) return entry.make(options, prefix, role);
   }
   throw core::InvalidOptions("unknown solver '" + name + "'; known: " + KnownNames());
 }
 
 std::vector<OptionDoc> BaseDocs(const std::string& name, const std::string& prefix,
-                                bool first_of_several) {
+                                Role role) {
   if (name.rfind(kNloptPrefix, 0) == 0) {
     NloptOptions defaults;
     defaults.algorithm = name.substr(kNloptPrefix.size());
     return DocumentOptions(defaults, prefix);
   }
   for (const Entry& entry : BaseSolvers()) {
-    if (entry.name == name) return entry.docs(prefix, first_of_several);
+    if (entry.name == name) return entry.docs(prefix, role);
   }
   throw core::InvalidOptions("unknown solver '" + name + "'; known: " + KnownNames());
 }
@@ -143,12 +154,12 @@ SolverInfo DescribeSolver(std::string_view name) {
   info.name = std::string(name);
   if (stages.size() == 1) {
     info.description = BaseDescription(stages[0]);
-    info.options = BaseDocs(stages[0], "", false);
+    info.options = BaseDocs(stages[0], "", Role::kAlone);
     return info;
   }
   for (size_t k = 0; k < stages.size(); ++k) {
     info.description += (k ? ", then " : "hybrid: ") + stages[k];
-    std::vector<OptionDoc> docs = BaseDocs(stages[k], stages[k] + ".", k == 0);
+    std::vector<OptionDoc> docs = BaseDocs(stages[k], stages[k] + ".", k == 0 ? Role::kFirstStage : Role::kLaterStage);
     info.options.insert(info.options.end(), docs.begin(), docs.end());
   }
   return info;
@@ -164,14 +175,15 @@ std::unique_ptr<ScanMatcher> CreateScanMatcher(std::string_view name, core::Opti
   const std::vector<std::string> stages = SplitStages(name);
   std::unique_ptr<ScanMatcher> matcher;
   if (stages.size() == 1) {
-    matcher = MakeBase(stages[0], options, "", false);
+    matcher = MakeBase(stages[0], options, "", Role::kAlone);
   } else {
     std::vector<std::unique_ptr<ScanMatcher>> made;
     for (size_t k = 0; k < stages.size(); ++k) {
       if (stages[k].empty()) {
         throw core::InvalidOptions("solver name '" + std::string(name) + "' has an empty stage");
       }
-      made.push_back(MakeBase(stages[k], options, stages[k] + ".", k == 0));
+      made.push_back(MakeBase(stages[k], options, stages[k] + ".",
+                              k == 0 ? Role::kFirstStage : Role::kLaterStage));
     }
     matcher = std::make_unique<SequenceScanMatcher>(std::move(made));
   }

@@ -1,6 +1,7 @@
 add_subdirectory(core)
 add_subdirectory(sensors)
 add_subdirectory(world)
+add_subdirectory(maps)
 add_subdirectory(io)
 add_subdirectory(metrics)
 add_subdirectory(tables)

@@ -2,7 +2,7 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(omnilrf ${cli_sources})
 target_link_libraries(omnilrf PRIVATE omnilrf::tables omnilrf::io omnilrf::metrics omnilrf::world
-                      omnilrf::sensors CLI11::CLI11)
+                      omnilrf::sensors omnilrf::camera omnilrf::calibration CLI11::CLI11)
 if(TARGET omnilrf_solvers)
   target_link_libraries(omnilrf PRIVATE omnilrf::solvers)
 endif()

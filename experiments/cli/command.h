@@ -24,5 +24,6 @@ void AddSimulateCommand(CLI::App& app);
 void AddInspectCommand(CLI::App& app);
 void AddMatchCommand(CLI::App& app);
 void AddSolversCommand(CLI::App& app);
+void AddCalibrateCommand(CLI::App& app);
 
 }  // namespace omnilrf::experiments::cli

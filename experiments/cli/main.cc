@@ -39,6 +39,15 @@ int main(int argc, char** argv) {
   cli::AddSimulateCommand(app);
   cli::AddInspectCommand(app);
 
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+      found |= sub->check_name(argv[1]);
+    }
+    if (!found) return PrintError("unknown command '" + std::string(argv[1]) + "'; known: " + known);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

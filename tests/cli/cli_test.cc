@@ -35,26 +35,26 @@ std::string Slurp(const fs::path& path) {
   return buffer.str();
 }
 
-struct Run {
+struct CliRun {
   int exit_code = -1;
   std::string out;
   std::string err;
 };
 
 // Runs omnilrf with `args` (shell words), capturing stdout and stderr.
-Run Omnilrf(const std::string& args, const fs::path& scratch) {
+CliRun Omnilrf(const std::string& args, const fs::path& scratch) {
   const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
   const std::string command = std::string("'") + OMNILRF_BINARY + "' " + args + " >'" +
                               out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(command.c_str());
-  Run run;
+  CliRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   run.out = Slurp(out);
   run.err = Slurp(err);
   return run;
 }
 
-void ExpectOneLineError(const Run& run, const std::string& fragment) {
+void ExpectOneLineError(const CliRun& run, const std::string& fragment) {
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_THAT(run.err, StartsWith("omnilrf: error: "));
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
@@ -70,7 +70,7 @@ nlohmann::json WithoutTiming(nlohmann::json j) {
 
 TEST(Cli, ReproduceQuickWritesEveryExperimentInTheResultsFormat) {
   const fs::path dir = TempDir("quick");
-  const Run run = Omnilrf("reproduce --quick --out '" + (dir / "out").string() + "'", dir);
+  const CliRun run = Omnilrf("reproduce --quick --out '" + (dir / "out").string() + "'", dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string report = Slurp(dir / "out" / "REPORT.md");
   for (const auto& e : omnilrf::experiments::tables::Registry()) {
@@ -106,7 +106,7 @@ TEST(Cli, ReproduceQuickWritesEveryExperimentInTheResultsFormat) {
 TEST(Cli, SameCommandTwiceGivesIdenticalTables) {
   const fs::path dir = TempDir("twice");
   for (const char* out : {"a", "b"}) {
-    const Run run =
+    const CliRun run =
         Omnilrf("reproduce --only table-5.1,table-5.2 --out '" + (dir / out).string() + "'", dir);
     ASSERT_EQ(run.exit_code, 0) << run.err;
   }
@@ -120,10 +120,16 @@ TEST(Cli, SameCommandTwiceGivesIdenticalTables) {
 
 TEST(Cli, UnknownExperimentIdIsOneLineAndWritesNothing) {
   const fs::path dir = TempDir("bad_id");
-  const Run run = Omnilrf("reproduce --only no-such-id --out '" + (dir / "out").string() + "'", dir);
+  const CliRun run = Omnilrf("reproduce --only no-such-id --out '" + (dir / "out").string() + "'", dir);
   ExpectOneLineError(run, "unknown experiment id 'no-such-id'");
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
+
+// The required keys of a scene, so that each bad case below has exactly one thing wrong.
+constexpr const char* kSceneHead =
+    "{\n  \"name\": \"x\",\n  \"sensor\": \"lms100\",\n"
+    "  \"sensor_pose\": {\"x_meters\": 0, \"y_meters\": 0, \"theta_degrees\": 0},\n"
+    "  \"sensor_height_meters\": 0.6,\n";
 
 TEST(Cli, BadSceneFilesNameFileAndLine) {
   const fs::path dir = TempDir("bad_scene");
@@ -132,10 +138,11 @@ TEST(Cli, BadSceneFilesNameFileAndLine) {
   };
   const std::vector<Case> cases = {
       {"unknown_key.json",
-       "{\n  \"name\": \"x\",\n  \"colour\": \"red\",\n  \"elements\": []\n}\n", "colour"},
+       std::string(kSceneHead) + "  \"colour\": \"red\",\n  \"elements\": []\n}\n", "colour"},
       {"negative_radius.json",
-       "{\n  \"name\": \"x\",\n  \"elements\": [\n    {\"type\": \"circle\", \"center\": [0, 0], "
-       "\"radius_meters\": -1, \"height_meters\": 2, \"material\": \"matte\"}\n  ]\n}\n",
+       std::string(kSceneHead) +
+           "  \"elements\": [\n    {\"type\": \"pillar\", \"center_meters\": [0, 0], "
+           "\"radius_meters\": -1, \"height_meters\": 2, \"material\": \"matte\"}\n  ]\n}\n",
        "radius"},
       {"truncated.json", "{\n  \"name\": \"x\",\n  \"elements\": [\n", "truncated.json:"},
   };
@@ -143,7 +150,7 @@ TEST(Cli, BadSceneFilesNameFileAndLine) {
     SCOPED_TRACE(c.name);
     std::ofstream(dir / c.name) << c.text;
     const fs::path out = dir / ("out_" + c.name);
-    const Run run =
+    const CliRun run =
         Omnilrf("simulate --scene '" + (dir / c.name).string() + "' --out '" + out.string() + "'", dir);
     ExpectOneLineError(run, c.fragment);
     EXPECT_THAT(run.err, ::testing::ContainsRegex(c.name + ":[0-9]+: "));
@@ -176,9 +183,9 @@ TEST(Cli, TruncatedFlaserAndShortRelationNameFileAndLine) {
 
 TEST(Cli, SimulateWritesALogThatInspectReadsBack) {
   const fs::path dir = TempDir("simulate");
-  const Run sim = Omnilrf("simulate --scene ncslab --scans 3 --out '" + (dir / "s").string() + "'", dir);
+  const CliRun sim = Omnilrf("simulate --scene ncslab --scans 3 --out '" + (dir / "s").string() + "'", dir);
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
-  const Run inspect = Omnilrf("inspect --log '" + (dir / "s" / "scans.log").string() + "'", dir);
+  const CliRun inspect = Omnilrf("inspect --log '" + (dir / "s" / "scans.log").string() + "'", dir);
   ASSERT_EQ(inspect.exit_code, 0) << inspect.err;
   EXPECT_THAT(inspect.out, HasSubstr("3 scans"));
   const auto truth = nlohmann::json::parse(Slurp(dir / "s" / "truth.json"));
@@ -187,11 +194,13 @@ TEST(Cli, SimulateWritesALogThatInspectReadsBack) {
 
 TEST(Cli, EverySubcommandHasHelp) {
   const fs::path dir = TempDir("help");
-  const Run top = Omnilrf("--help", dir);
+  const CliRun top = Omnilrf("--help", dir);
   ASSERT_EQ(top.exit_code, 0);
   std::vector<std::string> commands;
-  // CLI11 lists subcommands under "SUBCOMMANDS:" as indented names.
-  std::istringstream lines(top.out.substr(top.out.find("SUBCOMMANDS:")));
+  // CLI11 lists subcommands under "Subcommands:" as indented names.
+  const size_t listing = top.out.find("Subcommands:");
+  ASSERT_NE(listing, std::string::npos) << top.out;
+  std::istringstream lines(top.out.substr(listing));
   std::string line;
   std::getline(lines, line);
   while (std::getline(lines, line)) {
@@ -200,12 +209,12 @@ TEST(Cli, EverySubcommandHasHelp) {
   }
   EXPECT_GE(commands.size(), 3u);
   for (const auto& c : commands) {
-    const Run help = Omnilrf(c + " --help", dir);
+    const CliRun help = Omnilrf(c + " --help", dir);
     EXPECT_EQ(help.exit_code, 0) << c;
     EXPECT_THAT(help.out, HasSubstr("--help")) << c;
   }
   EXPECT_EQ(Omnilrf("--version", dir).exit_code, 0);
-  ExpectOneLineError(Omnilrf("no-such-command", dir), "no-such-command");
+  ExpectOneLineError(Omnilrf("no-such-command", dir), "unknown command 'no-such-command'");
 }
 
 }  // namespace

@@ -91,8 +91,8 @@ TEST_F(ObjectiveOnRoom, IsSmallAtTheTruthAndLargerAway) {
   // Not zero: points seen from one pose only (occlusions) cost up to τ².
   EXPECT_LT(at_truth, 3e-3);
   EXPECT_GT(objective.Evaluate(core::Pose2(0.5, -0.2, 0.1)), 10 * at_truth);
-  EXPECT_LE(objective.Evaluate(core::Pose2(50, 50, 0)), objective.max_cost() + 1e-12);
-  EXPECT_NEAR(objective.Evaluate(core::Pose2(50, 50, 0)), objective.max_cost(), 1e-12);
+  // Off the field every point costs τ² (single precision in the kernel).
+  EXPECT_NEAR(objective.Evaluate(core::Pose2(50, 50, 0)), objective.max_cost(), 1e-7);
 }
 
 TEST_F(ObjectiveOnRoom, CountsEveryEvaluationInTheSharedCounter) {
@@ -127,7 +127,7 @@ TEST_F(ObjectiveOnRoom, BatchAgreesWithSingleEvaluations) {
     objective.EvaluateBatch(x, y, t, costs);
     for (int k = 0; k < 64; ++k) {
       const double single = objective.Evaluate(core::Pose2(x[k], y[k], t[k]));
-      EXPECT_NEAR(costs[static_cast<size_t>(k)], single, 1e-4 * objective.max_cost() + 1e-6)
+      EXPECT_EQ(costs[static_cast<size_t>(k)], single)
           << ToString(interpolation) << " pose " << k;
     }
   }
@@ -155,18 +155,20 @@ TEST_F(ObjectiveOnRoom, GradientMatchesCentralDifferences) {
   for (Interpolation interpolation : {Interpolation::kBilinear, Interpolation::kBicubic}) {
     const Objective objective(pair_.reference, pair_.source,
                               ObjectiveOptions{.interpolation = interpolation});
+    // F in double precision (Evaluate itself uses the single-precision kernel).
+    auto f = [&](double x, double y, double t) {
+      Eigen::VectorXd r;
+      objective.Residuals(core::Pose2(x, y, t), &r);
+      return r.squaredNorm() / static_cast<double>(r.size());
+    };
     for (const core::Pose2& pose :
          {core::Pose2(0.33, -0.17, 0.12), core::Pose2(0.2, -0.3, 0.05)}) {
       Eigen::Vector3d g;
       objective.EvaluateWithGradient(pose, &g);
-      const double h = 1e-6;
-      const Eigen::Vector3d numeric(
-          (objective.Evaluate(core::Pose2(pose.x() + h, pose.y(), pose.theta())) -
-           objective.Evaluate(core::Pose2(pose.x() - h, pose.y(), pose.theta()))) / (2 * h),
-          (objective.Evaluate(core::Pose2(pose.x(), pose.y() + h, pose.theta())) -
-           objective.Evaluate(core::Pose2(pose.x(), pose.y() - h, pose.theta()))) / (2 * h),
-          (objective.Evaluate(core::Pose2(pose.x(), pose.y(), pose.theta() + h)) -
-           objective.Evaluate(core::Pose2(pose.x(), pose.y(), pose.theta() - h))) / (2 * h));
+      const double h = 1e-6, x = pose.x(), y = pose.y(), t = pose.theta();
+      const Eigen::Vector3d numeric((f(x + h, y, t) - f(x - h, y, t)) / (2 * h),
+                                    (f(x, y + h, t) - f(x, y - h, t)) / (2 * h),
+                                    (f(x, y, t + h) - f(x, y, t - h)) / (2 * h));
       EXPECT_NEAR((g - numeric).norm(), 0.0, 1e-4 * (1.0 + numeric.norm()))
           << ToString(interpolation) << " analytic " << g.transpose() << " numeric "
           << numeric.transpose();

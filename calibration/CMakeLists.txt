@@ -1,0 +1,3 @@
+omnilrf_add_library(calibration
+  PUBLIC_DEPS omnilrf::core omnilrf::camera Eigen3::Eigen ${OpenCV_LIBS}
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

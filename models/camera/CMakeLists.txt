@@ -1,0 +1,1 @@
+omnilrf_add_library(camera PUBLIC_DEPS omnilrf::core omnilrf::sensors omnilrf::world ${OpenCV_LIBS})

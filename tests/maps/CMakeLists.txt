@@ -1,0 +1,1 @@
+omnilrf_add_test(maps_test DEPS omnilrf::maps)
