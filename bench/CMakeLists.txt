@@ -9,3 +9,4 @@ function(omnilrf_add_bench name)
 endfunction()
 
 omnilrf_add_bench(bench_raycast SOURCES raycast_bench.cc DEPS omnilrf::sensors omnilrf::world)
+omnilrf_add_bench(bench_solvers SOURCES solvers_bench.cc DEPS omnilrf::solvers)

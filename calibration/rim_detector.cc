@@ -71,7 +71,11 @@ std::vector<Candidate> ProfileCandidates(const cv::Mat& gray, const Eigen::Vecto
       return a.first > b.first || (a.first == b.first && a.second < b.second);
     });
     if (static_cast<int>(peaks.size()) > options.candidates_per_ray) {
+      // The outermost edge is kept too: beyond the mirror's boundary there is only housing.
+      const auto outermost = *std::max_element(
+          peaks.begin(), peaks.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
       peaks.resize(options.candidates_per_ray);
+      if (std::find(peaks.begin(), peaks.end(), outermost) == peaks.end()) peaks.push_back(outermost);
     }
     for (const auto& [strength, j] : peaks) {
       const double a = g[j - 1], b = g[j], c = g[j + 1];
@@ -170,7 +174,18 @@ RimDetection DetectRim(const cv::Mat& image, const RimDetectorOptions& options) 
     }
     detection.edge_points_px.clear();
     for (size_t i : kept) detection.edge_points_px.push_back(points[i]);
-    detection.rays_with_rim = static_cast<int>(std::count(ray_hit.begin(), ray_hit.end(), true));
+    // Support: rays with a candidate within the RANSAC threshold of the final circle (the trimmed
+    // fit uses fewer, but the rim's presence is judged at the sampling tolerance).
+    std::vector<bool> ray_support(options.rays, false);
+    const Circle& final_circle = detection.fit.circle;
+    for (const auto& c : candidates) {
+      if (std::abs((c.point - final_circle.center_px).norm() - final_circle.radius_px) <
+          options.robust.inlier_threshold_px) {
+        ray_support[c.ray] = true;
+      }
+    }
+    detection.rays_with_rim =
+        static_cast<int>(std::count(ray_support.begin(), ray_support.end(), true));
     if (detection.rays_with_rim < std::max(12, options.rays / 20)) {
       throw core::Error("no circular edge found: the best circle is supported by only " +
                         std::to_string(detection.rays_with_rim) + " of " +

@@ -34,8 +34,9 @@ struct RimDetectorOptions {
   // Radial profiles; 720 (0.5°) gives ~500 rim points on a half-visible rim.
   int rays = 720;
   // Radius band searched, as fractions of min(width, height); the outer rim of a mirror that
-  // fills the frame lies at 0.5–0.7 of the short side (VMR: 452/768 = 0.59).
-  double min_radius_fraction = 0.35;
+  // fills the frame lies at 0.5–0.7 of the short side (VMR: 452/768 = 0.59, Mei's rig:
+  // 529/960 = 0.55); below 0.45 circular furniture edges inside the mirror compete.
+  double min_radius_fraction = 0.45;
   double max_radius_fraction = 0.80;
   // Expected polarity of the edge; kAny for unknown rigs.
   EdgePolarity polarity = EdgePolarity::kAny;
@@ -43,9 +44,9 @@ struct RimDetectorOptions {
   double smoothing_sigma_px = 1.5;
   // Radial sampling step along each profile (px).
   double step_px = 0.5;
-  // Edge candidates kept per ray (strongest first); the rim is rarely the strongest edge on
-  // every ray, but it is among the first few.
-  int candidates_per_ray = 3;
+  // Edge candidates kept per ray (strongest first, plus the outermost); the rim is rarely the
+  // strongest edge on every ray, but it is among the first few.
+  int candidates_per_ray = 4;
   // A candidate needs at least this |dI/dr| (gray levels per px, 8-bit scale).
   double min_gradient = 4.0;
   // Margin from the image border where profiles stop (px): the border itself is not an edge.
@@ -59,7 +60,10 @@ struct RimDetectorOptions {
   bool balance_antipodal = true;
   // Passes of (profile → robust fit); the second pass starts at the first fit.
   int passes = 2;
-  RobustCircleFitOptions robust = {.inlier_threshold_px = 2.0, .ransac_iterations = 1000};
+  // 4000 trials find a rim that holds only 10 % of the candidates with probability 0.98; the
+  // final trim at 2σ drops the points where dark mirror content shifts the edge.
+  RobustCircleFitOptions robust = {
+      .inlier_threshold_px = 2.0, .ransac_iterations = 4000, .final_sigma_multiple = 2.0};
 
   void Validate() const;
   // The inner black disc of a catadioptric image: small radii, dark inside.
@@ -70,7 +74,7 @@ struct RimDetection {
   CircleFitResult fit;                 // geometric fit on the rim points (centre ± 1σ)
   std::vector<Eigen::Vector2d> edge_points_px;  // the inlier rim points used by the fit
   size_t candidates = 0;               // edge candidates before the robust fit
-  int rays_with_rim = 0;               // rays that contributed an inlier (after balancing)
+  int rays_with_rim = 0;  // rays with an edge within the RANSAC threshold of the final circle
 };
 
 // Throws core::InvalidInput for an empty image and core::Error ("no circular edge found ...")

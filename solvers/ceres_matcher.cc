@@ -60,10 +60,9 @@ SearchOutcome SolveStage(const Objective& objective, const core::Pose2& start,
     loss = std::make_unique<ceres::CauchyLoss>(options.loss_scale_meters);
   }
   for (size_t i = 0; i < objective.source_size(); ++i) {
-    problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<PointResidualFunctor, 1, 3>(
-            new PointResidualFunctor{&objective, i}),
-        loss.get(), pose);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointResidualFunctor, 1, 3>(
+                                 new PointResidualFunctor{&objective, i}),
+                             loss.get(), pose);
   }
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::DENSE_QR;

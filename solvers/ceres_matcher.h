@@ -52,7 +52,9 @@ class CeresScanMatcher : public ScanMatcher {
  public:
   explicit CeresScanMatcher(const CeresOptions& options = CeresOptions::Default());
   std::string name() const override { return "ceres"; }
-  SolverBudget budget() const override { return {.max_iterations = 2 * (options_.max_iterations + 1)}; }
+  SolverBudget budget() const override {
+    return {.max_iterations = 2 * (options_.max_iterations + 1)};
+  }
 
  protected:
   SearchOutcome DoMatch(const MatchProblem& problem, const core::Pose2& start) override;
@@ -61,7 +63,8 @@ class CeresScanMatcher : public ScanMatcher {
   CeresOptions options_;
 };
 
-std::unique_ptr<ScanMatcher> MakeCeresMatcher(core::OptionMap* options, const std::string& prefix,
-                                              const CeresOptions& defaults = CeresOptions::Default());
+std::unique_ptr<ScanMatcher> MakeCeresMatcher(
+    core::OptionMap* options, const std::string& prefix,
+    const CeresOptions& defaults = CeresOptions::Default());
 
 }  // namespace omnilrf::solvers

@@ -19,8 +19,7 @@ void CorrelativeOptions::Validate() const {
   Require(resolution_meters > 0.0, kOwner, "resolution_meters", resolution_meters, "> 0");
   Require(truncation_meters >= resolution_meters, kOwner, "truncation_meters", truncation_meters,
           ">= resolution_meters");
-  Require(angular_step_degrees > 0.0, kOwner, "angular_step_degrees", angular_step_degrees,
-          "> 0");
+  Require(angular_step_degrees > 0.0, kOwner, "angular_step_degrees", angular_step_degrees, "> 0");
   Require(window_xy_meters / resolution_meters <= 200.0, kOwner, "window_xy_meters",
           window_xy_meters, "<= 200 * resolution_meters");
   Require(max_points >= 0, kOwner, "max_points", max_points, ">= 0");
@@ -52,8 +51,7 @@ SearchOutcome CorrelativeScanMatcher::DoMatch(const MatchProblem& problem,
   const size_t per_heading = static_cast<size_t>(side) * side;
   std::vector<double> costs(per_heading * static_cast<size_t>(2 * half_theta + 1));
   for (int k = -half_theta; k <= half_theta; ++k) {
-    lattice.EvaluateLattice(core::Pose2(start.x(), start.y(), start.theta() + k * step_theta),
-                            half,
+    lattice.EvaluateLattice(core::Pose2(start.x(), start.y(), start.theta() + k * step_theta), half,
                             std::span<double>(costs).subspan(
                                 static_cast<size_t>(k + half_theta) * per_heading, per_heading));
   }

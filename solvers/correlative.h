@@ -56,7 +56,8 @@ struct CorrelativeOptions {
 
 class CorrelativeScanMatcher : public ScanMatcher {
  public:
-  explicit CorrelativeScanMatcher(const CorrelativeOptions& options = CorrelativeOptions::Default());
+  explicit CorrelativeScanMatcher(
+      const CorrelativeOptions& options = CorrelativeOptions::Default());
   std::string name() const override { return "correlative"; }
   SolverBudget budget() const override { return {}; }
 

@@ -148,8 +148,7 @@ SearchOutcome FieldLmScanMatcher::DoMatch(const MatchProblem& problem, const cor
   return RefineOnField(problem, start, options_, problem.source());
 }
 
-std::unique_ptr<ScanMatcher> MakeFieldLmMatcher(core::OptionMap* options,
-                                                const std::string& prefix,
+std::unique_ptr<ScanMatcher> MakeFieldLmMatcher(core::OptionMap* options, const std::string& prefix,
                                                 const FieldLmOptions& defaults) {
   return std::make_unique<FieldLmScanMatcher>(ReadOptions(options, defaults, prefix));
 }

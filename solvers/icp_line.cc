@@ -2,9 +2,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <limits>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "solvers/kd_tree.h"
@@ -30,8 +30,7 @@ void IcpLineOptions::Validate() const {
 }
 
 bool SolvePointToLineStep(const Eigen::Matrix4d& m, const Eigen::Vector4d& g,
-                          const Eigen::Vector2d& t_prior, double t_regulariser,
-                          core::Pose2* pose) {
+                          const Eigen::Vector2d& t_prior, double t_regulariser, core::Pose2* pose) {
   const Eigen::Matrix2d a = m.topLeftCorner<2, 2>() + t_regulariser * Eigen::Matrix2d::Identity();
   const Eigen::Matrix2d b = m.topRightCorner<2, 2>();
   const Eigen::Matrix2d d = m.bottomRightCorner<2, 2>();
@@ -138,14 +137,16 @@ SearchOutcome IcpLineScanMatcher::DoMatch(const MatchProblem& problem, const cor
       pair.b = n.dot(reference[j]);
       pairs.push_back(pair);
     }
-    const size_t keep = static_cast<size_t>(std::ceil(options_.trim_fraction * static_cast<double>(pairs.size())));
+    const size_t keep =
+        static_cast<size_t>(std::ceil(options_.trim_fraction * static_cast<double>(pairs.size())));
     if (keep < static_cast<size_t>(options_.min_correspondences)) {
       outcome.termination = TerminationReason::kNoCorrespondences;
       outcome.message = std::to_string(pairs.size()) + " point-to-line pairs within the gate";
       return outcome;
     }
-    std::nth_element(pairs.begin(), pairs.begin() + (keep - 1), pairs.end(),
-                     [](const Pair& x, const Pair& y) { return x.squared_error < y.squared_error; });
+    std::nth_element(
+        pairs.begin(), pairs.begin() + (keep - 1), pairs.end(),
+        [](const Pair& x, const Pair& y) { return x.squared_error < y.squared_error; });
     Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
     Eigen::Vector4d g = Eigen::Vector4d::Zero();
     for (size_t k = 0; k < keep; ++k) {

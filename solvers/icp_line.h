@@ -64,7 +64,6 @@ std::unique_ptr<ScanMatcher> MakeIcpLineMatcher(core::OptionMap* options,
 // M = Σ a aᵀ and g = Σ b a; t is regularised towards `t_prior` with weight `t_regulariser`
 // (keeps a corridor's free direction where it was). Returns false if the system is singular.
 bool SolvePointToLineStep(const Eigen::Matrix4d& m, const Eigen::Vector4d& g,
-                          const Eigen::Vector2d& t_prior, double t_regulariser,
-                          core::Pose2* pose);
+                          const Eigen::Vector2d& t_prior, double t_regulariser, core::Pose2* pose);
 
 }  // namespace omnilrf::solvers

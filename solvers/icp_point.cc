@@ -29,8 +29,7 @@ IcpPointScanMatcher::IcpPointScanMatcher(const IcpPointOptions& options) : optio
   options_.Validate();
 }
 
-SearchOutcome IcpPointScanMatcher::DoMatch(const MatchProblem& problem,
-                                           const core::Pose2& start) {
+SearchOutcome IcpPointScanMatcher::DoMatch(const MatchProblem& problem, const core::Pose2& start) {
   const KdTree2 tree(problem.reference());
   const std::span<const Eigen::Vector2d> source = problem.source();
   const std::span<const Eigen::Vector2d> reference = problem.reference();
@@ -53,14 +52,16 @@ SearchOutcome IcpPointScanMatcher::DoMatch(const MatchProblem& problem,
       const KdTree2::Neighbour nn = tree.Nearest(outcome.pose.TransformPoint(source[i]), gate2);
       if (nn.index >= 0) pairs.push_back({nn.squared_distance, static_cast<int>(i), nn.index});
     }
-    const size_t keep = static_cast<size_t>(std::ceil(options_.trim_fraction * static_cast<double>(pairs.size())));
+    const size_t keep =
+        static_cast<size_t>(std::ceil(options_.trim_fraction * static_cast<double>(pairs.size())));
     if (keep < static_cast<size_t>(options_.min_correspondences)) {
       outcome.termination = TerminationReason::kNoCorrespondences;
       outcome.message = std::to_string(pairs.size()) + " pairs within the gate";
       return outcome;
     }
-    std::nth_element(pairs.begin(), pairs.begin() + (keep - 1), pairs.end(),
-                     [](const Pair& a, const Pair& b) { return a.squared_distance < b.squared_distance; });
+    std::nth_element(
+        pairs.begin(), pairs.begin() + (keep - 1), pairs.end(),
+        [](const Pair& a, const Pair& b) { return a.squared_distance < b.squared_distance; });
     // Arun et al.: centroids, then the rotation from the 2×2 cross-covariance.
     Eigen::Vector2d source_mean = Eigen::Vector2d::Zero(), reference_mean = Eigen::Vector2d::Zero();
     for (size_t k = 0; k < keep; ++k) {

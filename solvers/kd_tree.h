@@ -34,8 +34,8 @@ class KdTree2 {
   void Build(int begin, int end);
   void Search(int begin, int end, const Eigen::Vector2d& query, Neighbour* best) const;
 
-  std::vector<Eigen::Vector2d> points_;  // permuted
-  std::vector<int> original_index_;      // permuted position → constructor index
+  std::vector<Eigen::Vector2d> points_;   // permuted
+  std::vector<int> original_index_;       // permuted position → constructor index
   std::vector<std::uint8_t> split_axis_;  // at each node's median position
 };
 

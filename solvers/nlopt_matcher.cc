@@ -23,7 +23,8 @@ bool ParseAlgorithm(const std::string& name, nlopt::algorithm* algorithm) {
 
 std::string JoinedNames() {
   std::string joined;
-  for (const std::string& name : NloptAlgorithmNames()) joined += (joined.empty() ? "" : ", ") + name;
+  for (const std::string& name : NloptAlgorithmNames())
+    joined += (joined.empty() ? "" : ", ") + name;
   return joined;
 }
 
@@ -131,8 +132,8 @@ SearchOutcome NloptScanMatcher::DoMatch(const MatchProblem& problem, const core:
     opt.set_lower_bounds(lower);
     opt.set_upper_bounds(upper);
     opt.set_min_objective(Callback, &state);
-    opt.set_maxeval(static_cast<int>(
-        std::min<std::int64_t>(state.budget, std::numeric_limits<int>::max())));
+    opt.set_maxeval(
+        static_cast<int>(std::min<std::int64_t>(state.budget, std::numeric_limits<int>::max())));
     opt.set_xtol_abs(options_.xtol_abs);
     if (options_.population > 0) opt.set_population(static_cast<unsigned>(options_.population));
     nlopt::opt local(local_algorithm, 3);
@@ -171,7 +172,8 @@ SearchOutcome NloptScanMatcher::DoMatch(const MatchProblem& problem, const core:
     outcome.termination = TerminationReason::kSolverFailure;
     outcome.message = std::string("NLopt: failure: ") + e.what();
   }
-  if (polish > 0 && !state.best.empty() && outcome.termination != TerminationReason::kSolverFailure) {
+  if (polish > 0 && !state.best.empty() &&
+      outcome.termination != TerminationReason::kSolverFailure) {
     state.budget = options_.max_evaluations;
     try {
       nlopt::opt local(local_algorithm, 3);

@@ -21,7 +21,7 @@
 namespace omnilrf::solvers {
 
 struct NloptOptions {
-  std::string algorithm = "GN_DIRECT_L";   // NLopt's name, without the NLOPT_ prefix
+  std::string algorithm = "GN_DIRECT_L";      // NLopt's name, without the NLOPT_ prefix
   std::string local_algorithm = "LN_BOBYQA";  // for MLSL / AUGLAG-style algorithms
   // 2000 evaluations ≈ 1 ms on 180 beams; DIRECT-L resolves a 2 m × 90° box to ~2 cm with it.
   std::int64_t max_evaluations = 2000;

@@ -97,8 +97,8 @@ std::string KnownValues(Interpolation) { return "nearest, bilinear, bicubic"; }
 void ObjectiveOptions::Validate() const {
   using internal::Require;
   constexpr std::string_view kOwner = "ObjectiveOptions";
-  Require(std::isfinite(resolution_meters) && resolution_meters > 0.0, kOwner,
-          "resolution_meters", resolution_meters, "> 0");
+  Require(std::isfinite(resolution_meters) && resolution_meters > 0.0, kOwner, "resolution_meters",
+          resolution_meters, "> 0");
   Require(std::isfinite(truncation_meters) && truncation_meters >= resolution_meters, kOwner,
           "truncation_meters", truncation_meters, ">= resolution_meters");
   Require(std::isfinite(max_segment_gap_meters) && max_segment_gap_meters >= 0.0, kOwner,
@@ -154,11 +154,13 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
   // whole bounding box).
   auto rasterise = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     const double tau = truncation_;
-    const int j0 = std::max(0, static_cast<int>(std::floor(
-                                   (std::min(a.y(), b.y()) - tau - origin_y_) * inv_res)));
-    const int j1 = std::min(height_ - 1, static_cast<int>(std::ceil(
-                                             (std::max(a.y(), b.y()) + tau - origin_y_) * inv_res)));
-    const float ax = static_cast<float>(a.x() - origin_x_), ay = static_cast<float>(a.y() - origin_y_);
+    const int j0 = std::max(
+        0, static_cast<int>(std::floor((std::min(a.y(), b.y()) - tau - origin_y_) * inv_res)));
+    const int j1 =
+        std::min(height_ - 1,
+                 static_cast<int>(std::ceil((std::max(a.y(), b.y()) + tau - origin_y_) * inv_res)));
+    const float ax = static_cast<float>(a.x() - origin_x_),
+                ay = static_cast<float>(a.y() - origin_y_);
     const float ex = static_cast<float>(b.x() - a.x()), ey = static_cast<float>(b.y() - a.y());
     const float e2 = ex * ex + ey * ey;
     const float inv_e2 = e2 > 0.0f ? 1.0f / e2 : 0.0f;
@@ -177,10 +179,10 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
         if (s0 > s1) continue;
       }
       const double xa = a.x() + s0 * (b.x() - a.x()), xb = a.x() + s1 * (b.x() - a.x());
-      const int i0 = std::max(0, static_cast<int>(std::floor(
-                                     (std::min(xa, xb) - tau - origin_x_) * inv_res)));
-      const int i1 = std::min(width_ - 1, static_cast<int>(std::ceil(
-                                              (std::max(xa, xb) + tau - origin_x_) * inv_res)));
+      const int i0 =
+          std::max(0, static_cast<int>(std::floor((std::min(xa, xb) - tau - origin_x_) * inv_res)));
+      const int i1 = std::min(
+          width_ - 1, static_cast<int>(std::ceil((std::max(xa, xb) + tau - origin_x_) * inv_res)));
       float* row = values_.data() + static_cast<size_t>(j) * width_;
       const float qy = static_cast<float>(j) * res - ay;
       for (int i = i0; i <= i1; ++i) {
@@ -230,8 +232,9 @@ DistanceField DistanceField::FromValues(int width, int height, double resolution
                                         std::vector<float> values) {
   if (width < 2 || height < 2 || values.size() != static_cast<size_t>(width) * height ||
       !(resolution_meters > 0.0) || !(truncation_meters > 0.0)) {
-    throw core::InvalidInput("DistanceField::FromValues: need width, height >= 2, width*height "
-                             "values, positive resolution and truncation");
+    throw core::InvalidInput(
+        "DistanceField::FromValues: need width, height >= 2, width*height "
+        "values, positive resolution and truncation");
   }
   DistanceField field;
   field.width_ = width;
@@ -390,8 +393,9 @@ void Objective::EvaluateBatch(std::span<const double> x, std::span<const double>
     const float b = static_cast<float>(std::sin(theta[k]) * inv_res);
     const float tu = static_cast<float>((x[k] - origin.x()) * inv_res) + rounding;
     const float tv = static_cast<float>((y[k] - origin.y()) * inv_res) + rounding;
-    const float sum = nearest ? BatchKernel<true>(px, py, pw, n, f, w, u_max, v_max, a, b, tu, tv, tau)
-                              : BatchKernel<false>(px, py, pw, n, f, w, u_max, v_max, a, b, tu, tv, tau);
+    const float sum =
+        nearest ? BatchKernel<true>(px, py, pw, n, f, w, u_max, v_max, a, b, tu, tv, tau)
+                : BatchKernel<false>(px, py, pw, n, f, w, u_max, v_max, a, b, tu, tv, tau);
     costs[k] = static_cast<double>(sum) * inv_count;
   }
 }
@@ -439,9 +443,9 @@ double Objective::EvaluateWithGradient(const core::Pose2& pose, Eigen::Vector3d*
   Eigen::Vector3d g = Eigen::Vector3d::Zero();
   for (const Eigen::Vector2d& p : source_) {
     double ddx, ddy;
-    const double d = field_->Interpolate(c * p.x() - s * p.y() + pose.x(),
-                                         s * p.x() + c * p.y() + pose.y(), options_.interpolation,
-                                         &ddx, &ddy);
+    const double d =
+        field_->Interpolate(c * p.x() - s * p.y() + pose.x(), s * p.x() + c * p.y() + pose.y(),
+                            options_.interpolation, &ddx, &ddy);
     sum += d * d;
     g.x() += d * ddx;
     g.y() += d * ddy;
@@ -462,9 +466,9 @@ void Objective::Residuals(const core::Pose2& pose, Eigen::VectorXd* residuals,
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Vector2d& p = source_[static_cast<size_t>(i)];
     double ddx, ddy;
-    (*residuals)(i) = field_->Interpolate(c * p.x() - s * p.y() + pose.x(),
-                                          s * p.x() + c * p.y() + pose.y(),
-                                          options_.interpolation, &ddx, &ddy);
+    (*residuals)(i) =
+        field_->Interpolate(c * p.x() - s * p.y() + pose.x(), s * p.x() + c * p.y() + pose.y(),
+                            options_.interpolation, &ddx, &ddy);
     if (jacobian) {
       (*jacobian)(i, 0) = ddx;
       (*jacobian)(i, 1) = ddy;

@@ -50,9 +50,11 @@ struct ObjectiveOptions {
   // after bilinear interpolation; 2.5 cm quadruples the preparation time for no measured gain on
   // 1° scans. The grid is coarsened automatically if it would exceed `max_cells`.
   double resolution_meters = 0.05;
-  // 0.3 m: beyond it a point counts as unmatched. Large enough to pull in a pose that is 20–30 cm
-  // off, small enough that dynamic objects and unmatched structure cannot dominate the cost.
-  double truncation_meters = 0.3;
+  // 0.15 m: beyond it a point counts as unmatched. Measured on the intel pairs (large motion, much
+  // unshared structure): the objective's minimum lies within 0.10 m / 2° of the truth for 95.9 %
+  // of the trials at 0.15 m, 94.9 % at 0.2 m and 93.4 % at 0.3 m. Wider basins come from the
+  // coarse fields of the global and multi-stage solvers, not from this one.
+  double truncation_meters = 0.15;
   Interpolation interpolation = Interpolation::kBilinear;
   // Consecutive reference points at most this far apart are joined by a segment; larger gaps are
   // depth discontinuities (joining them would invent walls). 1° beams at 10 m are 0.17 m apart.
@@ -84,9 +86,7 @@ struct ObjectiveOptions {
 
   static ObjectiveOptions Default() { return {}; }
   // A wide, coarse field for global searches: 10 cm cells, 0.6 m truncation.
-  static ObjectiveOptions Coarse() {
-    return {.resolution_meters = 0.10, .truncation_meters = 0.6};
-  }
+  static ObjectiveOptions Coarse() { return {.resolution_meters = 0.10, .truncation_meters = 0.6}; }
 };
 
 // Counts pose evaluations. One per match, shared by every Objective built during it.

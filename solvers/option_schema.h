@@ -42,15 +42,11 @@ inline std::string FormatOptionValue(double value) {
 inline std::string FormatOptionValue(bool value) { return value ? "true" : "false"; }
 inline std::string FormatOptionValue(const std::string& value) { return value; }
 template <std::integral T>
-  requires(!std::same_as<T, bool>)
-std::string FormatOptionValue(T value) {
+requires(!std::same_as<T, bool>) std::string FormatOptionValue(T value) {
   return std::to_string(value);
 }
 template <typename T>
-  requires std::is_enum_v<T>
-std::string FormatOptionValue(T value) {
-  return ToString(value);
-}
+requires std::is_enum_v<T> std::string FormatOptionValue(T value) { return ToString(value); }
 
 }  // namespace internal
 

@@ -46,8 +46,8 @@ void PsoOptions::Validate() const {
   }
   Require(ring_neighbours >= 1 && ring_neighbours < swarm_size, kOwner, "ring_neighbours",
           ring_neighbours, "in [1, swarm_size)");
-  Require(window_xy_meters >= 0.0 && std::isfinite(window_xy_meters), kOwner,
-          "window_xy_meters", window_xy_meters, ">= 0");
+  Require(window_xy_meters >= 0.0 && std::isfinite(window_xy_meters), kOwner, "window_xy_meters",
+          window_xy_meters, ">= 0");
   Require(window_theta_degrees >= 0.0 && window_theta_degrees <= 180.0, kOwner,
           "window_theta_degrees", window_theta_degrees, "in [0, 180]");
   Require(max_velocity_fraction > 0.0 && max_velocity_fraction <= 1.0, kOwner,
@@ -131,9 +131,10 @@ SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double
     }
     const double progress =
         options.max_iterations > 1 ? static_cast<double>(t) / (options.max_iterations - 1) : 0.0;
-    const double omega = options.constriction
-                             ? 1.0
-                             : options.inertia + (options.final_inertia - options.inertia) * progress;
+    const double omega =
+        options.constriction
+            ? 1.0
+            : options.inertia + (options.final_inertia - options.inertia) * progress;
     double largest_move = 0.0;
     for (int d = 0; d < kDims; ++d) {
       std::vector<double>& xd = x[d];
@@ -152,7 +153,8 @@ SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double
           next = upper[d];
           velocity = 0.0;
         }
-        if (width[d] > 0.0) largest_move = std::max(largest_move, std::abs(next - xd[i]) / width[d]);
+        if (width[d] > 0.0)
+          largest_move = std::max(largest_move, std::abs(next - xd[i]) / width[d]);
         vd[i] = velocity;
         xd[i] = next;
       }
@@ -172,8 +174,8 @@ SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double
       break;
     }
   }
-  const size_t best = static_cast<size_t>(
-      std::min_element(pbest_cost.begin(), pbest_cost.end()) - pbest_cost.begin());
+  const size_t best = static_cast<size_t>(std::min_element(pbest_cost.begin(), pbest_cost.end()) -
+                                          pbest_cost.begin());
   for (int d = 0; d < kDims; ++d) result.best[d] = pbest[d][best];
   result.best_cost = pbest_cost[best];
   return result;
@@ -207,12 +209,12 @@ SearchOutcome PsoScanMatcher::DoMatch(const MatchProblem& problem, const core::P
   const std::array<double, 3> upper = {start.x() + options_.window_xy_meters,
                                        start.y() + options_.window_xy_meters,
                                        start.theta() + window_theta};
-  const SwarmResult swarm = MinimizeWithSwarm(
-      options_, lower, upper, {start.x(), start.y(), start.theta()},
-      [&objective](std::span<const double> x, std::span<const double> y,
-                   std::span<const double> theta, std::span<double> costs) {
-        objective.EvaluateBatch(x, y, theta, costs);
-      });
+  const SwarmResult swarm =
+      MinimizeWithSwarm(options_, lower, upper, {start.x(), start.y(), start.theta()},
+                        [&objective](std::span<const double> x, std::span<const double> y,
+                                     std::span<const double> theta, std::span<double> costs) {
+                          objective.EvaluateBatch(x, y, theta, costs);
+                        });
   SearchOutcome outcome;
   outcome.pose = core::Pose2(swarm.best[0], swarm.best[1], swarm.best[2]);
   outcome.iterations = swarm.iterations;

@@ -112,8 +112,11 @@ struct PsoOptions {
   // For the hybrids' global stage: a coarse wide field (10 cm, 0.6 m) and 90 points are enough
   // to find the basin that the local stage then refines on the fine field.
   static PsoOptions Global() {
-    return {.swarm_size = 40, .max_iterations = 40, .field_resolution_meters = 0.1,
-            .field_truncation_meters = 0.6, .max_points = 90};
+    return {.swarm_size = 40,
+            .max_iterations = 40,
+            .field_resolution_meters = 0.1,
+            .field_truncation_meters = 0.6,
+            .max_points = 90};
   }
 };
 

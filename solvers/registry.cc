@@ -102,8 +102,8 @@ std::vector<std::string> SplitStages(std::string_view name) {
   size_t begin = 0;
   while (true) {
     const size_t plus = name.find('+', begin);
-    stages.emplace_back(name.substr(begin, plus == std::string_view::npos ? name.size() - begin
-                                                                          : plus - begin));
+    stages.emplace_back(
+        name.substr(begin, plus == std::string_view::npos ? name.size() - begin : plus - begin));
     if (plus == std::string_view::npos) break;
     begin = plus + 1;
   }
@@ -121,8 +121,7 @@ std::unique_ptr<ScanMatcher> MakeBase(const std::string& name, core::OptionMap* 
   throw core::InvalidOptions("unknown solver '" + name + "'; known: " + KnownNames());
 }
 
-std::vector<OptionDoc> BaseDocs(const std::string& name, const std::string& prefix,
-                                Role role) {
+std::vector<OptionDoc> BaseDocs(const std::string& name, const std::string& prefix, Role role) {
   if (name.rfind(kNloptPrefix, 0) == 0) {
     NloptOptions defaults;
     defaults.algorithm = name.substr(kNloptPrefix.size());
@@ -159,7 +158,8 @@ SolverInfo DescribeSolver(std::string_view name) {
   }
   for (size_t k = 0; k < stages.size(); ++k) {
     info.description += (k ? ", then " : "hybrid: ") + stages[k];
-    std::vector<OptionDoc> docs = BaseDocs(stages[k], stages[k] + ".", k == 0 ? Role::kFirstStage : Role::kLaterStage);
+    std::vector<OptionDoc> docs =
+        BaseDocs(stages[k], stages[k] + ".", k == 0 ? Role::kFirstStage : Role::kLaterStage);
     info.options.insert(info.options.end(), docs.begin(), docs.end());
   }
   return info;

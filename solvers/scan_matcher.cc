@@ -80,8 +80,7 @@ Objective MatchProblem::MakeObjective(const ObjectiveOptions& options,
 }
 
 MatchResult ScanMatcher::Match(const sensors::LaserScan& reference,
-                               const sensors::LaserScan& source,
-                               const core::Pose2& initial_guess) {
+                               const sensors::LaserScan& source, const core::Pose2& initial_guess) {
   const std::vector<Eigen::Vector2d> reference_points = reference.ToPoints();
   const std::vector<Eigen::Vector2d> source_points = source.ToPoints();
   return Match(reference_points, source_points, initial_guess);
@@ -153,11 +152,10 @@ Degeneracy AnalyzeDegeneracy(const Objective& objective, const core::Pose2& pose
     const Eigen::Vector2d rotated = rotation * p;
     const Eigen::Vector2d q = rotated + pose.translation();
     if (field.Interpolate(q.x(), q.y(), Interpolation::kBilinear) > matched) continue;
-    Eigen::Vector2d normal(
-        field.Interpolate(q.x() + h, q.y(), Interpolation::kBilinear) -
-            field.Interpolate(q.x() - h, q.y(), Interpolation::kBilinear),
-        field.Interpolate(q.x(), q.y() + h, Interpolation::kBilinear) -
-            field.Interpolate(q.x(), q.y() - h, Interpolation::kBilinear));
+    Eigen::Vector2d normal(field.Interpolate(q.x() + h, q.y(), Interpolation::kBilinear) -
+                               field.Interpolate(q.x() - h, q.y(), Interpolation::kBilinear),
+                           field.Interpolate(q.x(), q.y() + h, Interpolation::kBilinear) -
+                               field.Interpolate(q.x(), q.y() - h, Interpolation::kBilinear));
     normal /= 2.0 * h;
     if (normal.norm() < 0.5) continue;  // on a ridge of the field: no reliable direction
     normal.normalize();

@@ -30,13 +30,13 @@
 namespace omnilrf::solvers {
 
 enum class TerminationReason {
-  kConverged,         // the solver's own convergence test held (step / improvement tolerance)
-  kSwarmStill,        // PSO: the swarm stood still (thesis Fig. 3.3b)
-  kMaxIterations,     // iteration budget spent
-  kMaxEvaluations,    // evaluation budget spent
-  kNoCorrespondences, // ICP: too few point pairs to continue
-  kNumericalFailure,  // singular system, NaN, roundoff limit
-  kSolverFailure,     // a third-party solver reported failure (message says which)
+  kConverged,          // the solver's own convergence test held (step / improvement tolerance)
+  kSwarmStill,         // PSO: the swarm stood still (thesis Fig. 3.3b)
+  kMaxIterations,      // iteration budget spent
+  kMaxEvaluations,     // evaluation budget spent
+  kNoCorrespondences,  // ICP: too few point pairs to continue
+  kNumericalFailure,   // singular system, NaN, roundoff limit
+  kSolverFailure,      // a third-party solver reported failure (message says which)
 };
 const char* ToString(TerminationReason reason);
 
@@ -54,15 +54,15 @@ struct Degeneracy {
 };
 
 struct MatchResult {
-  core::Pose2 pose;                 // source sensor in the reference frame
-  double cost = 0.0;                // shared Objective at `pose` (m²)
-  double initial_cost = 0.0;        // shared Objective at the initial guess (m²)
-  int iterations = 0;               // the solver's own iterations (all stages of a hybrid)
-  std::int64_t evaluations = 0;     // pose evaluations the search made (any Objective)
+  core::Pose2 pose;              // source sensor in the reference frame
+  double cost = 0.0;             // shared Objective at `pose` (m²)
+  double initial_cost = 0.0;     // shared Objective at the initial guess (m²)
+  int iterations = 0;            // the solver's own iterations (all stages of a hybrid)
+  std::int64_t evaluations = 0;  // pose evaluations the search made (any Objective)
   bool converged = false;
   TerminationReason termination = TerminationReason::kConverged;
-  std::string message;              // human-readable detail (third-party status, stage summary)
-  double wall_time_seconds = 0.0;   // whole Match, including building the field and kd-tree
+  std::string message;             // human-readable detail (third-party status, stage summary)
+  double wall_time_seconds = 0.0;  // whole Match, including building the field and kd-tree
   std::optional<Degeneracy> degeneracy;
 
   // One line: pose, cost, iterations, evaluations, termination, time.

@@ -32,7 +32,8 @@ SolverBudget SequenceScanMatcher::budget() const {
 }
 
 void SequenceScanMatcher::set_seed(std::uint64_t seed) {
-  for (size_t k = 0; k < stages_.size(); ++k) stages_[k]->set_seed(core::DeriveSeed(seed, "stage", k));
+  for (size_t k = 0; k < stages_.size(); ++k)
+    stages_[k]->set_seed(core::DeriveSeed(seed, "stage", k));
 }
 
 SearchOutcome SequenceScanMatcher::DoMatch(const MatchProblem& problem, const core::Pose2& start) {

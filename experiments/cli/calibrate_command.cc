@@ -4,15 +4,21 @@
 // JSON object with one key per calibration step) and, where there is an image, writes an overlay
 // PNG for a person to check. Every output is written atomically and only after the whole
 // computation succeeded, so a failure never damages an existing rig file.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "calibration/circle_fit.h"
+#include "calibration/intrinsics.h"
+#include "calibration/polynomial_fit.h"
 #include "calibration/rim_detector.h"
+#include "calibration/rotation_offset.h"
 #include "experiments/cli/command.h"
 #include "experiments/io/atomic_file.h"
 #include "experiments/io/plot.h"
@@ -151,6 +157,216 @@ void AddCenterCommand(CLI::App& calibrate) {
   });
 }
 
+
+// Two numeric columns per line; '#' comments, blank lines and one header line are skipped.
+std::vector<std::pair<double, double>> ReadPairsCsv(const std::string& path) {
+  const std::string text = io::ReadFile(path);
+  std::vector<std::pair<double, double>> pairs;
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  bool header_seen = false;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::string cells = line;
+    for (char& c : cells) {
+      if (c == ',' || c == ';' || c == '\t') c = ' ';
+    }
+    std::istringstream fields(cells);
+    double a = 0.0, b = 0.0;
+    std::string rest;
+    if (!(fields >> a >> b)) {
+      if (!header_seen && pairs.empty()) {
+        header_seen = true;
+        continue;
+      }
+      throw core::DataError(path, number, "expected two numbers, got \"" + line + "\"");
+    }
+    if (fields >> rest) {
+      throw core::DataError(path, number, "expected two columns, got more: \"" + line + "\"");
+    }
+    if (!std::isfinite(a) || !std::isfinite(b)) {
+      throw core::DataError(path, number, "values must be finite");
+    }
+    pairs.emplace_back(a, b);
+  }
+  if (pairs.empty()) throw core::DataError(path, 0, "no data rows");
+  return pairs;
+}
+
+void AddIntrinsicsCommand(CLI::App& calibrate) {
+  struct Args {
+    std::vector<std::string> images;
+    std::string board = "9x6";
+    double square_mm = 30.0;
+    std::string json;
+    std::string rig;
+    std::string overlay;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* command = calibrate.add_subcommand(
+      "intrinsics",
+      "Pinhole intrinsics from checkerboard views (Zhang / OpenCV calibrateCamera, k3 fixed): fc, "
+      "cc, kc ± 1σ and the reprojection RMS (thesis Table 5.9)");
+  command->add_option("--images", args->images, "checkerboard views")->required();
+  command->add_option("--board", args->board, "inner corners COLSxROWS")->capture_default_str();
+  command->add_option("--square-mm", args->square_mm, "square side (mm); scales extrinsics only")
+      ->capture_default_str();
+  command->add_option("--json", args->json,
+                      "write {\"fc\": [fx, fy], \"cc\": [cx, cy], \"kc\": [...], \"rms_px\": e, ...}");
+  command->add_option("--rig", args->rig, "merge the result into this rig file (key \"intrinsics\")");
+  command->add_option("--overlay", args->overlay, "write the first view with its corners (PNG)");
+  command->callback([args] {
+    calibration::IntrinsicsOptions options;
+    int cols = 0, rows = 0;
+    char x = 0;
+    std::istringstream board(args->board);
+    if (!(board >> cols >> x >> rows) || (x != 'x' && x != 'X') || !board.eof()) {
+      throw core::InvalidOptions("calibrate intrinsics: --board \"" + args->board +
+                                 "\"; expected COLSxROWS inner corners, e.g. 9x6");
+    }
+    options.board.columns = cols;
+    options.board.rows = rows;
+    options.board.square_size_mm = args->square_mm;
+    options.Validate();
+    nlohmann::json rig = ReadRig(args->rig);
+    std::vector<std::vector<cv::Point2f>> corners;
+    cv::Size size;
+    cv::Mat overlay;
+    for (const auto& path : args->images) {
+      const cv::Mat image = camera::LoadColorImage(path);
+      if (size.area() == 0) size = image.size();
+      if (image.size() != size) {
+        throw core::DataError(path, 0, "image is " + std::to_string(image.cols) + "x" +
+                                           std::to_string(image.rows) + ", the first view is " +
+                                           std::to_string(size.width) + "x" +
+                                           std::to_string(size.height));
+      }
+      auto found = calibration::DetectCheckerboard(image, options.board);
+      if (!found) {
+        throw core::DataError(path, 0, "checkerboard with " + args->board +
+                                           " inner corners not found");
+      }
+      if (overlay.empty() && !args->overlay.empty()) {
+        overlay = image.clone();
+        cv::drawChessboardCorners(overlay, cv::Size(cols, rows), *found, true);
+      }
+      corners.push_back(std::move(*found));
+    }
+    const calibration::IntrinsicsResult r =
+        calibration::CalibrateIntrinsics(corners, size, options);
+    std::cout << "views " << r.views << ", image " << size.width << "x" << size.height << "\n"
+              << "fc = [" << Fixed(r.fx_px, 2) << ", " << Fixed(r.fy_px, 2) << "] ± ["
+              << Fixed(r.fx_stddev_px, 2) << ", " << Fixed(r.fy_stddev_px, 2) << "] px (1σ)\n"
+              << "cc = [" << Fixed(r.cx_px, 2) << ", " << Fixed(r.cy_px, 2) << "] ± ["
+              << Fixed(r.cx_stddev_px, 2) << ", " << Fixed(r.cy_stddev_px, 2) << "] px (1σ)\n"
+              << "kc = [";
+    for (int i = 0; i < 5; ++i) std::cout << (i ? ", " : "") << Fixed(r.distortion[i], 5);
+    std::cout << "]\nreprojection RMS " << Fixed(r.rms_px, 4) << " px\n";
+    const nlohmann::json result = {
+        {"fc", {r.fx_px, r.fy_px}},
+        {"fc_stddev", {r.fx_stddev_px, r.fy_stddev_px}},
+        {"cc", {r.cx_px, r.cy_px}},
+        {"cc_stddev", {r.cx_stddev_px, r.cy_stddev_px}},
+        {"kc", r.distortion},
+        {"kc_stddev", r.distortion_stddev},
+        {"alpha_c", 0.0},
+        {"rms_px", r.rms_px},
+        {"per_view_rms_px", r.per_view_rms_px},
+        {"image_size", {size.width, size.height}},
+        {"board", {{"columns", cols}, {"rows", rows}, {"square_mm", args->square_mm}}},
+        {"views", r.views}};
+    if (!args->overlay.empty()) io::WritePng(args->overlay, overlay);
+    WriteOutputs(args->json, args->rig, std::move(rig), "intrinsics", result);
+  });
+}
+
+void AddDistancePixelCommand(CLI::App& calibrate) {
+  struct Args {
+    std::string pairs;
+    int degree = 4;
+    std::string json;
+    std::string rig;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* command = calibrate.add_subcommand(
+      "distance-pixel",
+      "Least-squares polynomial from LRF distance (m) to image radius (px) (thesis Table 5.5, "
+      "Fig. 5.19)");
+  command->add_option("--pairs", args->pairs, "CSV: distance_m,pixel per line")->required();
+  command->add_option("--degree", args->degree, "polynomial degree")->capture_default_str();
+  command->add_option("--json", args->json, "write the coefficients and residuals");
+  command->add_option("--rig", args->rig, "merge into this rig file (key \"distance_pixel\")");
+  command->callback([args] {
+    nlohmann::json rig = ReadRig(args->rig);
+    const auto pairs = ReadPairsCsv(args->pairs);
+    std::vector<double> x, y;
+    for (const auto& [a, b] : pairs) {
+      x.push_back(a);
+      y.push_back(b);
+    }
+    calibration::PolynomialFit fit;
+    try {
+      fit = calibration::FitPolynomial(x, y, {.degree = args->degree});
+    } catch (const core::InvalidInput& e) {
+      throw core::DataError(args->pairs, 0, e.what());
+    }
+    std::cout << "pixel(d) =";
+    for (size_t k = fit.coefficients.size(); k-- > 0;) {
+      std::cout << " " << (k + 1 < fit.coefficients.size() ? "+ " : "") << "("
+                << Fixed(fit.coefficients[k], 4) << " ± " << Fixed(fit.coefficient_stddev[k], 4)
+                << ")" << (k ? "·d^" + std::to_string(k) : "");
+    }
+    std::cout << "\nresidual RMS " << Fixed(fit.residual_rms, 3) << " px, max "
+              << Fixed(fit.max_abs_residual, 3) << " px over " << pairs.size() << " pairs\n";
+    const nlohmann::json result = {{"degree", args->degree},
+                                   {"coefficients_ascending", fit.coefficients},
+                                   {"coefficient_stddev", fit.coefficient_stddev},
+                                   {"residual_rms_px", fit.residual_rms},
+                                   {"max_abs_residual_px", fit.max_abs_residual},
+                                   {"pairs", pairs.size()}};
+    WriteOutputs(args->json, args->rig, std::move(rig), "distance_pixel", result);
+  });
+}
+
+void AddRotationCommand(CLI::App& calibrate) {
+  struct Args {
+    std::string pairs;
+    std::string json;
+    std::string rig;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* command = calibrate.add_subcommand(
+      "rotation",
+      "LRF ↔ camera rotation offset from matched feature azimuths (thesis Table 5.6): circular "
+      "mean of LRF − camera ± its standard error");
+  command->add_option("--pairs", args->pairs, "CSV: lrf_degrees,camera_degrees per line")
+      ->required();
+  command->add_option("--json", args->json, "write the offset and per-pair differences");
+  command->add_option("--rig", args->rig, "merge into this rig file (key \"rotation\")");
+  command->callback([args] {
+    nlohmann::json rig = ReadRig(args->rig);
+    std::vector<calibration::AnglePair> pairs;
+    for (const auto& [a, b] : ReadPairsCsv(args->pairs)) pairs.push_back({a, b});
+    const calibration::RotationOffset r = calibration::FitRotationOffset(pairs);
+    std::cout << "differences (LRF − camera):";
+    for (double d : r.differences_degrees) std::cout << " " << Fixed(d, 2);
+    std::cout << " deg\noffset " << Fixed(r.offset_degrees, 3) << " ± "
+              << Fixed(r.standard_error_degrees, 3) << " deg (circular mean ± standard error; "
+              << "spread " << Fixed(r.stddev_degrees, 3) << " deg)\n";
+    const nlohmann::json result = {{"offset_degrees", r.offset_degrees},
+                                   {"standard_error_degrees", r.standard_error_degrees},
+                                   {"stddev_degrees", r.stddev_degrees},
+                                   {"arithmetic_mean_degrees", r.arithmetic_mean_degrees},
+                                   {"differences_degrees", r.differences_degrees},
+                                   {"pairs", pairs.size()}};
+    WriteOutputs(args->json, args->rig, std::move(rig), "rotation", result);
+  });
+}
+
 }  // namespace
 
 void AddCalibrateCommand(CLI::App& app) {
@@ -158,6 +374,9 @@ void AddCalibrateCommand(CLI::App& app) {
       "calibrate", "Calibrate an LRF + omnidirectional-camera rig, one step at a time");
   calibrate->require_subcommand(1);
   AddCenterCommand(*calibrate);
+  AddIntrinsicsCommand(*calibrate);
+  AddDistancePixelCommand(*calibrate);
+  AddRotationCommand(*calibrate);
 }
 
 }  // namespace omnilrf::experiments::cli

@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   cli::AddReproduceCommand(app);
   cli::AddSimulateCommand(app);
   cli::AddInspectCommand(app);
+  cli::AddLocalizeCommand(app);  // TEMP-LOC
+  cli::AddEvaluateCommand(app);  // TEMP-LOC
+  cli::AddMapCommand(app);  // TEMP-LOC
 
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

@@ -88,17 +88,16 @@ void RunBasinCommand(const std::string& log_path, int stride, std::vector<std::s
   Progress progress(ShowProgress());
   for (size_t k = 0; k < matchers.size(); ++k) {
     const std::string label = matchers[k]->name();
-    const metrics::BasinSolverResult result = metrics::RunBasin(
-        *matchers[k], pairs, protocol, [&](size_t done, size_t total) {
+    const metrics::BasinSolverResult result =
+        metrics::RunBasin(*matchers[k], pairs, protocol, [&](size_t done, size_t total) {
           progress.Set(label, static_cast<double>(done) / static_cast<double>(total));
         });
     progress.Finish();
     const metrics::BasinCell* far = result.Cell(1.0, 30.0);
     const metrics::BasinCell* near = result.Cell(0.3, 10.0);
     std::printf("%-22s %8.3f %10.3f %10.3f %10.3f %10.3f\n", result.name.c_str(),
-                result.grid_average, far ? far->success_rate : NAN,
-                near ? near->success_rate : NAN, result.median_ms_per_pair,
-                result.mean_ms_per_pair);
+                result.grid_average, far ? far->success_rate : NAN, near ? near->success_rate : NAN,
+                result.median_ms_per_pair, result.mean_ms_per_pair);
     if (result.errors > 0) {
       std::printf("  %d matches failed with an error, first: %s\n", result.errors,
                   result.first_error.c_str());
@@ -158,12 +157,13 @@ void AddMatchCommand(CLI::App& app) {
   basin->add_option("--json", args->json, "write the results as JSON here (atomically)");
   basin->add_option("--max-pairs", args->max_pairs, "only the first N pairs (0: all; quick looks)")
       ->check(CLI::NonNegativeNumber);
-  basin->add_option("--max-range", args->max_range_meters,
-                    "readings at or above this (m) are no return (default: detect the code)")
+  basin
+      ->add_option("--max-range", args->max_range_meters,
+                   "readings at or above this (m) are no return (default: detect the code)")
       ->check(CLI::PositiveNumber);
   basin->callback([args] {
-    RunBasinCommand(args->log, args->stride, args->solvers, args->seed, args->json,
-                    args->max_pairs, args->max_range_meters);
+    RunBasinCommand(args->log, args->stride, args->solvers, args->seed, args->json, args->max_pairs,
+                    args->max_range_meters);
   });
 }
 

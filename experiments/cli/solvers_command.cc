@@ -11,8 +11,9 @@ void AddSolversCommand(CLI::App& app) {
   auto name = std::make_shared<std::string>();
   CLI::App* command = app.add_subcommand(
       "solvers", "List the scan matchers (registry names), their options, defaults and units");
-  command->add_option("name", *name, "show only this solver (any registry name, e.g. "
-                                     "nlopt:LN_SBPLX or pso+ceres)");
+  command->add_option("name", *name,
+                      "show only this solver (any registry name, e.g. "
+                      "nlopt:LN_SBPLX or pso+ceres)");
   command->callback([name] {
     std::vector<solvers::SolverInfo> infos;
     if (name->empty()) {
@@ -30,9 +31,10 @@ void AddSolversCommand(CLI::App& app) {
       }
     }
     if (name->empty()) {
-      std::printf("\nAlso: nlopt:<ALGORITHM> for any NLopt algorithm name, and hybrids a+b[+c] "
-                  "whose options are prefixed by the stage name (e.g. pso.swarm_size=20).\n"
-                  "Options are given as key=value,key=value.\n");
+      std::printf(
+          "\nAlso: nlopt:<ALGORITHM> for any NLopt algorithm name, and hybrids a+b[+c] "
+          "whose options are prefixed by the stage name (e.g. pso.swarm_size=20).\n"
+          "Options are given as key=value,key=value.\n");
     }
   });
 }

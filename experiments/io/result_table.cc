@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "experiments/io/atomic_file.h"
 #include "models/core/error.h"
@@ -89,9 +90,58 @@ nlohmann::json ResultToJson(const ResultTable& result) {
   out["config"] = result.config;
   out["seeds"] = result.seeds;
   out["figures"] = result.figures;
+  out["figure_captions"] = result.figure_captions;
   out["status"] = result.status;
   out["wall_time_seconds"] = result.wall_time_seconds;
   return out;
+}
+
+namespace {
+
+Cell CellFromJson(const nlohmann::json& j) {
+  if (j.is_null()) return Cell{};
+  if (j.is_number_integer()) return Cell{j.get<std::int64_t>()};
+  if (j.is_number()) return Cell{j.get<double>()};
+  if (j.is_string()) return Cell{j.get<std::string>()};
+  throw std::invalid_argument("a cell is neither null, a number nor a string");
+}
+
+Table TableFromJson(const nlohmann::json& j) {
+  Table table;
+  table.columns = j.at("columns").get<std::vector<std::string>>();
+  for (const auto& row : j.at("rows")) {
+    std::vector<Cell> cells;
+    for (const auto& cell : row) cells.push_back(CellFromJson(cell));
+    table.AddRow(std::move(cells));
+  }
+  return table;
+}
+
+}  // namespace
+
+ResultTable ResultFromJson(const nlohmann::json& json, const std::string& source) {
+  try {
+    ResultTable r;
+    r.id = json.at("id").get<std::string>();
+    r.title = json.at("title").get<std::string>();
+    r.table = TableFromJson(json);
+    if (json.contains("thesis") && !json["thesis"].is_null()) {
+      r.thesis = TableFromJson(json["thesis"]);
+      r.thesis_source = json["thesis"].value("source", "");
+    }
+    r.notes = json.value("notes", std::vector<std::string>{});
+    r.config = json.value("config", nlohmann::json::object());
+    r.seeds = json.value("seeds", std::vector<std::uint64_t>{});
+    r.figures = json.value("figures", std::vector<std::string>{});
+    r.figure_captions = json.value("figure_captions", std::vector<std::string>{});
+    r.status = json.value("status", "ok");
+    r.wall_time_seconds = json.value("wall_time_seconds", 0.0);
+    return r;
+  } catch (const core::Error& e) {
+    throw core::DataError(source, 0, std::string("not a result table: ") + e.what());
+  } catch (const std::exception& e) {
+    throw core::DataError(source, 0, std::string("not a result table: ") + e.what());
+  }
 }
 
 std::string TableToCsv(const Table& table) {

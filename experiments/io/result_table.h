@@ -45,6 +45,9 @@ struct ResultTable {
 nlohmann::json CellToJson(const Cell& cell);
 nlohmann::json TableToJson(const Table& table);
 nlohmann::json ResultToJson(const ResultTable& result);
+// The inverse of ResultToJson (trials are not stored in the JSON and stay empty). Throws
+// core::DataError(source, 0, ...) when `json` lacks a field or has the wrong type.
+ResultTable ResultFromJson(const nlohmann::json& json, const std::string& source);
 
 // RFC 4180 CSV: header line, then one line per row; text quoted only where needed.
 std::string TableToCsv(const Table& table);

@@ -49,7 +49,11 @@ struct ReproduceOptions {
 };
 
 // Runs the experiments and writes DIR/<id>.json, DIR/<id>.csv, figures, DIR/REPORT.md and
-// DIR/manifest.json (each file atomically). Returns the results in run order.
+// DIR/manifest.json. Everything is written into a staging folder beside DIR (seeded with DIR's
+// current files) that replaces DIR in one atomic exchange at the end, so an interrupted run
+// leaves DIR as it was and a completed one leaves it complete; staging folders of killed runs
+// are removed by the next run. REPORT.md covers every experiment whose results are in DIR, so
+// `--only` updates some tables and keeps the rest. Returns this run's results in run order.
 std::vector<io::ResultTable> Reproduce(const std::vector<const Experiment*>& experiments,
                                        const ReproduceOptions& options);
 

@@ -12,5 +12,11 @@ Experiment Fig54();
 Experiment Fig56();
 Experiment Fig58();
 Experiment Fig59();
+Experiment Table57();
+Experiment Table58();
+Experiment Table55();
+Experiment Table56();
+Experiment RealOmniCentre();
+Experiment RealIntrinsics();
 
 }  // namespace omnilrf::experiments::tables

@@ -1,4 +1,11 @@
+#include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>
+#include <unistd.h>
+
 #include <Eigen/Core>
+#include <cerrno>
+#include <cstdlib>
 #include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -100,28 +107,119 @@ nlohmann::json Manifest(const std::vector<io::ResultTable>& results,
 
 }  // namespace
 
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string StagingPrefix(const fs::path& target) { return "." + target.filename().string() + ".staging-"; }
+
+// Removes staging folders of earlier runs that were killed (their process is gone).
+void RemoveStaleStaging(const fs::path& target) {
+  std::error_code ec;
+  const std::string prefix = StagingPrefix(target);
+  for (const auto& entry : fs::directory_iterator(target.parent_path(), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    if (pid > 0 && (kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM)) continue;
+    fs::remove_all(entry.path(), ec);
+  }
+}
+
+// Makes `staging` hold what `target` holds now (hard links; copies where links fail), so a run
+// with --only keeps the other experiments' results.
+void SeedStaging(const fs::path& target, const fs::path& staging) {
+  std::error_code ec;
+  if (!fs::is_directory(target, ec)) return;
+  for (const auto& entry : fs::directory_iterator(target)) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path destination = staging / entry.path().filename();
+    fs::create_hard_link(entry.path(), destination, ec);
+    if (ec) fs::copy_file(entry.path(), destination, fs::copy_options::overwrite_existing);
+  }
+}
+
+// Replaces `target` by `staging` in one step (renameat2 RENAME_EXCHANGE), then removes the old
+// contents; readers see either the old folder or the new one, never a mixture.
+void Publish(const fs::path& staging, const fs::path& target) {
+  std::error_code ec;
+  if (!fs::exists(target, ec)) {
+    fs::rename(staging, target);
+    return;
+  }
+  if (renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+    fs::remove_all(staging, ec);
+    return;
+  }
+  // File systems without RENAME_EXCHANGE: two renames (a brief moment without `target`).
+  const fs::path old = staging.string() + ".old";
+  fs::rename(target, old);
+  fs::rename(staging, target);
+  fs::remove_all(old, ec);
+}
+
+}  // namespace
+
 std::vector<io::ResultTable> Reproduce(const std::vector<const Experiment*>& experiments,
                                        const ReproduceOptions& options) {
-  std::vector<io::ResultTable> results;
-  for (size_t i = 0; i < experiments.size(); ++i) {
-    const Experiment& e = *experiments[i];
-    options.on_start(i, experiments.size(), e);
-    RunContext context{.out_dir = options.out_dir,
-                       .data_dir = options.data_dir,
-                       .quick = options.quick,
-                       .seed = options.seed,
-                       .progress = options.on_progress};
-    core::Stopwatch watch;
-    io::ResultTable result = e.run(context);
-    result.id = e.id;
-    if (result.title.empty()) result.title = e.title;
-    result.wall_time_seconds = watch.ElapsedSeconds();
-    io::WriteResultFiles(result, options.out_dir);
-    results.push_back(std::move(result));
+  const fs::path target = fs::absolute(fs::path(options.out_dir) / "").parent_path();
+  std::error_code ec;
+  if (fs::exists(target, ec) && !fs::is_directory(target, ec)) {
+    throw core::InvalidInput(target.string() + ": exists and is not a directory");
   }
-  const std::filesystem::path dir(options.out_dir);
-  io::WriteFileAtomically((dir / "REPORT.md").string(), RenderReport(results, options));
-  io::WriteFileAtomically((dir / "manifest.json").string(), Manifest(results, options).dump(2) + "\n");
+  fs::create_directories(target.parent_path(), ec);
+  if (ec) throw core::Error("cannot create " + target.parent_path().string() + ": " + ec.message());
+  RemoveStaleStaging(target);
+  const fs::path staging = target.parent_path() / (StagingPrefix(target) + std::to_string(getpid()));
+  fs::remove_all(staging, ec);
+  fs::create_directory(staging);
+  std::vector<io::ResultTable> results;
+  try {
+    SeedStaging(target, staging);
+    for (size_t i = 0; i < experiments.size(); ++i) {
+      const Experiment& e = *experiments[i];
+      options.on_start(i, experiments.size(), e);
+      RunContext context{.out_dir = staging.string(),
+                         .data_dir = options.data_dir,
+                         .quick = options.quick,
+                         .seed = options.seed,
+                         .progress = options.on_progress};
+      core::Stopwatch watch;
+      io::ResultTable result = e.run(context);
+      result.id = e.id;
+      if (result.title.empty()) result.title = e.title;
+      result.wall_time_seconds = watch.ElapsedSeconds();
+      io::WriteResultFiles(result, staging.string());
+      results.push_back(std::move(result));
+    }
+    // The report covers every experiment whose results are in the folder, in registry order:
+    // those of this run and those an earlier run left there.
+    std::vector<io::ResultTable> report;
+    for (const auto& e : Registry()) {
+      auto it = std::find_if(results.begin(), results.end(),
+                             [&](const io::ResultTable& r) { return r.id == e.id; });
+      if (it != results.end()) {
+        report.push_back(*it);
+        continue;
+      }
+      const fs::path json = staging / (e.id + ".json");
+      if (!fs::exists(json, ec)) continue;
+      try {
+        report.push_back(io::ResultFromJson(nlohmann::json::parse(io::ReadFile(json.string())),
+                                            (target / (e.id + ".json")).string()));
+      } catch (const std::exception&) {
+        // An unreadable leftover from another version is not reported (and gets replaced the
+        // next time that experiment runs).
+      }
+    }
+    io::WriteFileAtomically((staging / "REPORT.md").string(), RenderReport(report, options));
+    io::WriteFileAtomically((staging / "manifest.json").string(),
+                            Manifest(results, options).dump(2) + "\n");
+    Publish(staging, target);
+  } catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+  }
   return results;
 }
 

@@ -218,3 +218,23 @@ TEST(Cli, EverySubcommandHasHelp) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, ReproduceOnlyUpdatesItsTablesAndKeepsTheRestInTheReport) {
+  const fs::path dir = TempDir("only");
+  const std::string out = (dir / "out").string();
+  ASSERT_EQ(Omnilrf("reproduce --only table-5.1 --out '" + out + "'", dir).exit_code, 0);
+  const std::string first = Slurp(dir / "out" / "table-5.1.json");
+  ASSERT_EQ(Omnilrf("reproduce --only table-5.2 --out '" + out + "'", dir).exit_code, 0);
+  EXPECT_EQ(Slurp(dir / "out" / "table-5.1.json"), first);
+  const std::string report = Slurp(dir / "out" / "REPORT.md");
+  EXPECT_THAT(report, HasSubstr("## table-5.1"));
+  EXPECT_THAT(report, HasSubstr("## table-5.2"));
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().filename().string().find(".out.staging-"), std::string::npos)
+        << "staging folder left behind: " << entry.path();
+  }
+}
+
+}  // namespace

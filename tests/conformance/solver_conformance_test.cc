@@ -32,9 +32,9 @@ TEST_P(SolverConformance, RecoversAKnownOffsetInARoom) {
 }
 
 TEST_P(SolverConformance, RecoversAnOffsetFromANoisyScan) {
-  const auto noisy = testing::MakePair(testing::LRoom(), core::Pose2(-0.5, 1.0, -0.4),
-                                       core::Pose2(0.1, 0.2, -0.05),
-                                       testing::ScanSpec{.noise_stddev = 0.01});
+  const auto noisy =
+      testing::MakePair(testing::LRoom(), core::Pose2(-0.5, 1.0, -0.4),
+                        core::Pose2(0.1, 0.2, -0.05), testing::ScanSpec{.noise_stddev = 0.01});
   const MatchResult r = Make()->Match(noisy.reference, noisy.source, core::Pose2(0.0, 0.1, -0.02));
   EXPECT_LT(r.pose.TranslationDistance(noisy.truth), 0.05) << r.BriefReport();
   EXPECT_LT(r.pose.RotationDistance(noisy.truth), 0.02) << r.BriefReport();
@@ -96,8 +96,8 @@ TEST_P(SolverConformance, RejectsEmptyNanAndSinglePointInput) {
 }
 
 TEST_P(SolverConformance, FlagsAFeaturelessCorridorAsDegenerate) {
-  const auto corridor = testing::MakePair(testing::Corridor(), core::Pose2(0, 0, 0),
-                                          core::Pose2(0.3, 0.0, 0.0));
+  const auto corridor =
+      testing::MakePair(testing::Corridor(), core::Pose2(0, 0, 0), core::Pose2(0.3, 0.0, 0.0));
   const MatchResult r = Make()->Match(corridor.reference, corridor.source, core::Pose2());
   ASSERT_TRUE(r.degeneracy.has_value());
   EXPECT_TRUE(r.degeneracy->degenerate) << "condition " << r.degeneracy->condition;

@@ -1,5 +1,5 @@
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include <cmath>
 
@@ -23,8 +23,10 @@ TEST(SolvePointToLineStep, RecoversAnExactMotionAndBeatsAThetaSweep) {
     const Eigen::Vector2d p(rng.Uniform(-5, 5), rng.Uniform(-5, 5));
     const double angle = rng.Uniform(0, 2 * M_PI);
     const Eigen::Vector2d n(std::cos(angle), std::sin(angle));
-    const Eigen::Vector2d q = truth.TransformPoint(p) + rng.Uniform(-1, 1) * Eigen::Vector2d(-n.y(), n.x());
-    const Eigen::Vector4d a(n.x(), n.y(), n.x() * p.x() + n.y() * p.y(), n.y() * p.x() - n.x() * p.y());
+    const Eigen::Vector2d q =
+        truth.TransformPoint(p) + rng.Uniform(-1, 1) * Eigen::Vector2d(-n.y(), n.x());
+    const Eigen::Vector4d a(n.x(), n.y(), n.x() * p.x() + n.y() * p.y(),
+                            n.y() * p.x() - n.x() * p.y());
     const double b = n.dot(q) + (k % 2 ? 0.01 : -0.01) * rng.Uniform();
     m += a * a.transpose();
     g += b * a;
@@ -45,16 +47,16 @@ TEST(SolvePointToLineStep, RecoversAnExactMotionAndBeatsAThetaSweep) {
   for (int k = 0; k < 20000; ++k) {
     const double theta = -M_PI + 2 * M_PI * k / 20000;
     const Eigen::Vector2d z(std::cos(theta), std::sin(theta));
-    const Eigen::Vector2d t = m.topLeftCorner<2, 2>().inverse() *
-                              (g.head<2>() - m.topRightCorner<2, 2>() * z);
+    const Eigen::Vector2d t =
+        m.topLeftCorner<2, 2>().inverse() * (g.head<2>() - m.topRightCorner<2, 2>() * z);
     sweep_best = std::min(sweep_best, cost(core::Pose2(t.x(), t.y(), theta)));
   }
   EXPECT_LE(cost(pose), sweep_best + 1e-12);
 }
 
 TEST(IcpPointScanMatcher, RecoversASmallOffsetInTheRoom) {
-  const auto pair = testing::MakePair(testing::LRoom(), core::Pose2(0.3, 0.2, 0.1),
-                                      core::Pose2(0.2, -0.1, 0.08));
+  const auto pair =
+      testing::MakePair(testing::LRoom(), core::Pose2(0.3, 0.2, 0.1), core::Pose2(0.2, -0.1, 0.08));
   IcpPointScanMatcher icp;
   const MatchResult r = icp.Match(pair.reference, pair.source, core::Pose2());
   // Point-to-point on 1° samples is biased by the sampling; a few centimetres is its accuracy.
@@ -63,8 +65,8 @@ TEST(IcpPointScanMatcher, RecoversASmallOffsetInTheRoom) {
 }
 
 TEST(IcpLineScanMatcher, RecoversASmallOffsetInTheRoomPrecisely) {
-  const auto pair = testing::MakePair(testing::LRoom(), core::Pose2(0.3, 0.2, 0.1),
-                                      core::Pose2(0.2, -0.1, 0.08));
+  const auto pair =
+      testing::MakePair(testing::LRoom(), core::Pose2(0.3, 0.2, 0.1), core::Pose2(0.2, -0.1, 0.08));
   IcpLineScanMatcher icp;
   const MatchResult r = icp.Match(pair.reference, pair.source, core::Pose2());
   EXPECT_LT(r.pose.TranslationDistance(pair.truth), 0.005) << r.BriefReport();

@@ -27,7 +27,9 @@ TEST(DistanceField, BilinearIsExactOnAnAffineField) {
   const double res = 0.05;
   const Eigen::Vector2d origin(-0.3, 0.2);
   std::vector<float> values(static_cast<size_t>(w * h));
-  auto affine = [&](double x, double y) { return 0.2 + 0.3 * (x - origin.x()) + 0.1 * (y - origin.y()); };
+  auto affine = [&](double x, double y) {
+    return 0.2 + 0.3 * (x - origin.x()) + 0.1 * (y - origin.y());
+  };
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
       values[static_cast<size_t>(j * w + i)] =
@@ -51,16 +53,16 @@ TEST(DistanceField, BilinearIsExactOnAnAffineField) {
 
 TEST(DistanceField, NodesHoldTheTruncatedDistanceToTheJoinedReference) {
   const std::vector<Eigen::Vector2d> points = {{1.0, 0.0}, {1.0, 0.1}, {1.0, 0.2}, {3.0, 0.2}};
-  const ObjectiveOptions options{.resolution_meters = 0.05, .truncation_meters = 0.3,
-                                 .max_segment_gap_meters = 0.4};
+  const ObjectiveOptions options{
+      .resolution_meters = 0.05, .truncation_meters = 0.3, .max_segment_gap_meters = 0.4};
   const DistanceField field(points, options);
   for (int j = 0; j < field.height(); ++j) {
     for (int i = 0; i < field.width(); ++i) {
       const Eigen::Vector2d q = field.origin() + Eigen::Vector2d(i, j) * field.resolution_meters();
       // Segments 0–1 and 1–2 are joined; point 3 is 2 m away, alone.
-      const double truth = std::min({DistanceToSegment(q, points[0], points[1]),
-                                     DistanceToSegment(q, points[1], points[2]),
-                                     (q - points[3]).norm(), 0.3});
+      const double truth =
+          std::min({DistanceToSegment(q, points[0], points[1]),
+                    DistanceToSegment(q, points[1], points[2]), (q - points[3]).norm(), 0.3});
       ASSERT_NEAR(field.At(i, j), truth, 1e-5) << i << "," << j;
     }
   }
@@ -82,7 +84,8 @@ TEST(ObjectiveOptions, ValidateNamesFieldValueAndRule) {
 
 class ObjectiveOnRoom : public ::testing::Test {
  protected:
-  testing::ScanPair pair_ = MakePair(LRoom(), core::Pose2(0.5, 0.3, 0.2), core::Pose2(0.3, -0.2, 0.1));
+  testing::ScanPair pair_ =
+      MakePair(LRoom(), core::Pose2(0.5, 0.3, 0.2), core::Pose2(0.3, -0.2, 0.1));
 };
 
 TEST_F(ObjectiveOnRoom, IsSmallAtTheTruthAndLargerAway) {
@@ -127,15 +130,15 @@ TEST_F(ObjectiveOnRoom, BatchAgreesWithSingleEvaluations) {
     objective.EvaluateBatch(x, y, t, costs);
     for (int k = 0; k < 64; ++k) {
       const double single = objective.Evaluate(core::Pose2(x[k], y[k], t[k]));
-      EXPECT_EQ(costs[static_cast<size_t>(k)], single)
-          << ToString(interpolation) << " pose " << k;
+      EXPECT_EQ(costs[static_cast<size_t>(k)], single) << ToString(interpolation) << " pose " << k;
     }
   }
 }
 
 TEST_F(ObjectiveOnRoom, LatticeAgreesWithNearestEvaluations) {
   const Objective objective(pair_.reference, pair_.source,
-                            ObjectiveOptions{.resolution_meters = 0.1, .truncation_meters = 0.5,
+                            ObjectiveOptions{.resolution_meters = 0.1,
+                                             .truncation_meters = 0.5,
                                              .interpolation = Interpolation::kNearest});
   const int h = 3;
   std::vector<double> costs((2 * h + 1) * (2 * h + 1));
@@ -161,8 +164,7 @@ TEST_F(ObjectiveOnRoom, GradientMatchesCentralDifferences) {
       objective.Residuals(core::Pose2(x, y, t), &r);
       return r.squaredNorm() / static_cast<double>(r.size());
     };
-    for (const core::Pose2& pose :
-         {core::Pose2(0.33, -0.17, 0.12), core::Pose2(0.2, -0.3, 0.05)}) {
+    for (const core::Pose2& pose : {core::Pose2(0.33, -0.17, 0.12), core::Pose2(0.2, -0.3, 0.05)}) {
       Eigen::Vector3d g;
       objective.EvaluateWithGradient(pose, &g);
       const double h = 1e-6, x = pose.x(), y = pose.y(), t = pose.theta();

@@ -62,7 +62,9 @@ TEST(PsoScanMatcher, BestIsNoWorseThanAGridSearchOnATinyWindow) {
   const auto pair = testing::MakePair(testing::LRoom(), core::Pose2(0.2, 0.1, 0.3),
                                       core::Pose2(0.12, -0.05, 0.04));
   const core::Pose2 guess(0.1, -0.03, 0.03);
-  const PsoOptions options{.swarm_size = 20, .max_iterations = 80, .window_xy_meters = 0.05,
+  const PsoOptions options{.swarm_size = 20,
+                           .max_iterations = 80,
+                           .window_xy_meters = 0.05,
                            .window_theta_degrees = 2.0};
   PsoScanMatcher pso(options);
   const MatchResult result = pso.Match(pair.reference, pair.source, guess);
@@ -72,7 +74,8 @@ TEST(PsoScanMatcher, BestIsNoWorseThanAGridSearchOnATinyWindow) {
   for (int i = 0; i <= steps; ++i) {
     for (int j = 0; j <= steps; ++j) {
       for (int k = 0; k <= steps; ++k) {
-        const core::Pose2 pose(guess.x() - 0.05 + 0.1 * i / steps, guess.y() - 0.05 + 0.1 * j / steps,
+        const core::Pose2 pose(guess.x() - 0.05 + 0.1 * i / steps,
+                               guess.y() - 0.05 + 0.1 * j / steps,
                                guess.theta() + (-2.0 + 4.0 * k / steps) * M_PI / 180);
         grid_best = std::min(grid_best, objective.Evaluate(pose));
       }
@@ -83,8 +86,8 @@ TEST(PsoScanMatcher, BestIsNoWorseThanAGridSearchOnATinyWindow) {
 }
 
 TEST(PsoScanMatcher, RecoversALargeOffsetInTheRoom) {
-  const auto pair = testing::MakePair(testing::LRoom(), core::Pose2(0.0, 0.0, 0.0),
-                                      core::Pose2(0.1, 0.05, 0.05));
+  const auto pair =
+      testing::MakePair(testing::LRoom(), core::Pose2(0.0, 0.0, 0.0), core::Pose2(0.1, 0.05, 0.05));
   const core::Pose2 guess(0.9, -0.4, 0.05 + 0.5);  // 1 m, ~29° off
   auto matcher = CreateScanMatcher("pso+field-lm");
   const MatchResult result = matcher->Match(pair.reference, pair.source, guess);

@@ -40,9 +40,7 @@ inline std::vector<Segment> LRoom() {
 }
 
 // A featureless corridor 2 m wide and 200 m long: nothing constrains motion along x.
-inline std::vector<Segment> Corridor() {
-  return {{{-100, -1}, {100, -1}}, {{-100, 1}, {100, 1}}};
-}
+inline std::vector<Segment> Corridor() { return {{{-100, -1}, {100, -1}}, {{-100, 1}, {100, 1}}}; }
 
 struct ScanSpec {
   int beams = 181;
@@ -53,8 +51,9 @@ struct ScanSpec {
 };
 
 // The scan seen from `sensor_pose` (world frame), ranges to the nearest wall along each beam.
-inline sensors::LaserScan CastScan(const std::vector<Segment>& walls, const core::Pose2& sensor_pose,
-                                   const ScanSpec& spec = {}, std::uint64_t seed = 1) {
+inline sensors::LaserScan CastScan(const std::vector<Segment>& walls,
+                                   const core::Pose2& sensor_pose, const ScanSpec& spec = {},
+                                   std::uint64_t seed = 1) {
   core::Rng rng(seed);
   sensors::LaserScan scan;
   scan.angle_min = spec.angle_min;

@@ -1,0 +1,185 @@
+// Scan-matching benchmarks: objective throughput (beam evaluations per second, one pose at a
+// time vs a batch), field preparation, the PSO core against a plain-loop PSO on the identical
+// objective and budget (the ratio is reported in the same run), and every registered solver on
+// the same synthetic pair. Run the binary for numbers; `ctest -L benchmark` only smoke-tests it.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+
+#include "models/core/rng.h"
+#include "solvers/objective.h"
+#include "solvers/pso.h"
+#include "solvers/registry.h"
+#include "tests/solvers/synthetic_scans.h"
+
+namespace omnilrf::solvers {
+namespace {
+
+testing::ScanPair PairWithBeams(int beams) {
+  const testing::ScanSpec spec{.beams = beams,
+                               .angle_min = -2.0944,  // ±120°, like a URG / LMS-1xx
+                               .angle_increment = 4.18879 / (beams - 1),
+                               .noise_stddev = 0.01};
+  return testing::MakePair(testing::LRoom(), core::Pose2(0.3, 0.2, 0.1),
+                           core::Pose2(0.2, -0.1, 0.05), spec);
+}
+
+void BM_ObjectiveOnePose(benchmark::State& state) {
+  const auto pair = PairWithBeams(static_cast<int>(state.range(0)));
+  const Objective objective(pair.reference, pair.source);
+  core::Pose2 pose(0.2, -0.1, 0.05);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(objective.Evaluate(pose));
+    pose = core::Pose2(pose.x() + 1e-6, pose.y(), pose.theta());
+  }
+  state.counters["beam_evals_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * objective.source_size()),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ObjectiveOnePose)->Arg(180)->Arg(361)->Arg(721)->Arg(1081);
+
+void BM_ObjectiveBatch(benchmark::State& state) {
+  const auto pair = PairWithBeams(static_cast<int>(state.range(0)));
+  const Objective objective(pair.reference, pair.source);
+  const size_t poses = 64;
+  core::Rng rng(1);
+  std::vector<double> x(poses), y(poses), t(poses), c(poses);
+  for (size_t k = 0; k < poses; ++k) {
+    x[k] = 0.2 + rng.Uniform(-0.5, 0.5);
+    y[k] = -0.1 + rng.Uniform(-0.5, 0.5);
+    t[k] = 0.05 + rng.Uniform(-0.5, 0.5);
+  }
+  for (auto _ : state) {
+    objective.EvaluateBatch(x, y, t, c);
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.counters["beam_evals_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * poses * objective.source_size()),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ObjectiveBatch)->Arg(180)->Arg(361)->Arg(721)->Arg(1081);
+
+void BM_PrepareField(benchmark::State& state) {
+  const auto pair = PairWithBeams(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    DistanceField field(pair.reference, ObjectiveOptions::Default());
+    benchmark::DoNotOptimize(field.values().data());
+  }
+}
+BENCHMARK(BM_PrepareField)->Arg(180)->Arg(361)->Arg(1081)->Unit(benchmark::kMicrosecond);
+
+// The baseline: the same Eq. 3.3/3.4 update written as a plain loop over particles (array of
+// structures), evaluating each particle on its own.
+std::array<double, 3> PlainLoopPso(const Objective& objective, const PsoOptions& o,
+                                   const std::array<double, 3>& lower,
+                                   const std::array<double, 3>& upper) {
+  struct Particle {
+    std::array<double, 3> x, v, best;
+    double best_cost;
+  };
+  core::Rng rng(o.seed);
+  std::vector<Particle> swarm(static_cast<size_t>(o.swarm_size));
+  std::array<double, 3> gbest{};
+  double gbest_cost = std::numeric_limits<double>::infinity();
+  for (Particle& p : swarm) {
+    for (int d = 0; d < 3; ++d) {
+      p.x[d] = rng.Uniform(lower[d], upper[d]);
+      p.v[d] = 0.0;
+    }
+    p.best = p.x;
+    p.best_cost = objective.Evaluate(core::Pose2(p.x[0], p.x[1], p.x[2]));
+    if (p.best_cost < gbest_cost) {
+      gbest_cost = p.best_cost;
+      gbest = p.x;
+    }
+  }
+  for (int t = 0; t < o.max_iterations; ++t) {
+    for (Particle& p : swarm) {
+      for (int d = 0; d < 3; ++d) {
+        const double vmax = o.max_velocity_fraction * (upper[d] - lower[d]);
+        p.v[d] =
+            std::clamp(o.inertia * p.v[d] + o.cognitive * rng.Uniform() * (p.best[d] - p.x[d]) +
+                           o.social * rng.Uniform() * (gbest[d] - p.x[d]),
+                       -vmax, vmax);
+        p.x[d] = std::clamp(p.x[d] + p.v[d], lower[d], upper[d]);
+      }
+      const double cost = objective.Evaluate(core::Pose2(p.x[0], p.x[1], p.x[2]));
+      if (cost < p.best_cost) {
+        p.best_cost = cost;
+        p.best = p.x;
+      }
+      if (cost < gbest_cost) {
+        gbest_cost = cost;
+        gbest = p.x;
+      }
+    }
+  }
+  return gbest;
+}
+
+// omnilrf's swarm (SoA, one batch per iteration) and the plain loop, same objective, same
+// evaluation budget (particles × iterations), timed in the same run.
+void BM_PsoVersusPlainLoop(benchmark::State& state) {
+  const auto pair = PairWithBeams(181);
+  const Objective objective(pair.reference, pair.source);
+  PsoOptions options = PsoOptions::Thesis();
+  options.swarm_size = static_cast<int>(state.range(0));
+  options.max_iterations = static_cast<int>(state.range(1));
+  options.still_tolerance = 0.0;  // both run the full budget
+  const std::array<double, 3> lower = {-1.0, -1.2, -0.8}, upper = {1.4, 1.0, 0.9};
+  double ours = 0.0, plain = 0.0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    const SwarmResult r = MinimizeWithSwarm(
+        options, lower, upper, {0, 0, 0},
+        [&](std::span<const double> x, std::span<const double> y, std::span<const double> t,
+            std::span<double> c) { objective.EvaluateBatch(x, y, t, c); });
+    auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(r.best_cost);
+    const auto best = PlainLoopPso(objective, options, lower, upper);
+    auto t2 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(best[0]);
+    ours += std::chrono::duration<double>(t1 - t0).count();
+    plain += std::chrono::duration<double>(t2 - t1).count();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["omnilrf_ms"] = ours / n * 1e3;
+  state.counters["plain_loop_ms"] = plain / n * 1e3;
+  state.counters["ratio"] = ours / plain;
+}
+BENCHMARK(BM_PsoVersusPlainLoop)
+    ->Args({30, 1})
+    ->Args({30, 60})
+    ->Args({60, 60})
+    ->Args({100, 100})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_Solver(benchmark::State& state, const std::string& name) {
+  const auto pair = PairWithBeams(181);
+  auto matcher = CreateScanMatcher(name);
+  const core::Pose2 guess(0.5, 0.1, 0.3);  // 0.42 m, 14° from the truth
+  double error = 0.0;
+  for (auto _ : state) {
+    const MatchResult r = matcher->Match(pair.reference, pair.source, guess);
+    error = r.pose.TranslationDistance(pair.truth);
+  }
+  state.counters["error_m"] = error;
+}
+
+}  // namespace
+}  // namespace omnilrf::solvers
+
+int main(int argc, char** argv) {
+  for (const std::string& name : omnilrf::solvers::RegisteredSolverNames()) {
+    benchmark::RegisterBenchmark(("BM_Solver/" + name).c_str(), omnilrf::solvers::BM_Solver, name)
+        ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,58 @@
+// `omnilrf localize`: incremental scan matching over a CARMEN log → trajectory file.
+#include <iostream>
+#include <memory>
+
+#include "experiments/cli/command.h"
+#include "experiments/cli/progress.h"
+#include "experiments/io/carmen_log.h"
+#include "experiments/io/trajectory.h"
+#include "experiments/tables/localization_common.h"
+#include "solvers/incremental_localizer.h"
+
+namespace omnilrf::experiments::cli {
+
+void AddLocalizeCommand(CLI::App& app) {
+  struct Args {
+    std::string log;
+    std::string solver = "icp-line";
+    std::string solver_options;
+    std::string mode = "map";
+    std::string out;
+    double max_range_meters = 0.0;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* command = app.add_subcommand(
+      "localize",
+      "Correct a CARMEN log's raw odometry by incremental scan matching (no loop closure) and "
+      "write the trajectory (time_seconds x_meters y_meters theta_radians per scan)");
+  command->add_option("--log", args->log, "CARMEN log (.log or .log.gz)")->required();
+  command->add_option("--solver", args->solver, "registered solver (see `omnilrf solvers`)")
+      ->capture_default_str();
+  command->add_option("--solver-options", args->solver_options, "key=value,... for the solver");
+  command->add_option("--mode", args->mode, "scan: scan-to-keyframe; map: scan-to-local-map")
+      ->check(CLI::IsMember({"scan", "map"}))
+      ->capture_default_str();
+  command->add_option("--out", args->out, "trajectory file to write")->required();
+  command->add_option("--max-range", args->max_range_meters,
+                      "treat readings at or above this (m) as no return (default: detect)")
+      ->check(CLI::PositiveNumber);
+  command->callback([args] {
+    io::CarmenReadOptions read_options;
+    if (args->max_range_meters > 0) read_options.max_range_meters = args->max_range_meters;
+    const io::CarmenLog log = io::ReadCarmenLog(args->log, read_options);
+    solvers::IncrementalLocalizerOptions options;
+    options.mode = solvers::LocalizerModeFromString(args->mode);
+    Progress progress(ShowProgress());
+    const tables::LocalizationRun run = tables::LocalizeLog(
+        log, args->solver, args->solver_options, options,
+        [&](double fraction) { progress.Set("localize", fraction); });
+    progress.Finish();
+    io::WriteTrajectory(args->out, run.trajectory);
+    std::cout << args->out << ": " << run.trajectory.size() << " poses (" << run.stats.matched
+              << " matched, " << run.stats.fallbacks << " odometry fallbacks, "
+              << run.stats.degenerate << " degenerate, " << run.stats.keyframes
+              << " keyframes) in " << run.wall_time_seconds << " s\n";
+  });
+}
+
+}  // namespace omnilrf::experiments::cli

@@ -1,0 +1,48 @@
+// Shared by the localisation experiments (table-5.7, table-5.8, real-relations) and the
+// `omnilrf localize` / `omnilrf map` commands: run the incremental localiser over a CARMEN log or
+// a simulated scenario, and turn a trajectory plus its scans into an occupancy-grid image.
+#pragma once
+
+#include <functional>
+#include <opencv2/core.hpp>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "experiments/io/carmen_log.h"
+#include "experiments/io/trajectory.h"
+#include "models/maps/occupancy_grid.h"
+#include "models/world/scenario.h"
+#include "solvers/incremental_localizer.h"
+
+namespace omnilrf::experiments::tables {
+
+struct LocalizationRun {
+  std::vector<io::TrajectoryPose> trajectory;  // one pose per scan, the scan's time
+  solvers::LocalizerStats stats;
+  double wall_time_seconds = 0.0;
+};
+
+// Localises every scan of `log` from its raw odometry (odometry_pose), starting at the first
+// scan's odometry pose. `solver` and `solver_options` go to solvers::CreateScanMatcher.
+LocalizationRun LocalizeLog(const io::CarmenLog& log, const std::string& solver,
+                            const std::string& solver_options,
+                            const solvers::IncrementalLocalizerOptions& options,
+                            const std::function<void(double)>& progress = [](double) {});
+
+// Localises a simulated run from its true start pose; `drop_walkers` leaves the walkers' beams
+// (the truth masks) out of matching.
+LocalizationRun LocalizeScenario(const world::ScenarioRun& run, const std::string& solver,
+                                 const std::string& solver_options,
+                                 const solvers::IncrementalLocalizerOptions& options,
+                                 bool drop_walkers = false);
+
+// The occupancy grid of `scans` inserted at `poses` (same count), sized to the data.
+maps::OccupancyGrid GridOfScans(std::span<const sensors::LaserScan> scans,
+                                std::span<const core::Pose2> poses,
+                                const maps::OccupancyGridOptions& options = {});
+
+// A GrayImage as an 8-bit single-channel cv::Mat (copied).
+cv::Mat ToMat(const maps::GrayImage& image);
+
+}  // namespace omnilrf::experiments::tables

@@ -1,0 +1,173 @@
+// Tables 5.7 / 5.8 (thesis §5.4): the position error (Eq. 5.5, 5.6) of the encoder and of
+// incremental scan matching with every solver family on the circle and square paths in the
+// Ming-Da 4F corridor, against the simulator's truth (the thesis used a stationary URG-04LX).
+#include <filesystem>
+
+#include "experiments/io/plot.h"
+#include "experiments/tables/localization_common.h"
+#include "experiments/tables/registry_entries.h"
+#include "models/core/rng.h"
+#include "models/world/scene_io.h"
+
+namespace omnilrf::experiments::tables {
+namespace {
+
+// One of each family the issue asks for; nlopt with a local derivative-free method (BOBYQA),
+// since the global NLopt algorithms spend their budget on the whole window at every scan.
+const std::vector<std::string>& Methods() {
+  static const std::vector<std::string> methods = {
+      "icp-point", "icp-line", "pso", "ceres", "nlopt:LN_BOBYQA", "pso+icp-line"};
+  return methods;
+}
+
+io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
+                          const RunContext& context, io::Table thesis) {
+  const world::Scene scene = world::LoadScene("corridor-4f");
+  const int seeds = context.quick ? 1 : 3;
+  world::ScenarioOptions scenario;
+  scenario.path = path;
+  const solvers::IncrementalLocalizerOptions localizer;
+
+  io::ResultTable result;
+  result.table.columns = {"method", "mean error (m)", "SD (m)", "max error (m)",
+                          "odometry fallbacks (%)", "time per scan (ms)"};
+  io::Table trials;
+  trials.columns = {"method", "seed", "mean error (m)", "SD (m)", "scans"};
+  std::vector<std::string> rows = {"Encoder"};
+  rows.insert(rows.end(), Methods().begin(), Methods().end());
+  std::vector<double> sum_mean(rows.size()), sum_sd(rows.size()), max_error(rows.size()),
+      fallbacks(rows.size()), seconds(rows.size()), scans(rows.size());
+  io::PlotSpec plot{.title = id + ": trajectories (seed 0)", .x_label = "x (m)",
+                    .y_label = "y (m)"};
+  for (int s = 0; s < seeds; ++s) {
+    const std::uint64_t seed = core::DeriveSeed(context.seed, id, static_cast<std::uint64_t>(s));
+    result.seeds.push_back(seed);
+    const world::ScenarioRun run = world::RunScenario(scene, scenario, seed);
+    std::vector<core::Pose2> truth, odometry;
+    for (const auto& f : run.frames) {
+      truth.push_back(f.truth);
+      odometry.push_back(f.odometry);
+    }
+    for (size_t m = 0; m < rows.size(); ++m) {
+      std::vector<core::Pose2> estimate = odometry;
+      if (m > 0) {
+        const LocalizationRun localized = LocalizeScenario(run, rows[m], "", localizer);
+        estimate.clear();
+        for (const auto& p : localized.trajectory) estimate.push_back(p.pose);
+        fallbacks[m] += localized.stats.fallbacks;
+        seconds[m] += localized.wall_time_seconds;
+      }
+      scans[m] += static_cast<double>(run.frames.size());
+      const world::ErrorSummary e = world::SummarizeErrors(world::PositionErrors(estimate, truth));
+      sum_mean[m] += e.mean_meters;
+      sum_sd[m] += e.sd_meters;
+      max_error[m] = std::max(max_error[m], e.max_meters);
+      trials.AddRow({rows[m], std::int64_t{s}, e.mean_meters, e.sd_meters,
+                     std::int64_t(run.frames.size())});
+      if (s == 0) {
+        io::PlotSeries series{.label = rows[m]};
+        for (const auto& p : estimate) {
+          series.x.push_back(p.x());
+          series.y.push_back(p.y());
+        }
+        plot.series.push_back(std::move(series));
+        if (m + 1 == rows.size()) {
+          io::PlotSeries t{.label = "truth"};
+          for (const auto& p : truth) {
+            t.x.push_back(p.x());
+            t.y.push_back(p.y());
+          }
+          plot.series.push_back(std::move(t));
+        }
+      }
+      context.progress((static_cast<double>(s * rows.size() + m) + 1.0) /
+                       static_cast<double>(seeds * rows.size()));
+    }
+  }
+  for (size_t m = 0; m < rows.size(); ++m) {
+    std::vector<io::Cell> row = {rows[m], sum_mean[m] / seeds, sum_sd[m] / seeds, max_error[m]};
+    if (m == 0) {
+      row.emplace_back(std::monostate{});
+      row.emplace_back(std::monostate{});
+    } else {
+      row.emplace_back(100.0 * fallbacks[m] / scans[m]);
+      row.emplace_back(1000.0 * seconds[m] / scans[m]);
+    }
+    result.table.AddRow(std::move(row));
+  }
+  result.trials = std::move(trials);
+  result.thesis = std::move(thesis);
+  const std::string figure = id + "-trajectories.png";
+  io::WritePlotPng((std::filesystem::path(context.out_dir) / figure).string(), plot);
+  result.figures = {figure};
+  result.figure_captions = {"Odometry, every solver and the truth on the " +
+                            std::string(world::ToString(path)) + " path (seed 0)"};
+  result.config = {{"scene", "corridor-4f"},
+                   {"path", world::ToString(path)},
+                   {"seeds", seeds},
+                   {"scan_period_seconds", scenario.scan_period_seconds},
+                   {"sensor", scenario.lrf.name},
+                   {"sensor_height_meters", scenario.sensor_height_meters},
+                   {"localizer_mode", solvers::ToString(localizer.mode)},
+                   {"keyframe_distance_meters", localizer.keyframe_distance_meters},
+                   {"local_map_keyframes", localizer.local_map_keyframes},
+                   {"odometry",
+                    {{"left_wheel_radius_scale", scenario.odometry.left_wheel_radius_scale},
+                     {"right_wheel_radius_scale", scenario.odometry.right_wheel_radius_scale},
+                     {"wheel_base_scale", scenario.odometry.wheel_base_scale},
+                     {"turn_skid_fraction", scenario.odometry.turn_skid_fraction},
+                     {"wheel_slip_sigma_per_sqrt_meter",
+                      scenario.odometry.wheel_slip_sigma_per_sqrt_meter},
+                     {"heading_slip_sigma_per_sqrt_radian",
+                      scenario.odometry.heading_slip_sigma_per_sqrt_radian}}}};
+  result.notes = {
+      "Simulated: a Pioneer 3-DX (wheel base 0.33 m) drives the path in the corridor-4f scene "
+      "with an LMS-100 at 0.90 m scanning every 0.15 s; its wheel odometry has the systematic and "
+      "random errors of OdometryErrorOptions::Pioneer3DxMingDa4F (models/world/robot.h), set so "
+      "the Encoder row lands near the thesis'. Each solver runs the same incremental localiser "
+      "(scan-to-local-map, odometry increment as initial guess, fallback to odometry on bad "
+      "matches) from the true start pose.",
+      "Error: Eq. 5.5 per scan against the simulator's truth, mean over the path's scans, "
+      "averaged over the seeds; SD is the population SD over the scans (Eq. 5.6 as printed "
+      "lacks the square inside the sum and would always be 0; we use the standard form), "
+      "averaged over seeds. The thesis' SDs (0.0003-0.0718 m) are far below the spread of an "
+      "error that starts at 0, so they are probably SDs over repeated runs, not over scans.",
+      "Rows are methods; the thesis table (Encoder / ICP / PSO columns, Mean / SD rows) is "
+      "beside."};
+  return result;
+}
+
+io::Table ThesisTable(double encoder_mean, double encoder_sd, double icp_mean, double icp_sd,
+                      double pso_mean, double pso_sd) {
+  io::Table t;
+  t.columns = {"Item", "Encoder", "ICP algorithm", "PSO algorithm"};
+  t.AddRow({std::string("Mean (m)"), encoder_mean, icp_mean, pso_mean});
+  t.AddRow({std::string("SD (m)"), encoder_sd, icp_sd, pso_sd});
+  return t;
+}
+
+}  // namespace
+
+Experiment Table57() {
+  return {"table-5.7", "Localisation error on the circle path (Eq. 5.5/5.6)",
+          [](const RunContext& context) {
+            io::ResultTable r =
+                PathTable("table-5.7", world::ScenarioPathKind::kCircle, context,
+                          ThesisTable(0.0788, 0.0017, 0.0288, 0.0003, 0.0553, 0.0012));
+            r.thesis_source = "thesis Table 5.7";
+            return r;
+          }};
+}
+
+Experiment Table58() {
+  return {"table-5.8", "Localisation error on the square path (Eq. 5.5/5.6)",
+          [](const RunContext& context) {
+            io::ResultTable r =
+                PathTable("table-5.8", world::ScenarioPathKind::kSquare, context,
+                          ThesisTable(0.3814, 0.0656, 0.3652, 0.0718, 0.1053, 0.0038));
+            r.thesis_source = "thesis Table 5.8";
+            return r;
+          }};
+}
+
+}  // namespace omnilrf::experiments::tables
