@@ -16,9 +16,10 @@ std::string DefaultDataDir() {
 
 void AddDataDirOption(CLI::App* command, std::string* data_dir) {
   *data_dir = DefaultDataDir();
-  command->add_option("--data-dir", *data_dir,
-                      "real public data (default: $OMNILRF_DATA, else ../shared/data beside the "
-                      "project root)")
+  command
+      ->add_option("--data-dir", *data_dir,
+                   "real public data (default: $OMNILRF_DATA, else ../shared/data beside the "
+                   "project root)")
       ->capture_default_str();
 }
 

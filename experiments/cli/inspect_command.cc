@@ -16,12 +16,14 @@ void AddInspectCommand(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = app.add_subcommand(
-      "inspect", "Read a CARMEN log and/or a relations file and print what omnilrf sees in it "
-                 "(counts, beam geometry, the no-return code); an error names file and line");
+      "inspect",
+      "Read a CARMEN log and/or a relations file and print what omnilrf sees in it "
+      "(counts, beam geometry, the no-return code); an error names file and line");
   command->add_option("--log", args->log, "CARMEN log (.log or .log.gz)");
   command->add_option("--relations", args->relations, "Kümmerle et al. relations file");
-  command->add_option("--max-range", args->max_range_meters,
-                      "treat readings at or above this (m) as no return (default: detect the code)")
+  command
+      ->add_option("--max-range", args->max_range_meters,
+                   "treat readings at or above this (m) as no return (default: detect the code)")
       ->check(CLI::PositiveNumber);
   command->callback([args] {
     if (args->log.empty() && args->relations.empty()) {

@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   cli::AddInspectCommand(app);
   cli::AddLocalizeCommand(app);  // TEMP-LOC
   cli::AddEvaluateCommand(app);  // TEMP-LOC
-  cli::AddMapCommand(app);  // TEMP-LOC
+  cli::AddMapCommand(app);       // TEMP-LOC
 
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
       known += (known.empty() ? "" : ", ") + sub->get_name();
       found |= sub->check_name(argv[1]);
     }
-    if (!found) return PrintError("unknown command '" + std::string(argv[1]) + "'; known: " + known);
+    if (!found)
+      return PrintError("unknown command '" + std::string(argv[1]) + "'; known: " + known);
   }
   try {
     app.parse(argc, argv);

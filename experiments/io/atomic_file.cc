@@ -19,9 +19,8 @@ namespace {
 std::string TempPathFor(const fs::path& target) {
   static std::atomic<unsigned> counter{0};
   // The temporary keeps the target's extension so writers that pick a format by extension work.
-  return (target.parent_path() / ("." + target.stem().string() + ".tmp" +
-                                  std::to_string(getpid()) + "-" + std::to_string(counter++) +
-                                  target.extension().string()))
+  return (target.parent_path() / ("." + target.stem().string() + ".tmp" + std::to_string(getpid()) +
+                                  "-" + std::to_string(counter++) + target.extension().string()))
       .string();
 }
 

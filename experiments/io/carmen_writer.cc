@@ -22,8 +22,9 @@ void AppendPose(std::string* out, const core::Pose2& pose) {
 
 std::string CarmenLogText(const std::vector<CarmenScanToWrite>& scans, const std::string& comment) {
   std::string out = "# " + comment + "\n";
-  out += "# message formats: ODOM x y theta tv rv accel timestamp host logger_timestamp; "
-         "ROBOTLASER1 (see CARMEN); no-return beams carry the maximum_range value\n";
+  out +=
+      "# message formats: ODOM x y theta tv rv accel timestamp host logger_timestamp; "
+      "ROBOTLASER1 (see CARMEN); no-return beams carry the maximum_range value\n";
   for (const auto& s : scans) {
     out += "ODOM";
     AppendPose(&out, s.odometry_pose);

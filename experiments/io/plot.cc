@@ -14,20 +14,20 @@ namespace omnilrf::experiments::io {
 namespace {
 
 // A colour-blind-safe palette (Okabe & Ito 2008), in BGR.
-const cv::Scalar kPalette[] = {{178, 114, 0},  {0, 159, 230}, {115, 158, 0}, {0, 94, 213},
+const cv::Scalar kPalette[] = {{178, 114, 0},   {0, 159, 230},  {115, 158, 0},  {0, 94, 213},
                                {167, 121, 204}, {233, 180, 86}, {66, 228, 240}, {0, 0, 0}};
 
 std::string TickLabel(double value, double step) {
   char buffer[32];
   const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
-  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, std::abs(value) < step * 1e-6 ? 0.0 : value);
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals,
+                std::abs(value) < step * 1e-6 ? 0.0 : value);
   return buffer;
 }
 
 void DrawText(cv::Mat& image, const std::string& text, cv::Point origin, double scale,
               int thickness = 1, const cv::Scalar& colour = {30, 30, 30}) {
-  cv::putText(image, text, origin, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness,
-              cv::LINE_AA);
+  cv::putText(image, text, origin, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness, cv::LINE_AA);
 }
 
 cv::Size TextSize(const std::string& text, double scale, int thickness = 1) {
@@ -102,7 +102,8 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
     const cv::Point p = to_px(t, y_lo);
     cv::line(image, {p.x, area.y}, {p.x, area.y + area.height}, {230, 230, 230}, 1);
     const std::string label = TickLabel(t, x_step);
-    DrawText(image, label, {p.x - TextSize(label, 0.45).width / 2, area.y + area.height + 20}, 0.45);
+    DrawText(image, label, {p.x - TextSize(label, 0.45).width / 2, area.y + area.height + 20},
+             0.45);
   }
   for (double t : y_ticks) {
     const cv::Point p = to_px(x_lo, t);
@@ -135,16 +136,18 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
     const cv::Scalar colour = kPalette[k % std::size(kPalette)];
     if (s.style == PlotSeries::Style::kBars) {
       double min_gap = x_hi - x_lo;
-      for (size_t i = 1; i < s.x.size(); ++i) min_gap = std::min(min_gap, std::abs(s.x[i] - s.x[i - 1]));
+      for (size_t i = 1; i < s.x.size(); ++i)
+        min_gap = std::min(min_gap, std::abs(s.x[i] - s.x[i - 1]));
       const double half = 0.4 * min_gap;
       for (size_t i = 0; i < s.x.size(); ++i) {
         if (!std::isfinite(s.y[i])) continue;
         cv::Point a = local(s.x[i] - half, std::max(y_lo, 0.0));
         cv::Point b = local(s.x[i] + half, s.y[i]);
         if (b.x <= a.x) b.x = a.x + 1;
-        cv::rectangle(plot_area, cv::Rect(cv::Point(a.x, std::min(a.y, b.y)),
-                                          cv::Point(b.x, std::max(a.y, b.y) + 1)),
-                      colour, cv::FILLED);
+        cv::rectangle(
+            plot_area,
+            cv::Rect(cv::Point(a.x, std::min(a.y, b.y)), cv::Point(b.x, std::max(a.y, b.y) + 1)),
+            colour, cv::FILLED);
       }
       continue;
     }
@@ -181,6 +184,8 @@ void WritePng(const std::string& path, const cv::Mat& image) {
   WriteFileAtomicallyWith(path, [&](const std::string& temp) { return cv::imwrite(temp, image); });
 }
 
-void WritePlotPng(const std::string& path, const PlotSpec& spec) { WritePng(path, RenderPlot(spec)); }
+void WritePlotPng(const std::string& path, const PlotSpec& spec) {
+  WritePng(path, RenderPlot(spec));
+}
 
 }  // namespace omnilrf::experiments::io

@@ -31,14 +31,14 @@ struct ResultTable {
   // The thesis' published values (typed in from the thesis and labelled as such); nullopt when
   // the thesis has no table for this experiment.
   std::optional<Table> thesis;
-  std::string thesis_source;        // e.g. "thesis Table 5.1 (p. 84)"
-  std::vector<std::string> notes;   // method, discrepancies, caveats; one paragraph each
+  std::string thesis_source;       // e.g. "thesis Table 5.1 (p. 84)"
+  std::vector<std::string> notes;  // method, discrepancies, caveats; one paragraph each
   nlohmann::json config = nlohmann::json::object();  // every parameter that shaped the numbers
   std::vector<std::uint64_t> seeds;
-  std::optional<Table> trials;      // per-trial values behind the table, long form
-  std::vector<std::string> figures; // file names (relative to the output directory)
+  std::optional<Table> trials;       // per-trial values behind the table, long form
+  std::vector<std::string> figures;  // file names (relative to the output directory)
   std::vector<std::string> figure_captions;
-  std::string status = "ok";        // "ok", or e.g. "data not found"
+  std::string status = "ok";  // "ok", or e.g. "data not found"
   double wall_time_seconds = 0.0;
 };
 

@@ -60,7 +60,8 @@ std::vector<double> RelativeErrorPerBeam(std::span<const sensors::LaserScan> sca
       if (scan.size() != beams) throw core::InvalidInput("scans differ in beam count");
       if (scan.IsValid(i)) readings.push_back(scan.ranges[i]);
     }
-    if (static_cast<int>(readings.size()) >= min_returns) errors[i] = RelativeErrorPercent(readings);
+    if (static_cast<int>(readings.size()) >= min_returns)
+      errors[i] = RelativeErrorPercent(readings);
   }
   return errors;
 }

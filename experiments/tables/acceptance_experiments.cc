@@ -38,7 +38,8 @@ io::Table ThesisAcceptance(const std::string& beams_label, std::array<int, 3> co
   io::Table t;
   t.columns = {"measurement number (of 100 data)", beams_label, "share (%)"};
   const char* labels[3] = {"0", "1-99", "100"};
-  for (size_t r = 0; r < 3; ++r) t.AddRow({std::string(labels[r]), std::int64_t{counts[r]}, shares[r]});
+  for (size_t r = 0; r < 3; ++r)
+    t.AddRow({std::string(labels[r]), std::int64_t{counts[r]}, shares[r]});
   return t;
 }
 
@@ -125,22 +126,24 @@ Experiment Table52() {
 }
 
 Experiment Fig54() {
-  return {"fig-5.4", "Acceptance per beam angle, LMS-100 in the glass hall (Table 5.1)",
-          [](const RunContext& context) {
-            io::ResultTable r = AcceptancePerAngle(
-                "fig-5.4", kGlassHall, context, "Fig. 5.4: LMS-100 acceptance per angle, glass hall");
-            r.notes = {"The thesis shows this only as a plot (Fig. 5.4); its summary is Table 5.1."};
-            return r;
-          }};
+  return {
+      "fig-5.4", "Acceptance per beam angle, LMS-100 in the glass hall (Table 5.1)",
+      [](const RunContext& context) {
+        io::ResultTable r = AcceptancePerAngle(
+            "fig-5.4", kGlassHall, context, "Fig. 5.4: LMS-100 acceptance per angle, glass hall");
+        r.notes = {"The thesis shows this only as a plot (Fig. 5.4); its summary is Table 5.1."};
+        return r;
+      }};
 }
 
 Experiment Fig58() {
   return {"fig-5.8", "Acceptance per beam angle, URG-04LX in the NCSLab (Table 5.2)",
           [](const RunContext& context) {
-            io::ResultTable r = AcceptancePerAngle("fig-5.8", kLab, context,
-                                                   "Fig. 5.8: URG-04LX acceptance per angle, NCSLab");
-            r.notes = {"The thesis shows this only as a plot (Fig. 5.8, \"the acceptance is about "
-                       "50 %\"); its summary is Table 5.2."};
+            io::ResultTable r = AcceptancePerAngle(
+                "fig-5.8", kLab, context, "Fig. 5.8: URG-04LX acceptance per angle, NCSLab");
+            r.notes = {
+                "The thesis shows this only as a plot (Fig. 5.8, \"the acceptance is about "
+                "50 %\"); its summary is Table 5.2."};
             return r;
           }};
 }

@@ -7,8 +7,8 @@
 #include "experiments/tables/registry_entries.h"
 #include "models/core/rng.h"
 #include "models/sensors/lrf_simulator.h"
-#include "models/world/scene_io.h"
 #include "models/world/scene.h"
+#include "models/world/scene_io.h"
 
 namespace omnilrf::experiments::tables {
 namespace {
@@ -28,12 +28,13 @@ io::ResultTable ErrorAgainstDistance(const ErrorSetup& setup, const RunContext& 
   const sensors::LrfSimulator simulator(sensors::LrfSpec::ByName(setup.sensor));
   io::ResultTable result;
   result.table.columns = {"distance (m)"};
-  for (int n : sample_counts) result.table.columns.push_back("error, " + std::to_string(n) + " samples (%)");
+  for (int n : sample_counts)
+    result.table.columns.push_back("error, " + std::to_string(n) + " samples (%)");
   result.table.columns.push_back("returned (% of 650 shots)");
   std::vector<io::PlotSeries> series;
   for (int n : sample_counts) {
-    series.push_back({.label = std::to_string(n) + " samples",
-                      .style = io::PlotSeries::Style::kLineMarkers});
+    series.push_back(
+        {.label = std::to_string(n) + " samples", .style = io::PlotSeries::Style::kLineMarkers});
   }
   for (size_t d = 0; d < setup.distances_meters.size(); ++d) {
     const double distance = setup.distances_meters[d];
@@ -46,8 +47,8 @@ io::ResultTable ErrorAgainstDistance(const ErrorSetup& setup, const RunContext& 
                                      static_cast<std::uint64_t>(sample_counts[k])));
       std::vector<double> readings;
       for (int s = 0; s < sample_counts[k]; ++s) {
-        const double r = simulator.SimulateBeam(wall, Eigen::Vector2d::Zero(), 0.0,
-                                                kSensorHeightMeters, rng);
+        const double r =
+            simulator.SimulateBeam(wall, Eigen::Vector2d::Zero(), 0.0, kSensorHeightMeters, rng);
         if (std::isfinite(r)) readings.push_back(r);
       }
       if (sample_counts[k] == 650) returned_of_650 = static_cast<int>(readings.size());
@@ -58,7 +59,8 @@ io::ResultTable ErrorAgainstDistance(const ErrorSetup& setup, const RunContext& 
     }
     row.push_back(100.0 * returned_of_650 / 650.0);
     result.table.AddRow(std::move(row));
-    context.progress(static_cast<double>(d + 1) / static_cast<double>(setup.distances_meters.size()));
+    context.progress(static_cast<double>(d + 1) /
+                     static_cast<double>(setup.distances_meters.size()));
   }
   const std::string figure = setup.id + "-error.png";
   io::WritePlotPng((std::filesystem::path(context.out_dir) / figure).string(),
@@ -68,7 +70,8 @@ io::ResultTable ErrorAgainstDistance(const ErrorSetup& setup, const RunContext& 
                                 .series = series,
                                 .y_min = 0.0});
   result.figures = {figure};
-  result.figure_captions = {setup.title + " (" + setup.sensor + ", sensor at 0.60 m, beam along "
+  result.figure_captions = {setup.title + " (" + setup.sensor +
+                            ", sensor at 0.60 m, beam along "
                             "the wall normal)"};
   result.config = {{"sensor", setup.sensor},
                    {"sensor_height_meters", kSensorHeightMeters},
@@ -94,10 +97,9 @@ std::vector<double> Range(double from, double to, double step) {
 Experiment Fig56() {
   return {"fig-5.6", "LMS-100: Eq. 5.2 error against distance for 100…650 samples",
           [](const RunContext& context) {
-            io::ResultTable r = ErrorAgainstDistance(
-                {"fig-5.6", "lms100", Range(0.5, 5.0, 0.5),
-                 "Fig. 5.6: LMS-100 error against distance"},
-                context);
+            io::ResultTable r = ErrorAgainstDistance({"fig-5.6", "lms100", Range(0.5, 5.0, 0.5),
+                                                      "Fig. 5.6: LMS-100 error against distance"},
+                                                     context);
             r.notes.push_back(
                 "Thesis (Fig. 5.6, text): the maximum error is about 2 % near 4.5 m and the error "
                 "does not obviously change between 100 and 650 samples; Table 5.3 gives a mean "
@@ -110,10 +112,9 @@ Experiment Fig56() {
 Experiment Fig59() {
   return {"fig-5.9", "URG-04LX: Eq. 5.2 error against distance for 100…650 samples",
           [](const RunContext& context) {
-            io::ResultTable r = ErrorAgainstDistance(
-                {"fig-5.9", "urg04lx", Range(0.25, 3.75, 0.25),
-                 "Fig. 5.9: URG-04LX error against distance"},
-                context);
+            io::ResultTable r = ErrorAgainstDistance({"fig-5.9", "urg04lx", Range(0.25, 3.75, 0.25),
+                                                      "Fig. 5.9: URG-04LX error against distance"},
+                                                     context);
             r.notes.push_back(
                 "Thesis (Fig. 5.9, text): \"the regular is not found\", with two peaks close to "
                 "0.5 m and 2 m; Table 5.3 gives a mean error of 0.56 % and a maximum of 40.02 %, "

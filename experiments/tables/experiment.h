@@ -15,10 +15,10 @@
 namespace omnilrf::experiments::tables {
 
 struct RunContext {
-  std::string out_dir;    // where figures go; the runner writes the tables
-  std::string data_dir;   // real public data (../shared/data); may be absent
-  bool quick = false;     // fewer trials, for smoke tests
-  std::uint64_t seed = 1; // base seed; trials derive theirs with core::DeriveSeed(seed, id, i)
+  std::string out_dir;     // where figures go; the runner writes the tables
+  std::string data_dir;    // real public data (../shared/data); may be absent
+  bool quick = false;      // fewer trials, for smoke tests
+  std::uint64_t seed = 1;  // base seed; trials derive theirs with core::DeriveSeed(seed, id, i)
   // Reports progress of long work (fraction in [0, 1]); never null inside a run.
   std::function<void(double fraction)> progress = [](double) {};
 };
@@ -58,6 +58,7 @@ std::vector<io::ResultTable> Reproduce(const std::vector<const Experiment*>& exp
                                        const ReproduceOptions& options);
 
 // REPORT.md for a set of results (figures referenced relative to the report).
-std::string RenderReport(const std::vector<io::ResultTable>& results, const ReproduceOptions& options);
+std::string RenderReport(const std::vector<io::ResultTable>& results,
+                         const ReproduceOptions& options);
 
 }  // namespace omnilrf::experiments::tables

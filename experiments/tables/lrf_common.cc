@@ -32,8 +32,8 @@ io::Table AcceptanceTable(const metrics::AcceptanceSummary& a) {
                    "angles (of " + std::to_string(a.beams) + ")", "share (%)"};
   const std::string labels[3] = {"0", "1-" + std::to_string(a.scans - 1), std::to_string(a.scans)};
   for (int row = 0; row < 3; ++row) {
-    table.AddRow({labels[row], std::int64_t{a.beam_counts[static_cast<size_t>(row)]},
-                  a.SharePercent(row)});
+    table.AddRow(
+        {labels[row], std::int64_t{a.beam_counts[static_cast<size_t>(row)]}, a.SharePercent(row)});
   }
   return table;
 }

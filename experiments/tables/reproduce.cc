@@ -4,9 +4,9 @@
 #include <unistd.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
-#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/core/version.hpp>
@@ -67,7 +67,8 @@ std::string RenderReport(const std::vector<io::ResultTable>& results,
     if (r.thesis) md += "Thesis values from " + r.thesis_source + ".\n\n";
     md += io::SideBySideMarkdown(r) + "\n";
     for (size_t f = 0; f < r.figures.size(); ++f) {
-      const std::string caption = f < r.figure_captions.size() ? r.figure_captions[f] : r.figures[f];
+      const std::string caption =
+          f < r.figure_captions.size() ? r.figure_captions[f] : r.figures[f];
       md += "![" + caption + "](" + r.figures[f] + ")\n\n*" + caption + "*\n\n";
     }
     for (const auto& note : r.notes) md += "- " + note + "\n";
@@ -111,7 +112,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string StagingPrefix(const fs::path& target) { return "." + target.filename().string() + ".staging-"; }
+std::string StagingPrefix(const fs::path& target) {
+  return "." + target.filename().string() + ".staging-";
+}
 
 // Removes staging folders of earlier runs that were killed (their process is gone).
 void RemoveStaleStaging(const fs::path& target) {
@@ -170,7 +173,8 @@ std::vector<io::ResultTable> Reproduce(const std::vector<const Experiment*>& exp
   fs::create_directories(target.parent_path(), ec);
   if (ec) throw core::Error("cannot create " + target.parent_path().string() + ": " + ec.message());
   RemoveStaleStaging(target);
-  const fs::path staging = target.parent_path() / (StagingPrefix(target) + std::to_string(getpid()));
+  const fs::path staging =
+      target.parent_path() / (StagingPrefix(target) + std::to_string(getpid()));
   fs::remove_all(staging, ec);
   fs::create_directory(staging);
   std::vector<io::ResultTable> results;

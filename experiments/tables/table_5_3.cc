@@ -13,8 +13,8 @@
 #include "models/core/angles.h"
 #include "models/core/rng.h"
 #include "models/sensors/lrf_simulator.h"
-#include "models/world/scene_io.h"
 #include "models/world/scene.h"
+#include "models/world/scene_io.h"
 
 namespace omnilrf::experiments::tables {
 namespace {
@@ -94,56 +94,58 @@ std::string RangeText(const Properties& p) {
 }  // namespace
 
 Experiment Table53() {
-  return {"table-5.3", "Properties of the two laser range finders, measured from the simulator",
-          [](const RunContext& context) {
-            const Properties urg = Measure("urg04lx", "ncslab", context);
-            const Properties lms = Measure("lms100", "ming-da-2f", context);
-            io::ResultTable r;
-            r.table.columns = {"item", "URG-04LX-UG01", "LMS100"};
-            r.table.AddRow({std::string("measurement range"), RangeText(urg), RangeText(lms)});
-            r.table.AddRow({std::string("measurement angle (deg)"), urg.field_of_view_degrees,
-                            lms.field_of_view_degrees});
-            r.table.AddRow({std::string("resolution (deg)"), urg.resolution_degrees,
-                            lms.resolution_degrees});
-            r.table.AddRow({std::string("measurement full ratio (%)"), urg.full_ratio_percent,
-                            lms.full_ratio_percent});
-            r.table.AddRow({std::string("maximum error (%)"), urg.max_error_percent,
-                            lms.max_error_percent});
-            r.table.AddRow({std::string("mean error (%)"), urg.mean_error_percent,
-                            lms.mean_error_percent});
-            r.table.AddRow({std::string("scan time (ms)"), urg.scan_time_ms, lms.scan_time_ms});
-            io::Table thesis;
-            thesis.columns = {"URG-04LX-UG01", "item", "LMS100"};
-            thesis.AddRow({std::string("0.02 m ~ 4 m"), std::string("Measurement Range"),
-                           std::string("0.05 m ~ 20 m")});
-            thesis.AddRow({std::string("240°"), std::string("Measurement Angle"), std::string("180°")});
-            thesis.AddRow({std::string("0.36°"), std::string("Resolution"), std::string("0.5°")});
-            thesis.AddRow({54.8, std::string("Measurement Full Ratio (%)"), 95.6});
-            thesis.AddRow({40.02, std::string("Maximum Error (%)"), 2.33});
-            thesis.AddRow({0.56, std::string("Mean Error (%)"), 0.81});
-            thesis.AddRow({std::string("100 msec"), std::string("Scan Time"), std::string("20 msec")});
-            r.thesis = thesis;
-            r.thesis_source = "thesis Table 5.3";
-            r.config = {{"range_sweep", "matte wall, 1 cm steps from 0.01 m to 30 m, returned in "
-                                        ">= half of the shots"},
-                        {"full_ratio_scenes", {{"urg04lx", "ncslab"}, {"lms100", "ming-da-2f"}}},
-                        {"error_scene", "ncslab"},
-                        {"error_scans", 100},
-                        {"error_min_returns_per_beam", 50}};
-            r.seeds = {context.seed};
-            r.notes = {
-                "Measurement range: the nearest and farthest matte wall returned in at least half "
-                "of the shots (so the far limit is the device's range cut, 4 m / 20 m, for a "
-                "bright enough wall).",
-                "Full ratio: share of beams returned by all 100 scans, in the Table 5.2 (URG, "
-                "NCSLab) and Table 5.1 (LMS-100, glass hall) setups.",
-                "Errors: per beam, the Eq. 5.2 error of its readings over 100 scans in the NCSLab "
-                "(beams returned at least 50 times); maximum and mean over beams. The URG's "
-                "maximum comes from mixed pixels at corners and edges, as in the thesis.",
-                "The URG's resolution is its real 360°/1024 = 0.352° (thesis: 0.36°), over 681 "
-                "steps = 239.6°."};
-            return r;
-          }};
+  return {
+      "table-5.3", "Properties of the two laser range finders, measured from the simulator",
+      [](const RunContext& context) {
+        const Properties urg = Measure("urg04lx", "ncslab", context);
+        const Properties lms = Measure("lms100", "ming-da-2f", context);
+        io::ResultTable r;
+        r.table.columns = {"item", "URG-04LX-UG01", "LMS100"};
+        r.table.AddRow({std::string("measurement range"), RangeText(urg), RangeText(lms)});
+        r.table.AddRow({std::string("measurement angle (deg)"), urg.field_of_view_degrees,
+                        lms.field_of_view_degrees});
+        r.table.AddRow(
+            {std::string("resolution (deg)"), urg.resolution_degrees, lms.resolution_degrees});
+        r.table.AddRow({std::string("measurement full ratio (%)"), urg.full_ratio_percent,
+                        lms.full_ratio_percent});
+        r.table.AddRow(
+            {std::string("maximum error (%)"), urg.max_error_percent, lms.max_error_percent});
+        r.table.AddRow(
+            {std::string("mean error (%)"), urg.mean_error_percent, lms.mean_error_percent});
+        r.table.AddRow({std::string("scan time (ms)"), urg.scan_time_ms, lms.scan_time_ms});
+        io::Table thesis;
+        thesis.columns = {"URG-04LX-UG01", "item", "LMS100"};
+        thesis.AddRow({std::string("0.02 m ~ 4 m"), std::string("Measurement Range"),
+                       std::string("0.05 m ~ 20 m")});
+        thesis.AddRow({std::string("240°"), std::string("Measurement Angle"), std::string("180°")});
+        thesis.AddRow({std::string("0.36°"), std::string("Resolution"), std::string("0.5°")});
+        thesis.AddRow({54.8, std::string("Measurement Full Ratio (%)"), 95.6});
+        thesis.AddRow({40.02, std::string("Maximum Error (%)"), 2.33});
+        thesis.AddRow({0.56, std::string("Mean Error (%)"), 0.81});
+        thesis.AddRow({std::string("100 msec"), std::string("Scan Time"), std::string("20 msec")});
+        r.thesis = thesis;
+        r.thesis_source = "thesis Table 5.3";
+        r.config = {{"range_sweep",
+                     "matte wall, 1 cm steps from 0.01 m to 30 m, returned in "
+                     ">= half of the shots"},
+                    {"full_ratio_scenes", {{"urg04lx", "ncslab"}, {"lms100", "ming-da-2f"}}},
+                    {"error_scene", "ncslab"},
+                    {"error_scans", 100},
+                    {"error_min_returns_per_beam", 50}};
+        r.seeds = {context.seed};
+        r.notes = {
+            "Measurement range: the nearest and farthest matte wall returned in at least half "
+            "of the shots (so the far limit is the device's range cut, 4 m / 20 m, for a "
+            "bright enough wall).",
+            "Full ratio: share of beams returned by all 100 scans, in the Table 5.2 (URG, "
+            "NCSLab) and Table 5.1 (LMS-100, glass hall) setups.",
+            "Errors: per beam, the Eq. 5.2 error of its readings over 100 scans in the NCSLab "
+            "(beams returned at least 50 times); maximum and mean over beams. The URG's "
+            "maximum comes from mixed pixels at corners and edges, as in the thesis.",
+            "The URG's resolution is its real 360°/1024 = 0.352° (thesis: 0.36°), over 681 "
+            "steps = 239.6°."};
+        return r;
+      }};
 }
 
 }  // namespace omnilrf::experiments::tables

@@ -42,7 +42,8 @@ OptionMap OptionMap::Parse(std::string_view text, std::string context) {
     }
     std::string key(Trim(item.substr(0, eq)));
     std::string value(Trim(item.substr(eq + 1)));
-    if (key.empty()) throw InvalidOptions(map.context_ + ": empty key in '" + std::string(item) + "'");
+    if (key.empty())
+      throw InvalidOptions(map.context_ + ": empty key in '" + std::string(item) + "'");
     if (map.values_.count(key)) {
       throw InvalidOptions(map.context_ + ": option '" + key + "' given twice");
     }

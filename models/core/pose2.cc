@@ -46,8 +46,7 @@ double Pose2::RotationDistance(const Pose2& other) const {
   return std::abs(AngleDifference(theta_, other.theta_));
 }
 
-bool Pose2::IsApprox(const Pose2& other, double tolerance_meters,
-                     double tolerance_radians) const {
+bool Pose2::IsApprox(const Pose2& other, double tolerance_meters, double tolerance_radians) const {
   return TranslationDistance(other) <= tolerance_meters &&
          RotationDistance(other) <= tolerance_radians;
 }

@@ -26,10 +26,9 @@ std::uint64_t DeriveSeed(std::uint64_t base_seed, std::string_view key, std::uin
 
 Rng::Rng(std::uint64_t seed) {
   std::uint64_t state = seed;
-  std::seed_seq sequence{static_cast<std::uint32_t>(SplitMix64(state)),
-                         static_cast<std::uint32_t>(SplitMix64(state)),
-                         static_cast<std::uint32_t>(SplitMix64(state)),
-                         static_cast<std::uint32_t>(SplitMix64(state))};
+  std::seed_seq sequence{
+      static_cast<std::uint32_t>(SplitMix64(state)), static_cast<std::uint32_t>(SplitMix64(state)),
+      static_cast<std::uint32_t>(SplitMix64(state)), static_cast<std::uint32_t>(SplitMix64(state))};
   engine_.seed(sequence);
 }
 

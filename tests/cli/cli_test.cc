@@ -79,7 +79,8 @@ TEST(Cli, ReproduceQuickWritesEveryExperimentInTheResultsFormat) {
     ASSERT_TRUE(fs::exists(json_path));
     ASSERT_TRUE(fs::exists(dir / "out" / (e.id + ".csv")));
     const nlohmann::json j = nlohmann::json::parse(Slurp(json_path));
-    for (const char* key : {"id", "title", "columns", "rows", "thesis", "notes", "config", "seeds"}) {
+    for (const char* key :
+         {"id", "title", "columns", "rows", "thesis", "notes", "config", "seeds"}) {
       EXPECT_TRUE(j.contains(key)) << key;
     }
     EXPECT_EQ(j["id"], e.id);
@@ -114,13 +115,15 @@ TEST(Cli, SameCommandTwiceGivesIdenticalTables) {
     const auto a = nlohmann::json::parse(Slurp(dir / "a" / (std::string(id) + ".json")));
     const auto b = nlohmann::json::parse(Slurp(dir / "b" / (std::string(id) + ".json")));
     EXPECT_EQ(WithoutTiming(a), WithoutTiming(b)) << id;
-    EXPECT_EQ(Slurp(dir / "a" / (std::string(id) + ".csv")), Slurp(dir / "b" / (std::string(id) + ".csv")));
+    EXPECT_EQ(Slurp(dir / "a" / (std::string(id) + ".csv")),
+              Slurp(dir / "b" / (std::string(id) + ".csv")));
   }
 }
 
 TEST(Cli, UnknownExperimentIdIsOneLineAndWritesNothing) {
   const fs::path dir = TempDir("bad_id");
-  const CliRun run = Omnilrf("reproduce --only no-such-id --out '" + (dir / "out").string() + "'", dir);
+  const CliRun run =
+      Omnilrf("reproduce --only no-such-id --out '" + (dir / "out").string() + "'", dir);
   ExpectOneLineError(run, "unknown experiment id 'no-such-id'");
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
@@ -150,8 +153,8 @@ TEST(Cli, BadSceneFilesNameFileAndLine) {
     SCOPED_TRACE(c.name);
     std::ofstream(dir / c.name) << c.text;
     const fs::path out = dir / ("out_" + c.name);
-    const CliRun run =
-        Omnilrf("simulate --scene '" + (dir / c.name).string() + "' --out '" + out.string() + "'", dir);
+    const CliRun run = Omnilrf(
+        "simulate --scene '" + (dir / c.name).string() + "' --out '" + out.string() + "'", dir);
     ExpectOneLineError(run, c.fragment);
     EXPECT_THAT(run.err, ::testing::ContainsRegex(c.name + ":[0-9]+: "));
     EXPECT_FALSE(fs::exists(out));
@@ -183,7 +186,8 @@ TEST(Cli, TruncatedFlaserAndShortRelationNameFileAndLine) {
 
 TEST(Cli, SimulateWritesALogThatInspectReadsBack) {
   const fs::path dir = TempDir("simulate");
-  const CliRun sim = Omnilrf("simulate --scene ncslab --scans 3 --out '" + (dir / "s").string() + "'", dir);
+  const CliRun sim =
+      Omnilrf("simulate --scene ncslab --scans 3 --out '" + (dir / "s").string() + "'", dir);
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   const CliRun inspect = Omnilrf("inspect --log '" + (dir / "s" / "scans.log").string() + "'", dir);
   ASSERT_EQ(inspect.exit_code, 0) << inspect.err;

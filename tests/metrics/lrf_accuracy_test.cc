@@ -42,9 +42,8 @@ sensors::LaserScan Scan(std::vector<double> ranges) {
 
 TEST(LrfAccuracy, CountsReturnsPerBeamAndSummarisesRowsOfTable51) {
   const double inf = INFINITY;
-  const std::vector<sensors::LaserScan> scans = {Scan({1.0, inf, 2.0, 0.05}),
-                                                 Scan({1.0, inf, inf, 11.0}),
-                                                 Scan({1.1, inf, 2.1, NAN})};
+  const std::vector<sensors::LaserScan> scans = {
+      Scan({1.0, inf, 2.0, 0.05}), Scan({1.0, inf, inf, 11.0}), Scan({1.1, inf, 2.1, NAN})};
   const std::vector<int> counts = ReturnCountsPerBeam(scans);
   EXPECT_EQ(counts, (std::vector<int>{3, 0, 2, 0}));
   const AcceptanceSummary summary = SummarizeAcceptance(counts, 3);

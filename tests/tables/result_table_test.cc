@@ -50,7 +50,8 @@ TEST(ResultTable, CsvQuotesOnlyWhereNeeded) {
 
 TEST(ResultTable, SideBySidePutsThesisColumnsBesideOurs) {
   const std::string md = SideBySideMarkdown(Example());
-  EXPECT_THAT(md, HasSubstr("| row | angles (of 361) | share (%) | │ | thesis: row | thesis: share (%) |"));
+  EXPECT_THAT(
+      md, HasSubstr("| row | angles (of 361) | share (%) | │ | thesis: row | thesis: share (%) |"));
   EXPECT_THAT(md, HasSubstr("| 0 | 12 | 3.324 | │ | 0 | 3.3 |"));
 }
 
@@ -63,7 +64,8 @@ TEST(ResultTable, RejectsRowsOfTheWrongWidth) {
 TEST(Plot, NiceTicksCoverTheRangeInRoundSteps) {
   const auto unit = NiceTicks(0.0, 1.0, 5);
   ASSERT_EQ(unit.size(), 6u);
-  for (size_t i = 0; i < unit.size(); ++i) EXPECT_NEAR(unit[i], 0.2 * static_cast<double>(i), 1e-12);
+  for (size_t i = 0; i < unit.size(); ++i)
+    EXPECT_NEAR(unit[i], 0.2 * static_cast<double>(i), 1e-12);
   const auto ticks = NiceTicks(-90.0, 90.0, 6);
   EXPECT_EQ(ticks, (std::vector<double>{-50.0, 0.0, 50.0}));
 }

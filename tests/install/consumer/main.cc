@@ -8,7 +8,8 @@ int main() {
   const omnilrf::world::Scene scene = omnilrf::world::LoadScene("ncslab");
   const omnilrf::sensors::LrfSimulator simulator(omnilrf::sensors::LrfSpec::Lms100());
   omnilrf::core::Rng rng(1);
-  const auto scan = simulator.Simulate(scene, scene.sensor_pose(), scene.sensor_height_meters(), 0.0, rng);
+  const auto scan =
+      simulator.Simulate(scene, scene.sensor_pose(), scene.sensor_height_meters(), 0.0, rng);
   std::printf("%zu of %zu beams returned\n", scan.ValidCount(), scan.size());
   return scan.ValidCount() > 0 ? 0 : 1;
 }
