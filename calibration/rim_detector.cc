@@ -111,7 +111,7 @@ void RimDetectorOptions::Validate() const {
 
 RimDetectorOptions RimDetectorOptions::InnerDisc() {
   return {.min_radius_fraction = 0.04,
-          .max_radius_fraction = 0.25,
+          .max_radius_fraction = 0.15,
           .polarity = EdgePolarity::kDarkInside,
           .candidates_per_ray = 2};
 }

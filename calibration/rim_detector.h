@@ -66,7 +66,8 @@ struct RimDetectorOptions {
       .inlier_threshold_px = 2.0, .ransac_iterations = 4000, .final_sigma_multiple = 2.0};
 
   void Validate() const;
-  // The inner black disc of a catadioptric image: small radii, dark inside.
+  // The inner black disc of a catadioptric image: radii 0.04–0.15 of the short side (VMR 80/768,
+  // Mei's rig 62/960), dark inside.
   static RimDetectorOptions InnerDisc();
 };
 

@@ -101,7 +101,7 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
   const size_t index = trajectory_.size();
   ++stats_.scans;
 
-  if (keyframes_.empty()) {
+  if (trajectory_.empty()) {
     result.pose = start_;
     if (points.size() >= 2) {
       result.keyframe = true;
@@ -117,6 +117,18 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
       trajectory_.back().pose * core::Pose2::Between(previous_odometry_, odometry);
   previous_odometry_ = odometry;
   result.pose = prediction;
+  if (keyframes_.empty()) {
+    // Nothing to match against yet (the scans so far had no points): odometry, and this scan
+    // becomes the first keyframe if it can.
+    ++stats_.fallbacks;
+    if (points.size() >= 2) {
+      result.keyframe = true;
+      keyframes_.push_back({result.pose, std::move(points)});
+      ++stats_.keyframes;
+    }
+    trajectory_.push_back(result);
+    return trajectory_.back();
+  }
   const Keyframe& newest = keyframes_.back();
   const core::Pose2 guess = core::Pose2::Between(newest.pose, prediction);
 
@@ -160,10 +172,9 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
         ++stats_.degenerate;
       }
       const bool cost_ok = std::isfinite(match.cost) && match.cost <= max_cost;
-      const bool jump_ok =
-          corrected.TranslationDistance(guess) <= options_.max_correction_meters &&
-          corrected.RotationDistance(guess) <=
-              core::DegreesToRadians(options_.max_correction_degrees);
+      const bool jump_ok = corrected.TranslationDistance(guess) <= options_.max_correction_meters &&
+                           corrected.RotationDistance(guess) <=
+                               core::DegreesToRadians(options_.max_correction_degrees);
       if (cost_ok && jump_ok) {
         result.pose = newest.pose * corrected;
         result.matched = true;

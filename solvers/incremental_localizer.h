@@ -79,17 +79,17 @@ struct IncrementalLocalizerOptions {
 
 struct LocalizedPose {
   double time_seconds = 0.0;
-  core::Pose2 pose;           // estimate, world (= first odometry) frame
-  bool matched = false;       // false: the odometry prediction was kept
-  bool degenerate = false;    // the match was degenerate (projected)
+  core::Pose2 pose;         // estimate, world (= first odometry) frame
+  bool matched = false;     // false: the odometry prediction was kept
+  bool degenerate = false;  // the match was degenerate (projected)
   bool keyframe = false;
-  double cost = 0.0;          // the match's shared-objective cost (m²), 0 when not matched
+  double cost = 0.0;  // the match's shared-objective cost (m²), 0 when not matched
 };
 
 struct LocalizerStats {
   int scans = 0;
   int matched = 0;
-  int fallbacks = 0;   // rejected matches and solver errors
+  int fallbacks = 0;  // rejected matches and solver errors
   int degenerate = 0;
   int keyframes = 0;
   double match_seconds = 0.0;

@@ -69,8 +69,8 @@ void AddEvaluateCommand(CLI::App& app) {
     }
     double offset = args->offset_seconds;
     if (!args->offset_given) {
-      const auto known = metrics::KnownLogTimeOffsetSeconds(args->log.empty() ? args->trajectory
-                                                                             : args->log);
+      const auto known =
+          metrics::KnownLogTimeOffsetSeconds(args->log.empty() ? args->trajectory : args->log);
       offset = known.value_or(0.0);
     }
     io::OdometryTrack odometry;
@@ -102,13 +102,14 @@ void AddEvaluateCommand(CLI::App& app) {
                                 " s; the offset matches nothing (intel needs 976052857.33753)");
     }
     if (first_outside && !args->skip_outside) {
-      throw core::DataError(
-          args->relations, first_outside->line,
-          "relation times " + Seconds(first_outside->t1_seconds) + " / " +
-              Seconds(first_outside->t2_seconds) + " s fall outside the trajectory's time span " +
-              span + " (offset " + Seconds(offset) + " s; " +
-              std::to_string(relations.size() - inside.size()) + " of " +
-              std::to_string(relations.size()) + " relations outside; --skip-outside ignores them)");
+      throw core::DataError(args->relations, first_outside->line,
+                            "relation times " + Seconds(first_outside->t1_seconds) + " / " +
+                                Seconds(first_outside->t2_seconds) +
+                                " s fall outside the trajectory's time span " + span + " (offset " +
+                                Seconds(offset) + " s; " +
+                                std::to_string(relations.size() - inside.size()) + " of " +
+                                std::to_string(relations.size()) +
+                                " relations outside; --skip-outside ignores them)");
     }
 
     std::vector<metrics::TimedPose> timed;

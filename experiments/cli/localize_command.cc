@@ -33,8 +33,9 @@ void AddLocalizeCommand(CLI::App& app) {
       ->check(CLI::IsMember({"scan", "map"}))
       ->capture_default_str();
   command->add_option("--out", args->out, "trajectory file to write")->required();
-  command->add_option("--max-range", args->max_range_meters,
-                      "treat readings at or above this (m) as no return (default: detect)")
+  command
+      ->add_option("--max-range", args->max_range_meters,
+                   "treat readings at or above this (m) as no return (default: detect)")
       ->check(CLI::PositiveNumber);
   command->callback([args] {
     io::CarmenReadOptions read_options;
@@ -43,15 +44,15 @@ void AddLocalizeCommand(CLI::App& app) {
     solvers::IncrementalLocalizerOptions options;
     options.mode = solvers::LocalizerModeFromString(args->mode);
     Progress progress(ShowProgress());
-    const tables::LocalizationRun run = tables::LocalizeLog(
-        log, args->solver, args->solver_options, options,
-        [&](double fraction) { progress.Set("localize", fraction); });
+    const tables::LocalizationRun run =
+        tables::LocalizeLog(log, args->solver, args->solver_options, options,
+                            [&](double fraction) { progress.Set("localize", fraction); });
     progress.Finish();
     io::WriteTrajectory(args->out, run.trajectory);
     std::cout << args->out << ": " << run.trajectory.size() << " poses (" << run.stats.matched
               << " matched, " << run.stats.fallbacks << " odometry fallbacks, "
-              << run.stats.degenerate << " degenerate, " << run.stats.keyframes
-              << " keyframes) in " << run.wall_time_seconds << " s\n";
+              << run.stats.degenerate << " degenerate, " << run.stats.keyframes << " keyframes) in "
+              << run.wall_time_seconds << " s\n";
   });
 }
 

@@ -38,9 +38,12 @@ int main(int argc, char** argv) {
   cli::AddReproduceCommand(app);
   cli::AddSimulateCommand(app);
   cli::AddInspectCommand(app);
-  cli::AddLocalizeCommand(app);  // TEMP-LOC
-  cli::AddEvaluateCommand(app);  // TEMP-LOC
-  cli::AddMapCommand(app);       // TEMP-LOC
+  cli::AddSolversCommand(app);
+  cli::AddMatchCommand(app);
+  cli::AddLocalizeCommand(app);
+  cli::AddEvaluateCommand(app);
+  cli::AddMapCommand(app);
+  cli::AddCalibrateCommand(app);
 
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

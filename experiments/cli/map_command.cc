@@ -24,13 +24,15 @@ void AddMapCommand(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = app.add_subcommand(
-      "map", "Build the occupancy grid of a CARMEN log and write it as PNG (white free, black "
-             "occupied, gray unknown)");
+      "map",
+      "Build the occupancy grid of a CARMEN log and write it as PNG (white free, black "
+      "occupied, gray unknown)");
   command->add_option("--log", args->log, "CARMEN log (.log or .log.gz)")->required();
   command->add_option("--out", args->out, "PNG to write")->required();
-  command->add_option("--poses", args->poses,
-                      "localize: run the incremental localiser; odometry: raw odometry; "
-                      "reference: the log's reported (corrected) poses")
+  command
+      ->add_option("--poses", args->poses,
+                   "localize: run the incremental localiser; odometry: raw odometry; "
+                   "reference: the log's reported (corrected) poses")
       ->check(CLI::IsMember({"localize", "odometry", "reference"}))
       ->capture_default_str();
   command->add_option("--trajectory", args->trajectory,
@@ -54,9 +56,8 @@ void AddMapCommand(CLI::App& app) {
       for (const auto& p : trajectory) poses.push_back(p.pose);
     } else if (args->poses == "localize") {
       Progress progress(ShowProgress());
-      const auto run = tables::LocalizeLog(log, args->solver, "", {}, [&](double fraction) {
-        progress.Set("localize", fraction);
-      });
+      const auto run = tables::LocalizeLog(
+          log, args->solver, "", {}, [&](double fraction) { progress.Set("localize", fraction); });
       for (const auto& p : run.trajectory) poses.push_back(p.pose);
     } else {
       for (const auto& record : log.scans) {
@@ -70,9 +71,8 @@ void AddMapCommand(CLI::App& app) {
         tables::GridOfScans(scans, poses, {.resolution_meters = args->resolution_meters});
     io::WritePng(args->out, tables::ToMat(grid.ToImage()));
     std::cout << args->out << ": " << grid.width() << " x " << grid.height() << " cells at "
-              << args->resolution_meters << " m, "
-              << grid.CountCells(maps::CellState::kOccupied) << " occupied, "
-              << grid.CountCells(maps::CellState::kFree) << " free\n";
+              << args->resolution_meters << " m, " << grid.CountCells(maps::CellState::kOccupied)
+              << " occupied, " << grid.CountCells(maps::CellState::kFree) << " free\n";
   });
 }
 

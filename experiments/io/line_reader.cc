@@ -17,6 +17,13 @@ constexpr size_t kBufferBytes = size_t{1} << 18;
 
 gzFile AsGz(void* file) { return static_cast<gzFile>(file); }
 
+// gzerror's message starts with "<path>: ", which the DataError already names.
+std::string GzMessage(const std::string& path, const char* message) {
+  std::string text = message != nullptr ? message : "unknown error";
+  if (text.rfind(path + ": ", 0) == 0) text.erase(0, path.size() + 2);
+  return text;
+}
+
 }  // namespace
 
 LineReader::LineReader(std::string path) : path_(std::move(path)) {
@@ -51,7 +58,7 @@ bool LineReader::Fill() {
   if (got < 0) {
     int code = Z_OK;
     const char* message = gzerror(AsGz(file_), &code);
-    const std::string reason = code == Z_ERRNO ? std::strerror(errno) : message;
+    const std::string reason = code == Z_ERRNO ? std::strerror(errno) : GzMessage(path_, message);
     // The line being read when the data broke is the one after the last complete line.
     throw core::DataError(path_, line_number_ + 1, "cannot read (corrupt gzip data?): " + reason);
   }
@@ -63,7 +70,7 @@ bool LineReader::Fill() {
     const char* message = gzerror(AsGz(file_), &code);
     if (code != Z_OK) {
       throw core::DataError(path_, line_number_ + 1,
-                            std::string("cannot read (truncated gzip data?): ") + message);
+                            "cannot read (truncated gzip data?): " + GzMessage(path_, message));
     }
     eof_ = true;
     return false;

@@ -43,10 +43,11 @@ std::vector<TrajectoryPose> ReadTrajectory(const std::string& path) {
     double values[4];
     for (int c = 0; c < 4; ++c) {
       const std::string_view field = fields[c];
-      const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), values[c]);
+      const auto [end, error] =
+          std::from_chars(field.data(), field.data() + field.size(), values[c]);
       if (error != std::errc() || end != field.data() + field.size() || !std::isfinite(values[c])) {
-        reader.Fail("column " + std::to_string(c + 1) + " (" + kColumns[c] + ") is not a finite number: '" +
-                    std::string(field) + "'");
+        reader.Fail("column " + std::to_string(c + 1) + " (" + kColumns[c] +
+                    ") is not a finite number: '" + std::string(field) + "'");
       }
     }
     trajectory.push_back({values[0], core::Pose2(values[1], values[2], values[3])});

@@ -243,9 +243,15 @@ io::ResultTable RunRealOmniCentre(const RunContext& context) {
       try {
         const calibration::RimDetection disc =
             calibration::DetectRim(image, calibration::RimDetectorOptions::InnerDisc());
-        disc_u = disc.fit.circle.center_px.x();
-        disc_v = disc.fit.circle.center_px.y();
-        disc_r = disc.fit.circle.radius_px;
+        // The camera's reflection is concentric with the rim to a few pixels; anything else is
+        // another dark blob (the mount, a monitor) and is reported as not found.
+        if ((disc.fit.circle.center_px - rim.fit.circle.center_px).norm() <= 20.0) {
+          disc_u = disc.fit.circle.center_px.x();
+          disc_v = disc.fit.circle.center_px.y();
+          disc_r = disc.fit.circle.radius_px;
+        } else {
+          disc_u = std::string("not found (not concentric)");
+        }
       } catch (const core::Error&) {
         disc_u = std::string("not found");
       }
@@ -284,8 +290,8 @@ io::ResultTable RunRealOmniCentre(const RunContext& context) {
       "Outer rim: 720 radial profiles from the image centre, the strongest radial-derivative "
       "peaks (plus the outermost) in 0.45-0.8 of the short side, RANSAC over 3-point circles, "
       "geometric fit (Gander et al. 1994) trimmed at 2 sigma, antipodally balanced, repeated "
-      "from the fitted centre. Inner disc: the same with radii 0.04-0.25 and dark-inside "
-      "polarity. Centre 1 sigma is the fit's formal uncertainty; the image-to-image spread is "
+      "from the fitted centre. Inner disc: the same with radii 0.04-0.15 and dark-inside "
+      "polarity, accepted only within 20 px of the rim centre. Centre 1 sigma is the fit's formal uncertainty; the image-to-image spread is "
       "the honest figure (content next to the rim moves the edge by a few tenths of a pixel).",
       "References: VMR rim centre (516.8 ± 0.14, 384.1 ± 0.20) px by a geometric circle fit "
       "(data README); mei-gsoc2015 principal point (629.9, 431.9) px from a unified-model "
@@ -295,8 +301,10 @@ io::ResultTable RunRealOmniCentre(const RunContext& context) {
       "On the Mei rig the rim centre lies about 4 px below the calibrated principal point, "
       "consistently over all images, and the inner disc about 2-3 px: the principal point of a "
       "unified-model calibration is not the centre of the rim's image when the mirror axis is "
-      "not exactly the camera's optical axis. The rim is the projection-centre estimate that "
-      "needs no calibration target; the principal point needs one.");
+      "not exactly the camera's optical axis. On VMR the inner disc centre (about (516, 386)) is "
+      "likewise nearer the unified-model principal point (515.6, 385.3) than the rim centre is. "
+      "The rim is the projection-centre estimate that needs no calibration target; the principal "
+      "point needs one.");
   r.figures = {first_overlay};
   r.figure_captions = {"The first image with its fitted rim circle, centre cross and rim points"};
   r.config = {{"rays", 720},
@@ -366,7 +374,7 @@ io::ResultTable RunRealIntrinsics(const RunContext& context) {
       "cv::findChessboardCorners + cornerSubPix (11x11), cv::calibrateCamera with k3 fixed "
       "(the Bouguet toolbox's est_dist = [1 1 1 1 0]); 1 sigma from stdDeviationsIntrinsics.",
       "The Bouguet toolbox's *_error fields are about three times the standard deviation "
-      "(toolbox documentation); ours are 1 sigma, about half of theirs, consistent with that.",
+      "(toolbox documentation); ours are 1 sigma and come out at about half of theirs.",
       "Thesis discrepancy: Table 5.9 gives fc = (688.99, 688.99), cc = (319.50, 239.50) = "
       "((640-1)/2, (480-1)/2) and kc = 0, which are exactly the toolbox's initial values (principal "
       "point at the image centre, no distortion, equal focal lengths) rather than an optimised "

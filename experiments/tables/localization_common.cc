@@ -38,9 +38,8 @@ LocalizationRun LocalizeScenario(const world::ScenarioRun& scenario, const std::
   LocalizationRun run;
   const core::Stopwatch stopwatch;
   for (const world::ScenarioFrame& frame : scenario.frames) {
-    const solvers::LocalizedPose& pose =
-        localizer.AddScan(frame.scan, frame.odometry,
-                          drop_walkers ? frame.walker_beams : std::vector<bool>{});
+    const solvers::LocalizedPose& pose = localizer.AddScan(
+        frame.scan, frame.odometry, drop_walkers ? frame.walker_beams : std::vector<bool>{});
     run.trajectory.push_back({frame.time_seconds, pose.pose});
   }
   run.wall_time_seconds = stopwatch.ElapsedSeconds();

@@ -25,10 +25,10 @@ struct LocalizationRun {
 
 // Localises every scan of `log` from its raw odometry (odometry_pose), starting at the first
 // scan's odometry pose. `solver` and `solver_options` go to solvers::CreateScanMatcher.
-LocalizationRun LocalizeLog(const io::CarmenLog& log, const std::string& solver,
-                            const std::string& solver_options,
-                            const solvers::IncrementalLocalizerOptions& options,
-                            const std::function<void(double)>& progress = [](double) {});
+LocalizationRun LocalizeLog(
+    const io::CarmenLog& log, const std::string& solver, const std::string& solver_options,
+    const solvers::IncrementalLocalizerOptions& options,
+    const std::function<void(double)>& progress = [](double) {});
 
 // Localises a simulated run from its true start pose; `drop_walkers` leaves the walkers' beams
 // (the truth masks) out of matching.

@@ -15,8 +15,8 @@ namespace {
 // One of each family the issue asks for; nlopt with a local derivative-free method (BOBYQA),
 // since the global NLopt algorithms spend their budget on the whole window at every scan.
 const std::vector<std::string>& Methods() {
-  static const std::vector<std::string> methods = {
-      "icp-point", "icp-line", "pso", "ceres", "nlopt:LN_BOBYQA", "pso+icp-line"};
+  static const std::vector<std::string> methods = {"icp-point", "icp-line",        "pso",
+                                                   "ceres",     "nlopt:LN_BOBYQA", "pso+icp-line"};
   return methods;
 }
 
@@ -29,16 +29,16 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
   const solvers::IncrementalLocalizerOptions localizer;
 
   io::ResultTable result;
-  result.table.columns = {"method", "mean error (m)", "SD (m)", "max error (m)",
-                          "odometry fallbacks (%)", "time per scan (ms)"};
+  result.table.columns = {"method",        "mean error (m)",         "SD (m)",
+                          "max error (m)", "odometry fallbacks (%)", "time per scan (ms)"};
   io::Table trials;
   trials.columns = {"method", "seed", "mean error (m)", "SD (m)", "scans"};
   std::vector<std::string> rows = {"Encoder"};
   rows.insert(rows.end(), Methods().begin(), Methods().end());
   std::vector<double> sum_mean(rows.size()), sum_sd(rows.size()), max_error(rows.size()),
       fallbacks(rows.size()), seconds(rows.size()), scans(rows.size());
-  io::PlotSpec plot{.title = id + ": trajectories (seed 0)", .x_label = "x (m)",
-                    .y_label = "y (m)"};
+  io::PlotSpec plot{
+      .title = id + ": trajectories (seed 0)", .x_label = "x (m)", .y_label = "y (m)"};
   for (int s = 0; s < seeds; ++s) {
     const std::uint64_t seed = core::DeriveSeed(context.seed, id, static_cast<std::uint64_t>(s));
     result.seeds.push_back(seed);
@@ -62,8 +62,8 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
       sum_mean[m] += e.mean_meters;
       sum_sd[m] += e.sd_meters;
       max_error[m] = std::max(max_error[m], e.max_meters);
-      trials.AddRow({rows[m], std::int64_t{s}, e.mean_meters, e.sd_meters,
-                     std::int64_t(run.frames.size())});
+      trials.AddRow(
+          {rows[m], std::int64_t{s}, e.mean_meters, e.sd_meters, std::int64_t(run.frames.size())});
       if (s == 0) {
         io::PlotSeries series{.label = rows[m]};
         for (const auto& p : estimate) {
@@ -102,24 +102,24 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
   result.figures = {figure};
   result.figure_captions = {"Odometry, every solver and the truth on the " +
                             std::string(world::ToString(path)) + " path (seed 0)"};
-  result.config = {{"scene", "corridor-4f"},
-                   {"path", world::ToString(path)},
-                   {"seeds", seeds},
-                   {"scan_period_seconds", scenario.scan_period_seconds},
-                   {"sensor", scenario.lrf.name},
-                   {"sensor_height_meters", scenario.sensor_height_meters},
-                   {"localizer_mode", solvers::ToString(localizer.mode)},
-                   {"keyframe_distance_meters", localizer.keyframe_distance_meters},
-                   {"local_map_keyframes", localizer.local_map_keyframes},
-                   {"odometry",
-                    {{"left_wheel_radius_scale", scenario.odometry.left_wheel_radius_scale},
-                     {"right_wheel_radius_scale", scenario.odometry.right_wheel_radius_scale},
-                     {"wheel_base_scale", scenario.odometry.wheel_base_scale},
-                     {"turn_skid_fraction", scenario.odometry.turn_skid_fraction},
-                     {"wheel_slip_sigma_per_sqrt_meter",
-                      scenario.odometry.wheel_slip_sigma_per_sqrt_meter},
-                     {"heading_slip_sigma_per_sqrt_radian",
-                      scenario.odometry.heading_slip_sigma_per_sqrt_radian}}}};
+  result.config = {
+      {"scene", "corridor-4f"},
+      {"path", world::ToString(path)},
+      {"seeds", seeds},
+      {"scan_period_seconds", scenario.scan_period_seconds},
+      {"sensor", scenario.lrf.name},
+      {"sensor_height_meters", scenario.sensor_height_meters},
+      {"localizer_mode", solvers::ToString(localizer.mode)},
+      {"keyframe_distance_meters", localizer.keyframe_distance_meters},
+      {"local_map_keyframes", localizer.local_map_keyframes},
+      {"odometry",
+       {{"left_wheel_radius_scale", scenario.odometry.left_wheel_radius_scale},
+        {"right_wheel_radius_scale", scenario.odometry.right_wheel_radius_scale},
+        {"wheel_base_scale", scenario.odometry.wheel_base_scale},
+        {"turn_skid_fraction", scenario.odometry.turn_skid_fraction},
+        {"wheel_slip_sigma_per_sqrt_meter", scenario.odometry.wheel_slip_sigma_per_sqrt_meter},
+        {"heading_slip_sigma_per_sqrt_radian",
+         scenario.odometry.heading_slip_sigma_per_sqrt_radian}}}};
   result.notes = {
       "Simulated: a Pioneer 3-DX (wheel base 0.33 m) drives the path in the corridor-4f scene "
       "with an LMS-100 at 0.90 m scanning every 0.15 s; its wheel odometry has the systematic and "

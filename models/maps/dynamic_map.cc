@@ -15,8 +15,7 @@ void DynamicMapOptions::Validate() const {
     message << "DynamicMapOptions::" << field << " = " << value << "; must be " << rule;
     throw core::InvalidOptions(message.str());
   };
-  require("dynamic_prior", dynamic_prior, dynamic_prior > 0.0 && dynamic_prior < 1.0,
-          "in (0, 1)");
+  require("dynamic_prior", dynamic_prior, dynamic_prior > 0.0 && dynamic_prior < 1.0, "in (0, 1)");
   require("dynamic_high_probability", dynamic_high_probability,
           dynamic_high_probability > dynamic_prior && dynamic_high_probability < 1.0,
           "in (dynamic_prior, 1)");

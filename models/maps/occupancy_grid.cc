@@ -96,8 +96,9 @@ OccupancyGrid::OccupancyGrid(const GridBounds& bounds, const OccupancyGridOption
       cells_y > 1e9) {
     std::ostringstream message;
     message << "occupancy grid of " << extent.x() << " m x " << extent.y() << " m at " << res
-            << " m would have " << cells_x << " x " << cells_y << " cells, more than max_cells = "
-            << options_.max_cells << " (did the poses diverge?)";
+            << " m would have " << cells_x << " x " << cells_y
+            << " cells, more than max_cells = " << options_.max_cells
+            << " (did the poses diverge?)";
     throw core::InvalidInput(message.str());
   }
   width_ = static_cast<int>(cells_x);
@@ -116,8 +117,7 @@ OccupancyGrid OccupancyGrid::ForScans(std::span<const sensors::LaserScan> scans,
                                       const OccupancyGridOptions& options) {
   options.Validate();
   return OccupancyGrid(
-      BoundsOfScans(scans, sensor_poses, options.max_range_meters, options.margin_meters),
-      options);
+      BoundsOfScans(scans, sensor_poses, options.max_range_meters, options.margin_meters), options);
 }
 
 bool OccupancyGrid::WorldToCell(const Eigen::Vector2d& point, int* i, int* j) const {
@@ -233,8 +233,9 @@ GrayImage OccupancyGrid::ToImage() const {
     const int row = height_ - 1 - j;
     for (int i = 0; i < width_; ++i) {
       const CellState state = State(i, j);
-      image.pixels[static_cast<size_t>(row) * width_ + i] =
-          state == CellState::kFree ? 255 : state == CellState::kOccupied ? 0 : 128;
+      image.pixels[static_cast<size_t>(row) * width_ + i] = state == CellState::kFree       ? 255
+                                                            : state == CellState::kOccupied ? 0
+                                                                                            : 128;
     }
   }
   return image;

@@ -30,8 +30,7 @@ core::Pose2 Advance(const core::Pose2& pose, double speed, double turn_rate, dou
   const double ds = speed * dt;
   const double mid = pose.theta() + 0.5 * dtheta;
   // Exact arc: chord length 2R sin(dθ/2) along the mid heading.
-  const double chord =
-      std::abs(dtheta) > 1e-12 ? ds * std::sin(0.5 * dtheta) / (0.5 * dtheta) : ds;
+  const double chord = std::abs(dtheta) > 1e-12 ? ds * std::sin(0.5 * dtheta) / (0.5 * dtheta) : ds;
   return core::Pose2(pose.x() + chord * std::cos(mid), pose.y() + chord * std::sin(mid),
                      pose.theta() + dtheta);
 }
@@ -71,7 +70,8 @@ void ScenarioPathOptions::Validate() const {
   RequirePositive("sample_period_seconds", sample_period_seconds);
 }
 
-std::vector<PathSample> MakeScenarioPath(ScenarioPathKind kind, const ScenarioPathOptions& options) {
+std::vector<PathSample> MakeScenarioPath(ScenarioPathKind kind,
+                                         const ScenarioPathOptions& options) {
   options.Validate();
   const double v = options.speed_meters_per_second;
   const double w = options.turn_rate_radians_per_second;

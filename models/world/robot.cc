@@ -68,7 +68,8 @@ WheelOdometry::WheelOdometry(const DifferentialDriveGeometry& geometry,
     : geometry_(geometry), errors_(errors), pose_(start), rng_(seed) {
   geometry_.Validate();
   errors_.Validate();
-  turn_skid_fraction_ = errors_.turn_skid_fraction + errors_.turn_skid_fraction_sigma * rng_.Normal();
+  turn_skid_fraction_ =
+      errors_.turn_skid_fraction + errors_.turn_skid_fraction_sigma * rng_.Normal();
 }
 
 const core::Pose2& WheelOdometry::Step(const core::Pose2& truth_from, const core::Pose2& truth_to) {

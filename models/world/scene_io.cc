@@ -319,6 +319,20 @@ Scene ParseScene(std::string_view json_text, const std::string& source_name) {
     if (colon != std::string::npos) what = what.substr(colon + 2);
     const size_t offset = e.byte == 0 ? 0 : e.byte - 1;
     throw core::DataError(source_name, LineAtOffset(json_text, offset), "invalid JSON: " + what);
+  } catch (const Json::exception& e) {
+    // Not a syntax error but a value the parser refuses (out_of_range.406 "number overflow
+    // parsing '1e999'"), which carries no position: the line is that of the quoted text.
+    std::string what = e.what();
+    const size_t bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);
+    int line = 0;
+    const size_t open = what.find('\'');
+    const size_t close = open == std::string::npos ? open : what.find('\'', open + 1);
+    if (close != std::string::npos && close > open + 1) {
+      const size_t at = json_text.find(what.substr(open + 1, close - open - 1));
+      if (at != std::string_view::npos) line = LineAtOffset(json_text, at);
+    }
+    throw core::DataError(source_name, line, "invalid JSON: " + what);
   }
   const LineIndex lines(json_text);
   Reader reader(source_name, lines);

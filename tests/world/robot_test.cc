@@ -30,8 +30,8 @@ TEST(WheelOdometry, IsExactWithoutErrorsOnEveryPath) {
   for (ScenarioPathKind kind :
        {ScenarioPathKind::kStraight, ScenarioPathKind::kCircle, ScenarioPathKind::kSquare}) {
     const std::vector<PathSample> path = MakeScenarioPath(kind);
-    EXPECT_TRUE(DriveOdometry(path, OdometryErrorOptions::None()).IsApprox(path.back().pose, 1e-9,
-                                                                             1e-9))
+    EXPECT_TRUE(
+        DriveOdometry(path, OdometryErrorOptions::None()).IsApprox(path.back().pose, 1e-9, 1e-9))
         << ToString(kind);
   }
 }
@@ -47,10 +47,10 @@ TEST(WheelOdometry, SkidHurtsPointTurnsMoreThanArcs) {
   const OdometryErrorOptions skid{.turn_skid_fraction = 0.05};
   const auto circle = MakeScenarioPath(ScenarioPathKind::kCircle);
   const auto square = MakeScenarioPath(ScenarioPathKind::kSquare);
-  const double circle_heading_error =
-      std::abs(core::AngleDifference(DriveOdometry(circle, skid).theta(), circle.back().pose.theta()));
-  const double square_heading_error =
-      std::abs(core::AngleDifference(DriveOdometry(square, skid).theta(), square.back().pose.theta()));
+  const double circle_heading_error = std::abs(
+      core::AngleDifference(DriveOdometry(circle, skid).theta(), circle.back().pose.theta()));
+  const double square_heading_error = std::abs(
+      core::AngleDifference(DriveOdometry(square, skid).theta(), square.back().pose.theta()));
   EXPECT_NEAR(square_heading_error, 0.05 * 2.0 * core::kPi, 1e-6);  // point turns: w = 1
   EXPECT_LT(circle_heading_error, 0.5 * square_heading_error);
 }
@@ -109,8 +109,8 @@ TEST(WalkersInScene, AddsTheWalkerInFrontOfTheWallAndMasksItsBeams) {
 
   ScenarioOptions options;
   options.path = ScenarioPathKind::kStraight;
-  options.path_options = {.start_x_meters = 0.0, .start_y_meters = 0.0,
-                          .straight_length_meters = 0.1};
+  options.path_options = {
+      .start_x_meters = 0.0, .start_y_meters = 0.0, .straight_length_meters = 0.1};
   const ScenarioRun run = RunScenario(scene, options, 3, walkers);
   ASSERT_FALSE(run.frames.empty());
   const ScenarioFrame& first = run.frames.front();  // t = 0: walker at (2, −1)

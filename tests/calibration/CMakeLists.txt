@@ -1,0 +1,4 @@
+omnilrf_add_test(calibration_test SOURCES circle_fit_test.cc fitters_test.cc intrinsics_test.cc
+    DEPS omnilrf::calibration omnilrf::camera LABELS unit)
+omnilrf_add_test(calibration_real_data_test SOURCES calibration_real_data_test.cc
+    DEPS omnilrf::calibration omnilrf::camera LABELS real-data)

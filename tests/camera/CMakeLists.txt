@@ -1,0 +1,1 @@
+omnilrf_add_test(camera_test DEPS omnilrf::camera)

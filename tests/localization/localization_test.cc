@@ -1,0 +1,105 @@
+// The incremental localiser on simulated runs and the trajectory file format.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "experiments/io/trajectory.h"
+#include "experiments/tables/localization_common.h"
+#include "models/core/error.h"
+#include "models/world/scenario.h"
+#include "models/world/scene_io.h"
+#include "solvers/incremental_localizer.h"
+#include "solvers/registry.h"
+
+namespace omnilrf {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string TempPath(const std::string& name) {
+  const char* root = std::getenv("OMNILRF_TEST_TMP");
+  const std::filesystem::path dir =
+      std::filesystem::path(root ? root : "/tmp") / "localization_test";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+double MeanError(const experiments::tables::LocalizationRun& localized,
+                 const world::ScenarioRun& run) {
+  std::vector<core::Pose2> estimate, truth;
+  for (size_t k = 0; k < run.frames.size(); ++k) {
+    estimate.push_back(localized.trajectory[k].pose);
+    truth.push_back(run.frames[k].truth);
+  }
+  return world::SummarizeErrors(world::PositionErrors(estimate, truth)).mean_meters;
+}
+
+// Over the seeds of table-5.7 (not per seed: on some seeds the corridor's weak along-track
+// constraint lets the match drift further than the odometry did).
+TEST(IncrementalLocalizer, BeatsSlippingOdometryOnTheCirclePathOnAverage) {
+  const world::Scene scene = world::LoadScene("corridor-4f");
+  world::ScenarioOptions options;
+  options.path = world::ScenarioPathKind::kCircle;
+  double encoder = 0.0, localized_error = 0.0;
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    const world::ScenarioRun run = world::RunScenario(scene, options, 100 + seed);
+    std::vector<core::Pose2> odometry, truth;
+    for (const auto& f : run.frames) {
+      odometry.push_back(f.odometry);
+      truth.push_back(f.truth);
+    }
+    encoder += world::SummarizeErrors(world::PositionErrors(odometry, truth)).mean_meters;
+    const auto localized = experiments::tables::LocalizeScenario(run, "icp-point", "", {});
+    ASSERT_EQ(localized.trajectory.size(), run.frames.size());
+    localized_error += MeanError(localized, run);
+  }
+  EXPECT_LT(localized_error, encoder);
+}
+
+TEST(IncrementalLocalizer, FallsBackToOdometryWhenThereIsNothingToMatch) {
+  solvers::IncrementalLocalizer localizer(solvers::CreateScanMatcher("icp-line"));
+  sensors::LaserScan empty;
+  empty.angle_increment = 0.01;
+  empty.range_max = 10.0;
+  empty.ranges.assign(10, std::numeric_limits<double>::infinity());
+  localizer.AddScan(empty, core::Pose2());
+  const auto& second = localizer.AddScan(empty, core::Pose2(0.5, 0.0, 0.1));
+  EXPECT_FALSE(second.matched);
+  EXPECT_TRUE(second.pose.IsApprox(core::Pose2(0.5, 0.0, 0.1)));
+  EXPECT_EQ(localizer.stats().fallbacks, 1);
+}
+
+TEST(IncrementalLocalizerOptions, ValidateNamesFieldAndRule) {
+  EXPECT_THAT([] { solvers::IncrementalLocalizerOptions{.local_map_keyframes = 0}.Validate(); },
+              ::testing::ThrowsMessage<core::InvalidOptions>(
+                  HasSubstr("IncrementalLocalizerOptions::local_map_keyframes = 0; must be >= 1")));
+  EXPECT_THROW(solvers::LocalizerModeFromString("grid"), core::InvalidOptions);
+}
+
+TEST(TrajectoryFile, RoundTripsPosesAndTimes) {
+  const std::vector<experiments::io::TrajectoryPose> trajectory = {
+      {0.5, core::Pose2(1.0, -2.0, 0.25)}, {0.75, core::Pose2(1.125, -2.5, -3.0)}};
+  const std::string path = TempPath("round_trip.traj");
+  experiments::io::WriteTrajectory(path, trajectory);
+  const auto read = experiments::io::ReadTrajectory(path);
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_DOUBLE_EQ(read[1].time_seconds, 0.75);
+  EXPECT_TRUE(read[1].pose.IsApprox(trajectory[1].pose, 1e-9, 1e-9));
+}
+
+TEST(TrajectoryFile, NamesFileLineAndTheMissingColumn) {
+  const std::string path = TempPath("missing.traj");
+  std::ofstream(path) << "# header\n0 1 2 3\n1 2 3\n";
+  EXPECT_THAT([&] { experiments::io::ReadTrajectory(path); },
+              ::testing::ThrowsMessage<core::DataError>(
+                  HasSubstr(path + ":3: missing column 4 (theta_radians)")));
+  std::ofstream(path) << "0 1 2 x\n";
+  EXPECT_THAT([&] { experiments::io::ReadTrajectory(path); },
+              ::testing::ThrowsMessage<core::DataError>(HasSubstr(":1: column 4")));
+}
+
+}  // namespace
+}  // namespace omnilrf
