@@ -10,3 +10,14 @@ endfunction()
 
 omnilrf_add_bench(bench_raycast SOURCES raycast_bench.cc DEPS omnilrf::sensors omnilrf::world)
 omnilrf_add_bench(bench_solvers SOURCES solvers_bench.cc DEPS omnilrf::solvers)
+
+# pagmo2 (Debian libpagmo-dev) is optional: without it the omnilrf-vs-pagmo pso benchmark is
+# left out and everything else builds as before.
+find_package(Pagmo CONFIG QUIET)
+if(Pagmo_FOUND)
+  target_link_libraries(bench_solvers PRIVATE Pagmo::pagmo)
+  target_compile_definitions(bench_solvers PRIVATE OMNILRF_HAVE_PAGMO=1)
+  message(STATUS "pagmo2 ${Pagmo_VERSION}: bench_solvers compares omnilrf pso with pagmo pso")
+else()
+  message(STATUS "pagmo2 not found: bench_solvers skips the pagmo pso comparison")
+endif()

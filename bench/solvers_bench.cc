@@ -2,6 +2,8 @@
 // time vs a batch), field preparation, the PSO core against a plain-loop PSO on the identical
 // objective and budget (the ratio is reported in the same run), and every registered solver on
 // the same synthetic pair. Run the binary for numbers; `ctest -L benchmark` only smoke-tests it.
+// With pagmo2 found at configure time (OMNILRF_HAVE_PAGMO), also omnilrf's pso against pagmo's
+// pso on the identical objective, window and evaluation budget, with the time ratio.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -14,6 +16,12 @@
 #include "solvers/pso.h"
 #include "solvers/registry.h"
 #include "tests/solvers/synthetic_scans.h"
+
+#ifdef OMNILRF_HAVE_PAGMO
+#include <pagmo/algorithms/pso.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#endif
 
 namespace omnilrf::solvers {
 namespace {
@@ -156,6 +164,79 @@ BENCHMARK(BM_PsoVersusPlainLoop)
     ->Args({60, 60})
     ->Args({100, 100})
     ->Unit(benchmark::kMillisecond);
+
+#ifdef OMNILRF_HAVE_PAGMO
+// The identical objective as a pagmo user-defined problem: one pose per fitness call (pagmo's
+// pso evaluates particle by particle), the same bounds window as omnilrf's run.
+struct PagmoScanProblem {
+  const Objective* objective = nullptr;
+  std::array<double, 3> lower{}, upper{};
+
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    return {objective->Evaluate(core::Pose2(x[0], x[1], x[2]))};
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return {{lower.begin(), lower.end()}, {upper.begin(), upper.end()}};
+  }
+};
+
+// omnilrf's pso and pagmo's pso (variant 1: canonical with inertia weight, gbest topology, the
+// same ω, c1, c2 and v_max fraction), both spending swarm_size × (iterations + 1) evaluations:
+// pagmo's population evaluates its swarm_size initial particles, then `iterations` generations.
+void BM_PsoVersusPagmo(benchmark::State& state) {
+  const auto pair = PairWithBeams(static_cast<int>(state.range(2)));
+  const Objective objective(pair.reference, pair.source);
+  PsoOptions options = PsoOptions::Thesis();
+  options.swarm_size = static_cast<int>(state.range(0));
+  options.max_iterations = static_cast<int>(state.range(1));
+  options.still_tolerance = 0.0;  // both run the full budget
+  const std::array<double, 3> lower = {-1.0, -1.2, -0.8}, upper = {1.4, 1.0, 0.9};
+  const pagmo::problem problem(PagmoScanProblem{&objective, lower, upper});
+  const pagmo::algorithm algorithm(pagmo::pso(static_cast<unsigned>(options.max_iterations),
+                                              options.inertia, options.cognitive, options.social,
+                                              options.max_velocity_fraction, /*variant=*/1u,
+                                              /*neighb_type=*/1u, /*neighb_param=*/4u,
+                                              /*memory=*/false, /*seed=*/1u));
+  double ours = 0.0, theirs = 0.0, our_cost = 0.0, their_cost = 0.0;
+  std::int64_t our_evaluations = 0, their_evaluations = 0;
+  unsigned seed = 1;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    const SwarmResult r = MinimizeWithSwarm(
+        options, lower, upper, {0, 0, 0},
+        [&](std::span<const double> x, std::span<const double> y, std::span<const double> t,
+            std::span<double> c) { objective.EvaluateBatch(x, y, t, c); });
+    auto t1 = std::chrono::steady_clock::now();
+    pagmo::population population(problem, static_cast<pagmo::population::size_type>(
+                                              options.swarm_size),
+                                 seed++);
+    population = algorithm.evolve(population);
+    auto t2 = std::chrono::steady_clock::now();
+    our_cost = r.best_cost;
+    their_cost = population.champion_f()[0];
+    our_evaluations = r.evaluations;
+    their_evaluations = static_cast<std::int64_t>(population.get_problem().get_fevals());
+    benchmark::DoNotOptimize(our_cost);
+    benchmark::DoNotOptimize(their_cost);
+    ours += std::chrono::duration<double>(t1 - t0).count();
+    theirs += std::chrono::duration<double>(t2 - t1).count();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["omnilrf_ms"] = ours / n * 1e3;
+  state.counters["pagmo_ms"] = theirs / n * 1e3;
+  state.counters["ratio"] = ours / theirs;
+  state.counters["omnilrf_evals"] = static_cast<double>(our_evaluations);
+  state.counters["pagmo_evals"] = static_cast<double>(their_evaluations);
+  state.counters["omnilrf_best"] = our_cost;
+  state.counters["pagmo_best"] = their_cost;
+}
+// (swarm size, iterations, beams)
+BENCHMARK(BM_PsoVersusPagmo)
+    ->Args({30, 60, 181})
+    ->Args({40, 40, 361})
+    ->Args({100, 100, 181})
+    ->Unit(benchmark::kMillisecond);
+#endif  // OMNILRF_HAVE_PAGMO
 
 void BM_Solver(benchmark::State& state, const std::string& name) {
   const auto pair = PairWithBeams(181);

@@ -281,6 +281,14 @@ CircleFitResult FitCircle(std::span<const Vector2d> points, const CircleFitOptio
   CheckPoints(points);
   const Normalisation norm = Normalise(points);
   const std::vector<Vector2d> q = Apply(norm, points);
+  {
+    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+    for (const auto& p : q) scatter += p * p.transpose();
+    const Eigen::Vector2d eigen = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvalues();
+    if (!(eigen(0) > 1e-14 * eigen(1))) {
+      throw core::InvalidInput("FitCircle: points are collinear (no finite circle)");
+    }
+  }
   CircleFitResult result;
   result.method = options.method;
   Circle unit;

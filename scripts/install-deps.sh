@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git python3
   libeigen3-dev libceres-dev libnlopt-cxx-dev libopencv-dev zlib1g-dev
   nlohmann-json3-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libpagmo-dev
   clang-14 libclang-rt-14-dev clang-format parallel valgrind
 )
 

@@ -18,5 +18,7 @@ Experiment Table55();
 Experiment Table56();
 Experiment RealOmniCentre();
 Experiment RealIntrinsics();
+Experiment RealBasinIntel();
+Experiment RealBasinAces();
 
 }  // namespace omnilrf::experiments::tables

@@ -101,18 +101,18 @@ std::string Slurp(const fs::path& path) {
   return buffer.str();
 }
 
-struct Run {
+struct CliRun {
   int exit_code = -1;
   int signal = 0;
   std::string out, err;
 };
 
-Run Omnilrf(const std::string& args, const fs::path& scratch) {
+CliRun Omnilrf(const std::string& args, const fs::path& scratch) {
   const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
   const std::string command = std::string("'") + OMNILRF_BINARY + "' " + args + " >'" +
                               out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int status = std::system(command.c_str());
-  Run run;
+  CliRun run;
   if (WIFEXITED(status)) {
     run.exit_code = WEXITSTATUS(status);
     // The shell reports a signal of its child as 128 + signal.
@@ -161,7 +161,7 @@ TEST_P(BadInput, FailsWithOneLineNamingTheFileAndWritesNothing) {
   args = Replace(args, "{fixtures}", (kCatalogue / "fixtures").string());
   const std::string fragment = Replace(c.fragment, "{file}", file.string());
 
-  const Run run = Omnilrf(args, scratch);
+  const CliRun run = Omnilrf(args, scratch);
   SCOPED_TRACE("cases.txt:" + std::to_string(c.manifest_line) + ": omnilrf " + args);
   EXPECT_EQ(run.signal, 0) << "killed by signal " << run.signal << "\n" << run.err;
   EXPECT_EQ(run.exit_code, 2) << run.err;
@@ -174,8 +174,11 @@ TEST_P(BadInput, FailsWithOneLineNamingTheFileAndWritesNothing) {
   EXPECT_THAT(written, ::testing::IsEmpty()) << "a failed run must write nothing";
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(LoadCases()),
-                         [](const auto& info) { return info.param.name; });
+std::string CaseName(const ::testing::TestParamInfo<Case>& case_info) {
+  return case_info.param.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(LoadCases()), CaseName);
 
 TEST(BadInputCatalogue, HoldsAtLeastFiftyFiles) {
   size_t files = 0;
@@ -198,7 +201,7 @@ TEST(BadInputCatalogue, ExistingOutputFileIsNotTouchedByAFailedRun) {
   if (!HasCommand("localize", scratch)) GTEST_SKIP() << "no localize command";
   const fs::path target = scratch / "out" / "trajectory.txt";
   std::ofstream(target) << "previous result\n";
-  const Run run = Omnilrf("localize --log '" +
+  const CliRun run = Omnilrf("localize --log '" +
                               (kCatalogue / "files" / "carmen_flaser_truncated.log").string() +
                               "' --out '" + target.string() + "'",
                           scratch);
@@ -211,7 +214,7 @@ TEST(BadInputCatalogue, ExistingOutputFileIsNotTouchedByAFailedRun) {
 // reported as warnings, not errors.
 TEST(BadInputCatalogue, BackwardsTimestampsAreWarningsNotErrors) {
   const fs::path scratch = Scratch("backwards");
-  const Run run = Omnilrf(
+  const CliRun run = Omnilrf(
       "inspect --log '" + (kCatalogue / "warnings" / "carmen_time_backwards.log").string() + "'",
       scratch);
   EXPECT_EQ(run.exit_code, 0) << run.err;
@@ -224,7 +227,7 @@ TEST(BadInputCatalogue, BackwardsTimestampsAreWarningsNotErrors) {
 // An empty log is valid (no scans); the reader says so instead of failing.
 TEST(BadInputCatalogue, EmptyLogReadsAsNoScans) {
   const fs::path scratch = Scratch("empty_log");
-  const Run run =
+  const CliRun run =
       Omnilrf("inspect --log '" + (kCatalogue / "files" / "carmen_empty.log").string() + "'", scratch);
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("0 scans"));

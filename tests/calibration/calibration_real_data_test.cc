@@ -1,0 +1,81 @@
+// The fitters on the shared real data (../shared/data/README.md): the outer-rim centre of the
+// ten OCamCalib VMR images and of the Mei rig, and the intrinsics of the LCCT checkerboards
+// beside the Bouguet toolbox's result. Skips when the data folder is absent.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "calibration/intrinsics.h"
+#include "calibration/rim_detector.h"
+#include "models/camera/image_io.h"
+
+namespace omnilrf::calibration {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path DataDir() {
+  const char* env = std::getenv("OMNILRF_DATA");
+  if (env != nullptr && *env != '\0') return fs::path(env);
+  return fs::path(OMNILRF_SOURCE_DIR) / ".." / "shared" / "data";
+}
+
+#define SKIP_WITHOUT(folder)                                                                   \
+  if (!fs::is_directory(DataDir() / (folder))) {                                               \
+    GTEST_SKIP() << "real data not found: " << (DataDir() / (folder)).string()                 \
+                 << " (set OMNILRF_DATA to the folder described in ../shared/data/README.md)"; \
+  }
+
+TEST(RealVmrImages, OuterRimCentreIsWithinHalfAPixelOfTheReferenceInEveryImage) {
+  SKIP_WITHOUT("omni/ocamcalib-vmr");
+  const Eigen::Vector2d reference(516.8, 384.1);
+  std::vector<Eigen::Vector2d> centres;
+  for (int k = 0; k < 10; ++k) {
+    const auto path = DataDir() / "omni/ocamcalib-vmr" / ("VMRImage" + std::to_string(k) + ".jpg");
+    const RimDetection rim = DetectRim(camera::LoadColorImage(path.string()));
+    EXPECT_LT((rim.fit.circle.center_px - reference).norm(), 0.5) << path;
+    EXPECT_NEAR(rim.fit.circle.radius_px, 452.0, 2.0) << path;
+    centres.push_back(rim.fit.circle.center_px);
+  }
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero(), var = Eigen::Vector2d::Zero();
+  for (const auto& c : centres) mean += c / 10.0;
+  for (const auto& c : centres) var += (c - mean).cwiseAbs2() / 10.0;
+  EXPECT_LE(var.cwiseSqrt().norm(), 0.3);
+}
+
+TEST(RealMeiImages, OuterRimCentreIsNearTheCalibratedPrincipalPoint) {
+  SKIP_WITHOUT("omni/mei-gsoc2015/omnidir_images");
+  // The rim centre sits ~4 px below the unified-model principal point (629.9, 431.9) on this rig
+  // (see real-omni-centre); the bound records that, it does not hide it.
+  for (int k : {1, 2, 8, 15}) {
+    const auto path = DataDir() / "omni/mei-gsoc2015/omnidir_images" / (std::to_string(k) + ".jpg");
+    const RimDetection rim = DetectRim(camera::LoadColorImage(path.string()));
+    EXPECT_LT((rim.fit.circle.center_px - Eigen::Vector2d(630.0, 432.0)).norm(), 5.0) << path;
+    EXPECT_NEAR(rim.fit.circle.center_px.y(), 436.1, 1.0) << path;
+  }
+}
+
+TEST(RealLcctCheckerboards, IntrinsicsAreInsideTheBouguetToolboxUncertainty) {
+  SKIP_WITHOUT("camera/lcct-checkerboards");
+  IntrinsicsOptions options;
+  options.board = {.columns = 7, .rows = 5};
+  std::vector<std::vector<cv::Point2f>> corners;
+  for (int k = 1; k <= 15; ++k) {
+    const auto path =
+        DataDir() / "camera/lcct-checkerboards" / ("img_target" + std::to_string(k) + ".jpg");
+    auto found = DetectCheckerboard(camera::LoadColorImage(path.string()), options.board);
+    ASSERT_TRUE(found.has_value()) << path;
+    corners.push_back(*found);
+  }
+  const IntrinsicsResult r = CalibrateIntrinsics(corners, cv::Size(640, 480), options);
+  EXPECT_NEAR(r.fx_px, 1588.85, 31.8);
+  EXPECT_NEAR(r.fy_px, 1589.14, 29.3);
+  EXPECT_NEAR(r.cx_px, 336.85, 49.3);
+  EXPECT_NEAR(r.cy_px, 166.22, 40.0);
+  EXPECT_LE(r.rms_px, 0.2);
+}
+
+}  // namespace
+}  // namespace omnilrf::calibration
