@@ -207,9 +207,8 @@ void BM_PsoVersusPagmo(benchmark::State& state) {
         [&](std::span<const double> x, std::span<const double> y, std::span<const double> t,
             std::span<double> c) { objective.EvaluateBatch(x, y, t, c); });
     auto t1 = std::chrono::steady_clock::now();
-    pagmo::population population(problem, static_cast<pagmo::population::size_type>(
-                                              options.swarm_size),
-                                 seed++);
+    pagmo::population population(
+        problem, static_cast<pagmo::population::size_type>(options.swarm_size), seed++);
     population = algorithm.evolve(population);
     auto t2 = std::chrono::steady_clock::now();
     our_cost = r.best_cost;

@@ -64,7 +64,8 @@ Circle FromAlgebraic(const Vector4d& a) {
   }
   const Vector2d center(-a(1) / (2.0 * a(0)), -a(2) / (2.0 * a(0)));
   const double disc = a(1) * a(1) + a(2) * a(2) - 4.0 * a(0) * a(3);
-  return {.center_px = center, .radius_px = std::sqrt(std::max(0.0, disc)) / (2.0 * std::abs(a(0)))};
+  return {.center_px = center,
+          .radius_px = std::sqrt(std::max(0.0, disc)) / (2.0 * std::abs(a(0)))};
 }
 
 Circle KasaFit(std::span<const Vector2d> p) {
@@ -185,8 +186,8 @@ void FillStatistics(std::span<const Vector2d> p, CircleFitResult* result) {
     Eigen::FullPivLU<Matrix3d> lu(jtj);
     if (lu.isInvertible()) {
       const Matrix3d cov = sigma_sq * lu.inverse();
-      result->center_stddev_px = Vector2d(std::sqrt(std::max(0.0, cov(0, 0))),
-                                          std::sqrt(std::max(0.0, cov(1, 1))));
+      result->center_stddev_px =
+          Vector2d(std::sqrt(std::max(0.0, cov(0, 0))), std::sqrt(std::max(0.0, cov(1, 1))));
       result->radius_stddev_px = std::sqrt(std::max(0.0, cov(2, 2)));
     }
   }
@@ -267,8 +268,8 @@ CircleFitMethod CircleFitMethodFromString(std::string_view name) {
 
 void CircleFitOptions::Validate() const {
   if (max_iterations < 1) {
-    throw core::InvalidOptions("CircleFitOptions::max_iterations = " +
-                               std::to_string(max_iterations) + "; must be >= 1");
+    throw core::InvalidOptions(
+        "CircleFitOptions::max_iterations = " + std::to_string(max_iterations) + "; must be >= 1");
   }
   if (!(step_tolerance_px > 0.0)) {
     throw core::InvalidOptions("CircleFitOptions::step_tolerance_px = " +
@@ -284,7 +285,8 @@ CircleFitResult FitCircle(std::span<const Vector2d> points, const CircleFitOptio
   {
     Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
     for (const auto& p : q) scatter += p * p.transpose();
-    const Eigen::Vector2d eigen = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvalues();
+    const Eigen::Vector2d eigen =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvalues();
     if (!(eigen(0) > 1e-14 * eigen(1))) {
       throw core::InvalidInput("FitCircle: points are collinear (no finite circle)");
     }

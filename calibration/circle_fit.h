@@ -93,8 +93,8 @@ struct RobustCircleFitOptions {
 };
 
 struct RobustCircleFitResult {
-  CircleFitResult fit;           // the final geometric fit on the inliers
-  std::vector<size_t> inliers;   // indices into the input
+  CircleFitResult fit;          // the final geometric fit on the inliers
+  std::vector<size_t> inliers;  // indices into the input
 };
 
 // RANSAC over 3-point circles, then an iteratively trimmed geometric fit (Gander et al. 1994).

@@ -53,8 +53,8 @@ struct IntrinsicsResult {
   // 1σ of the same fields (OpenCV stdDeviationsIntrinsics).
   double fx_stddev_px = 0.0, fy_stddev_px = 0.0, cx_stddev_px = 0.0, cy_stddev_px = 0.0;
   std::array<double, 5> distortion_stddev{};
-  double rms_px = 0.0;                     // overall reprojection RMS
-  std::vector<double> per_view_rms_px;     // one per view, in input order
+  double rms_px = 0.0;                  // overall reprojection RMS
+  std::vector<double> per_view_rms_px;  // one per view, in input order
   int views = 0;
 };
 

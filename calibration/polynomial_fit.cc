@@ -66,8 +66,7 @@ PolynomialFit FitPolynomial(std::span<const double> x, std::span<const double> y
   fit.coefficient_stddev.assign(terms, 0.0);
   if (n > terms) {
     const double sigma_sq = r.squaredNorm() / static_cast<double>(n - terms);
-    const Eigen::MatrixXd cov =
-        sigma_sq * (a.transpose() * a).fullPivLu().inverse();
+    const Eigen::MatrixXd cov = sigma_sq * (a.transpose() * a).fullPivLu().inverse();
     for (int k = 0; k < terms; ++k) fit.coefficient_stddev[k] = std::sqrt(std::max(0.0, cov(k, k)));
   }
   return fit;

@@ -19,9 +19,9 @@ struct PolynomialFitOptions {
 };
 
 struct PolynomialFit {
-  std::vector<double> coefficients;         // c_0 … c_degree (ascending powers)
-  std::vector<double> coefficient_stddev;   // 1σ, same order; 0 when n == degree + 1
-  std::vector<double> residuals;            // y_i − p(x_i), in input order
+  std::vector<double> coefficients;        // c_0 … c_degree (ascending powers)
+  std::vector<double> coefficient_stddev;  // 1σ, same order; 0 when n == degree + 1
+  std::vector<double> residuals;           // y_i − p(x_i), in input order
   double residual_rms = 0.0;
   double max_abs_residual = 0.0;
 

@@ -16,7 +16,8 @@ float Bilinear(const cv::Mat& image, double x, double y) {
   const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
   const float* r0 = image.ptr<float>(y0);
   const float* r1 = image.ptr<float>(y0 + 1);
-  return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+  return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) +
+         fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
 }
 
 struct Candidate {
@@ -72,10 +73,12 @@ std::vector<Candidate> ProfileCandidates(const cv::Mat& gray, const Eigen::Vecto
     });
     if (static_cast<int>(peaks.size()) > options.candidates_per_ray) {
       // The outermost edge is kept too: beyond the mirror's boundary there is only housing.
-      const auto outermost = *std::max_element(
-          peaks.begin(), peaks.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+      const auto outermost =
+          *std::max_element(peaks.begin(), peaks.end(),
+                            [](const auto& a, const auto& b) { return a.second < b.second; });
       peaks.resize(options.candidates_per_ray);
-      if (std::find(peaks.begin(), peaks.end(), outermost) == peaks.end()) peaks.push_back(outermost);
+      if (std::find(peaks.begin(), peaks.end(), outermost) == peaks.end())
+        peaks.push_back(outermost);
     }
     for (const auto& [strength, j] : peaks) {
       const double a = g[j - 1], b = g[j], c = g[j + 1];
@@ -96,7 +99,8 @@ void RimDetectorOptions::Validate() const {
                                "; " + rule);
   };
   if (rays < 16) fail("rays", rays, "must be >= 16");
-  if (!(min_radius_fraction >= 0.0)) fail("min_radius_fraction", min_radius_fraction, "must be >= 0");
+  if (!(min_radius_fraction >= 0.0))
+    fail("min_radius_fraction", min_radius_fraction, "must be >= 0");
   if (!(max_radius_fraction > min_radius_fraction)) {
     fail("max_radius_fraction", max_radius_fraction, "must be > min_radius_fraction");
   }
@@ -152,7 +156,8 @@ RimDetection DetectRim(const cv::Mat& image, const RimDetectorOptions& options) 
     for (const auto& c : candidates) points.push_back(c.point);
     RobustCircleFitOptions robust = options.robust;
     robust.min_radius_px = std::max(robust.min_radius_px, 0.9 * min_radius);
-    robust.seed = core::DeriveSeed(options.robust.seed, "rim-pass", static_cast<std::uint64_t>(pass));
+    robust.seed =
+        core::DeriveSeed(options.robust.seed, "rim-pass", static_cast<std::uint64_t>(pass));
     const RobustCircleFitResult fit = FitCircleRobust(points, robust);
     std::vector<bool> ray_hit(options.rays, false);
     for (size_t i : fit.inliers) ray_hit[candidates[i].ray] = true;

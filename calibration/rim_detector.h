@@ -72,9 +72,9 @@ struct RimDetectorOptions {
 };
 
 struct RimDetection {
-  CircleFitResult fit;                 // geometric fit on the rim points (centre ± 1σ)
+  CircleFitResult fit;                          // geometric fit on the rim points (centre ± 1σ)
   std::vector<Eigen::Vector2d> edge_points_px;  // the inlier rim points used by the fit
-  size_t candidates = 0;               // edge candidates before the robust fit
+  size_t candidates = 0;                        // edge candidates before the robust fit
   int rays_with_rim = 0;  // rays with an edge within the RANSAC threshold of the final circle
 };
 

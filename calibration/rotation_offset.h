@@ -19,10 +19,10 @@ struct AnglePair {
 };
 
 struct RotationOffset {
-  double offset_degrees = 0.0;          // circular mean of LRF − camera, in (−180, 180]
-  double stddev_degrees = 0.0;          // circular standard deviation of the differences
-  double standard_error_degrees = 0.0;  // stddev / √n
-  double arithmetic_mean_degrees = 0.0; // plain mean of the wrapped differences (the thesis' way)
+  double offset_degrees = 0.0;           // circular mean of LRF − camera, in (−180, 180]
+  double stddev_degrees = 0.0;           // circular standard deviation of the differences
+  double standard_error_degrees = 0.0;   // stddev / √n
+  double arithmetic_mean_degrees = 0.0;  // plain mean of the wrapped differences (the thesis' way)
   std::vector<double> differences_degrees;  // per pair, wrapped to (−180, 180]
   std::vector<double> residuals_degrees;    // difference − offset, wrapped
 };

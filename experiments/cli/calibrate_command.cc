@@ -87,8 +87,9 @@ void AddCenterCommand(CLI::App& calibrate) {
   command->add_option("--rig", args->rig, "merge the result into this rig file (key \"centre\")");
   command->add_option("--overlay", args->overlay,
                       "write the first image with the circle and its edge points (PNG)");
-  command->add_option("--feature", args->feature,
-                      "rim (outer mirror boundary) or inner-disc (the camera's reflection)")
+  command
+      ->add_option("--feature", args->feature,
+                   "rim (outer mirror boundary) or inner-disc (the camera's reflection)")
       ->capture_default_str()
       ->check(CLI::IsMember({"rim", "inner-disc"}));
   command->callback([args] {
@@ -117,8 +118,7 @@ void AddCenterCommand(CLI::App& calibrate) {
                 << Fixed(fit.center_stddev_px.x(), 2) << ", " << Fixed(fit.circle.center_px.y(), 2)
                 << " ± " << Fixed(fit.center_stddev_px.y(), 2) << ") px, radius "
                 << Fixed(fit.circle.radius_px, 2) << " px, residual RMS "
-                << Fixed(fit.residual_rms_px, 3) << " px, " << detection.rays_with_rim
-                << " rays\n";
+                << Fixed(fit.residual_rms_px, 3) << " px, " << detection.rays_with_rim << " rays\n";
       nlohmann::json entry = CircleJson(fit);
       entry["image"] = path;
       entry["rays_with_rim"] = detection.rays_with_rim;
@@ -156,7 +156,6 @@ void AddCenterCommand(CLI::App& calibrate) {
     WriteOutputs(args->json, args->rig, std::move(rig), "centre", result);
   });
 }
-
 
 // Two numeric columns per line; '#' comments, blank lines and one header line are skipped.
 std::vector<std::pair<double, double>> ReadPairsCsv(const std::string& path) {
@@ -215,9 +214,11 @@ void AddIntrinsicsCommand(CLI::App& calibrate) {
   command->add_option("--board", args->board, "inner corners COLSxROWS")->capture_default_str();
   command->add_option("--square-mm", args->square_mm, "square side (mm); scales extrinsics only")
       ->capture_default_str();
-  command->add_option("--json", args->json,
-                      "write {\"fc\": [fx, fy], \"cc\": [cx, cy], \"kc\": [...], \"rms_px\": e, ...}");
-  command->add_option("--rig", args->rig, "merge the result into this rig file (key \"intrinsics\")");
+  command->add_option(
+      "--json", args->json,
+      "write {\"fc\": [fx, fy], \"cc\": [cx, cy], \"kc\": [...], \"rms_px\": e, ...}");
+  command->add_option("--rig", args->rig,
+                      "merge the result into this rig file (key \"intrinsics\")");
   command->add_option("--overlay", args->overlay, "write the first view with its corners (PNG)");
   command->callback([args] {
     calibration::IntrinsicsOptions options;
@@ -240,15 +241,15 @@ void AddIntrinsicsCommand(CLI::App& calibrate) {
       const cv::Mat image = camera::LoadColorImage(path);
       if (size.area() == 0) size = image.size();
       if (image.size() != size) {
-        throw core::DataError(path, 0, "image is " + std::to_string(image.cols) + "x" +
-                                           std::to_string(image.rows) + ", the first view is " +
-                                           std::to_string(size.width) + "x" +
-                                           std::to_string(size.height));
+        throw core::DataError(path, 0,
+                              "image is " + std::to_string(image.cols) + "x" +
+                                  std::to_string(image.rows) + ", the first view is " +
+                                  std::to_string(size.width) + "x" + std::to_string(size.height));
       }
       auto found = calibration::DetectCheckerboard(image, options.board);
       if (!found) {
-        throw core::DataError(path, 0, "checkerboard with " + args->board +
-                                           " inner corners not found");
+        throw core::DataError(path, 0,
+                              "checkerboard with " + args->board + " inner corners not found");
       }
       if (overlay.empty() && !args->overlay.empty()) {
         overlay = image.clone();

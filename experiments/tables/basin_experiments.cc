@@ -51,8 +51,9 @@ io::ResultTable DataNotFound(const fs::path& path) {
   r.status = "data not found";
   r.table.columns = {"status"};
   r.table.AddRow({std::string("data not found: ") + path.string()});
-  r.notes = {"Real data (../shared/data/README.md) is not present; pass --data-dir or set "
-             "OMNILRF_DATA."};
+  r.notes = {
+      "Real data (../shared/data/README.md) is not present; pass --data-dir or set "
+      "OMNILRF_DATA."};
   return r;
 }
 
@@ -143,12 +144,11 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
   for (size_t k = 0; k < specs.size(); ++k) {
     std::unique_ptr<solvers::ScanMatcher> matcher =
         solvers::CreateScanMatcher(specs[k].name, specs[k].options);
-    results.push_back(
-        metrics::RunBasin(*matcher, pairs, protocol, [&](size_t done, size_t total) {
-          context.progress((static_cast<double>(k) +
-                            static_cast<double>(done) / static_cast<double>(total)) /
-                           static_cast<double>(specs.size()));
-        }));
+    results.push_back(metrics::RunBasin(*matcher, pairs, protocol, [&](size_t done, size_t total) {
+      context.progress(
+          (static_cast<double>(k) + static_cast<double>(done) / static_cast<double>(total)) /
+          static_cast<double>(specs.size()));
+    }));
   }
 
   io::ResultTable r;
@@ -160,8 +160,12 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
                      "pairs",
                      "matches that threw"};
   io::Table trials;
-  trials.columns = {"solver",           "t (m)",           "r (deg)",
-                    "trials",           "success rate",    "mean error of successes (m)",
+  trials.columns = {"solver",
+                    "t (m)",
+                    "r (deg)",
+                    "trials",
+                    "success rate",
+                    "mean error of successes (m)",
                     "mean error of successes (deg)"};
   nlohmann::json solver_config = nlohmann::json::array();
   for (size_t k = 0; k < results.size(); ++k) {
@@ -169,8 +173,8 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
     r.table.AddRow({s.name, s.grid_average, RateAt(s, 1.0, 30.0), RateAt(s, 0.3, 10.0),
                     s.median_ms_per_pair, std::int64_t{s.pairs}, std::int64_t{s.errors}});
     for (const metrics::BasinCell& c : s.cells) {
-      trials.AddRow({s.name, c.t_m, c.r_deg, std::int64_t{c.trials}, c.success_rate,
-                     c.mean_error_m, c.mean_error_deg});
+      trials.AddRow({s.name, c.t_m, c.r_deg, std::int64_t{c.trials}, c.success_rate, c.mean_error_m,
+                     c.mean_error_deg});
     }
     solver_config.push_back({{"name", specs[k].name}, {"options", specs[k].options}});
   }
@@ -182,14 +186,15 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
   io::WritePng((fs::path(context.out_dir) / figure).string(),
                RenderHeatMaps(results, protocol, title));
   r.figures = {figure};
-  r.figure_captions = {title + "; rows: initial translation error t, columns: initial rotation "
-                               "error r; success = within 0.10 m and 2 deg of the truth"};
+  r.figure_captions = {title +
+                       "; rows: initial translation error t, columns: initial rotation "
+                       "error r; success = within 0.10 m and 2 deg of the truth"};
 
   r.notes = {
       "Protocol of ../shared/data/README.md (experiments/metrics/basin.h): pairs (i, i+1) for i = "
       "0, " +
-          std::to_string(log.stride) + ", " + std::to_string(2 * log.stride) +
-          ", ... of " + log.file + " (" + std::to_string(log.full_pairs) +
+          std::to_string(log.stride) + ", " + std::to_string(2 * log.stride) + ", ... of " +
+          log.file + " (" + std::to_string(log.full_pairs) +
           " pairs on the whole log), truth = corrected poses T_i^-1 T_{i+1}, initial guesses = "
           "truth + (t cos phi, t sin phi, +-r) for t in {0, 0.1, 0.2, 0.3, 0.5, 1.0} m and r in "
           "{0, 5, 10, 20, 30, 45} deg, the same guesses for every solver; success = translation "

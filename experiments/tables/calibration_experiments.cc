@@ -24,8 +24,9 @@ namespace fs = std::filesystem;
 
 // Thesis Table 5.5 (= Table A.1): LRF distance (m) and image radius from the projection centre
 // (px), in the thesis' printed order (left half, then right half).
-constexpr double kTable55Distance[20] = {2.48, 3.12, 3.93, 4.09, 4.70, 5.23, 5.66, 5.63, 6.40, 6.89,
-                                         7.21, 7.70, 8.11, 8.50, 8.91, 9.43, 9.71, 10.23, 10.32, 10.46};
+constexpr double kTable55Distance[20] = {2.48, 3.12, 3.93, 4.09,  4.70,  5.23, 5.66,
+                                         5.63, 6.40, 6.89, 7.21,  7.70,  8.11, 8.50,
+                                         8.91, 9.43, 9.71, 10.23, 10.32, 10.46};
 constexpr double kTable55Pixel[20] = {208, 223, 226, 236, 241, 244, 250, 255, 259, 263,
                                       263, 261, 268, 268, 272, 271, 272, 271, 270, 272};
 // The thesis' printed quartic (§5.2.2 III, Fig. 5.19), ascending powers.
@@ -48,10 +49,7 @@ io::ResultTable RunTable55(const RunContext& context) {
   const std::vector<double> y(std::begin(kTable55Pixel), std::end(kTable55Pixel));
   const calibration::PolynomialFit fit = calibration::FitPolynomial(x, y, {.degree = 4});
   io::ResultTable r;
-  r.table.columns = {"term",
-                     "fitted to the thesis' 20 pairs",
-                     "1 sigma",
-                     "thesis published",
+  r.table.columns = {"term", "fitted to the thesis' 20 pairs", "1 sigma", "thesis published",
                      "difference (fitted - published)"};
   const char* names[5] = {"x^0", "x^1", "x^2", "x^3", "x^4"};
   for (int k = 4; k >= 0; --k) {
@@ -92,9 +90,9 @@ io::ResultTable RunTable55(const RunContext& context) {
           Fixed(fit.residual_rms, 2) + " px, max " + Fixed(fit.max_abs_residual, 2) +
           " px (the pixels are integers and the suitcase corner was picked by hand).",
       "Thesis discrepancies: the text calls the quartic a \"Quadratic function\"; the 8th pair "
-          "(5.63 m, 255 px) lies at a shorter distance than the 7th (5.66 m, 250 px) but further "
-          "out in the image, against the monotone mirror geometry (probably a typo, e.g. 5.93 m); "
-          "the fitted curve stops rising at " +
+      "(5.63 m, 255 px) lies at a shorter distance than the 7th (5.66 m, 250 px) but further "
+      "out in the image, against the monotone mirror geometry (probably a typo, e.g. 5.93 m); "
+      "the fitted curve stops rising at " +
           (turn > 0.0 ? Fixed(turn, 2) + " m" : std::string("no point")) +
           " inside the data range, so it cannot be inverted there; Fig. 5.18 places the LRF at "
           "60 cm for this experiment while the rig of §1 and Table 5.10 has it at 90 cm.",
@@ -119,8 +117,9 @@ io::ResultTable RunTable55(const RunContext& context) {
                                 .y_label = "radius from the projection centre (px)",
                                 .series = {points, ours, theirs}});
   r.figures = {figure};
-  r.figure_captions = {"Fig. 5.19 — the thesis' 20 distance/pixel pairs, the quartic fitted to "
-                       "them here and the thesis' printed quartic (they coincide)"};
+  r.figure_captions = {
+      "Fig. 5.19 — the thesis' 20 distance/pixel pairs, the quartic fitted to "
+      "them here and the thesis' printed quartic (they coincide)"};
   return r;
 }
 
@@ -183,15 +182,17 @@ io::ResultTable DataNotFound(const RunContext& context, const std::string& folde
   io::ResultTable r;
   r.status = "data not found";
   r.table.columns = {"status"};
-  r.table.AddRow({std::string("data not found: ") +
-                  (fs::path(context.data_dir) / folder).string()});
-  r.notes = {"Real data (../shared/data/README.md) is not present; pass --data-dir or set "
-             "OMNILRF_DATA."};
+  r.table.AddRow(
+      {std::string("data not found: ") + (fs::path(context.data_dir) / folder).string()});
+  r.notes = {
+      "Real data (../shared/data/README.md) is not present; pass --data-dir or set "
+      "OMNILRF_DATA."};
   return r;
 }
 
 io::ResultTable RunRealOmniCentre(const RunContext& context) {
-  if (!DataPresent(context, "omni/ocamcalib-vmr")) return DataNotFound(context, "omni/ocamcalib-vmr");
+  if (!DataPresent(context, "omni/ocamcalib-vmr"))
+    return DataNotFound(context, "omni/ocamcalib-vmr");
   struct Set {
     std::string name;
     std::vector<std::string> files;
@@ -291,7 +292,8 @@ io::ResultTable RunRealOmniCentre(const RunContext& context) {
       "peaks (plus the outermost) in 0.45-0.8 of the short side, RANSAC over 3-point circles, "
       "geometric fit (Gander et al. 1994) trimmed at 2 sigma, antipodally balanced, repeated "
       "from the fitted centre. Inner disc: the same with radii 0.04-0.15 and dark-inside "
-      "polarity, accepted only within 20 px of the rim centre. Centre 1 sigma is the fit's formal uncertainty; the image-to-image spread is "
+      "polarity, accepted only within 20 px of the rim centre. Centre 1 sigma is the fit's formal "
+      "uncertainty; the image-to-image spread is "
       "the honest figure (content next to the rim moves the edge by a few tenths of a pixel).",
       "References: VMR rim centre (516.8 ± 0.14, 384.1 ± 0.20) px by a geometric circle fit "
       "(data README); mei-gsoc2015 principal point (629.9, 431.9) px from a unified-model "
@@ -325,7 +327,8 @@ io::ResultTable RunRealIntrinsics(const RunContext& context) {
   cv::Size size;
   for (int k = 1; k <= 15; ++k) {
     const std::string file =
-        (fs::path(context.data_dir) / folder / ("img_target" + std::to_string(k) + ".jpg")).string();
+        (fs::path(context.data_dir) / folder / ("img_target" + std::to_string(k) + ".jpg"))
+            .string();
     const cv::Mat image = camera::LoadColorImage(file);
     size = image.size();
     auto found = calibration::DetectCheckerboard(image, options.board);
@@ -333,7 +336,8 @@ io::ResultTable RunRealIntrinsics(const RunContext& context) {
     corners.push_back(std::move(*found));
     context.progress(k / 16.0);
   }
-  const calibration::IntrinsicsResult ours = calibration::CalibrateIntrinsics(corners, size, options);
+  const calibration::IntrinsicsResult ours =
+      calibration::CalibrateIntrinsics(corners, size, options);
   struct Row {
     const char* name;
     double value, sigma, bouguet, bouguet_error;
@@ -343,15 +347,17 @@ io::ResultTable RunRealIntrinsics(const RunContext& context) {
       {"fc y (px)", ours.fy_px, ours.fy_stddev_px, 1589.141065148706, 29.31413224592395},
       {"cc x (px)", ours.cx_px, ours.cx_stddev_px, 336.8521046847094, 49.27375602847652},
       {"cc y (px)", ours.cy_px, ours.cy_stddev_px, 166.2204834948582, 39.98539537337805},
-      {"kc 1", ours.distortion[0], ours.distortion_stddev[0], -0.183448717338282, 0.066741056034172},
-      {"kc 2", ours.distortion[1], ours.distortion_stddev[1], -0.034396151458065, 0.873747062658826},
+      {"kc 1", ours.distortion[0], ours.distortion_stddev[0], -0.183448717338282,
+       0.066741056034172},
+      {"kc 2", ours.distortion[1], ours.distortion_stddev[1], -0.034396151458065,
+       0.873747062658826},
       {"kc 3 (p1)", ours.distortion[2], ours.distortion_stddev[2], -0.005473481906443,
        0.006527073109278},
       {"kc 4 (p2)", ours.distortion[3], ours.distortion_stddev[3], 0.004392952805618,
        0.004504614774849},
   };
   io::ResultTable r;
-  r.table.columns = {"parameter", "ours",          "ours 1 sigma", "Bouguet toolbox",
+  r.table.columns = {"parameter",     "ours",           "ours 1 sigma",        "Bouguet toolbox",
                      "Bouguet error", "ours - Bouguet", "within Bouguet error"};
   for (const auto& row : rows) {
     const double diff = row.value - row.bouguet;
@@ -376,7 +382,8 @@ io::ResultTable RunRealIntrinsics(const RunContext& context) {
       "The Bouguet toolbox's *_error fields are about three times the standard deviation "
       "(toolbox documentation); ours are 1 sigma and come out at about half of theirs.",
       "Thesis discrepancy: Table 5.9 gives fc = (688.99, 688.99), cc = (319.50, 239.50) = "
-      "((640-1)/2, (480-1)/2) and kc = 0, which are exactly the toolbox's initial values (principal "
+      "((640-1)/2, (480-1)/2) and kc = 0, which are exactly the toolbox's initial values "
+      "(principal "
       "point at the image centre, no distortion, equal focal lengths) rather than an optimised "
       "result; the thesis' camera cannot be re-measured, so this table reports the toolbox's "
       "fields on public views instead."};
@@ -387,7 +394,8 @@ io::ResultTable RunRealIntrinsics(const RunContext& context) {
 }  // namespace
 
 Experiment Table55() {
-  return {"table-5.5", "Distance to pixel: quartic refitted to the thesis' 20 pairs (and Fig. 5.19)",
+  return {"table-5.5",
+          "Distance to pixel: quartic refitted to the thesis' 20 pairs (and Fig. 5.19)",
           RunTable55};
 }
 

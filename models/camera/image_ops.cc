@@ -81,7 +81,8 @@ cv::Mat EqualizeHistogram(const cv::Mat& image) {
 
 void PanoramaOptions::Validate() const {
   if (!center_px.allFinite()) Fail("PanoramaOptions", "center_px", center_px.x(), "must be finite");
-  if (!(min_radius_px >= 0.0)) Fail("PanoramaOptions", "min_radius_px", min_radius_px, "must be >= 0");
+  if (!(min_radius_px >= 0.0))
+    Fail("PanoramaOptions", "min_radius_px", min_radius_px, "must be >= 0");
   if (!(max_radius_px > min_radius_px)) {
     Fail("PanoramaOptions", "max_radius_px", max_radius_px, "must be > min_radius_px");
   }
@@ -141,7 +142,7 @@ VerticalLineResult DetectVerticalLines(const cv::Mat& panorama,
   cv::Mat gray = ToGray8(panorama);
   if (options.equalize) gray = EqualizeHistogram(gray);
   cv::Mat gx;
-  cv::Sobel(gray, gx, CV_32F, 1, 0, 3);  // the mask of Fig. 4.11
+  cv::Sobel(gray, gx, CV_32F, 1, 0, 3);                      // the mask of Fig. 4.11
   cv::Mat edges = cv::abs(gx) > options.gradient_threshold;  // 0/255
   // Area filter (Fig. 4.13): drop connected regions below min_area_px.
   cv::Mat labels, stats, centroids;
@@ -185,9 +186,10 @@ VerticalLineResult DetectVerticalLines(const cv::Mat& panorama,
       }
     }
     const double column = weighted / weight;
-    result.lines.push_back({.column_px = column,
-                            .azimuth_degrees = PanoramaColumnAzimuthDegrees(column, panorama_options),
-                            .length_px = peak});
+    result.lines.push_back(
+        {.column_px = column,
+         .azimuth_degrees = PanoramaColumnAzimuthDegrees(column, panorama_options),
+         .length_px = peak});
     c = end + 1;
   }
   result.edges = edges;

@@ -61,19 +61,20 @@ struct VerticalLineOptions {
 };
 
 struct VerticalLine {
-  double column_px = 0.0;      // centroid column in the panorama
+  double column_px = 0.0;  // centroid column in the panorama
   double azimuth_degrees = 0.0;
-  int length_px = 0;           // edge pixels in the column band
+  int length_px = 0;  // edge pixels in the column band
 };
 
 struct VerticalLineResult {
-  cv::Mat edges;                     // 8-bit binary edge map after the area filter
-  std::vector<int> column_counts;    // edge pixels per column (the thesis' stem plot, Fig. 5.17h)
-  std::vector<VerticalLine> lines;   // ordered by column
+  cv::Mat edges;                    // 8-bit binary edge map after the area filter
+  std::vector<int> column_counts;   // edge pixels per column (the thesis' stem plot, Fig. 5.17h)
+  std::vector<VerticalLine> lines;  // ordered by column
 };
 
 // Sobel vertical edges on a panorama (gray or BGR) and the vertical lines among them.
-VerticalLineResult DetectVerticalLines(const cv::Mat& panorama, const PanoramaOptions& panorama_options,
+VerticalLineResult DetectVerticalLines(const cv::Mat& panorama,
+                                       const PanoramaOptions& panorama_options,
                                        const VerticalLineOptions& options = {});
 
 }  // namespace omnilrf::camera

@@ -73,9 +73,9 @@ cv::Mat RenderCheckerboard(const PinholeCamera& camera, const CheckerboardSpec& 
               // Squares: the inner corners are at integer multiples of the square size; the
               // board has one extra square on each side.
               const double bu = local.x() / board.square_size, bv = local.y() / board.square_size;
-              if (bu >= -1.0 && bv >= -1.0 && bu <= board.inner_columns &&
-                  bv <= board.inner_rows) {
-                const long parity = static_cast<long>(std::floor(bu)) + static_cast<long>(std::floor(bv));
+              if (bu >= -1.0 && bv >= -1.0 && bu <= board.inner_columns && bv <= board.inner_rows) {
+                const long parity =
+                    static_cast<long>(std::floor(bu)) + static_cast<long>(std::floor(bv));
                 value = (parity % 2 == 0) ? 20.0 : 235.0;
               } else if (bu >= -1.6 && bv >= -1.6 && bu <= board.inner_columns + 0.6 &&
                          bv <= board.inner_rows + 0.6) {

@@ -33,7 +33,7 @@ struct PinholeCamera {
 };
 
 struct CheckerboardSpec {
-  int inner_columns = 9;   // inner corners along the board's x axis
+  int inner_columns = 9;  // inner corners along the board's x axis
   int inner_rows = 6;
   double square_size = 0.03;  // same unit as the pose translation
 };

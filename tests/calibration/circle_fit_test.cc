@@ -20,7 +20,8 @@ std::vector<Vector2d> Arc(const Vector2d& center, double radius, double from_deg
   core::Rng rng(core::DeriveSeed(seed, "arc"));
   std::vector<Vector2d> points;
   for (int i = 0; i < n; ++i) {
-    const double t = core::DegreesToRadians(from_degrees + (to_degrees - from_degrees) * i / (n - 1));
+    const double t =
+        core::DegreesToRadians(from_degrees + (to_degrees - from_degrees) * i / (n - 1));
     points.push_back(center + radius * Vector2d(std::cos(t), std::sin(t)) +
                      noise_px * Vector2d(rng.Normal(), rng.Normal()));
   }
@@ -74,7 +75,8 @@ TEST(FitCircle, RejectsTooFewCollinearOrNonFinitePoints) {
   EXPECT_THROW(FitCircle(two), core::InvalidInput);
   std::vector<Vector2d> line;
   for (int i = 0; i < 10; ++i) line.push_back({i * 1.0, 2.0 * i});
-  for (const auto method : kAll) EXPECT_THROW(FitCircle(line, {.method = method}), core::InvalidInput);
+  for (const auto method : kAll)
+    EXPECT_THROW(FitCircle(line, {.method = method}), core::InvalidInput);
   std::vector<Vector2d> bad = {{0, 0}, {1, 0}, {0, std::nan("")}};
   EXPECT_THROW(FitCircle(bad), core::InvalidInput);
   EXPECT_THROW(FitCircle(two, {.max_iterations = 0}), core::InvalidOptions);

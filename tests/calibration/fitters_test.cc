@@ -20,11 +20,12 @@ TEST(FitPolynomial, RecoversAKnownQuarticWithinAPixel) {
   }
   const PolynomialFit fit = FitPolynomial(x, y);
   EXPECT_LE(fit.residual_rms, 1.0);
-  for (double d = 2.0; d <= 10.5; d += 0.5) EXPECT_NEAR(fit.Evaluate(d), EvaluatePolynomial(truth, d), 0.5);
+  for (double d = 2.0; d <= 10.5; d += 0.5)
+    EXPECT_NEAR(fit.Evaluate(d), EvaluatePolynomial(truth, d), 0.5);
 }
 
 TEST(FitPolynomial, ThesisTable55PairsGiveThePublishedCoefficients) {
-  const std::vector<double> x = {2.48, 3.12, 3.93, 4.09, 4.70, 5.23, 5.66, 5.63, 6.40, 6.89,
+  const std::vector<double> x = {2.48, 3.12, 3.93, 4.09, 4.70, 5.23, 5.66, 5.63,  6.40,  6.89,
                                  7.21, 7.70, 8.11, 8.50, 8.91, 9.43, 9.71, 10.23, 10.32, 10.46};
   const std::vector<double> y = {208, 223, 226, 236, 241, 244, 250, 255, 259, 263,
                                  263, 261, 268, 268, 272, 271, 272, 271, 270, 272};

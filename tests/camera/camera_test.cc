@@ -14,7 +14,8 @@ namespace {
 TEST(EqualizeHistogram, SpreadsADarkImageOverTheFullRange) {
   cv::Mat dark(100, 256, CV_8U);
   for (int r = 0; r < dark.rows; ++r) {
-    for (int c = 0; c < dark.cols; ++c) dark.at<std::uint8_t>(r, c) = static_cast<std::uint8_t>(c / 8);
+    for (int c = 0; c < dark.cols; ++c)
+      dark.at<std::uint8_t>(r, c) = static_cast<std::uint8_t>(c / 8);
   }
   const cv::Mat eq = EqualizeHistogram(dark);
   double lo = 0, hi = 0;
