@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -29,7 +30,7 @@ struct Case {
   std::string command;   // arguments after `omnilrf`, with {file}, {out}, {fixtures}
   std::string fragment;  // expected in the message, with {file}
   int manifest_line = 0;
-  std::string name;      // GoogleTest name
+  std::string name;  // GoogleTest name
 };
 
 std::string Trim(std::string s) {
@@ -69,7 +70,10 @@ std::vector<Case> LoadCases() {
     }
     const size_t bar1 = line.find(" | "), bar2 = line.find(" | ", bar1 + 3);
     if (bar1 == std::string::npos || bar2 == std::string::npos) {
-      cases.push_back({.file = "?", .command = "", .fragment = line, .manifest_line = number,
+      cases.push_back({.file = "?",
+                       .command = "",
+                       .fragment = line,
+                       .manifest_line = number,
                        .name = "MalformedManifestLine" + std::to_string(number)});
       continue;
     }
@@ -87,8 +91,11 @@ std::vector<Case> LoadCases() {
       const std::string words = command.substr(0, command.find(" --"));
       std::string name = SafeName((file == "-" ? "option" : file) + "_" + words);
       if (int n = seen[name]++; n > 0) name += "_" + std::to_string(n + 1);
-      cases.push_back({.file = file, .command = command, .fragment = fragment,
-                       .manifest_line = number, .name = name});
+      cases.push_back({.file = file,
+                       .command = command,
+                       .fragment = fragment,
+                       .manifest_line = number,
+                       .name = name});
     }
   }
   return cases;
@@ -182,7 +189,8 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(LoadCases()), 
 
 TEST(BadInputCatalogue, HoldsAtLeastFiftyFiles) {
   size_t files = 0;
-  for (const auto& entry : fs::directory_iterator(kCatalogue / "files")) files += entry.is_regular_file();
+  for (const auto& entry : fs::directory_iterator(kCatalogue / "files"))
+    files += entry.is_regular_file();
   EXPECT_GE(files, 50u);
 }
 
@@ -190,7 +198,8 @@ TEST(BadInputCatalogue, EveryFileHasACase) {
   const std::vector<Case> cases = LoadCases();
   for (const auto& entry : fs::directory_iterator(kCatalogue / "files")) {
     const std::string name = entry.path().filename().string();
-    EXPECT_TRUE(std::any_of(cases.begin(), cases.end(), [&](const Case& c) { return c.file == name; }))
+    EXPECT_TRUE(
+        std::any_of(cases.begin(), cases.end(), [&](const Case& c) { return c.file == name; }))
         << name << " has no line in cases.txt";
   }
 }
@@ -201,10 +210,10 @@ TEST(BadInputCatalogue, ExistingOutputFileIsNotTouchedByAFailedRun) {
   if (!HasCommand("localize", scratch)) GTEST_SKIP() << "no localize command";
   const fs::path target = scratch / "out" / "trajectory.txt";
   std::ofstream(target) << "previous result\n";
-  const CliRun run = Omnilrf("localize --log '" +
-                              (kCatalogue / "files" / "carmen_flaser_truncated.log").string() +
-                              "' --out '" + target.string() + "'",
-                          scratch);
+  const CliRun run =
+      Omnilrf("localize --log '" + (kCatalogue / "files" / "carmen_flaser_truncated.log").string() +
+                  "' --out '" + target.string() + "'",
+              scratch);
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_EQ(Slurp(target), "previous result\n");
   EXPECT_EQ(std::distance(fs::directory_iterator(scratch / "out"), fs::directory_iterator()), 1);
@@ -220,15 +229,16 @@ TEST(BadInputCatalogue, BackwardsTimestampsAreWarningsNotErrors) {
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.err, "");
   EXPECT_THAT(run.out, HasSubstr("3 scans"));
-  EXPECT_THAT(run.out, HasSubstr("carmen_time_backwards.log:3: scan timestamp goes backwards by 0.5 s"));
+  EXPECT_THAT(run.out,
+              HasSubstr("carmen_time_backwards.log:3: scan timestamp goes backwards by 0.5 s"));
   EXPECT_THAT(run.out, HasSubstr("ODOM timestamps go backwards"));
 }
 
 // An empty log is valid (no scans); the reader says so instead of failing.
 TEST(BadInputCatalogue, EmptyLogReadsAsNoScans) {
   const fs::path scratch = Scratch("empty_log");
-  const CliRun run =
-      Omnilrf("inspect --log '" + (kCatalogue / "files" / "carmen_empty.log").string() + "'", scratch);
+  const CliRun run = Omnilrf(
+      "inspect --log '" + (kCatalogue / "files" / "carmen_empty.log").string() + "'", scratch);
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("0 scans"));
 }

@@ -18,12 +18,36 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
     return 0;
   }
   for (const std::string& key : map.Keys()) {
-    try { double v = 0; map.Read(key, &v); } catch (const omnilrf::core::Error&) {}
-    try { int v = 0; map.Read(key, &v); } catch (const omnilrf::core::Error&) {}
-    try { std::int64_t v = 0; map.Read(key, &v); } catch (const omnilrf::core::Error&) {}
-    try { std::uint64_t v = 0; map.Read(key, &v); } catch (const omnilrf::core::Error&) {}
-    try { bool v = false; map.Read(key, &v); } catch (const omnilrf::core::Error&) {}
-    try { std::string v; map.Read(key, &v); } catch (const omnilrf::core::Error&) {}
+    try {
+      double v = 0;
+      map.Read(key, &v);
+    } catch (const omnilrf::core::Error&) {
+    }
+    try {
+      int v = 0;
+      map.Read(key, &v);
+    } catch (const omnilrf::core::Error&) {
+    }
+    try {
+      std::int64_t v = 0;
+      map.Read(key, &v);
+    } catch (const omnilrf::core::Error&) {
+    }
+    try {
+      std::uint64_t v = 0;
+      map.Read(key, &v);
+    } catch (const omnilrf::core::Error&) {
+    }
+    try {
+      bool v = false;
+      map.Read(key, &v);
+    } catch (const omnilrf::core::Error&) {
+    }
+    try {
+      std::string v;
+      map.Read(key, &v);
+    } catch (const omnilrf::core::Error&) {
+    }
   }
   try {
     map.Declare("known");
