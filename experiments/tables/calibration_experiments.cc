@@ -96,7 +96,8 @@ io::ResultTable RunTable55(const RunContext& context) {
           (turn > 0.0 ? Fixed(turn, 2) + " m" : std::string("no point")) +
           " inside the data range, so it cannot be inverted there; Fig. 5.18 places the LRF at "
           "60 cm for this experiment while the rig of §1 and Table 5.10 has it at 90 cm.",
-      "Fig. 5.19 (table-5.5-fig-5.19.png) is written by this experiment: the 20 pairs, our fit and the published curve."};
+      "Fig. 5.19 (table-5.5-fig-5.19.png) is written by this experiment: the 20 pairs, our fit and "
+      "the published curve."};
   r.config = {{"degree", 4}, {"pairs", x.size()}};
   // Fig. 5.19.
   io::PlotSeries points{.label = "Table 5.5 pairs", .style = io::PlotSeries::Style::kMarkers};
