@@ -67,6 +67,7 @@ function(omnilrf_add_test name)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   omnilrf_target_warnings(${name})
   target_compile_definitions(${name} PRIVATE
       OMNILRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -5,7 +5,9 @@
 // catalogue can list commands before they land.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
+#include "tests/support/test_support.h"
 
 #include <algorithm>
 #include <cctype>
@@ -20,6 +22,9 @@
 namespace {
 
 namespace fs = std::filesystem;
+using omnilrf::testing::CliRun;
+using omnilrf::testing::RunOmnilrf;
+using omnilrf::testing::Slurp;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
@@ -32,6 +37,11 @@ struct Case {
   int manifest_line = 0;
   std::string name;  // GoogleTest name
 };
+
+// GoogleTest prints a parameter in test listings; the case's manifest line says what it is.
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << "cases.txt:" << c.manifest_line << " " << c.file;
+}
 
 std::string Trim(std::string s) {
   const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
@@ -101,41 +111,8 @@ std::vector<Case> LoadCases() {
   return cases;
 }
 
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-struct CliRun {
-  int exit_code = -1;
-  int signal = 0;
-  std::string out, err;
-};
-
-CliRun Omnilrf(const std::string& args, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = std::string("'") + OMNILRF_BINARY + "' " + args + " >'" +
-                              out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  if (WIFEXITED(status)) {
-    run.exit_code = WEXITSTATUS(status);
-    // The shell reports a signal of its child as 128 + signal.
-    if (run.exit_code > 128) run.signal = run.exit_code - 128;
-  } else if (WIFSIGNALED(status)) {
-    run.signal = WTERMSIG(status);
-  }
-  run.out = Slurp(out);
-  run.err = Slurp(err);
-  return run;
-}
-
 fs::path Scratch(const std::string& name) {
-  const char* base = std::getenv("OMNILRF_TEST_TMP");
-  fs::path dir = fs::path(base ? base : fs::temp_directory_path().string()) / "bad_inputs" / name;
-  fs::remove_all(dir);
+  fs::path dir = omnilrf::testing::ScratchDir("bad_inputs/" + name);
   fs::create_directories(dir / "out");
   return dir;
 }
@@ -146,7 +123,7 @@ bool HasCommand(const std::string& command, const fs::path& scratch) {
   std::istringstream words(command);
   std::string sub, word;
   while (words >> word && word.rfind("--", 0) != 0) sub += (sub.empty() ? "" : " ") + word;
-  if (!known.count(sub)) known[sub] = Omnilrf(sub + " --help", scratch).exit_code == 0;
+  if (!known.count(sub)) known[sub] = RunOmnilrf(sub + " --help", scratch).exit_code == 0;
   return known[sub];
 }
 
@@ -168,7 +145,7 @@ TEST_P(BadInput, FailsWithOneLineNamingTheFileAndWritesNothing) {
   args = Replace(args, "{fixtures}", (kCatalogue / "fixtures").string());
   const std::string fragment = Replace(c.fragment, "{file}", file.string());
 
-  const CliRun run = Omnilrf(args, scratch);
+  const CliRun run = RunOmnilrf(args, scratch);
   SCOPED_TRACE("cases.txt:" + std::to_string(c.manifest_line) + ": omnilrf " + args);
   EXPECT_EQ(run.signal, 0) << "killed by signal " << run.signal << "\n" << run.err;
   EXPECT_EQ(run.exit_code, 2) << run.err;
@@ -210,10 +187,10 @@ TEST(BadInputCatalogue, ExistingOutputFileIsNotTouchedByAFailedRun) {
   if (!HasCommand("localize", scratch)) GTEST_SKIP() << "no localize command";
   const fs::path target = scratch / "out" / "trajectory.txt";
   std::ofstream(target) << "previous result\n";
-  const CliRun run =
-      Omnilrf("localize --log '" + (kCatalogue / "files" / "carmen_flaser_truncated.log").string() +
-                  "' --out '" + target.string() + "'",
-              scratch);
+  const CliRun run = RunOmnilrf(
+      "localize --log '" + (kCatalogue / "files" / "carmen_flaser_truncated.log").string() +
+          "' --out '" + target.string() + "'",
+      scratch);
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_EQ(Slurp(target), "previous result\n");
   EXPECT_EQ(std::distance(fs::directory_iterator(scratch / "out"), fs::directory_iterator()), 1);
@@ -223,7 +200,7 @@ TEST(BadInputCatalogue, ExistingOutputFileIsNotTouchedByAFailedRun) {
 // reported as warnings, not errors.
 TEST(BadInputCatalogue, BackwardsTimestampsAreWarningsNotErrors) {
   const fs::path scratch = Scratch("backwards");
-  const CliRun run = Omnilrf(
+  const CliRun run = RunOmnilrf(
       "inspect --log '" + (kCatalogue / "warnings" / "carmen_time_backwards.log").string() + "'",
       scratch);
   EXPECT_EQ(run.exit_code, 0) << run.err;
@@ -237,7 +214,7 @@ TEST(BadInputCatalogue, BackwardsTimestampsAreWarningsNotErrors) {
 // An empty log is valid (no scans); the reader says so instead of failing.
 TEST(BadInputCatalogue, EmptyLogReadsAsNoScans) {
   const fs::path scratch = Scratch("empty_log");
-  const CliRun run = Omnilrf(
+  const CliRun run = RunOmnilrf(
       "inspect --log '" + (kCatalogue / "files" / "carmen_empty.log").string() + "'", scratch);
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("0 scans"));

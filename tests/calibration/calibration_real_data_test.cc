@@ -3,6 +3,8 @@
 // beside the Bouguet toolbox's result. Skips when the data folder is absent.
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -16,24 +18,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path DataDir() {
-  const char* env = std::getenv("OMNILRF_DATA");
-  if (env != nullptr && *env != '\0') return fs::path(env);
-  return fs::path(OMNILRF_SOURCE_DIR) / ".." / "shared" / "data";
-}
-
-#define SKIP_WITHOUT(folder)                                                                   \
-  if (!fs::is_directory(DataDir() / (folder))) {                                               \
-    GTEST_SKIP() << "real data not found: " << (DataDir() / (folder)).string()                 \
-                 << " (set OMNILRF_DATA to the folder described in ../shared/data/README.md)"; \
-  }
-
 TEST(RealVmrImages, OuterRimCentreIsWithinHalfAPixelOfTheReferenceInEveryImage) {
-  SKIP_WITHOUT("omni/ocamcalib-vmr");
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/ocamcalib-vmr");
   const Eigen::Vector2d reference(516.8, 384.1);
   std::vector<Eigen::Vector2d> centres;
   for (int k = 0; k < 10; ++k) {
-    const auto path = DataDir() / "omni/ocamcalib-vmr" / ("VMRImage" + std::to_string(k) + ".jpg");
+    const auto path = omnilrf::testing::RealDataDir() / "omni/ocamcalib-vmr" /
+                      ("VMRImage" + std::to_string(k) + ".jpg");
     const RimDetection rim = DetectRim(camera::LoadColorImage(path.string()));
     EXPECT_LT((rim.fit.circle.center_px - reference).norm(), 0.5) << path;
     EXPECT_NEAR(rim.fit.circle.radius_px, 452.0, 2.0) << path;
@@ -46,11 +37,12 @@ TEST(RealVmrImages, OuterRimCentreIsWithinHalfAPixelOfTheReferenceInEveryImage) 
 }
 
 TEST(RealMeiImages, OuterRimCentreIsNearTheCalibratedPrincipalPoint) {
-  SKIP_WITHOUT("omni/mei-gsoc2015/omnidir_images");
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/mei-gsoc2015/omnidir_images");
   // The rim centre sits ~4 px below the unified-model principal point (629.9, 431.9) on this rig
   // (see real-omni-centre); the bound records that, it does not hide it.
   for (int k : {1, 2, 8, 15}) {
-    const auto path = DataDir() / "omni/mei-gsoc2015/omnidir_images" / (std::to_string(k) + ".jpg");
+    const auto path = omnilrf::testing::RealDataDir() / "omni/mei-gsoc2015/omnidir_images" /
+                      (std::to_string(k) + ".jpg");
     const RimDetection rim = DetectRim(camera::LoadColorImage(path.string()));
     EXPECT_LT((rim.fit.circle.center_px - Eigen::Vector2d(630.0, 432.0)).norm(), 5.0) << path;
     EXPECT_NEAR(rim.fit.circle.center_px.y(), 436.1, 1.0) << path;
@@ -58,13 +50,13 @@ TEST(RealMeiImages, OuterRimCentreIsNearTheCalibratedPrincipalPoint) {
 }
 
 TEST(RealLcctCheckerboards, IntrinsicsAreInsideTheBouguetToolboxUncertainty) {
-  SKIP_WITHOUT("camera/lcct-checkerboards");
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("camera/lcct-checkerboards");
   IntrinsicsOptions options;
   options.board = {.columns = 7, .rows = 5};
   std::vector<std::vector<cv::Point2f>> corners;
   for (int k = 1; k <= 15; ++k) {
-    const auto path =
-        DataDir() / "camera/lcct-checkerboards" / ("img_target" + std::to_string(k) + ".jpg");
+    const auto path = omnilrf::testing::RealDataDir() / "camera/lcct-checkerboards" /
+                      ("img_target" + std::to_string(k) + ".jpg");
     auto found = DetectCheckerboard(camera::LoadColorImage(path.string()), options.board);
     ASSERT_TRUE(found.has_value()) << path;
     corners.push_back(*found);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "experiments/tables/experiment.h"
+#include "tests/support/test_support.h"
 
 namespace {
 
@@ -21,37 +22,14 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
 fs::path TempDir(const std::string& name) {
-  const char* base = std::getenv("OMNILRF_TEST_TMP");
-  fs::path dir = fs::path(base ? base : fs::temp_directory_path().string()) / ("cli_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return omnilrf::testing::ScratchDir("cli_test_" + name);
 }
 
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using omnilrf::testing::CliRun;
+using omnilrf::testing::Slurp;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-// Runs omnilrf with `args` (shell words), capturing stdout and stderr.
 CliRun Omnilrf(const std::string& args, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = std::string("'") + OMNILRF_BINARY + "' " + args + " >'" +
-                              out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  run.out = Slurp(out);
-  run.err = Slurp(err);
-  return run;
+  return omnilrf::testing::RunOmnilrf(args, scratch);
 }
 
 void ExpectOneLineError(const CliRun& run, const std::string& fragment) {

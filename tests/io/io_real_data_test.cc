@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.h"
+
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/relations.h"
 #include "experiments/metrics/relations.h"
@@ -19,18 +21,6 @@ namespace omnilrf::experiments::io {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path DataDir() {
-  const char* env = std::getenv("OMNILRF_DATA");
-  if (env != nullptr && *env != '\0') return fs::path(env);
-  return fs::path(OMNILRF_SOURCE_DIR) / ".." / "shared" / "data";
-}
-
-#define SKIP_WITHOUT(folder)                                                                   \
-  if (!fs::is_directory(DataDir() / (folder))) {                                               \
-    GTEST_SKIP() << "real data not found: " << (DataDir() / (folder)).string()                 \
-                 << " (set OMNILRF_DATA to the folder described in ../shared/data/README.md)"; \
-  }
 
 struct Expected {
   size_t scans;
@@ -48,9 +38,10 @@ const std::map<std::string, Expected>& ExpectedLogs() {
 }
 
 TEST(RealCarmenLogs, ParseWithTheStatedCountsAndNoReturnCodes) {
-  SKIP_WITHOUT("carmen");
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("carmen");
   size_t files = 0;
-  for (const fs::directory_entry& entry : fs::directory_iterator(DataDir() / "carmen")) {
+  for (const fs::directory_entry& entry :
+       fs::directory_iterator(omnilrf::testing::RealDataDir() / "carmen")) {
     if (!entry.is_regular_file()) continue;
     const std::string name = entry.path().filename().string();
     SCOPED_TRACE(name);
@@ -99,11 +90,12 @@ TEST(RealCarmenLogs, ParseWithTheStatedCountsAndNoReturnCodes) {
 }
 
 TEST(RealRelations, ParseEveryFileWithSaneTimes) {
-  SKIP_WITHOUT("relations");
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("relations");
   const std::map<std::string, size_t> expected_counts = {
       {"intel.relations", 2984}, {"aces.relations", 1279}, {"fr079.relations", 1685}};
   size_t files = 0;
-  for (const fs::directory_entry& entry : fs::directory_iterator(DataDir() / "relations")) {
+  for (const fs::directory_entry& entry :
+       fs::directory_iterator(omnilrf::testing::RealDataDir() / "relations")) {
     if (!entry.is_regular_file()) continue;
     const std::string name = entry.path().filename().string();
     SCOPED_TRACE(name);
@@ -128,12 +120,12 @@ TEST(RealRelations, ParseEveryFileWithSaneTimes) {
 // mean rotation agree within a few millimetres / a tenth of a degree, the rotation spread does
 // not (a few relations at fast turns carry most of it). Checked to those tolerances.
 TEST(RealRelations, IntelCorrectedPosesScoreNearTheStatedError) {
-  SKIP_WITHOUT("carmen");
-  SKIP_WITHOUT("relations");
-  const fs::path log_path = DataDir() / "carmen" / "intel-corrected.log.gz";
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("carmen");
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("relations");
+  const fs::path log_path = omnilrf::testing::RealDataDir() / "carmen" / "intel-corrected.log.gz";
   const CarmenLog log = ReadCarmenLog(log_path.string());
   const std::vector<Relation> relations =
-      ReadRelations((DataDir() / "relations" / "intel.relations").string());
+      ReadRelations((omnilrf::testing::RealDataDir() / "relations" / "intel.relations").string());
   const metrics::RelationPoseLookup lookup(metrics::ReportedTrajectory(log), log.odometry_track);
   const metrics::RelationErrors errors = metrics::EvaluateRelations(
       lookup, relations,
