@@ -10,6 +10,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpagmo-dev
   clang-14 libclang-rt-14-dev clang-format parallel valgrind
+  slurm-wlm munge
 )
 
 missing=()

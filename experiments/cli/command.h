@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 namespace omnilrf::experiments::cli {
 
@@ -28,5 +29,11 @@ void AddMapCommand(CLI::App& app);
 void AddMatchCommand(CLI::App& app);
 void AddSolversCommand(CLI::App& app);
 void AddCalibrateCommand(CLI::App& app);
+void AddSweepCommand(CLI::App& app);
+void AddMergeCommand(CLI::App& app);
+
+// What `omnilrf merge DIRS --out OUT_DIR` does (also the end of an unsplit `omnilrf sweep`):
+// checks every task is present once, prints a summary of failures, writes the tables.
+void MergeSweepFolders(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 }  // namespace omnilrf::experiments::cli

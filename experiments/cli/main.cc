@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
   cli::AddEvaluateCommand(app);
   cli::AddMapCommand(app);
   cli::AddCalibrateCommand(app);
+  cli::AddSweepCommand(app);
+  cli::AddMergeCommand(app);
 
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

@@ -12,6 +12,7 @@
 #include "experiments/io/atomic_file.h"
 #include "experiments/io/carmen_log.h"
 #include "experiments/metrics/basin.h"
+#include "experiments/metrics/basin_json.h"
 #include "models/core/error.h"
 #include "solvers/registry.h"
 
@@ -27,30 +28,6 @@ std::unique_ptr<solvers::ScanMatcher> MakeSolver(const std::string& spec) {
   }
   return solvers::CreateScanMatcher(spec.substr(0, open),
                                     spec.substr(open + 1, spec.size() - open - 2));
-}
-
-nlohmann::json NumberOrNull(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-
-nlohmann::json ToJson(const metrics::BasinSolverResult& result, const std::string& spec) {
-  nlohmann::json cells = nlohmann::json::array();
-  for (const metrics::BasinCell& c : result.cells) {
-    cells.push_back({{"t_m", c.t_m},
-                     {"r_deg", c.r_deg},
-                     {"trials", c.trials},
-                     {"success_rate", c.success_rate},
-                     {"mean_error_m", NumberOrNull(c.mean_error_m)},
-                     {"mean_error_deg", NumberOrNull(c.mean_error_deg)}});
-  }
-  return {{"name", result.name},
-          {"spec", spec},
-          {"pairs", result.pairs},
-          {"grid_average", result.grid_average},
-          {"median_ms_per_pair", result.median_ms_per_pair},
-          {"mean_ms_per_pair", result.mean_ms_per_pair},
-          {"errors", result.errors},
-          {"cells", cells}};
 }
 
 void RunBasinCommand(const std::string& log_path, int stride, std::vector<std::string> specs,
@@ -103,7 +80,7 @@ void RunBasinCommand(const std::string& log_path, int stride, std::vector<std::s
                   result.first_error.c_str());
     }
     std::fflush(stdout);
-    solvers_json.push_back(ToJson(result, specs[k]));
+    solvers_json.push_back(metrics::BasinResultToJson(result, specs[k]));
   }
   if (!json_path.empty()) {
     nlohmann::json protocol_json = {
@@ -117,7 +94,7 @@ void RunBasinCommand(const std::string& log_path, int stride, std::vector<std::s
         {"success_translation_m", protocol.success_translation_meters},
         {"success_rotation_deg", protocol.success_rotation_degrees},
         {"timing", "median wall time per match on one thread, including preparing the reference"},
-        {"no_return_threshold_m", NumberOrNull(log.no_return_threshold_meters)},
+        {"no_return_threshold_m", metrics::NumberOrNull(log.no_return_threshold_meters)},
     };
     const nlohmann::json document = {{"protocol", protocol_json}, {"solvers", solvers_json}};
     io::WriteFileAtomically(json_path, document.dump(2) + "\n");

@@ -1,8 +1,12 @@
 #include "experiments/metrics/basin.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
+#include <thread>
 
 #include "models/core/angles.h"
 #include "models/core/error.h"
@@ -64,49 +68,70 @@ const BasinCell* BasinSolverResult::Cell(double t_m, double r_deg) const {
   return nullptr;
 }
 
-BasinSolverResult RunBasin(solvers::ScanMatcher& matcher, const std::vector<BasinPair>& pairs,
-                           const BasinProtocol& protocol,
-                           const std::function<void(size_t, size_t)>& progress) {
-  protocol.Validate();
+namespace {
+
+// What one (pair, cell) trial gave; stored by trial index so that any thread may run it.
+struct TrialOutcome {
+  bool success = false;
+  double error_m = 0.0;
+  double error_deg = 0.0;
+  double time_ms = 0.0;
+  bool threw = false;
+  std::string error;
+};
+
+TrialOutcome RunTrial(solvers::ScanMatcher& matcher, const std::vector<BasinPair>& pairs,
+                      const BasinProtocol& protocol, size_t trial) {
+  const size_t nt = protocol.translations_meters.size();
+  const size_t nr = protocol.rotations_degrees.size();
+  const size_t p = trial / (nt * nr);
+  const size_t cell = trial % (nt * nr);
+  const BasinPair& pair = pairs[p];
+  const core::Pose2 guess = BasinInitialGuess(pair.truth, protocol, p, cell / nr, cell % nr);
+  matcher.set_seed(core::DeriveSeed(protocol.seed, "basin-solver", trial));
+  TrialOutcome outcome;
+  core::Stopwatch stopwatch;
+  try {
+    const solvers::MatchResult match = matcher.Match(*pair.reference, *pair.source, guess);
+    outcome.time_ms = stopwatch.ElapsedSeconds() * 1e3;
+    outcome.error_m = match.pose.TranslationDistance(pair.truth);
+    outcome.error_deg = core::RadiansToDegrees(match.pose.RotationDistance(pair.truth));
+    outcome.success = outcome.error_m <= protocol.success_translation_meters &&
+                      outcome.error_deg <= protocol.success_rotation_degrees;
+  } catch (const core::Error& e) {
+    // e.g. a scan with fewer than two valid beams: a failed trial, not a failed run.
+    outcome.time_ms = stopwatch.ElapsedSeconds() * 1e3;
+    outcome.threw = true;
+    outcome.error = e.what();
+  }
+  return outcome;
+}
+
+// Combines the outcomes in trial order (the sums are then the same for every thread count).
+BasinSolverResult Combine(const std::string& name, const std::vector<BasinPair>& pairs,
+                          const BasinProtocol& protocol,
+                          const std::vector<TrialOutcome>& outcomes) {
   const size_t nt = protocol.translations_meters.size();
   const size_t nr = protocol.rotations_degrees.size();
   BasinSolverResult result;
-  result.name = matcher.name();
+  result.name = name;
   result.pairs = static_cast<int>(pairs.size());
   result.cells.resize(nt * nr);
   std::vector<double> sum_error_m(nt * nr, 0.0), sum_error_deg(nt * nr, 0.0);
   std::vector<double> times_ms;
-  times_ms.reserve(pairs.size() * nt * nr);
-  const size_t total = pairs.size() * nt * nr;
-  size_t done = 0;
-  for (size_t p = 0; p < pairs.size(); ++p) {
-    const BasinPair& pair = pairs[p];
-    for (size_t ti = 0; ti < nt; ++ti) {
-      for (size_t ri = 0; ri < nr; ++ri) {
-        const size_t cell = ti * nr + ri;
-        const core::Pose2 guess = BasinInitialGuess(pair.truth, protocol, p, ti, ri);
-        matcher.set_seed(core::DeriveSeed(protocol.seed, "basin-solver", p * nt * nr + cell));
-        BasinCell& c = result.cells[cell];
-        ++c.trials;
-        core::Stopwatch stopwatch;
-        try {
-          const solvers::MatchResult match = matcher.Match(*pair.reference, *pair.source, guess);
-          times_ms.push_back(stopwatch.ElapsedSeconds() * 1e3);
-          const double error_m = match.pose.TranslationDistance(pair.truth);
-          const double error_deg = core::RadiansToDegrees(match.pose.RotationDistance(pair.truth));
-          if (error_m <= protocol.success_translation_meters &&
-              error_deg <= protocol.success_rotation_degrees) {
-            ++c.successes;
-            sum_error_m[cell] += error_m;
-            sum_error_deg[cell] += error_deg;
-          }
-        } catch (const core::Error& e) {
-          // e.g. a scan with fewer than two valid beams: a failed trial, not a failed run.
-          times_ms.push_back(stopwatch.ElapsedSeconds() * 1e3);
-          if (result.errors++ == 0) result.first_error = e.what();
-        }
-        if (progress && (++done % 512 == 0 || done == total)) progress(done, total);
-      }
+  times_ms.reserve(outcomes.size());
+  for (size_t trial = 0; trial < outcomes.size(); ++trial) {
+    const TrialOutcome& o = outcomes[trial];
+    const size_t cell = trial % (nt * nr);
+    BasinCell& c = result.cells[cell];
+    ++c.trials;
+    times_ms.push_back(o.time_ms);
+    if (o.threw) {
+      if (result.errors++ == 0) result.first_error = o.error;
+    } else if (o.success) {
+      ++c.successes;
+      sum_error_m[cell] += o.error_m;
+      sum_error_deg[cell] += o.error_deg;
     }
   }
   double sum_rates = 0.0;
@@ -132,6 +157,67 @@ BasinSolverResult RunBasin(solvers::ScanMatcher& matcher, const std::vector<Basi
     result.median_ms_per_pair = times_ms[mid];
   }
   return result;
+}
+
+// Runs every trial with matchers[k] on thread k (the calling thread is thread 0); trials are
+// handed out one at a time from a shared counter.
+BasinSolverResult RunTrials(const std::vector<solvers::ScanMatcher*>& matchers,
+                            const std::vector<BasinPair>& pairs, const BasinProtocol& protocol,
+                            const std::function<void(size_t, size_t)>& progress) {
+  protocol.Validate();
+  const size_t total =
+      pairs.size() * protocol.translations_meters.size() * protocol.rotations_degrees.size();
+  std::vector<TrialOutcome> outcomes(total);
+  std::atomic<size_t> next{0}, done{0};
+  // An exception other than core::Error (a failed trial) ends the run; the first one is rethrown
+  // on the calling thread once every thread has stopped.
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  auto work = [&](solvers::ScanMatcher& matcher, bool report) {
+    try {
+      for (size_t trial = next++; trial < total; trial = next++) {
+        outcomes[trial] = RunTrial(matcher, pairs, protocol, trial);
+        const size_t finished = ++done;
+        if (report && progress && finished % 512 == 0) progress(finished, total);
+      }
+    } catch (...) {
+      next = total;
+      const std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (size_t k = 1; k < matchers.size(); ++k) {
+    threads.emplace_back([&, k] { work(*matchers[k], false); });
+  }
+  work(*matchers[0], true);
+  for (std::thread& thread : threads) thread.join();
+  if (failure) std::rethrow_exception(failure);
+  if (progress) progress(total, total);
+  return Combine(matchers[0]->name(), pairs, protocol, outcomes);
+}
+
+}  // namespace
+
+BasinSolverResult RunBasin(solvers::ScanMatcher& matcher, const std::vector<BasinPair>& pairs,
+                           const BasinProtocol& protocol,
+                           const std::function<void(size_t, size_t)>& progress) {
+  return RunTrials({&matcher}, pairs, protocol, progress);
+}
+
+BasinSolverResult RunBasin(const MatcherFactory& make_matcher, const std::vector<BasinPair>& pairs,
+                           const BasinProtocol& protocol, int threads,
+                           const std::function<void(size_t, size_t)>& progress) {
+  if (threads < 1) {
+    throw core::InvalidOptions("RunBasin: threads = " + std::to_string(threads) + "; must be >= 1");
+  }
+  std::vector<std::unique_ptr<solvers::ScanMatcher>> owned;
+  std::vector<solvers::ScanMatcher*> matchers;
+  for (int k = 0; k < threads; ++k) {
+    owned.push_back(make_matcher());
+    matchers.push_back(owned.back().get());
+  }
+  return RunTrials(matchers, pairs, protocol, progress);
 }
 
 }  // namespace omnilrf::experiments::metrics

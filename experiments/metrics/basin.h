@@ -13,11 +13,14 @@
 //   successes per cell, and the median wall time per match on one thread, timed around the whole
 //   ScanMatcher::Match call (so it includes preparing the reference: field, kd-tree).
 // Stochastic solvers are re-seeded per match from DeriveSeed(seed, "basin-solver", trial), so a
-// run repeats exactly (timing aside).
+// run repeats exactly (timing aside), and the trials may run on any number of threads: each
+// thread has its own matcher, every trial's outcome is stored by its index, and the outcomes are
+// combined in trial order, so the result does not depend on the thread count.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -85,9 +88,20 @@ struct BasinSolverResult {
   const BasinCell* Cell(double t_m, double r_deg) const;
 };
 
-// Runs `matcher` over every pair and cell. `progress(done, total)` is called now and then.
+// Runs `matcher` over every pair and cell on the calling thread. `progress(done, total)` is
+// called now and then.
 BasinSolverResult RunBasin(solvers::ScanMatcher& matcher, const std::vector<BasinPair>& pairs,
                            const BasinProtocol& protocol,
+                           const std::function<void(size_t, size_t)>& progress = {});
+
+// Makes one matcher per thread (a ScanMatcher instance is not thread-safe; separate ones are).
+using MatcherFactory = std::function<std::unique_ptr<solvers::ScanMatcher>()>;
+
+// As above, with the (pair, cell) trials shared out over `threads` threads (>= 1), each with its
+// own matcher from `make_matcher`. Bit-identical to the one-thread run, timing aside. `progress`
+// is called on the calling thread only.
+BasinSolverResult RunBasin(const MatcherFactory& make_matcher, const std::vector<BasinPair>& pairs,
+                           const BasinProtocol& protocol, int threads,
                            const std::function<void(size_t, size_t)>& progress = {});
 
 }  // namespace omnilrf::experiments::metrics

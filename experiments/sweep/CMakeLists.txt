@@ -1,0 +1,1 @@
+omnilrf_add_library(sweep PUBLIC_DEPS omnilrf::core omnilrf::io omnilrf::metrics omnilrf::solvers)
