@@ -7,16 +7,18 @@
 #include "models/core/error.h"
 #include "solvers/option_schema.h"
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
-#define OMNILRF_TARGET_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define OMNILRF_TARGET_CLONES
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define OMNILRF_X86_KERNELS 1
 #endif
 
 namespace omnilrf::solvers {
 namespace {
 
-constexpr size_t kLanes = 8;
+constexpr size_t kLanes = 16;  // the widest kernel's step
+// Packed node values are 16-bit fractions of τ: 0 … kQuantum ↔ 0 … τ (τ / 65535 ≈ 2.3 µm at the
+// default 0.15 m, far below the field's own accuracy).
+constexpr float kQuantum = 65535.0f;
 
 // Catmull–Rom weights for fractional offset t in [0, 1) and their derivatives.
 void CubicWeights(double t, double w[4], double dw[4]) {
@@ -31,43 +33,236 @@ void CubicWeights(double t, double w[4], double dw[4]) {
   dw[3] = 0.5 * (3.0 * t2 - 2.0 * t);
 }
 
-// The point loop of EvaluateBatch: Σ w_i d_i² in grid units. Branch-free so that it vectorises
-// (`omp simd` needs only -fopenmp-simd, no OpenMP runtime); the four node loads become gathers.
-// On x86-64 an AVX2 clone is chosen at load time when the CPU has it (no -march needed).
+// What the batch kernels read: the source as padded structure of arrays and the packed field
+// (DistanceField::PackedCells), in packed-grid coordinates: u = 1 + (x − origin.x) / resolution.
+struct KernelInput {
+  const float* px;
+  const float* py;
+  const float* pw;  // 1 for a point, 0 for padding
+  size_t n;         // a multiple of kLanes
+  const std::uint64_t* cells;
+  int stride;   // packed cells per row
+  float u_max;  // coordinates are clamped to [0, u_max] × [0, v_max], the τ border included
+  float v_max;
+};
+// One pose in packed-grid units: (u, v) = (a x − b y + tu, b x + a y + tv).
+struct PoseTerms {
+  float a, b, tu, tv;
+};
+
+// The reference kernel: Σ w_i q_i² with q the bilinear (or nearest) packed value, in quanta².
+// Clamping instead of an inside test: every coordinate off the field lands in the all-τ border
+// (NaN too: the comparisons below map it to 0). The vector kernels compute the same expression
+// and agree with this one up to float rounding (tests/solvers/objective_test.cc).
 template <bool kNearest>
-OMNILRF_TARGET_CLONES float BatchKernel(const float* __restrict px, const float* __restrict py,
-                                        const float* __restrict pw, size_t n,
-                                        const float* __restrict f, int w, float u_max, float v_max,
-                                        float a, float b, float tu, float tv, float tau) {
-  float sum = 0.0f;
-#pragma omp simd reduction(+ : sum)
-  for (size_t i = 0; i < n; ++i) {
-    const float u = a * px[i] - b * py[i] + tu;
-    const float v = b * px[i] + a * py[i] + tv;
-    const bool inside = (u >= 0.0f) & (v >= 0.0f) & (u < u_max) & (v < v_max);
-    const float uc = inside ? u : 0.0f;
-    const float vc = inside ? v : 0.0f;
-    const int iu = static_cast<int>(uc);
-    const int iv = static_cast<int>(vc);
-    const int idx = iv * w + iu;
-    float d;
-    if constexpr (kNearest) {
-      d = f[idx];
-    } else {
-      const float fu = uc - static_cast<float>(iu);
-      const float fv = vc - static_cast<float>(iv);
-      const float f00 = f[idx], f01 = f[idx + 1], f10 = f[idx + w], f11 = f[idx + w + 1];
-      const float d0 = f00 + fu * (f01 - f00);
-      const float d1 = f10 + fu * (f11 - f10);
-      d = d0 + fv * (d1 - d0);
+void PortableKernel(const KernelInput& in, const PoseTerms* poses, size_t count, float* sums) {
+  for (size_t k = 0; k < count; ++k) {
+    const PoseTerms p = poses[k];
+    float sum = 0.0f;
+    for (size_t i = 0; i < in.n; ++i) {
+      const float u = p.a * in.px[i] - p.b * in.py[i] + p.tu;
+      const float v = p.b * in.px[i] + p.a * in.py[i] + p.tv;
+      const float uc = std::min(u > 0.0f ? u : 0.0f, in.u_max);
+      const float vc = std::min(v > 0.0f ? v : 0.0f, in.v_max);
+      const int iu = static_cast<int>(uc);
+      const int iv = static_cast<int>(vc);
+      const std::uint64_t cell = in.cells[iv * in.stride + iu];
+      const float q00 = static_cast<float>(cell & 0xFFFF);
+      float d = q00;
+      if constexpr (!kNearest) {
+        const float q10 = static_cast<float>((cell >> 16) & 0xFFFF);
+        const float q01 = static_cast<float>((cell >> 32) & 0xFFFF);
+        const float q11 = static_cast<float>(cell >> 48);
+        const float fu = uc - static_cast<float>(iu);
+        const float fv = vc - static_cast<float>(iv);
+        const float d0 = q00 + fu * (q10 - q00);
+        const float d1 = q01 + fu * (q11 - q01);
+        d = d0 + fv * (d1 - d0);
+      }
+      sum += in.pw[i] * d * d;
     }
-    d = inside ? d : tau;
-    sum += pw[i] * d * d;
+    sums[k] = sum;
   }
-  return sum;
+}
+
+#ifdef OMNILRF_X86_KERNELS
+// PortableKernel for 8 points per step with AVX2 + FMA: one bilinear lookup is one 64-bit
+// gather element; the 16-bit nodes are de-interleaved by shuffles. Compiled for AVX2 whatever
+// -march says, and run only when the CPU has it (ActiveBatchKernel).
+template <bool kNearest>
+__attribute__((target("avx2,fma"))) void Avx2Kernel(const KernelInput& in, const PoseTerms* poses,
+                                                    size_t count, float* sums) {
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 u_max = _mm256_set1_ps(in.u_max);
+  const __m256 v_max = _mm256_set1_ps(in.v_max);
+  const __m256i stride = _mm256_set1_epi32(in.stride);
+  const __m256i low16 = _mm256_set1_epi32(0xFFFF);
+  // Gathering points (0 1 4 5) and (2 3 6 7) makes the shuffles return the points in order.
+  const __m256i order = _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7);
+  const auto* cells = reinterpret_cast<const long long*>(in.cells);
+  for (size_t k = 0; k < count; ++k) {
+    const __m256 a = _mm256_set1_ps(poses[k].a);
+    const __m256 b = _mm256_set1_ps(poses[k].b);
+    const __m256 tu = _mm256_set1_ps(poses[k].tu);
+    const __m256 tv = _mm256_set1_ps(poses[k].tv);
+    __m256 sum = zero;
+    for (size_t i = 0; i < in.n; i += 8) {
+      const __m256 x = _mm256_loadu_ps(in.px + i);
+      const __m256 y = _mm256_loadu_ps(in.py + i);
+      const __m256 u = _mm256_fmadd_ps(a, x, _mm256_fnmadd_ps(b, y, tu));
+      const __m256 v = _mm256_fmadd_ps(b, x, _mm256_fmadd_ps(a, y, tv));
+      // max(u, 0) returns 0 for NaN, as the portable comparison does.
+      const __m256 uc = _mm256_min_ps(_mm256_max_ps(u, zero), u_max);
+      const __m256 vc = _mm256_min_ps(_mm256_max_ps(v, zero), v_max);
+      const __m256i iu = _mm256_cvttps_epi32(uc);
+      const __m256i iv = _mm256_cvttps_epi32(vc);
+      const __m256i index =
+          _mm256_permutevar8x32_epi32(_mm256_add_epi32(_mm256_mullo_epi32(iv, stride), iu), order);
+      const __m256i g0 = _mm256_i32gather_epi64(cells, _mm256_castsi256_si128(index), 8);
+      const __m256i g1 = _mm256_i32gather_epi64(cells, _mm256_extracti128_si256(index, 1), 8);
+      // 32-bit halves: low = (i, j) | (i+1, j) << 16, high = (i, j+1) | (i+1, j+1) << 16.
+      const __m256 lo0 = _mm256_cvtepi32_ps(_mm256_and_si256(g0, low16));
+      const __m256 lo1 = _mm256_cvtepi32_ps(_mm256_and_si256(g1, low16));
+      const __m256 q00 = _mm256_shuffle_ps(lo0, lo1, _MM_SHUFFLE(2, 0, 2, 0));
+      __m256 d = q00;
+      if constexpr (!kNearest) {
+        const __m256 hi0 = _mm256_cvtepi32_ps(_mm256_srli_epi32(g0, 16));
+        const __m256 hi1 = _mm256_cvtepi32_ps(_mm256_srli_epi32(g1, 16));
+        const __m256 q01 = _mm256_shuffle_ps(lo0, lo1, _MM_SHUFFLE(3, 1, 3, 1));
+        const __m256 q10 = _mm256_shuffle_ps(hi0, hi1, _MM_SHUFFLE(2, 0, 2, 0));
+        const __m256 q11 = _mm256_shuffle_ps(hi0, hi1, _MM_SHUFFLE(3, 1, 3, 1));
+        const __m256 fu = _mm256_sub_ps(uc, _mm256_cvtepi32_ps(iu));
+        const __m256 fv = _mm256_sub_ps(vc, _mm256_cvtepi32_ps(iv));
+        const __m256 d0 = _mm256_fmadd_ps(fu, _mm256_sub_ps(q10, q00), q00);
+        const __m256 d1 = _mm256_fmadd_ps(fu, _mm256_sub_ps(q11, q01), q01);
+        d = _mm256_fmadd_ps(fv, _mm256_sub_ps(d1, d0), d0);
+      }
+      sum = _mm256_fmadd_ps(_mm256_mul_ps(_mm256_loadu_ps(in.pw + i), d), d, sum);
+    }
+    const __m128 half = _mm_add_ps(_mm256_castps256_ps128(sum), _mm256_extractf128_ps(sum, 1));
+    const __m128 pair = _mm_add_ps(half, _mm_movehl_ps(half, half));
+    sums[k] = _mm_cvtss_f32(_mm_add_ss(pair, _mm_shuffle_ps(pair, pair, 1)));
+  }
+}
+
+// GCC 12's AVX-512 headers start intrinsics from a deliberately undefined vector.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// The same for 16 points per step with AVX-512F (gathers are the bound; 1.5× the AVX2 kernel
+// on the AMD EPYC this was measured on).
+template <bool kNearest>
+__attribute__((target("avx512f,avx2,fma"))) void Avx512Kernel(const KernelInput& in,
+                                                              const PoseTerms* poses, size_t count,
+                                                              float* sums) {
+  const __m512 zero = _mm512_setzero_ps();
+  const __m512 u_max = _mm512_set1_ps(in.u_max);
+  const __m512 v_max = _mm512_set1_ps(in.v_max);
+  const __m512i stride = _mm512_set1_epi32(in.stride);
+  const __m512i low16 = _mm512_set1_epi32(0xFFFF);
+  // Gathering points (0 1 4 5 8 9 12 13) and (2 3 6 7 10 11 14 15) makes the shuffles return
+  // them in order.
+  const __m512i order = _mm512_setr_epi32(0, 1, 4, 5, 8, 9, 12, 13, 2, 3, 6, 7, 10, 11, 14, 15);
+  const auto* cells = reinterpret_cast<const long long*>(in.cells);
+  for (size_t k = 0; k < count; ++k) {
+    const __m512 a = _mm512_set1_ps(poses[k].a);
+    const __m512 b = _mm512_set1_ps(poses[k].b);
+    const __m512 tu = _mm512_set1_ps(poses[k].tu);
+    const __m512 tv = _mm512_set1_ps(poses[k].tv);
+    __m512 sum = zero;
+    for (size_t i = 0; i < in.n; i += 16) {
+      const __m512 x = _mm512_loadu_ps(in.px + i);
+      const __m512 y = _mm512_loadu_ps(in.py + i);
+      const __m512 u = _mm512_fmadd_ps(a, x, _mm512_fnmadd_ps(b, y, tu));
+      const __m512 v = _mm512_fmadd_ps(b, x, _mm512_fmadd_ps(a, y, tv));
+      const __m512 uc = _mm512_min_ps(_mm512_max_ps(u, zero), u_max);
+      const __m512 vc = _mm512_min_ps(_mm512_max_ps(v, zero), v_max);
+      const __m512i iu = _mm512_cvttps_epi32(uc);
+      const __m512i iv = _mm512_cvttps_epi32(vc);
+      const __m512i index =
+          _mm512_permutexvar_epi32(order, _mm512_add_epi32(_mm512_mullo_epi32(iv, stride), iu));
+      const __m512i g0 = _mm512_i32gather_epi64(_mm512_castsi512_si256(index), cells, 8);
+      const __m512i g1 = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(index, 1), cells, 8);
+      const __m512 lo0 = _mm512_cvtepi32_ps(_mm512_and_si512(g0, low16));
+      const __m512 lo1 = _mm512_cvtepi32_ps(_mm512_and_si512(g1, low16));
+      const __m512 q00 = _mm512_shuffle_ps(lo0, lo1, _MM_SHUFFLE(2, 0, 2, 0));
+      __m512 d = q00;
+      if constexpr (!kNearest) {
+        const __m512 hi0 = _mm512_cvtepi32_ps(_mm512_srli_epi32(g0, 16));
+        const __m512 hi1 = _mm512_cvtepi32_ps(_mm512_srli_epi32(g1, 16));
+        const __m512 q01 = _mm512_shuffle_ps(lo0, lo1, _MM_SHUFFLE(3, 1, 3, 1));
+        const __m512 q10 = _mm512_shuffle_ps(hi0, hi1, _MM_SHUFFLE(2, 0, 2, 0));
+        const __m512 q11 = _mm512_shuffle_ps(hi0, hi1, _MM_SHUFFLE(3, 1, 3, 1));
+        const __m512 fu = _mm512_sub_ps(uc, _mm512_cvtepi32_ps(iu));
+        const __m512 fv = _mm512_sub_ps(vc, _mm512_cvtepi32_ps(iv));
+        const __m512 d0 = _mm512_fmadd_ps(fu, _mm512_sub_ps(q10, q00), q00);
+        const __m512 d1 = _mm512_fmadd_ps(fu, _mm512_sub_ps(q11, q01), q01);
+        d = _mm512_fmadd_ps(fv, _mm512_sub_ps(d1, d0), d0);
+      }
+      sum = _mm512_fmadd_ps(_mm512_mul_ps(_mm512_loadu_ps(in.pw + i), d), d, sum);
+    }
+    sums[k] = _mm512_reduce_add_ps(sum);
+  }
+}
+#pragma GCC diagnostic pop
+#endif  // OMNILRF_X86_KERNELS
+
+bool CpuHas(BatchKernel kernel) {
+  switch (kernel) {
+    case BatchKernel::kPortable:
+      return true;
+#ifdef OMNILRF_X86_KERNELS
+    case BatchKernel::kAvx2:
+      __builtin_cpu_init();
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case BatchKernel::kAvx512:
+      __builtin_cpu_init();
+      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx2") &&
+             __builtin_cpu_supports("fma");
+#endif
+    default:
+      return false;
+  }
+}
+
+void RunKernel(BatchKernel kernel, bool nearest, const KernelInput& in, const PoseTerms* poses,
+               size_t count, float* sums) {
+#ifdef OMNILRF_X86_KERNELS
+  if (kernel == BatchKernel::kAvx512) {
+    nearest ? Avx512Kernel<true>(in, poses, count, sums)
+            : Avx512Kernel<false>(in, poses, count, sums);
+    return;
+  }
+  if (kernel == BatchKernel::kAvx2) {
+    nearest ? Avx2Kernel<true>(in, poses, count, sums) : Avx2Kernel<false>(in, poses, count, sums);
+    return;
+  }
+#endif
+  nearest ? PortableKernel<true>(in, poses, count, sums)
+          : PortableKernel<false>(in, poses, count, sums);
 }
 
 }  // namespace
+
+BatchKernel ActiveBatchKernel() {
+  static const BatchKernel kernel = CpuHas(BatchKernel::kAvx512) ? BatchKernel::kAvx512
+                                    : CpuHas(BatchKernel::kAvx2) ? BatchKernel::kAvx2
+                                                                 : BatchKernel::kPortable;
+  return kernel;
+}
+
+bool BatchKernelAvailable(BatchKernel kernel) { return CpuHas(kernel); }
+
+const char* ToString(BatchKernel kernel) {
+  switch (kernel) {
+    case BatchKernel::kPortable:
+      return "portable";
+    case BatchKernel::kAvx2:
+      return "avx2";
+    case BatchKernel::kAvx512:
+      return "avx512";
+  }
+  return "?";
+}
 
 const char* ToString(Interpolation interpolation) {
   switch (interpolation) {
@@ -264,6 +459,30 @@ const std::vector<float>& DistanceField::PaddedSquaredValues(int pad) const {
   return padded_squared_;
 }
 
+const std::vector<std::uint64_t>& DistanceField::PackedCells() const {
+  if (packed_cells_.empty()) {
+    const float to_quanta = kQuantum / static_cast<float>(truncation_);
+    std::vector<std::uint64_t> quanta(values_.size());
+    for (size_t k = 0; k < values_.size(); ++k) {
+      quanta[k] = static_cast<std::uint64_t>(std::min(values_[k] * to_quanta + 0.5f, kQuantum));
+    }
+    // Packed cell (c, r) is field cell (c − 1, r − 1); the border (c or r = 0, c = width,
+    // r = height) is all τ, and so are the field's last column and row, which have no cell.
+    const int stride = width_ + 1;
+    const std::uint64_t far = static_cast<std::uint64_t>(kQuantum) * 0x0001000100010001ULL;
+    packed_cells_.assign(static_cast<size_t>(stride) * (height_ + 1), far);
+    for (int j = 0; j + 1 < height_; ++j) {
+      const std::uint64_t* row = quanta.data() + static_cast<size_t>(j) * width_;
+      const std::uint64_t* next = row + width_;
+      std::uint64_t* out = packed_cells_.data() + static_cast<size_t>(j + 1) * stride + 1;
+      for (int i = 0; i + 1 < width_; ++i) {
+        out[i] = row[i] | row[i + 1] << 16 | next[i] << 32 | next[i + 1] << 48;
+      }
+    }
+  }
+  return packed_cells_;
+}
+
 double DistanceField::Interpolate(double x, double y, Interpolation interpolation, double* d_dx,
                                   double* d_dy) const {
   const double u = (x - origin_x_) / resolution_;
@@ -370,33 +589,51 @@ double Objective::Evaluate(const core::Pose2& pose) const {
 
 void Objective::EvaluateBatch(std::span<const double> x, std::span<const double> y,
                               std::span<const double> theta, std::span<double> costs) const {
+  EvaluateBatch(x, y, theta, costs, ActiveBatchKernel());
+}
+
+void Objective::EvaluateBatch(std::span<const double> x, std::span<const double> y,
+                              std::span<const double> theta, std::span<double> costs,
+                              BatchKernel kernel) const {
   if (y.size() != x.size() || theta.size() != x.size() || costs.size() != x.size()) {
     throw core::InvalidInput("Objective::EvaluateBatch: spans of different lengths");
   }
+  if (!CpuHas(kernel)) {
+    throw core::InvalidInput(std::string("Objective::EvaluateBatch: this CPU cannot run the ") +
+                             ToString(kernel) + " kernel");
+  }
   CountEvaluation(static_cast<std::int64_t>(x.size()));
-  const float* __restrict px = source_x_.data();
-  const float* __restrict py = source_y_.data();
-  const float* __restrict pw = source_weight_.data();
-  const float* __restrict f = field_->values().data();
-  const int w = field_->width();
-  const float u_max = static_cast<float>(field_->width() - 1);
-  const float v_max = static_cast<float>(field_->height() - 1);
-  const float tau = static_cast<float>(field_->truncation_meters());
-  const double inv_res = 1.0 / field_->resolution_meters();
-  const Eigen::Vector2d origin = field_->origin();
-  const size_t n = source_x_.size();
+  const DistanceField& field = *field_;
+  const KernelInput in{.px = source_x_.data(),
+                       .py = source_y_.data(),
+                       .pw = source_weight_.data(),
+                       .n = source_x_.size(),
+                       .cells = field.PackedCells().data(),
+                       .stride = field.width() + 1,
+                       .u_max = static_cast<float>(field.width()),
+                       .v_max = static_cast<float>(field.height())};
+  const double inv_res = 1.0 / field.resolution_meters();
+  const Eigen::Vector2d origin = field.origin();
   const bool nearest = options_.interpolation == Interpolation::kNearest;
-  const float rounding = nearest ? 0.5f : 0.0f;
-  const double inv_count = 1.0 / static_cast<double>(source_.size());
-  for (size_t k = 0; k < x.size(); ++k) {
-    const float a = static_cast<float>(std::cos(theta[k]) * inv_res);
-    const float b = static_cast<float>(std::sin(theta[k]) * inv_res);
-    const float tu = static_cast<float>((x[k] - origin.x()) * inv_res) + rounding;
-    const float tv = static_cast<float>((y[k] - origin.y()) * inv_res) + rounding;
-    const float sum =
-        nearest ? BatchKernel<true>(px, py, pw, n, f, w, u_max, v_max, a, b, tu, tv, tau)
-                : BatchKernel<false>(px, py, pw, n, f, w, u_max, v_max, a, b, tu, tv, tau);
-    costs[k] = static_cast<double>(sum) * inv_count;
+  // + 1 for the packed grid's border; nearest rounds to the closest node.
+  const double offset = nearest ? 1.5 : 1.0;
+  // Quanta² → m², and the mean over the real (unpadded) points.
+  const double quantum = field.truncation_meters() / kQuantum;
+  const double to_cost = quantum * quantum / static_cast<double>(source_.size());
+  constexpr size_t kTile = 64;
+  PoseTerms poses[kTile];
+  float sums[kTile];
+  for (size_t first = 0; first < x.size(); first += kTile) {
+    const size_t count = std::min(kTile, x.size() - first);
+    for (size_t k = 0; k < count; ++k) {
+      const size_t q = first + k;
+      poses[k] = {.a = static_cast<float>(std::cos(theta[q]) * inv_res),
+                  .b = static_cast<float>(std::sin(theta[q]) * inv_res),
+                  .tu = static_cast<float>((x[q] - origin.x()) * inv_res + offset),
+                  .tv = static_cast<float>((y[q] - origin.y()) * inv_res + offset)};
+    }
+    RunKernel(kernel, nearest, in, poses, count, sums);
+    for (size_t k = 0; k < count; ++k) costs[first + k] = static_cast<double>(sums[k]) * to_cost;
   }
 }
 

@@ -89,6 +89,15 @@ struct ObjectiveOptions {
   static ObjectiveOptions Coarse() { return {.resolution_meters = 0.10, .truncation_meters = 0.6}; }
 };
 
+// The batch kernels behind Objective::EvaluateBatch: the portable reference, and on x86-64
+// AVX2 + FMA and AVX-512F versions of it (compiled in whatever -march says; the widest the CPU
+// runs is chosen once, at first use).
+enum class BatchKernel { kPortable, kAvx2, kAvx512 };
+const char* ToString(BatchKernel kernel);
+// The kernel EvaluateBatch uses on this CPU.
+BatchKernel ActiveBatchKernel();
+bool BatchKernelAvailable(BatchKernel kernel);
+
 // Counts pose evaluations. One per match, shared by every Objective built during it.
 struct EvaluationCounter {
   std::int64_t pose_evaluations = 0;
@@ -121,6 +130,12 @@ class DistanceField {
   // Squared values padded by `pad` nodes of τ² on every side, row-major with width + 2·pad
   // columns; built on first use and cached (so not thread-safe, like the rest of a match).
   const std::vector<float>& PaddedSquaredValues(int pad) const;
+  // The batch kernels' layout, (width + 1) × (height + 1) words: word (j + 1)(width + 1) + i + 1
+  // holds the four nodes of cell (i, j) — (i, j), (i+1, j), (i, j+1), (i+1, j+1) in bits 0, 16,
+  // 32, 48 — as 16-bit fractions of τ, so a bilinear lookup is one 8-byte load. A border of
+  // all-τ words (first and last row and column) catches every point off the field once its
+  // coordinates are clamped, with no test. Built on first use and cached.
+  const std::vector<std::uint64_t>& PackedCells() const;
 
   // Interpolated distance at (x, y) meters, τ outside the grid. Gradient (per meter) optional.
   double Interpolate(double x, double y, Interpolation interpolation, double* d_dx = nullptr,
@@ -141,6 +156,7 @@ class DistanceField {
   std::vector<float> values_;
   mutable int padded_pad_ = -1;
   mutable std::vector<float> padded_squared_;
+  mutable std::vector<std::uint64_t> packed_cells_;
 };
 
 // The value part of a scalar: itself for double, `.a` for an automatic-differentiation type.
@@ -172,8 +188,14 @@ class Objective {
   // F at poses (x[k], y[k], theta[k]) into costs[k]; all spans of equal length. Counts
   // x.size() evaluations. Bilinear (nearest when so configured; bilinear also for bicubic) in
   // single precision: the swarm path, written so the compiler vectorises the point loop.
+  // The nodes are read as 16-bit fractions of τ (DistanceField::PackedCells), within τ/131070.
   void EvaluateBatch(std::span<const double> x, std::span<const double> y,
                      std::span<const double> theta, std::span<double> costs) const;
+  // The same with a given kernel (tests compare them); throws core::InvalidInput when the CPU
+  // lacks it (BatchKernelAvailable).
+  void EvaluateBatch(std::span<const double> x, std::span<const double> y,
+                     std::span<const double> theta, std::span<double> costs,
+                     BatchKernel kernel) const;
   // F with nearest-node lookups at the (2h+1)² poses (center.x + i·res, center.y + j·res,
   // center.θ) for i, j ∈ [−h, h] (res = the field's cell), into costs[(j + h)(2h + 1) + i + h].
   // Counts (2h+1)² evaluations. The exhaustive-search kernel (Olson 2009): one heading's

@@ -135,6 +135,85 @@ TEST_F(ObjectiveOnRoom, BatchAgreesWithSingleEvaluations) {
   }
 }
 
+// Poses around the truth, and some off the field entirely or partly.
+void RandomPoses(const core::Pose2& center, int count, std::vector<double>* x,
+                 std::vector<double>* y, std::vector<double>* t) {
+  core::Rng rng(11);
+  for (int k = 0; k < count; ++k) {
+    const double reach = k % 8 == 7 ? 30.0 : 0.6;
+    x->push_back(center.x() + rng.Uniform(-reach, reach));
+    y->push_back(center.y() + rng.Uniform(-reach, reach));
+    t->push_back(center.theta() + rng.Uniform(-3.0, 3.0));
+  }
+}
+
+TEST_F(ObjectiveOnRoom, EveryBatchKernelAgreesWithThePortableReference) {
+  // 37 points: not a multiple of any kernel's width, so the padding is exercised too.
+  const std::vector<Eigen::Vector2d> all = pair_.source;
+  const std::vector<Eigen::Vector2d> few(all.begin(), all.begin() + 37);
+  for (Interpolation interpolation : {Interpolation::kBilinear, Interpolation::kNearest}) {
+    for (const std::vector<Eigen::Vector2d>* source : {&all, &few}) {
+      const Objective objective(pair_.reference, *source,
+                                ObjectiveOptions{.interpolation = interpolation});
+      std::vector<double> x, y, t;
+      RandomPoses(pair_.truth, 96, &x, &y, &t);
+      std::vector<double> reference(x.size()), costs(x.size());
+      objective.EvaluateBatch(x, y, t, reference, BatchKernel::kPortable);
+      for (BatchKernel kernel : {BatchKernel::kAvx2, BatchKernel::kAvx512}) {
+        if (!BatchKernelAvailable(kernel)) continue;
+        objective.EvaluateBatch(x, y, t, costs, kernel);
+        for (size_t k = 0; k < x.size(); ++k) {
+          EXPECT_NEAR(costs[k], reference[k], 1e-6 * objective.max_cost())
+              << ToString(kernel) << " " << ToString(interpolation) << " pose " << k;
+        }
+      }
+    }
+  }
+  EXPECT_TRUE(BatchKernelAvailable(ActiveBatchKernel()));
+}
+
+TEST_F(ObjectiveOnRoom, BatchAgreesWithTheDoublePrecisionField) {
+  // The kernels read the field as 16-bit fractions of τ: each distance within τ / 131070.
+  const Objective objective(pair_.reference, pair_.source);
+  std::vector<double> x, y, t;
+  RandomPoses(pair_.truth, 64, &x, &y, &t);
+  std::vector<double> costs(x.size());
+  objective.EvaluateBatch(x, y, t, costs, BatchKernel::kPortable);
+  for (size_t k = 0; k < x.size(); ++k) {
+    Eigen::VectorXd r;
+    objective.Residuals(core::Pose2(x[k], y[k], t[k]), &r);
+    const double tau = objective.field().truncation_meters();
+    EXPECT_NEAR(costs[k], r.squaredNorm() / static_cast<double>(r.size()), 2e-5 * tau * tau)
+        << "pose " << k;
+  }
+}
+
+TEST(DistanceField, PackedCellsHoldTheFourNodesOfEachCellAndAnAllTauBorder) {
+  const int w = 5, h = 4;
+  std::vector<float> values(static_cast<size_t>(w * h));
+  for (size_t k = 0; k < values.size(); ++k) values[k] = 0.01f * static_cast<float>(k);
+  const DistanceField field = DistanceField::FromValues(w, h, 0.1, {0, 0}, 0.5, values);
+  const std::vector<std::uint64_t>& cells = field.PackedCells();
+  ASSERT_EQ(cells.size(), static_cast<size_t>((w + 1) * (h + 1)));
+  auto node = [&](std::uint64_t cell, int k) {
+    return 0.5 * static_cast<double>((cell >> (16 * k)) & 0xFFFF) / 65535.0;
+  };
+  for (int r = 0; r <= h; ++r) {
+    for (int c = 0; c <= w; ++c) {
+      const std::uint64_t cell = cells[static_cast<size_t>(r * (w + 1) + c)];
+      const int i = c - 1, j = r - 1;
+      if (i < 0 || j < 0 || i + 1 >= w || j + 1 >= h) {
+        EXPECT_EQ(cell, ~std::uint64_t{0}) << c << "," << r;
+        continue;
+      }
+      EXPECT_NEAR(node(cell, 0), field.At(i, j), 4e-6);
+      EXPECT_NEAR(node(cell, 1), field.At(i + 1, j), 4e-6);
+      EXPECT_NEAR(node(cell, 2), field.At(i, j + 1), 4e-6);
+      EXPECT_NEAR(node(cell, 3), field.At(i + 1, j + 1), 4e-6);
+    }
+  }
+}
+
 TEST_F(ObjectiveOnRoom, LatticeAgreesWithNearestEvaluations) {
   const Objective objective(pair_.reference, pair_.source,
                             ObjectiveOptions{.resolution_meters = 0.1,
