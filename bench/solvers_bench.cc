@@ -229,6 +229,56 @@ void BM_PsoVersusPagmo(benchmark::State& state) {
   state.counters["omnilrf_best"] = our_cost;
   state.counters["pagmo_best"] = their_cost;
 }
+// The swarm machinery alone: both swarms on a trivial cost (a quadratic bowl), so the time is
+// each implementation's own per-particle overhead (velocity update, random numbers, bounds,
+// bookkeeping; pagmo's fitness wrapper).
+struct PagmoBowl {
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    return {x[0] * x[0] + x[1] * x[1] + x[2] * x[2]};
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return {{-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0}};
+  }
+};
+
+void BM_PsoOverheadVersusPagmo(benchmark::State& state) {
+  PsoOptions options = PsoOptions::Thesis();
+  options.swarm_size = static_cast<int>(state.range(0));
+  options.max_iterations = static_cast<int>(state.range(1));
+  options.still_tolerance = 0.0;
+  const pagmo::problem problem{PagmoBowl{}};
+  const pagmo::algorithm algorithm(
+      pagmo::pso(static_cast<unsigned>(options.max_iterations), options.inertia, options.cognitive,
+                 options.social, options.max_velocity_fraction, 1u, 1u, 4u, false, 1u));
+  double ours = 0.0, theirs = 0.0;
+  unsigned seed = 1;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    const SwarmResult r = MinimizeWithSwarm(options, {-1, -1, -1}, {1, 1, 1}, {0.5, 0.5, 0.5},
+                                            [](std::span<const double> x, std::span<const double> y,
+                                               std::span<const double> t, std::span<double> c) {
+                                              for (size_t k = 0; k < c.size(); ++k) {
+                                                c[k] = x[k] * x[k] + y[k] * y[k] + t[k] * t[k];
+                                              }
+                                            });
+    auto t1 = std::chrono::steady_clock::now();
+    pagmo::population population(
+        problem, static_cast<pagmo::population::size_type>(options.swarm_size), seed++);
+    population = algorithm.evolve(population);
+    auto t2 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(r.best_cost);
+    benchmark::DoNotOptimize(population.champion_f()[0]);
+    ours += std::chrono::duration<double>(t1 - t0).count();
+    theirs += std::chrono::duration<double>(t2 - t1).count();
+  }
+  const double evaluations =
+      static_cast<double>(state.iterations()) * options.swarm_size * (options.max_iterations + 1);
+  state.counters["omnilrf_ns_per_eval"] = ours / evaluations * 1e9;
+  state.counters["pagmo_ns_per_eval"] = theirs / evaluations * 1e9;
+  state.counters["ratio"] = ours / theirs;
+}
+BENCHMARK(BM_PsoOverheadVersusPagmo)->Args({30, 60})->Unit(benchmark::kMillisecond);
+
 // (swarm size, iterations, beams)
 BENCHMARK(BM_PsoVersusPagmo)
     ->Args({30, 60, 181})

@@ -86,125 +86,206 @@ void PortableKernel(const KernelInput& in, const PoseTerms* poses, size_t count,
 }
 
 #ifdef OMNILRF_X86_KERNELS
-// PortableKernel for 8 points per step with AVX2 + FMA: one bilinear lookup is one 64-bit
-// gather element; the 16-bit nodes are de-interleaved by shuffles. Compiled for AVX2 whatever
-// -march says, and run only when the CPU has it (ActiveBatchKernel).
+// PortableKernel with AVX2 + FMA (8 points per step) and AVX-512F (16 points per step). A
+// bilinear lookup is one 64-bit gather element; the 16-bit nodes are de-interleaved by shuffles.
+// Gathers are the bound, so poses are evaluated in tiles of kTile that share the point loads
+// (each pose still sums its points in the same order as alone, so a pose's cost does not depend
+// on its batch). Compiled for these targets whatever -march says, and run only on CPUs that
+// have them (ActiveBatchKernel).
+constexpr int kTile = 4;
+
+#define OMNILRF_AVX2 __attribute__((target("avx2,fma"), always_inline)) inline
+struct Avx2Pose {
+  __m256 a, b, tu, tv;
+};
+// Distance in quanta of the points (x, y) at one pose.
 template <bool kNearest>
-__attribute__((target("avx2,fma"))) void Avx2Kernel(const KernelInput& in, const PoseTerms* poses,
-                                                    size_t count, float* sums) {
+OMNILRF_AVX2 __m256 Avx2Distance(__m256 x, __m256 y, const Avx2Pose& p, const KernelInput& in) {
   const __m256 zero = _mm256_setzero_ps();
-  const __m256 u_max = _mm256_set1_ps(in.u_max);
-  const __m256 v_max = _mm256_set1_ps(in.v_max);
-  const __m256i stride = _mm256_set1_epi32(in.stride);
-  const __m256i low16 = _mm256_set1_epi32(0xFFFF);
+  const __m256 u = _mm256_fmadd_ps(p.a, x, _mm256_fnmadd_ps(p.b, y, p.tu));
+  const __m256 v = _mm256_fmadd_ps(p.b, x, _mm256_fmadd_ps(p.a, y, p.tv));
+  // max(u, 0) returns 0 for NaN, as the portable comparison does.
+  const __m256 uc = _mm256_min_ps(_mm256_max_ps(u, zero), _mm256_set1_ps(in.u_max));
+  const __m256 vc = _mm256_min_ps(_mm256_max_ps(v, zero), _mm256_set1_ps(in.v_max));
+  const __m256i iu = _mm256_cvttps_epi32(uc);
+  const __m256i iv = _mm256_cvttps_epi32(vc);
   // Gathering points (0 1 4 5) and (2 3 6 7) makes the shuffles return the points in order.
-  const __m256i order = _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7);
+  const __m256i index = _mm256_permutevar8x32_epi32(
+      _mm256_add_epi32(_mm256_mullo_epi32(iv, _mm256_set1_epi32(in.stride)), iu),
+      _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7));
   const auto* cells = reinterpret_cast<const long long*>(in.cells);
-  for (size_t k = 0; k < count; ++k) {
-    const __m256 a = _mm256_set1_ps(poses[k].a);
-    const __m256 b = _mm256_set1_ps(poses[k].b);
-    const __m256 tu = _mm256_set1_ps(poses[k].tu);
-    const __m256 tv = _mm256_set1_ps(poses[k].tv);
-    __m256 sum = zero;
-    for (size_t i = 0; i < in.n; i += 8) {
-      const __m256 x = _mm256_loadu_ps(in.px + i);
-      const __m256 y = _mm256_loadu_ps(in.py + i);
-      const __m256 u = _mm256_fmadd_ps(a, x, _mm256_fnmadd_ps(b, y, tu));
-      const __m256 v = _mm256_fmadd_ps(b, x, _mm256_fmadd_ps(a, y, tv));
-      // max(u, 0) returns 0 for NaN, as the portable comparison does.
-      const __m256 uc = _mm256_min_ps(_mm256_max_ps(u, zero), u_max);
-      const __m256 vc = _mm256_min_ps(_mm256_max_ps(v, zero), v_max);
-      const __m256i iu = _mm256_cvttps_epi32(uc);
-      const __m256i iv = _mm256_cvttps_epi32(vc);
-      const __m256i index =
-          _mm256_permutevar8x32_epi32(_mm256_add_epi32(_mm256_mullo_epi32(iv, stride), iu), order);
-      const __m256i g0 = _mm256_i32gather_epi64(cells, _mm256_castsi256_si128(index), 8);
-      const __m256i g1 = _mm256_i32gather_epi64(cells, _mm256_extracti128_si256(index, 1), 8);
-      // 32-bit halves: low = (i, j) | (i+1, j) << 16, high = (i, j+1) | (i+1, j+1) << 16.
-      const __m256 lo0 = _mm256_cvtepi32_ps(_mm256_and_si256(g0, low16));
-      const __m256 lo1 = _mm256_cvtepi32_ps(_mm256_and_si256(g1, low16));
-      const __m256 q00 = _mm256_shuffle_ps(lo0, lo1, _MM_SHUFFLE(2, 0, 2, 0));
-      __m256 d = q00;
-      if constexpr (!kNearest) {
-        const __m256 hi0 = _mm256_cvtepi32_ps(_mm256_srli_epi32(g0, 16));
-        const __m256 hi1 = _mm256_cvtepi32_ps(_mm256_srli_epi32(g1, 16));
-        const __m256 q01 = _mm256_shuffle_ps(lo0, lo1, _MM_SHUFFLE(3, 1, 3, 1));
-        const __m256 q10 = _mm256_shuffle_ps(hi0, hi1, _MM_SHUFFLE(2, 0, 2, 0));
-        const __m256 q11 = _mm256_shuffle_ps(hi0, hi1, _MM_SHUFFLE(3, 1, 3, 1));
-        const __m256 fu = _mm256_sub_ps(uc, _mm256_cvtepi32_ps(iu));
-        const __m256 fv = _mm256_sub_ps(vc, _mm256_cvtepi32_ps(iv));
-        const __m256 d0 = _mm256_fmadd_ps(fu, _mm256_sub_ps(q10, q00), q00);
-        const __m256 d1 = _mm256_fmadd_ps(fu, _mm256_sub_ps(q11, q01), q01);
-        d = _mm256_fmadd_ps(fv, _mm256_sub_ps(d1, d0), d0);
-      }
-      sum = _mm256_fmadd_ps(_mm256_mul_ps(_mm256_loadu_ps(in.pw + i), d), d, sum);
+  const __m256i g0 = _mm256_i32gather_epi64(cells, _mm256_castsi256_si128(index), 8);
+  const __m256i g1 = _mm256_i32gather_epi64(cells, _mm256_extracti128_si256(index, 1), 8);
+  // 32-bit halves: low = (i, j) | (i+1, j) << 16, high = (i, j+1) | (i+1, j+1) << 16.
+  const __m256i low16 = _mm256_set1_epi32(0xFFFF);
+  const __m256 lo0 = _mm256_cvtepi32_ps(_mm256_and_si256(g0, low16));
+  const __m256 lo1 = _mm256_cvtepi32_ps(_mm256_and_si256(g1, low16));
+  const __m256 q00 = _mm256_shuffle_ps(lo0, lo1, _MM_SHUFFLE(2, 0, 2, 0));
+  if constexpr (kNearest) return q00;
+  const __m256 hi0 = _mm256_cvtepi32_ps(_mm256_srli_epi32(g0, 16));
+  const __m256 hi1 = _mm256_cvtepi32_ps(_mm256_srli_epi32(g1, 16));
+  const __m256 q01 = _mm256_shuffle_ps(lo0, lo1, _MM_SHUFFLE(3, 1, 3, 1));
+  const __m256 q10 = _mm256_shuffle_ps(hi0, hi1, _MM_SHUFFLE(2, 0, 2, 0));
+  const __m256 q11 = _mm256_shuffle_ps(hi0, hi1, _MM_SHUFFLE(3, 1, 3, 1));
+  const __m256 fu = _mm256_sub_ps(uc, _mm256_cvtepi32_ps(iu));
+  const __m256 fv = _mm256_sub_ps(vc, _mm256_cvtepi32_ps(iv));
+  const __m256 d0 = _mm256_fmadd_ps(fu, _mm256_sub_ps(q10, q00), q00);
+  const __m256 d1 = _mm256_fmadd_ps(fu, _mm256_sub_ps(q11, q01), q01);
+  return _mm256_fmadd_ps(fv, _mm256_sub_ps(d1, d0), d0);
+}
+
+template <bool kNearest, int kPoses>
+OMNILRF_AVX2 void Avx2Tile(const KernelInput& in, const PoseTerms* poses, float* sums) {
+  Avx2Pose p[kPoses];
+  __m256 sum[kPoses];
+  for (int t = 0; t < kPoses; ++t) {
+    p[t] = {_mm256_set1_ps(poses[t].a), _mm256_set1_ps(poses[t].b), _mm256_set1_ps(poses[t].tu),
+            _mm256_set1_ps(poses[t].tv)};
+    sum[t] = _mm256_setzero_ps();
+  }
+  for (size_t i = 0; i < in.n; i += 8) {
+    const __m256 x = _mm256_loadu_ps(in.px + i);
+    const __m256 y = _mm256_loadu_ps(in.py + i);
+    const __m256 w = _mm256_loadu_ps(in.pw + i);
+    for (int t = 0; t < kPoses; ++t) {
+      const __m256 d = Avx2Distance<kNearest>(x, y, p[t], in);
+      sum[t] = _mm256_fmadd_ps(_mm256_mul_ps(w, d), d, sum[t]);
     }
-    const __m128 half = _mm_add_ps(_mm256_castps256_ps128(sum), _mm256_extractf128_ps(sum, 1));
+  }
+  for (int t = 0; t < kPoses; ++t) {
+    const __m128 half =
+        _mm_add_ps(_mm256_castps256_ps128(sum[t]), _mm256_extractf128_ps(sum[t], 1));
     const __m128 pair = _mm_add_ps(half, _mm_movehl_ps(half, half));
-    sums[k] = _mm_cvtss_f32(_mm_add_ss(pair, _mm_shuffle_ps(pair, pair, 1)));
+    sums[t] = _mm_cvtss_f32(_mm_add_ss(pair, _mm_shuffle_ps(pair, pair, 1)));
   }
 }
 
-// GCC 12's AVX-512 headers start intrinsics from a deliberately undefined vector.
+template <bool kNearest>
+__attribute__((target("avx2,fma"))) void Avx2Kernel(const KernelInput& in, const PoseTerms* poses,
+                                                    size_t count, float* sums) {
+  size_t k = 0;
+  for (; k + kTile <= count; k += kTile) Avx2Tile<kNearest, kTile>(in, poses + k, sums + k);
+  for (; k < count; ++k) Avx2Tile<kNearest, 1>(in, poses + k, sums + k);
+}
+
+// GCC 12's AVX-512 headers start some intrinsics from a deliberately undefined vector.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-// The same for 16 points per step with AVX-512F (gathers are the bound; 1.5× the AVX2 kernel
-// on the AMD EPYC this was measured on).
+#define OMNILRF_AVX512 __attribute__((target("avx512f,avx2,fma"), always_inline)) inline
+struct Avx512Pose {
+  __m512 a, b, tu, tv;
+};
+template <bool kNearest>
+OMNILRF_AVX512 __m512 Avx512Distance(__m512 x, __m512 y, const Avx512Pose& p,
+                                     const KernelInput& in) {
+  const __m512 zero = _mm512_setzero_ps();
+  const __m512 u = _mm512_fmadd_ps(p.a, x, _mm512_fnmadd_ps(p.b, y, p.tu));
+  const __m512 v = _mm512_fmadd_ps(p.b, x, _mm512_fmadd_ps(p.a, y, p.tv));
+  const __m512 uc = _mm512_min_ps(_mm512_max_ps(u, zero), _mm512_set1_ps(in.u_max));
+  const __m512 vc = _mm512_min_ps(_mm512_max_ps(v, zero), _mm512_set1_ps(in.v_max));
+  const __m512i iu = _mm512_cvttps_epi32(uc);
+  const __m512i iv = _mm512_cvttps_epi32(vc);
+  // Gathering points (0 1 4 5 8 9 12 13) and (2 3 6 7 10 11 14 15): in order after shuffles.
+  const __m512i index = _mm512_permutexvar_epi32(
+      _mm512_setr_epi32(0, 1, 4, 5, 8, 9, 12, 13, 2, 3, 6, 7, 10, 11, 14, 15),
+      _mm512_add_epi32(_mm512_mullo_epi32(iv, _mm512_set1_epi32(in.stride)), iu));
+  const auto* cells = reinterpret_cast<const long long*>(in.cells);
+  const __m512i g0 = _mm512_i32gather_epi64(_mm512_castsi512_si256(index), cells, 8);
+  const __m512i g1 = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(index, 1), cells, 8);
+  const __m512i low16 = _mm512_set1_epi32(0xFFFF);
+  const __m512 lo0 = _mm512_cvtepi32_ps(_mm512_and_si512(g0, low16));
+  const __m512 lo1 = _mm512_cvtepi32_ps(_mm512_and_si512(g1, low16));
+  const __m512 q00 = _mm512_shuffle_ps(lo0, lo1, _MM_SHUFFLE(2, 0, 2, 0));
+  if constexpr (kNearest) return q00;
+  const __m512 hi0 = _mm512_cvtepi32_ps(_mm512_srli_epi32(g0, 16));
+  const __m512 hi1 = _mm512_cvtepi32_ps(_mm512_srli_epi32(g1, 16));
+  const __m512 q01 = _mm512_shuffle_ps(lo0, lo1, _MM_SHUFFLE(3, 1, 3, 1));
+  const __m512 q10 = _mm512_shuffle_ps(hi0, hi1, _MM_SHUFFLE(2, 0, 2, 0));
+  const __m512 q11 = _mm512_shuffle_ps(hi0, hi1, _MM_SHUFFLE(3, 1, 3, 1));
+  const __m512 fu = _mm512_sub_ps(uc, _mm512_cvtepi32_ps(iu));
+  const __m512 fv = _mm512_sub_ps(vc, _mm512_cvtepi32_ps(iv));
+  const __m512 d0 = _mm512_fmadd_ps(fu, _mm512_sub_ps(q10, q00), q00);
+  const __m512 d1 = _mm512_fmadd_ps(fu, _mm512_sub_ps(q11, q01), q01);
+  return _mm512_fmadd_ps(fv, _mm512_sub_ps(d1, d0), d0);
+}
+
+template <bool kNearest, int kPoses>
+OMNILRF_AVX512 void Avx512Tile(const KernelInput& in, const PoseTerms* poses, float* sums) {
+  Avx512Pose p[kPoses];
+  __m512 sum[kPoses];
+  for (int t = 0; t < kPoses; ++t) {
+    p[t] = {_mm512_set1_ps(poses[t].a), _mm512_set1_ps(poses[t].b), _mm512_set1_ps(poses[t].tu),
+            _mm512_set1_ps(poses[t].tv)};
+    sum[t] = _mm512_setzero_ps();
+  }
+  for (size_t i = 0; i < in.n; i += 16) {
+    const __m512 x = _mm512_loadu_ps(in.px + i);
+    const __m512 y = _mm512_loadu_ps(in.py + i);
+    const __m512 w = _mm512_loadu_ps(in.pw + i);
+    for (int t = 0; t < kPoses; ++t) {
+      const __m512 d = Avx512Distance<kNearest>(x, y, p[t], in);
+      sum[t] = _mm512_fmadd_ps(_mm512_mul_ps(w, d), d, sum[t]);
+    }
+  }
+  for (int t = 0; t < kPoses; ++t) sums[t] = _mm512_reduce_add_ps(sum[t]);
+}
+
 template <bool kNearest>
 __attribute__((target("avx512f,avx2,fma"))) void Avx512Kernel(const KernelInput& in,
                                                               const PoseTerms* poses, size_t count,
                                                               float* sums) {
-  const __m512 zero = _mm512_setzero_ps();
-  const __m512 u_max = _mm512_set1_ps(in.u_max);
-  const __m512 v_max = _mm512_set1_ps(in.v_max);
-  const __m512i stride = _mm512_set1_epi32(in.stride);
-  const __m512i low16 = _mm512_set1_epi32(0xFFFF);
-  // Gathering points (0 1 4 5 8 9 12 13) and (2 3 6 7 10 11 14 15) makes the shuffles return
-  // them in order.
-  const __m512i order = _mm512_setr_epi32(0, 1, 4, 5, 8, 9, 12, 13, 2, 3, 6, 7, 10, 11, 14, 15);
-  const auto* cells = reinterpret_cast<const long long*>(in.cells);
-  for (size_t k = 0; k < count; ++k) {
-    const __m512 a = _mm512_set1_ps(poses[k].a);
-    const __m512 b = _mm512_set1_ps(poses[k].b);
-    const __m512 tu = _mm512_set1_ps(poses[k].tu);
-    const __m512 tv = _mm512_set1_ps(poses[k].tv);
-    __m512 sum = zero;
-    for (size_t i = 0; i < in.n; i += 16) {
-      const __m512 x = _mm512_loadu_ps(in.px + i);
-      const __m512 y = _mm512_loadu_ps(in.py + i);
-      const __m512 u = _mm512_fmadd_ps(a, x, _mm512_fnmadd_ps(b, y, tu));
-      const __m512 v = _mm512_fmadd_ps(b, x, _mm512_fmadd_ps(a, y, tv));
-      const __m512 uc = _mm512_min_ps(_mm512_max_ps(u, zero), u_max);
-      const __m512 vc = _mm512_min_ps(_mm512_max_ps(v, zero), v_max);
-      const __m512i iu = _mm512_cvttps_epi32(uc);
-      const __m512i iv = _mm512_cvttps_epi32(vc);
-      const __m512i index =
-          _mm512_permutexvar_epi32(order, _mm512_add_epi32(_mm512_mullo_epi32(iv, stride), iu));
-      const __m512i g0 = _mm512_i32gather_epi64(_mm512_castsi512_si256(index), cells, 8);
-      const __m512i g1 = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(index, 1), cells, 8);
-      const __m512 lo0 = _mm512_cvtepi32_ps(_mm512_and_si512(g0, low16));
-      const __m512 lo1 = _mm512_cvtepi32_ps(_mm512_and_si512(g1, low16));
-      const __m512 q00 = _mm512_shuffle_ps(lo0, lo1, _MM_SHUFFLE(2, 0, 2, 0));
-      __m512 d = q00;
-      if constexpr (!kNearest) {
-        const __m512 hi0 = _mm512_cvtepi32_ps(_mm512_srli_epi32(g0, 16));
-        const __m512 hi1 = _mm512_cvtepi32_ps(_mm512_srli_epi32(g1, 16));
-        const __m512 q01 = _mm512_shuffle_ps(lo0, lo1, _MM_SHUFFLE(3, 1, 3, 1));
-        const __m512 q10 = _mm512_shuffle_ps(hi0, hi1, _MM_SHUFFLE(2, 0, 2, 0));
-        const __m512 q11 = _mm512_shuffle_ps(hi0, hi1, _MM_SHUFFLE(3, 1, 3, 1));
-        const __m512 fu = _mm512_sub_ps(uc, _mm512_cvtepi32_ps(iu));
-        const __m512 fv = _mm512_sub_ps(vc, _mm512_cvtepi32_ps(iv));
-        const __m512 d0 = _mm512_fmadd_ps(fu, _mm512_sub_ps(q10, q00), q00);
-        const __m512 d1 = _mm512_fmadd_ps(fu, _mm512_sub_ps(q11, q01), q01);
-        d = _mm512_fmadd_ps(fv, _mm512_sub_ps(d1, d0), d0);
-      }
-      sum = _mm512_fmadd_ps(_mm512_mul_ps(_mm512_loadu_ps(in.pw + i), d), d, sum);
-    }
-    sums[k] = _mm512_reduce_add_ps(sum);
-  }
+  size_t k = 0;
+  for (; k + kTile <= count; k += kTile) Avx512Tile<kNearest, kTile>(in, poses + k, sums + k);
+  for (; k < count; ++k) Avx512Tile<kNearest, 1>(in, poses + k, sums + k);
 }
 #pragma GCC diagnostic pop
+#undef OMNILRF_AVX2
+#undef OMNILRF_AVX512
 #endif  // OMNILRF_X86_KERNELS
+
+// sin and cos of n angles at once: Cody–Waite reduction by π/2 and the polynomials of fdlibm's
+// __kernel_sin / __kernel_cos, branch-free so that the loop vectorises (the libm calls were a
+// tenth of a 180-point evaluation). Within 1e-15 of std::sin / std::cos for |θ| ≤ 1e5 — the
+// pose terms are single precision — and those are used beyond, and for NaN.
+void SinCos(const double* theta, size_t n, double* sin_out, double* cos_out) {
+  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+  constexpr double kPiOver2Hi = 1.57079632673412561417e+00;  // first 33 bits of π/2
+  constexpr double kPiOver2Lo = 6.07710050650619224932e-11;  // π/2 − kPiOver2Hi
+  constexpr double kShifter = 0x1.8p52;                      // rounds to an integer
+  for (size_t k = 0; k < n; ++k) {
+    const double t = theta[k];
+    const double q = (t * kTwoOverPi + kShifter) - kShifter;
+    const double r = (t - q * kPiOver2Hi) - q * kPiOver2Lo;
+    const double z = r * r;
+    const double sin_r =
+        r +
+        r * z *
+            (-1.66666666666666324348e-01 +
+             z * (8.33333333332248946124e-03 +
+                  z * (-1.98412698298579493134e-04 +
+                       z * (2.75573137070700676789e-06 +
+                            z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+    const double cos_r =
+        1.0 - 0.5 * z +
+        z * z *
+            (4.16666666666666019037e-02 +
+             z * (-1.38888888888741095749e-03 +
+                  z * (2.48015872894767294178e-05 +
+                       z * (-2.75573143513906633035e-07 +
+                            z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+    const int quadrant = static_cast<int>(std::abs(t) <= 1e5 ? q : 0.0) & 3;
+    const double s = (quadrant & 1) ? cos_r : sin_r;
+    const double c = (quadrant & 1) ? sin_r : cos_r;
+    sin_out[k] = (quadrant & 2) ? -s : s;
+    cos_out[k] = ((quadrant + 1) & 2) ? -c : c;
+  }
+  for (size_t k = 0; k < n; ++k) {
+    if (!(std::abs(theta[k]) <= 1e5)) {
+      sin_out[k] = std::sin(theta[k]);
+      cos_out[k] = std::cos(theta[k]);
+    }
+  }
+}
 
 bool CpuHas(BatchKernel kernel) {
   switch (kernel) {
@@ -620,15 +701,17 @@ void Objective::EvaluateBatch(std::span<const double> x, std::span<const double>
   // Quanta² → m², and the mean over the real (unpadded) points.
   const double quantum = field.truncation_meters() / kQuantum;
   const double to_cost = quantum * quantum / static_cast<double>(source_.size());
-  constexpr size_t kTile = 64;
-  PoseTerms poses[kTile];
-  float sums[kTile];
-  for (size_t first = 0; first < x.size(); first += kTile) {
-    const size_t count = std::min(kTile, x.size() - first);
+  constexpr size_t kChunk = 64;
+  PoseTerms poses[kChunk];
+  float sums[kChunk];
+  double sines[kChunk], cosines[kChunk];
+  for (size_t first = 0; first < x.size(); first += kChunk) {
+    const size_t count = std::min(kChunk, x.size() - first);
+    SinCos(theta.data() + first, count, sines, cosines);
     for (size_t k = 0; k < count; ++k) {
       const size_t q = first + k;
-      poses[k] = {.a = static_cast<float>(std::cos(theta[q]) * inv_res),
-                  .b = static_cast<float>(std::sin(theta[q]) * inv_res),
+      poses[k] = {.a = static_cast<float>(cosines[k] * inv_res),
+                  .b = static_cast<float>(sines[k] * inv_res),
                   .tu = static_cast<float>((x[q] - origin.x()) * inv_res + offset),
                   .tv = static_cast<float>((y[q] - origin.y()) * inv_res + offset)};
     }

@@ -92,7 +92,8 @@ SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double
     if (options.seed_initial_guess) x[d][0] = std::clamp(start[d], lower[d], upper[d]);
   }
   std::vector<double> cost(n), pbest_cost(n);
-  std::vector<size_t> guide(n, 0);  // index of the pbest each particle follows (gbest or lbest)
+  std::vector<size_t> guide(n, 0);  // ring topology: the pbest each particle follows (lbest)
+  std::vector<std::uint64_t> draws(n);
 
   SwarmResult result;
   const std::int64_t budget = options.EvaluationBudget();
@@ -116,9 +117,7 @@ SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double
     // Guides: the global best, or the best personal best among ring neighbours.
     const size_t global_best = static_cast<size_t>(
         std::min_element(pbest_cost.begin(), pbest_cost.end()) - pbest_cost.begin());
-    if (options.topology == PsoTopology::kGlobal) {
-      std::fill(guide.begin(), guide.end(), global_best);
-    } else {
+    if (options.topology == PsoTopology::kRing) {
       const int k = options.ring_neighbours;
       for (size_t i = 0; i < n; ++i) {
         size_t best = i;
@@ -135,29 +134,34 @@ SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double
         options.constriction
             ? 1.0
             : options.inertia + (options.final_inertia - options.inertia) * progress;
+    // Eq. 3.3 and 3.4 per dimension over the whole swarm, branch-free so that the loop
+    // vectorises; r1, r2 are the two 32-bit halves of one 64-bit draw.
     double largest_move = 0.0;
+    const bool global = options.topology == PsoTopology::kGlobal;
     for (int d = 0; d < kDims; ++d) {
-      std::vector<double>& xd = x[d];
-      std::vector<double>& vd = v[d];
-      const std::vector<double>& pd = pbest[d];
+      for (size_t i = 0; i < n; ++i) draws[i] = rng.NextU64();
+      double* __restrict xd = x[d].data();
+      double* __restrict vd = v[d].data();
+      const double* __restrict pd = pbest[d].data();
+      const double gbest = pd[global_best];
+      const double lo = lower[d], hi = upper[d], vm = v_max[d];
+      double move = 0.0;
       for (size_t i = 0; i < n; ++i) {
-        const double r1 = rng.Uniform(), r2 = rng.Uniform();
+        const double r1 = static_cast<double>(draws[i] >> 32) * 0x1.0p-32;
+        const double r2 = static_cast<double>(draws[i] & 0xFFFFFFFFu) * 0x1.0p-32;
+        const double guide_d = global ? gbest : pd[guide[i]];
         double velocity = chi * (omega * vd[i] + options.cognitive * r1 * (pd[i] - xd[i]) +
-                                 options.social * r2 * (pd[guide[i]] - xd[i]));
-        velocity = std::clamp(velocity, -v_max[d], v_max[d]);
-        double next = xd[i] + velocity * options.time_step;
-        if (next < lower[d]) {
-          next = lower[d];
-          velocity = 0.0;
-        } else if (next > upper[d]) {
-          next = upper[d];
-          velocity = 0.0;
-        }
-        if (width[d] > 0.0)
-          largest_move = std::max(largest_move, std::abs(next - xd[i]) / width[d]);
-        vd[i] = velocity;
-        xd[i] = next;
+                                 options.social * r2 * (guide_d - xd[i]));
+        velocity = std::clamp(velocity, -vm, vm);
+        const double next = xd[i] + velocity * options.time_step;
+        // Leaving the window: back onto its border, that velocity component zeroed.
+        const bool outside = next < lo || next > hi;
+        const double kept = std::clamp(next, lo, hi);
+        move = std::max(move, std::abs(kept - xd[i]));
+        vd[i] = outside ? 0.0 : velocity;
+        xd[i] = kept;
       }
+      if (width[d] > 0.0) largest_move = std::max(largest_move, move / width[d]);
     }
     evaluate(x[0], x[1], x[2], cost);
     result.evaluations += static_cast<std::int64_t>(n);

@@ -135,7 +135,7 @@ TEST_F(ObjectiveOnRoom, BatchAgreesWithSingleEvaluations) {
   }
 }
 
-// Poses around the truth, and some off the field entirely or partly.
+// Poses around the truth, some off the field entirely or partly, some at headings beyond 1e5.
 void RandomPoses(const core::Pose2& center, int count, std::vector<double>* x,
                  std::vector<double>* y, std::vector<double>* t) {
   core::Rng rng(11);
@@ -143,7 +143,7 @@ void RandomPoses(const core::Pose2& center, int count, std::vector<double>* x,
     const double reach = k % 8 == 7 ? 30.0 : 0.6;
     x->push_back(center.x() + rng.Uniform(-reach, reach));
     y->push_back(center.y() + rng.Uniform(-reach, reach));
-    t->push_back(center.theta() + rng.Uniform(-3.0, 3.0));
+    t->push_back(center.theta() + rng.Uniform(-3.0, 3.0) + (k % 16 == 5 ? 2e5 : 0.0));
   }
 }
 
