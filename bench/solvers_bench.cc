@@ -1,15 +1,17 @@
 // Scan-matching benchmarks: objective throughput (beam evaluations per second, one pose at a
 // time vs a batch), field preparation, the PSO core against a plain-loop PSO on the identical
-// objective and budget (the ratio is reported in the same run), and every registered solver on
-// the same synthetic pair. Run the binary for numbers; `ctest -L benchmark` only smoke-tests it.
-// With pagmo2 found at configure time (OMNILRF_HAVE_PAGMO), also omnilrf's pso against pagmo's
-// pso on the identical objective, window and evaluation budget, with the time ratio.
+// objective and budget (the ratio, of thread CPU times, is reported in the same run), and every
+// registered solver on the same synthetic pair. Run the binary for numbers; `ctest -L benchmark`
+// only smoke-tests it. With pagmo2 found at configure time (OMNILRF_HAVE_PAGMO), also omnilrf's pso
+// against pagmo's pso on the identical objective, window and evaluation budget, with the time
+// ratio.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
+#include <ctime>
+#include <string>
 
 #include "models/core/rng.h"
 #include "solvers/objective.h"
@@ -25,6 +27,14 @@
 
 namespace omnilrf::solvers {
 namespace {
+
+// CPU time of this thread: the head-to-head ratios below compare two single-threaded runs, and
+// on a shared machine wall time also counts the other processes' turns.
+double ThreadSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
 testing::ScanPair PairWithBeams(int beams) {
   const testing::ScanSpec spec{.beams = beams,
@@ -49,26 +59,46 @@ void BM_ObjectiveOnePose(benchmark::State& state) {
 }
 BENCHMARK(BM_ObjectiveOnePose)->Arg(180)->Arg(361)->Arg(721)->Arg(1081);
 
-void BM_ObjectiveBatch(benchmark::State& state) {
+// `poses` poses spread uniformly over ±spread (m, and rad) around a pose near the truth.
+void RunObjectiveBatch(benchmark::State& state, size_t poses, double spread,
+                       BatchKernel kernel = ActiveBatchKernel()) {
   const auto pair = PairWithBeams(static_cast<int>(state.range(0)));
   const Objective objective(pair.reference, pair.source);
-  const size_t poses = 64;
   core::Rng rng(1);
   std::vector<double> x(poses), y(poses), t(poses), c(poses);
   for (size_t k = 0; k < poses; ++k) {
-    x[k] = 0.2 + rng.Uniform(-0.5, 0.5);
-    y[k] = -0.1 + rng.Uniform(-0.5, 0.5);
-    t[k] = 0.05 + rng.Uniform(-0.5, 0.5);
+    x[k] = 0.2 + rng.Uniform(-spread, spread);
+    y[k] = -0.1 + rng.Uniform(-spread, spread);
+    t[k] = 0.05 + rng.Uniform(-spread, spread);
+  }
+  if (!BatchKernelAvailable(kernel)) {
+    state.SkipWithError((std::string("this CPU has no ") + ToString(kernel)).c_str());
+    return;
   }
   for (auto _ : state) {
-    objective.EvaluateBatch(x, y, t, c);
+    objective.EvaluateBatch(x, y, t, c, kernel);
     benchmark::DoNotOptimize(c.data());
   }
   state.counters["beam_evals_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations() * poses * objective.source_size()),
                          benchmark::Counter::kIsRate);
+  state.SetLabel(ToString(kernel));
 }
+
+// A swarm spread over the window.
+void BM_ObjectiveBatch(benchmark::State& state) { RunObjectiveBatch(state, 64, 0.5); }
 BENCHMARK(BM_ObjectiveBatch)->Arg(180)->Arg(361)->Arg(721)->Arg(1081);
+
+// A swarm-sized batch converging: the poses within ±1 mm / 1 mrad, so most points of
+// neighbouring poses fall in the same cells.
+void BM_ObjectiveBatchConverged(benchmark::State& state) { RunObjectiveBatch(state, 40, 1e-3); }
+BENCHMARK(BM_ObjectiveBatchConverged)->Arg(180)->Arg(361)->Arg(721)->Arg(1081);
+
+// Each batch kernel the CPU runs (0 portable, 1 AVX2, 2 AVX-512), 64 spread poses.
+void BM_ObjectiveBatchKernel(benchmark::State& state) {
+  RunObjectiveBatch(state, 64, 0.5, static_cast<BatchKernel>(state.range(1)));
+}
+BENCHMARK(BM_ObjectiveBatchKernel)->ArgsProduct({{361}, {0, 1, 2}});
 
 void BM_PrepareField(benchmark::State& state) {
   const auto pair = PairWithBeams(static_cast<int>(state.range(0)));
@@ -140,18 +170,18 @@ void BM_PsoVersusPlainLoop(benchmark::State& state) {
   const std::array<double, 3> lower = {-1.0, -1.2, -0.8}, upper = {1.4, 1.0, 0.9};
   double ours = 0.0, plain = 0.0;
   for (auto _ : state) {
-    auto t0 = std::chrono::steady_clock::now();
+    const double t0 = ThreadSeconds();
     const SwarmResult r = MinimizeWithSwarm(
         options, lower, upper, {0, 0, 0},
         [&](std::span<const double> x, std::span<const double> y, std::span<const double> t,
             std::span<double> c) { objective.EvaluateBatch(x, y, t, c); });
-    auto t1 = std::chrono::steady_clock::now();
+    const double t1 = ThreadSeconds();
     benchmark::DoNotOptimize(r.best_cost);
     const auto best = PlainLoopPso(objective, options, lower, upper);
-    auto t2 = std::chrono::steady_clock::now();
+    const double t2 = ThreadSeconds();
     benchmark::DoNotOptimize(best[0]);
-    ours += std::chrono::duration<double>(t1 - t0).count();
-    plain += std::chrono::duration<double>(t2 - t1).count();
+    ours += t1 - t0;
+    plain += t2 - t1;
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["omnilrf_ms"] = ours / n * 1e3;
@@ -201,24 +231,24 @@ void BM_PsoVersusPagmo(benchmark::State& state) {
   std::int64_t our_evaluations = 0, their_evaluations = 0;
   unsigned seed = 1;
   for (auto _ : state) {
-    auto t0 = std::chrono::steady_clock::now();
+    const double t0 = ThreadSeconds();
     const SwarmResult r = MinimizeWithSwarm(
         options, lower, upper, {0, 0, 0},
         [&](std::span<const double> x, std::span<const double> y, std::span<const double> t,
             std::span<double> c) { objective.EvaluateBatch(x, y, t, c); });
-    auto t1 = std::chrono::steady_clock::now();
+    const double t1 = ThreadSeconds();
     pagmo::population population(
         problem, static_cast<pagmo::population::size_type>(options.swarm_size), seed++);
     population = algorithm.evolve(population);
-    auto t2 = std::chrono::steady_clock::now();
+    const double t2 = ThreadSeconds();
     our_cost = r.best_cost;
     their_cost = population.champion_f()[0];
     our_evaluations = r.evaluations;
     their_evaluations = static_cast<std::int64_t>(population.get_problem().get_fevals());
     benchmark::DoNotOptimize(our_cost);
     benchmark::DoNotOptimize(their_cost);
-    ours += std::chrono::duration<double>(t1 - t0).count();
-    theirs += std::chrono::duration<double>(t2 - t1).count();
+    ours += t1 - t0;
+    theirs += t2 - t1;
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["omnilrf_ms"] = ours / n * 1e3;
@@ -253,7 +283,7 @@ void BM_PsoOverheadVersusPagmo(benchmark::State& state) {
   double ours = 0.0, theirs = 0.0;
   unsigned seed = 1;
   for (auto _ : state) {
-    auto t0 = std::chrono::steady_clock::now();
+    const double t0 = ThreadSeconds();
     const SwarmResult r = MinimizeWithSwarm(options, {-1, -1, -1}, {1, 1, 1}, {0.5, 0.5, 0.5},
                                             [](std::span<const double> x, std::span<const double> y,
                                                std::span<const double> t, std::span<double> c) {
@@ -261,15 +291,15 @@ void BM_PsoOverheadVersusPagmo(benchmark::State& state) {
                                                 c[k] = x[k] * x[k] + y[k] * y[k] + t[k] * t[k];
                                               }
                                             });
-    auto t1 = std::chrono::steady_clock::now();
+    const double t1 = ThreadSeconds();
     pagmo::population population(
         problem, static_cast<pagmo::population::size_type>(options.swarm_size), seed++);
     population = algorithm.evolve(population);
-    auto t2 = std::chrono::steady_clock::now();
+    const double t2 = ThreadSeconds();
     benchmark::DoNotOptimize(r.best_cost);
     benchmark::DoNotOptimize(population.champion_f()[0]);
-    ours += std::chrono::duration<double>(t1 - t0).count();
-    theirs += std::chrono::duration<double>(t2 - t1).count();
+    ours += t1 - t0;
+    theirs += t2 - t1;
   }
   const double evaluations =
       static_cast<double>(state.iterations()) * options.swarm_size * (options.max_iterations + 1);

@@ -92,7 +92,9 @@ void PortableKernel(const KernelInput& in, const PoseTerms* poses, size_t count,
 // (each pose still sums its points in the same order as alone, so a pose's cost does not depend
 // on its batch). Compiled for these targets whatever -march says, and run only on CPUs that
 // have them (ActiveBatchKernel).
-constexpr int kTile = 4;
+constexpr int kTile = 8;
+// At most this many changed cells are loaded one by one instead of gathered.
+constexpr int kFewLanes = 3;
 
 #define OMNILRF_AVX2 __attribute__((target("avx2,fma"), always_inline)) inline
 struct Avx2Pose {
@@ -164,7 +166,11 @@ template <bool kNearest>
 __attribute__((target("avx2,fma"))) void Avx2Kernel(const KernelInput& in, const PoseTerms* poses,
                                                     size_t count, float* sums) {
   size_t k = 0;
-  for (; k + kTile <= count; k += kTile) Avx2Tile<kNearest, kTile>(in, poses + k, sums + k);
+  // 16 ymm registers hold the terms and sums of 4 poses.
+  constexpr int kAvx2Tile = 4;
+  for (; k + kAvx2Tile <= count; k += kAvx2Tile) {
+    Avx2Tile<kNearest, kAvx2Tile>(in, poses + k, sums + k);
+  }
   for (; k < count; ++k) Avx2Tile<kNearest, 1>(in, poses + k, sums + k);
 }
 
@@ -175,23 +181,32 @@ __attribute__((target("avx2,fma"))) void Avx2Kernel(const KernelInput& in, const
 struct Avx512Pose {
   __m512 a, b, tu, tv;
 };
-template <bool kNearest>
-OMNILRF_AVX512 __m512 Avx512Distance(__m512 x, __m512 y, const Avx512Pose& p,
-                                     const KernelInput& in) {
+// The cells of 16 points at one pose, and where in them the points fall.
+struct Avx512Lookup {
+  __m512 uc, vc;
+  __m512i iu, iv;
+  __m512i index;  // cell per point, in gather order: (0 1 4 5 8 9 12 13) (2 3 6 7 10 11 14 15)
+};
+OMNILRF_AVX512 Avx512Lookup Avx512Locate(__m512 x, __m512 y, const Avx512Pose& p,
+                                         const KernelInput& in) {
   const __m512 zero = _mm512_setzero_ps();
   const __m512 u = _mm512_fmadd_ps(p.a, x, _mm512_fnmadd_ps(p.b, y, p.tu));
   const __m512 v = _mm512_fmadd_ps(p.b, x, _mm512_fmadd_ps(p.a, y, p.tv));
-  const __m512 uc = _mm512_min_ps(_mm512_max_ps(u, zero), _mm512_set1_ps(in.u_max));
-  const __m512 vc = _mm512_min_ps(_mm512_max_ps(v, zero), _mm512_set1_ps(in.v_max));
-  const __m512i iu = _mm512_cvttps_epi32(uc);
-  const __m512i iv = _mm512_cvttps_epi32(vc);
-  // Gathering points (0 1 4 5 8 9 12 13) and (2 3 6 7 10 11 14 15): in order after shuffles.
-  const __m512i index = _mm512_permutexvar_epi32(
+  Avx512Lookup l;
+  l.uc = _mm512_min_ps(_mm512_max_ps(u, zero), _mm512_set1_ps(in.u_max));
+  l.vc = _mm512_min_ps(_mm512_max_ps(v, zero), _mm512_set1_ps(in.v_max));
+  l.iu = _mm512_cvttps_epi32(l.uc);
+  l.iv = _mm512_cvttps_epi32(l.vc);
+  // That gather order makes the shuffles below return the points in order.
+  l.index = _mm512_permutexvar_epi32(
       _mm512_setr_epi32(0, 1, 4, 5, 8, 9, 12, 13, 2, 3, 6, 7, 10, 11, 14, 15),
-      _mm512_add_epi32(_mm512_mullo_epi32(iv, _mm512_set1_epi32(in.stride)), iu));
-  const auto* cells = reinterpret_cast<const long long*>(in.cells);
-  const __m512i g0 = _mm512_i32gather_epi64(_mm512_castsi512_si256(index), cells, 8);
-  const __m512i g1 = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(index, 1), cells, 8);
+      _mm512_add_epi32(_mm512_mullo_epi32(l.iv, _mm512_set1_epi32(in.stride)), l.iu));
+  return l;
+}
+
+// Distance in quanta of the 16 points from their gathered cells g0, g1.
+template <bool kNearest>
+OMNILRF_AVX512 __m512 Avx512Interpolate(const Avx512Lookup& l, __m512i g0, __m512i g1) {
   const __m512i low16 = _mm512_set1_epi32(0xFFFF);
   const __m512 lo0 = _mm512_cvtepi32_ps(_mm512_and_si512(g0, low16));
   const __m512 lo1 = _mm512_cvtepi32_ps(_mm512_and_si512(g1, low16));
@@ -202,13 +217,16 @@ OMNILRF_AVX512 __m512 Avx512Distance(__m512 x, __m512 y, const Avx512Pose& p,
   const __m512 q01 = _mm512_shuffle_ps(lo0, lo1, _MM_SHUFFLE(3, 1, 3, 1));
   const __m512 q10 = _mm512_shuffle_ps(hi0, hi1, _MM_SHUFFLE(2, 0, 2, 0));
   const __m512 q11 = _mm512_shuffle_ps(hi0, hi1, _MM_SHUFFLE(3, 1, 3, 1));
-  const __m512 fu = _mm512_sub_ps(uc, _mm512_cvtepi32_ps(iu));
-  const __m512 fv = _mm512_sub_ps(vc, _mm512_cvtepi32_ps(iv));
+  const __m512 fu = _mm512_sub_ps(l.uc, _mm512_cvtepi32_ps(l.iu));
+  const __m512 fv = _mm512_sub_ps(l.vc, _mm512_cvtepi32_ps(l.iv));
   const __m512 d0 = _mm512_fmadd_ps(fu, _mm512_sub_ps(q10, q00), q00);
   const __m512 d1 = _mm512_fmadd_ps(fu, _mm512_sub_ps(q11, q01), q01);
   return _mm512_fmadd_ps(fv, _mm512_sub_ps(d1, d0), d0);
 }
 
+// A tile of poses over all points. Poses of a converging swarm put most points in the same
+// cells, so a pose gathers only the cells that differ from the previous pose's (the result is
+// the same as gathering all of them).
 template <bool kNearest, int kPoses>
 OMNILRF_AVX512 void Avx512Tile(const KernelInput& in, const PoseTerms* poses, float* sums) {
   Avx512Pose p[kPoses];
@@ -218,12 +236,37 @@ OMNILRF_AVX512 void Avx512Tile(const KernelInput& in, const PoseTerms* poses, fl
             _mm512_set1_ps(poses[t].tv)};
     sum[t] = _mm512_setzero_ps();
   }
+  const auto* cells = reinterpret_cast<const long long*>(in.cells);
   for (size_t i = 0; i < in.n; i += 16) {
     const __m512 x = _mm512_loadu_ps(in.px + i);
     const __m512 y = _mm512_loadu_ps(in.py + i);
     const __m512 w = _mm512_loadu_ps(in.pw + i);
+    __m512i g0 = _mm512_setzero_si512(), g1 = _mm512_setzero_si512();
+    __m512i previous = _mm512_set1_epi32(-1);  // no cell
     for (int t = 0; t < kPoses; ++t) {
-      const __m512 d = Avx512Distance<kNearest>(x, y, p[t], in);
+      const Avx512Lookup l = Avx512Locate(x, y, p[t], in);
+      const __mmask16 differs = _mm512_cmpneq_epi32_mask(l.index, previous);
+      previous = l.index;
+      if (differs != 0 && _mm_popcnt_u32(differs) <= kFewLanes) {
+        // A few cells changed: load them one by one, cheaper than a gather.
+        alignas(64) std::int32_t index[16];
+        _mm512_store_si512(index, l.index);
+        for (unsigned m = differs; m != 0; m &= m - 1) {
+          const int lane = __builtin_ctz(m);
+          const __m512i cell = _mm512_set1_epi64(cells[index[lane]]);
+          if (lane < 8) {
+            g0 = _mm512_mask_mov_epi64(g0, static_cast<__mmask8>(1u << lane), cell);
+          } else {
+            g1 = _mm512_mask_mov_epi64(g1, static_cast<__mmask8>(1u << (lane - 8)), cell);
+          }
+        }
+      } else if (differs != 0) {
+        g0 = _mm512_mask_i32gather_epi64(g0, static_cast<__mmask8>(differs),
+                                         _mm512_castsi512_si256(l.index), cells, 8);
+        g1 = _mm512_mask_i32gather_epi64(g1, static_cast<__mmask8>(differs >> 8),
+                                         _mm512_extracti64x4_epi64(l.index, 1), cells, 8);
+      }
+      const __m512 d = Avx512Interpolate<kNearest>(l, g0, g1);
       sum[t] = _mm512_fmadd_ps(_mm512_mul_ps(w, d), d, sum[t]);
     }
   }
@@ -287,7 +330,7 @@ void SinCos(const double* theta, size_t n, double* sin_out, double* cos_out) {
   }
 }
 
-bool CpuHas(BatchKernel kernel) {
+bool DetectKernel(BatchKernel kernel) {
   switch (kernel) {
     case BatchKernel::kPortable:
       return true;
@@ -303,6 +346,14 @@ bool CpuHas(BatchKernel kernel) {
     default:
       return false;
   }
+}
+
+// Whether this CPU runs `kernel`, detected once.
+bool CpuHas(BatchKernel kernel) {
+  static const bool has[3] = {DetectKernel(BatchKernel::kPortable),
+                              DetectKernel(BatchKernel::kAvx2), DetectKernel(BatchKernel::kAvx512)};
+  const auto k = static_cast<size_t>(kernel);
+  return k < 3 && has[k];
 }
 
 void RunKernel(BatchKernel kernel, bool nearest, const KernelInput& in, const PoseTerms* poses,

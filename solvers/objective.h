@@ -18,8 +18,16 @@
 // Every pose evaluation — single, batch, gradient, or the Jet path — is counted here, in one
 // place (pagmo2's "counted in one wrapper"), in an EvaluationCounter shared by a whole match.
 //
-// Threading: Evaluate* are const and touch only the counter (a plain integer); one Objective
-// must not be evaluated from two threads at once. Separate instances are independent.
+// The one-pose and batch evaluations (the PSO swarm's path) run one kernel over a packed copy of
+// the field: per cell its four bilinear nodes as 16-bit fractions of τ in one 8-byte word, with
+// an all-τ border so off-field points need no test, source points as single-precision
+// structure of arrays, poses in tiles that share the point loads. The kernel is chosen once at
+// run time (AVX-512F, AVX2 + FMA, or the portable reference); on the 2-core AMD EPYC of the
+// issue it reaches 1.1–1.4 × 10⁹ beam evaluations per second on one core (bench/).
+//
+// Threading: Evaluate* are const and touch only the counter (a plain integer) and the field's
+// caches (built on first use); one Objective, or one field, must not be evaluated from two
+// threads at once. Separate instances are independent.
 #pragma once
 
 #include <Eigen/Core>
@@ -65,7 +73,8 @@ struct ObjectiveOptions {
   // Reference points farther than this from the reference sensor are not rasterised: they bound
   // the field's area (and its preparation time) and are too sparse to help.
   double max_range_meters = 40.0;
-  // Upper bound on grid nodes (4 bytes each); above it the resolution is coarsened to fit.
+  // Upper bound on grid nodes (4 bytes each, and 8 more in the batch kernels' packed copy);
+  // above it the resolution is coarsened to fit.
   int max_cells = 1 << 20;
 
   template <typename Visitor>
@@ -187,8 +196,9 @@ class Objective {
   double Evaluate(const core::Pose2& pose) const;
   // F at poses (x[k], y[k], theta[k]) into costs[k]; all spans of equal length. Counts
   // x.size() evaluations. Bilinear (nearest when so configured; bilinear also for bicubic) in
-  // single precision: the swarm path, written so the compiler vectorises the point loop.
-  // The nodes are read as 16-bit fractions of τ (DistanceField::PackedCells), within τ/131070.
+  // single precision: the swarm path. The nodes are read as 16-bit fractions of τ
+  // (DistanceField::PackedCells), within τ/131070 of the field's values. A pose's cost does not
+  // depend on the other poses of its batch.
   void EvaluateBatch(std::span<const double> x, std::span<const double> y,
                      std::span<const double> theta, std::span<double> costs) const;
   // The same with a given kernel (tests compare them); throws core::InvalidInput when the CPU

@@ -166,11 +166,11 @@ SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double
     evaluate(x[0], x[1], x[2], cost);
     result.evaluations += static_cast<std::int64_t>(n);
     result.iterations = t + 1;
+    // Personal bests, branch-free (which particles improve is unpredictable).
     for (size_t i = 0; i < n; ++i) {
-      if (cost[i] < pbest_cost[i]) {
-        pbest_cost[i] = cost[i];
-        for (int d = 0; d < kDims; ++d) pbest[d][i] = x[d][i];
-      }
+      const bool better = cost[i] < pbest_cost[i];
+      pbest_cost[i] = better ? cost[i] : pbest_cost[i];
+      for (int d = 0; d < kDims; ++d) pbest[d][i] = better ? x[d][i] : pbest[d][i];
     }
     still = largest_move < options.still_tolerance ? still + 1 : 0;
     if (still >= options.still_iterations) {

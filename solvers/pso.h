@@ -2,7 +2,8 @@
 // of Shi & Eberhart 1998, the thesis' [45]).
 //
 // N particles search (x, y, θ) in a window around the initial guess. Per iteration t, for each
-// particle i and dimension d, with r1, r2 ~ U[0, 1) drawn per dimension (Eq. 3.3):
+// particle i and dimension d, with r1, r2 ~ U[0, 1) drawn per dimension (Eq. 3.3; the two 32-bit
+// halves of one core::Rng draw):
 //
 //     v ← ω v + c1 r1 (pbest_i − x) + c2 r2 (gbest − x),   |v_d| ≤ v_max,d
 //     x ← x + v Δt                                          (Eq. 3.4)

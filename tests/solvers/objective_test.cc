@@ -121,14 +121,17 @@ TEST_F(ObjectiveOnRoom, BatchAgreesWithSingleEvaluations) {
     const Objective objective(pair_.reference, pair_.source,
                               ObjectiveOptions{.interpolation = interpolation});
     core::Rng rng(5);
-    std::vector<double> x, y, t, costs(64);
-    for (int k = 0; k < 64; ++k) {
-      x.push_back(pair_.truth.x() + rng.Uniform(-0.5, 0.5));
-      y.push_back(pair_.truth.y() + rng.Uniform(-0.5, 0.5));
-      t.push_back(pair_.truth.theta() + rng.Uniform(-0.5, 0.5));
+    // Spread poses, then a converged swarm (±1 mm, some poses repeated): in the kernels'
+    // tiles neighbouring poses then share most cells, which must not change any cost.
+    std::vector<double> x, y, t, costs(128);
+    for (int k = 0; k < 128; ++k) {
+      const double spread = k < 64 ? 0.5 : (k % 5 == 0 ? 0.0 : 1e-3);
+      x.push_back(pair_.truth.x() + rng.Uniform(-spread, spread));
+      y.push_back(pair_.truth.y() + rng.Uniform(-spread, spread));
+      t.push_back(pair_.truth.theta() + rng.Uniform(-spread, spread));
     }
     objective.EvaluateBatch(x, y, t, costs);
-    for (int k = 0; k < 64; ++k) {
+    for (int k = 0; k < 128; ++k) {
       const double single = objective.Evaluate(core::Pose2(x[k], y[k], t[k]));
       EXPECT_EQ(costs[static_cast<size_t>(k)], single) << ToString(interpolation) << " pose " << k;
     }
