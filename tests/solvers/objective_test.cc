@@ -159,7 +159,7 @@ TEST_F(ObjectiveOnRoom, EveryBatchKernelAgreesWithThePortableReference) {
       const Objective objective(pair_.reference, *source,
                                 ObjectiveOptions{.interpolation = interpolation});
       std::vector<double> x, y, t;
-      RandomPoses(pair_.truth, 96, &x, &y, &t);
+      RandomPoses(pair_.truth, 99, &x, &y, &t);  // not a multiple of any tile
       std::vector<double> reference(x.size()), costs(x.size());
       objective.EvaluateBatch(x, y, t, reference, BatchKernel::kPortable);
       for (BatchKernel kernel : {BatchKernel::kAvx2, BatchKernel::kAvx512}) {
