@@ -187,8 +187,10 @@ void AddSweepCommand(CLI::App& app) {
   command->add_option("--seeds", args->seeds, "seeds of the tasks: 1-5, 1,3,7 or 1-3,10")
       ->capture_default_str();
   command
-      ->add_option("--max-pairs", args->max_pairs,
-                   "only the first N pairs of each log (0: all; overrides the spec's)")
+      ->add_option(
+          "--max-pairs", args->max_pairs,
+          "only the first N pairs of each log (0: all; overrides the spec's; part of every "
+          "task id, so give the same value to every slice)")
       ->check(CLI::NonNegativeNumber);
   command->add_flag("--list", args->list,
                     "print the (selected) tasks, one line each: id and parameters; run nothing");

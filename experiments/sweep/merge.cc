@@ -331,17 +331,24 @@ SweepTables BuildSweepTables(const CollectedSweep& sweep) {
   }
   out.figure.x_label = mixed_axes ? "swept option (see sweep.md)" : x_label;
   // Room on both sides, so that the first and last configuration are not drawn on the frame.
-  double x_low = 1e300, x_high = -1e300;
+  // and room above the data for the legend (drawn in the top right corner).
+  double x_low = 1e300, x_high = -1e300, y_low = 1e300, y_high = -1e300;
   for (const io::PlotSeries& series : out.figure.series) {
-    for (double x : series.x) {
-      x_low = std::min(x_low, x);
-      x_high = std::max(x_high, x);
+    for (size_t k = 0; k < series.x.size(); ++k) {
+      x_low = std::min(x_low, series.x[k]);
+      x_high = std::max(x_high, series.x[k]);
+      y_low = std::min(y_low, series.y[k]);
+      y_high = std::max(y_high, series.y[k]);
     }
   }
   if (x_low <= x_high) {
-    const double margin = x_high > x_low ? 0.06 * (x_high - x_low) : 1.0;
-    out.figure.x_min = x_low - margin;
-    out.figure.x_max = x_high + margin;
+    const double x_margin = x_high > x_low ? 0.06 * (x_high - x_low) : 1.0;
+    out.figure.x_min = x_low - x_margin;
+    out.figure.x_max = x_high + x_margin;
+    const double y_span = std::max(y_high - y_low, 0.02);
+    out.figure.y_min = y_low - 0.1 * y_span;
+    out.figure.y_max =
+        y_high + (0.15 + 0.09 * static_cast<double>(out.figure.series.size())) * y_span;
   }
 
   io::ResultTable& r = out.results;

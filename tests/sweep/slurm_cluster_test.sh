@@ -48,7 +48,8 @@ dd if=/dev/urandom of=munge/munge.key bs=1024 count=1 status=none
 chmod 400 munge/munge.key
 munged --foreground --force --key-file="$scratch/munge/munge.key" \
   --socket="$scratch/munge/munge.sock" --pid-file="$scratch/munge/munged.pid" \
-  --log-file="$scratch/log/munged.log" --seed-file="$scratch/munge/munged.seed" &
+  --log-file="$scratch/log/munged.log" --seed-file="$scratch/munge/munged.seed" \
+  >log/munged.stdout 2>&1 &
 pids+=($!)
 for _ in $(seq 50); do [ -S munge/munge.sock ] && break; sleep 0.1; done
 [ -S munge/munge.sock ] || { echo "munged did not start"; exit 1; }
