@@ -21,7 +21,9 @@
 #include "calibration/rotation_offset.h"
 #include "experiments/cli/command.h"
 #include "experiments/io/atomic_file.h"
+#include "experiments/io/pairs_csv.h"
 #include "experiments/io/plot.h"
+#include "experiments/io/rig_file.h"
 #include "models/camera/image_io.h"
 #include "models/core/error.h"
 
@@ -32,21 +34,6 @@ std::string Fixed(double value, int digits) {
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
   return buffer;
-}
-
-// Reads the rig file (an empty object when it does not exist yet); throws core::DataError when
-// it exists but is not a JSON object, before anything is computed or written.
-nlohmann::json ReadRig(const std::string& path) {
-  if (path.empty() || !std::filesystem::exists(path)) return nlohmann::json::object();
-  const std::string text = io::ReadFile(path);
-  nlohmann::json rig;
-  try {
-    rig = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw core::DataError(path, 0, std::string("rig file is not valid JSON: ") + e.what());
-  }
-  if (!rig.is_object()) throw core::DataError(path, 0, "rig file must hold a JSON object");
-  return rig;
 }
 
 // Writes --json and --rig outputs; `key` names the step in the rig file.
@@ -93,7 +80,7 @@ void AddCenterCommand(CLI::App& calibrate) {
       ->capture_default_str()
       ->check(CLI::IsMember({"rim", "inner-disc"}));
   command->callback([args] {
-    nlohmann::json rig = ReadRig(args->rig);
+    nlohmann::json rig = io::ReadRigFile(args->rig);
     const calibration::RimDetectorOptions options =
         args->feature == "rim" ? calibration::RimDetectorOptions{}
                                : calibration::RimDetectorOptions::InnerDisc();
@@ -157,45 +144,6 @@ void AddCenterCommand(CLI::App& calibrate) {
   });
 }
 
-// Two numeric columns per line; '#' comments, blank lines and one header line are skipped.
-std::vector<std::pair<double, double>> ReadPairsCsv(const std::string& path) {
-  const std::string text = io::ReadFile(path);
-  std::vector<std::pair<double, double>> pairs;
-  std::istringstream in(text);
-  std::string line;
-  int number = 0;
-  bool header_seen = false;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto first = line.find_first_not_of(" \t");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::string cells = line;
-    for (char& c : cells) {
-      if (c == ',' || c == ';' || c == '\t') c = ' ';
-    }
-    std::istringstream fields(cells);
-    double a = 0.0, b = 0.0;
-    std::string rest;
-    if (!(fields >> a >> b)) {
-      if (!header_seen && pairs.empty()) {
-        header_seen = true;
-        continue;
-      }
-      throw core::DataError(path, number, "expected two numbers, got \"" + line + "\"");
-    }
-    if (fields >> rest) {
-      throw core::DataError(path, number, "expected two columns, got more: \"" + line + "\"");
-    }
-    if (!std::isfinite(a) || !std::isfinite(b)) {
-      throw core::DataError(path, number, "values must be finite");
-    }
-    pairs.emplace_back(a, b);
-  }
-  if (pairs.empty()) throw core::DataError(path, 0, "no data rows");
-  return pairs;
-}
-
 void AddIntrinsicsCommand(CLI::App& calibrate) {
   struct Args {
     std::vector<std::string> images;
@@ -233,7 +181,7 @@ void AddIntrinsicsCommand(CLI::App& calibrate) {
     options.board.rows = rows;
     options.board.square_size_mm = args->square_mm;
     options.Validate();
-    nlohmann::json rig = ReadRig(args->rig);
+    nlohmann::json rig = io::ReadRigFile(args->rig);
     std::vector<std::vector<cv::Point2f>> corners;
     cv::Size size;
     cv::Mat overlay;
@@ -302,8 +250,8 @@ void AddDistancePixelCommand(CLI::App& calibrate) {
   command->add_option("--json", args->json, "write the coefficients and residuals");
   command->add_option("--rig", args->rig, "merge into this rig file (key \"distance_pixel\")");
   command->callback([args] {
-    nlohmann::json rig = ReadRig(args->rig);
-    const auto pairs = ReadPairsCsv(args->pairs);
+    nlohmann::json rig = io::ReadRigFile(args->rig);
+    const auto pairs = io::ReadPairsCsv(args->pairs);
     std::vector<double> x, y;
     for (const auto& [a, b] : pairs) {
       x.push_back(a);
@@ -349,9 +297,9 @@ void AddRotationCommand(CLI::App& calibrate) {
   command->add_option("--json", args->json, "write the offset and per-pair differences");
   command->add_option("--rig", args->rig, "merge into this rig file (key \"rotation\")");
   command->callback([args] {
-    nlohmann::json rig = ReadRig(args->rig);
+    nlohmann::json rig = io::ReadRigFile(args->rig);
     std::vector<calibration::AnglePair> pairs;
-    for (const auto& [a, b] : ReadPairsCsv(args->pairs)) pairs.push_back({a, b});
+    for (const auto& [a, b] : io::ReadPairsCsv(args->pairs)) pairs.push_back({a, b});
     const calibration::RotationOffset r = calibration::FitRotationOffset(pairs);
     std::cout << "differences (LRF − camera):";
     for (double d : r.differences_degrees) std::cout << " " << Fixed(d, 2);

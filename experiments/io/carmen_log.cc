@@ -334,9 +334,15 @@ core::Pose2 OdometryTrack::At(double time_seconds) const {
 
 CarmenLog ReadCarmenLog(const std::string& path, const CarmenReadOptions& options) {
   options.Validate();
-  CarmenLog log;
-  log.path = path;
   LineReader reader(path);
+  return ReadCarmenLog(reader, options);
+}
+
+CarmenLog ReadCarmenLog(LineReader& reader, const CarmenReadOptions& options) {
+  options.Validate();
+  CarmenLog log;
+  log.path = reader.path();
+  const std::string& path = log.path;
   std::vector<std::string_view> fields;
   fields.reserve(512);
   std::string_view line;

@@ -213,6 +213,9 @@ struct CarmenLog {
 // Reads a CARMEN log (plain or .gz). Throws core::DataError("<path>:<line>: <problem>") on
 // malformed input and core::DataError("<path>: cannot open: ...") when the file cannot be read.
 CarmenLog ReadCarmenLog(const std::string& path, const CarmenReadOptions& options = {});
+// The same from an open reader (e.g. text in memory); the log's path is the reader's.
+class LineReader;
+CarmenLog ReadCarmenLog(LineReader& reader, const CarmenReadOptions& options = {});
 
 // The FLASER beam geometry for `beam_count` beams (see the file comment): sets angle_min and
 // angle_increment of `*scan`.

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -40,8 +41,19 @@ LineReader::LineReader(std::string path) : path_(std::move(path)) {
         std::string("cannot open: ") + (error != 0 ? std::strerror(error) : "out of memory"));
   }
   file_ = file;
-  gzbuffer(file, static_cast<unsigned>(kBufferBytes));
-  buffer_.resize(kBufferBytes);
+  // Small files get small buffers (a fuzzer opens thousands per second); a big or compressed
+  // one gets kBufferBytes. Lines longer than the buffer are carried across refills anyway.
+  const std::uintmax_t bytes = std::filesystem::file_size(path_, ec);
+  const size_t size =
+      ec ? kBufferBytes
+         : static_cast<size_t>(std::clamp<std::uintmax_t>(bytes + 1, 4096, kBufferBytes));
+  gzbuffer(file, static_cast<unsigned>(size));
+  buffer_.resize(size);
+}
+
+LineReader::LineReader(std::string name, std::string_view contents)
+    : path_(std::move(name)), buffer_(contents.begin(), contents.end()), end_(contents.size()) {
+  eof_ = true;  // everything is in buffer_ already: Fill() has nothing more to give
 }
 
 LineReader::~LineReader() {

@@ -21,6 +21,9 @@ class LineReader {
  public:
   // Opens `path`; throws core::DataError(path, 0, "cannot open: <reason>").
   explicit LineReader(std::string path);
+  // Reads `contents` (plain text, copied) as if it were the file `name`: errors name `name`.
+  // For text that is already in memory (fuzzing, tests, standard input).
+  LineReader(std::string name, std::string_view contents);
   ~LineReader();
   LineReader(const LineReader&) = delete;
   LineReader& operator=(const LineReader&) = delete;

@@ -8,8 +8,12 @@
 namespace omnilrf::experiments::io {
 
 std::vector<Relation> ReadRelations(const std::string& path) {
-  static constexpr const char* kNames[] = {"t1", "t2", "x", "y", "z", "roll", "pitch", "yaw"};
   LineReader reader(path);
+  return ReadRelations(reader);
+}
+
+std::vector<Relation> ReadRelations(LineReader& reader) {
+  static constexpr const char* kNames[] = {"t1", "t2", "x", "y", "z", "roll", "pitch", "yaw"};
   std::vector<Relation> relations;
   std::vector<std::string_view> fields;
   std::string_view line;

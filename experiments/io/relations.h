@@ -24,5 +24,8 @@ struct Relation {
 // a line that does not hold exactly 8 finite numbers, and "<path>: cannot open: ..." when the
 // file cannot be read.
 std::vector<Relation> ReadRelations(const std::string& path);
+// The same from an open reader (e.g. text in memory).
+class LineReader;
+std::vector<Relation> ReadRelations(LineReader& reader);
 
 }  // namespace omnilrf::experiments::io

@@ -95,6 +95,7 @@ nlohmann::json ResultToJson(const ResultTable& result) {
   out["figures"] = result.figures;
   out["figure_captions"] = result.figure_captions;
   out["status"] = result.status;
+  out["timing_columns"] = result.timing_columns;
   out["wall_time_seconds"] = result.wall_time_seconds;
   return out;
 }
@@ -138,6 +139,7 @@ ResultTable ResultFromJson(const nlohmann::json& json, const std::string& source
     r.figures = json.value("figures", std::vector<std::string>{});
     r.figure_captions = json.value("figure_captions", std::vector<std::string>{});
     r.status = json.value("status", "ok");
+    r.timing_columns = json.value("timing_columns", std::vector<std::string>{});
     r.wall_time_seconds = json.value("wall_time_seconds", 0.0);
     return r;
   } catch (const core::Error& e) {

@@ -39,6 +39,9 @@ struct ResultTable {
   std::vector<std::string> figures;  // file names (relative to the output directory)
   std::vector<std::string> figure_captions;
   std::string status = "ok";  // "ok", or e.g. "data not found"
+  // Columns of `table` that hold wall-clock timings: the only cells (with wall_time_seconds)
+  // allowed to differ between two runs with the same seed (the determinism test drops them).
+  std::vector<std::string> timing_columns;
   double wall_time_seconds = 0.0;
 };
 

@@ -30,6 +30,10 @@ std::vector<std::string_view> SplitFields(std::string_view line) {
 
 std::vector<TrajectoryPose> ReadTrajectory(const std::string& path) {
   LineReader reader(path);
+  return ReadTrajectory(reader);
+}
+
+std::vector<TrajectoryPose> ReadTrajectory(LineReader& reader) {
   std::vector<TrajectoryPose> trajectory;
   std::string_view line;
   while (reader.Next(&line)) {
@@ -52,7 +56,7 @@ std::vector<TrajectoryPose> ReadTrajectory(const std::string& path) {
     }
     trajectory.push_back({values[0], core::Pose2(values[1], values[2], values[3])});
   }
-  if (trajectory.empty()) throw core::DataError(path, 0, "no pose in the trajectory file");
+  if (trajectory.empty()) throw core::DataError(reader.path(), 0, "no pose in the trajectory file");
   return trajectory;
 }
 

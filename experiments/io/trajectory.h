@@ -25,6 +25,9 @@ struct TrajectoryPose {
 // (naming the missing one), a non-numeric or non-finite value, and "<path>: ..." for a file that
 // cannot be read or holds no pose.
 std::vector<TrajectoryPose> ReadTrajectory(const std::string& path);
+// The same from an open reader (e.g. text in memory).
+class LineReader;
+std::vector<TrajectoryPose> ReadTrajectory(LineReader& reader);
 
 // The file's text (header comment + one line per pose, 9 significant decimals).
 std::string TrajectoryToText(const std::vector<TrajectoryPose>& trajectory);

@@ -159,6 +159,7 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
                      "median time per pair (ms)",
                      "pairs",
                      "matches that threw"};
+  r.timing_columns = {"median time per pair (ms)"};
   io::Table trials;
   trials.columns = {"solver",
                     "t (m)",

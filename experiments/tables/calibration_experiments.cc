@@ -240,11 +240,14 @@ io::ResultTable RunRealOmniCentre(const RunContext& context) {
     double worst = 0.0;
     for (const auto& file : s.files) {
       const cv::Mat image = camera::LoadColorImage(file);
-      const calibration::RimDetection rim = calibration::DetectRim(image);
+      calibration::RimDetectorOptions rim_options;
+      rim_options.robust.seed = context.seed;  // the RANSAC sample stream
+      const calibration::RimDetection rim = calibration::DetectRim(image, rim_options);
       io::Cell disc_u, disc_v, disc_r;
       try {
-        const calibration::RimDetection disc =
-            calibration::DetectRim(image, calibration::RimDetectorOptions::InnerDisc());
+        calibration::RimDetectorOptions disc_options = calibration::RimDetectorOptions::InnerDisc();
+        disc_options.robust.seed = context.seed;
+        const calibration::RimDetection disc = calibration::DetectRim(image, disc_options);
         // The camera's reflection is concentric with the rim to a few pixels; anything else is
         // another dark blob (the mount, a monitor) and is reported as not found.
         if ((disc.fit.circle.center_px - rim.fit.circle.center_px).norm() <= 20.0) {
@@ -315,7 +318,7 @@ io::ResultTable RunRealOmniCentre(const RunContext& context) {
               {"max_radius_fraction", 0.80},
               {"inlier_threshold_px", 2.0},
               {"ransac_iterations", 4000}};
-  r.seeds = {1};
+  r.seeds = {context.seed};
   return r;
 }
 

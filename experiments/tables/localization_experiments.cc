@@ -31,6 +31,7 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
   io::ResultTable result;
   result.table.columns = {"method",        "mean error (m)",         "SD (m)",
                           "max error (m)", "odometry fallbacks (%)", "time per scan (ms)"};
+  result.timing_columns = {"time per scan (ms)"};
   io::Table trials;
   trials.columns = {"method", "seed", "mean error (m)", "SD (m)", "scans"};
   std::vector<std::string> rows = {"Encoder"};

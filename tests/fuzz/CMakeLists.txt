@@ -6,6 +6,8 @@ set(omnilrf_fuzzers
   carmen_log_gz_fuzzer|omnilrf::io
   relations_fuzzer|omnilrf::io
   trajectory_fuzzer|omnilrf::io
+  pairs_csv_fuzzer|omnilrf::io
+  rig_file_fuzzer|omnilrf::io
   scene_json_fuzzer|omnilrf::world
   option_map_fuzzer|omnilrf::core)
 set(omnilrf_fuzzer_names "")

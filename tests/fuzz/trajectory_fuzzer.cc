@@ -4,22 +4,21 @@
 #include <cstdint>
 #include <string>
 
+#include "experiments/io/line_reader.h"
 #include "experiments/io/trajectory.h"
 #include "models/core/error.h"
-#include "tests/fuzz/fuzz_input_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   using namespace omnilrf::experiments::io;
-  const std::string path = omnilrf::fuzz::WriteInputFile(data, size, "trajectory", ".txt");
+  LineReader reader("fuzz.txt", std::string_view(reinterpret_cast<const char*>(data), size));
   std::vector<TrajectoryPose> trajectory;
   try {
-    trajectory = ReadTrajectory(path);
+    trajectory = ReadTrajectory(reader);
   } catch (const omnilrf::core::Error&) {
     return 0;
   }
   const std::string text = TrajectoryToText(trajectory);
-  const std::string again = omnilrf::fuzz::WriteInputFile(
-      reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), "trajectory2", ".txt");
+  LineReader again("roundtrip.txt", text);
   if (ReadTrajectory(again).size() != trajectory.size()) __builtin_trap();
   return 0;
 }

@@ -16,7 +16,9 @@
 
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/line_reader.h"
+#include "experiments/io/pairs_csv.h"
 #include "experiments/io/relations.h"
+#include "experiments/io/rig_file.h"
 #include "models/core/error.h"
 
 namespace omnilrf::experiments::io {
@@ -411,6 +413,76 @@ TEST(LineReader, RejectsNulByteWithItsLine) {
   } catch (const core::DataError& error) {
     EXPECT_EQ(std::string(error.what()), path + ":2: NUL byte in a text line");
   }
+}
+
+TEST(LineReader, ReadsTextInMemoryLikeAFile) {
+  const std::string text = "a\r\n\nlong " + std::string(300'000, 'y') + "\nlast";
+  const std::string path = WriteText("memory.txt", text);
+  LineReader from_file(path), from_memory("memory.txt", text);
+  std::string_view a, b;
+  for (;;) {
+    const bool more = from_file.Next(&a);
+    ASSERT_EQ(from_memory.Next(&b), more);
+    if (!more) break;
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(from_file.line_number(), from_memory.line_number());
+  }
+  EXPECT_EQ(from_memory.line_number(), 4);
+  LineReader nul("in-memory", std::string_view("ok\n\0", 4));
+  ASSERT_TRUE(nul.Next(&a));
+  try {
+    nul.Next(&a);
+    ADD_FAILURE() << "NUL byte accepted";
+  } catch (const core::DataError& error) {
+    EXPECT_EQ(std::string(error.what()), "in-memory:2: NUL byte in a text line");
+  }
+}
+
+std::vector<std::pair<double, double>> PairsOf(const std::string& text) {
+  LineReader reader("pairs.csv", text);
+  return ReadPairsCsv(reader);
+}
+
+std::string PairsError(const std::string& text) {
+  try {
+    PairsOf(text);
+  } catch (const core::DataError& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+TEST(ReadPairsCsv, SkipsHeaderCommentsAndBlanksAndAcceptsEverySeparator) {
+  const auto pairs =
+      PairsOf("# rig 1\ndistance_cm,pixel\n\n100,210.5\n150; 250\n200\t281\n2e2 3\n");
+  ASSERT_EQ(pairs.size(), 4u);
+  EXPECT_EQ(pairs[0], std::make_pair(100.0, 210.5));
+  EXPECT_EQ(pairs[3], std::make_pair(200.0, 3.0));
+}
+
+TEST(ReadPairsCsv, NamesLineAndProblem) {
+  // A first row with a number in it is data, not a header: "nan" is refused, not skipped.
+  EXPECT_EQ(PairsError("1.0,nan\n2,3\n"), "pairs.csv:1: values must be finite, got \"1.0,nan\"");
+  EXPECT_EQ(PairsError("a,b\n1,2\nabc,200\n"),
+            "pairs.csv:3: expected two numbers, got \"abc,200\"");
+  EXPECT_EQ(PairsError("1,2,3\n"), "pairs.csv:1: expected two columns, found 3: \"1,2,3\"");
+  EXPECT_EQ(PairsError("1\n"), "pairs.csv:1: expected two columns, found 1: \"1\"");
+  EXPECT_EQ(PairsError("x,y\n"), "pairs.csv: no data rows");
+  EXPECT_EQ(PairsError(""), "pairs.csv: no data rows");
+}
+
+TEST(ParseRig, NamesTheLineOfAJsonErrorAndRefusesNonObjects) {
+  EXPECT_TRUE(ParseRig("rig.json", "{\"centre\": {\"x_px\": 1}}").contains("centre"));
+  try {
+    ParseRig("rig.json", "{\n  \"a\": 1,\n  \"b\": ]\n}");
+    ADD_FAILURE() << "bad JSON accepted";
+  } catch (const core::DataError& error) {
+    EXPECT_THAT(std::string(error.what()),
+                ::testing::StartsWith("rig.json:3: rig file is not valid JSON"));
+  }
+  EXPECT_THROW(ParseRig("rig.json", "[1, 2]"), core::DataError);
+  EXPECT_TRUE(ReadRigFile("").empty());
+  EXPECT_TRUE(ReadRigFile(WriteText("absent-dir-check.json", "{}")).empty());
 }
 
 TEST(ParseDouble, AcceptsWholeNumbersOnly) {
