@@ -4,7 +4,9 @@
 # target. Findings (crash-*, leak-*, timeout-*, oom-*) are kept in build/fuzz/findings/<target>/;
 # turn each into a file of tests/bad_inputs/ once fixed.
 #   scripts/fuzz.sh [seconds] [target ...]      e.g. scripts/fuzz.sh 600 carmen_log_fuzzer
-# Environment: FUZZ_JOBS (parallel targets, default 2), FUZZ_SKIP_BUILD=1 to reuse the build.
+# Environment: FUZZ_JOBS (parallel targets, default 2), FUZZ_SKIP_BUILD=1 to reuse the build,
+# FUZZ_RUNS=N to stop each target after N executions (the seconds stay a cap), e.g.
+#   FUZZ_RUNS=1000000 scripts/fuzz.sh 1800      every target to a million executions
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -23,7 +25,8 @@ run_one() {
   mkdir -p "$work/corpus" "$findings"
   # The seeds stay untouched; new inputs go to the work corpus (kept between runs).
   (cd "$work" && ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 \
-     "$OLDPWD/$bin/$target" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+     "$OLDPWD/$bin/$target" -max_total_time="$seconds" ${FUZZ_RUNS:+-runs="$FUZZ_RUNS"} \
+     -rss_limit_mb=2048 -timeout=10 \
      -max_len=8192 -print_final_stats=1 -artifact_prefix="$OLDPWD/$findings/" \
      corpus "$OLDPWD/tests/fuzz/corpus/$target" >log.txt 2>&1) || true
 }
