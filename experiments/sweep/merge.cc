@@ -160,7 +160,8 @@ CollectedSweep CollectTasks(const std::vector<std::string>& dirs,
         spec_source, 0,
         std::to_string(missing.size()) + " of " + std::to_string(sweep.tasks.size()) +
             " tasks missing: " + ListIds(missing) + " (run each with `omnilrf sweep --spec " +
-            spec_source + " --task ID`, or its --shard again)");
+            (fs::path(spec_source).filename() == "sweep-spec.json" ? spec_source : "SPEC") +
+            " --task ID`, or its --shard again)");
   }
   return sweep;
 }
