@@ -109,6 +109,17 @@ void BM_PrepareField(benchmark::State& state) {
 }
 BENCHMARK(BM_PrepareField)->Arg(180)->Arg(361)->Arg(1081)->Unit(benchmark::kMicrosecond);
 
+// The same plus the batch kernels' packed copy (built on a field's first one-pose or batch
+// evaluation, so every match pays it once per field).
+void BM_PrepareFieldPacked(benchmark::State& state) {
+  const auto pair = PairWithBeams(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    DistanceField field(pair.reference, ObjectiveOptions::Default());
+    benchmark::DoNotOptimize(field.PackedCells().data());
+  }
+}
+BENCHMARK(BM_PrepareFieldPacked)->Arg(180)->Arg(361)->Arg(1081)->Unit(benchmark::kMicrosecond);
+
 // The baseline: the same Eq. 3.3/3.4 update written as a plain loop over particles (array of
 // structures), evaluating each particle on its own.
 std::array<double, 3> PlainLoopPso(const Objective& objective, const PsoOptions& o,

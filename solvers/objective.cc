@@ -40,11 +40,41 @@ struct KernelInput {
   const float* py;
   const float* pw;  // 1 for a point, 0 for padding
   size_t n;         // a multiple of kLanes
+  // The packed field (DistanceField::PackedCells), or null: then the kernels build the same
+  // words on the fly from the node values (bit for bit the same costs, slower per pose, but no
+  // packing, which costs as much as a few hundred poses on a large field).
   const std::uint64_t* cells;
-  int stride;   // packed cells per row
-  float u_max;  // coordinates are clamped to [0, u_max] × [0, v_max], the τ border included
+  const float* values;  // the field's nodes, row-major, width × height
+  int width;
+  int height;
+  float to_quanta;  // DistanceField::ToQuanta()
+  int stride;       // packed cells per row (width + 1)
+  float u_max;      // coordinates are clamped to [0, u_max] × [0, v_max], the τ border included
   float v_max;
 };
+
+// See Objective::EvaluateBatch.
+constexpr std::int64_t kPackAfterPoses = 24;
+
+constexpr std::uint64_t kFarCell = 0xFFFFFFFFFFFFFFFFull;  // four nodes at τ
+
+// A node value in quanta, truncated: one product, so no compiler can fuse it differently in
+// PackedCells and in the kernels' on-the-fly path, which agree bit for bit. `to_quanta` is
+// (kQuantum + 0.5) / τ, so τ itself is kQuantum and every node is within one quantum.
+inline std::uint32_t Quantise(float value, float to_quanta) {
+  return static_cast<std::uint32_t>(std::min(value * to_quanta, kQuantum));
+}
+
+// Packed cell (c, r), from the packed field or built from the nodes.
+inline std::uint64_t CellAt(const KernelInput& in, int c, int r) {
+  if (in.cells) return in.cells[r * in.stride + c];
+  if (c < 1 || r < 1 || c + 1 > in.width || r + 1 > in.height) return kFarCell;
+  const float* node = in.values + (r - 1) * in.width + (c - 1);
+  return static_cast<std::uint64_t>(Quantise(node[0], in.to_quanta)) |
+         static_cast<std::uint64_t>(Quantise(node[1], in.to_quanta)) << 16 |
+         static_cast<std::uint64_t>(Quantise(node[in.width], in.to_quanta)) << 32 |
+         static_cast<std::uint64_t>(Quantise(node[in.width + 1], in.to_quanta)) << 48;
+}
 // One pose in packed-grid units: (u, v) = (a x − b y + tu, b x + a y + tv).
 struct PoseTerms {
   float a, b, tu, tv;
@@ -66,7 +96,7 @@ void PortableKernel(const KernelInput& in, const PoseTerms* poses, size_t count,
       const float vc = std::min(v > 0.0f ? v : 0.0f, in.v_max);
       const int iu = static_cast<int>(uc);
       const int iv = static_cast<int>(vc);
-      const std::uint64_t cell = in.cells[iv * in.stride + iu];
+      const std::uint64_t cell = CellAt(in, iu, iv);
       const float q00 = static_cast<float>(cell & 0xFFFF);
       float d = q00;
       if constexpr (!kNearest) {
@@ -101,6 +131,36 @@ struct Avx2Pose {
   __m256 a, b, tu, tv;
 };
 // Distance in quanta of the points (x, y) at one pose.
+// Quantise(node value at node + offset) for the valid lanes, kQuantum for the others.
+OMNILRF_AVX2 __m256i Avx2Quanta(__m256i node, int offset, __m256i valid, const KernelInput& in) {
+  const __m256 value = _mm256_mask_i32gather_ps(_mm256_setzero_ps(), in.values,
+                                                _mm256_add_epi32(node, _mm256_set1_epi32(offset)),
+                                                _mm256_castsi256_ps(valid), 4);
+  const __m256i q = _mm256_cvttps_epi32(
+      _mm256_min_ps(_mm256_mul_ps(value, _mm256_set1_ps(in.to_quanta)), _mm256_set1_ps(kQuantum)));
+  return _mm256_blendv_epi8(_mm256_set1_epi32(0xFFFF), q, valid);
+}
+
+// CellAt for 8 points without a packed field: the same words, in gather order.
+OMNILRF_AVX2 void Avx2NodeWords(__m256i c, __m256i r, const KernelInput& in, __m256i* g0,
+                                __m256i* g1) {
+  const __m256i none = _mm256_set1_epi32(-1);
+  const __m256i i = _mm256_add_epi32(c, none), j = _mm256_add_epi32(r, none);  // field cell
+  const __m256i valid =
+      _mm256_and_si256(_mm256_and_si256(_mm256_cmpgt_epi32(i, none),
+                                        _mm256_cmpgt_epi32(_mm256_set1_epi32(in.width - 1), i)),
+                       _mm256_and_si256(_mm256_cmpgt_epi32(j, none),
+                                        _mm256_cmpgt_epi32(_mm256_set1_epi32(in.height - 1), j)));
+  const __m256i node = _mm256_add_epi32(_mm256_mullo_epi32(j, _mm256_set1_epi32(in.width)), i);
+  const __m256i lo = _mm256_or_si256(Avx2Quanta(node, 0, valid, in),
+                                     _mm256_slli_epi32(Avx2Quanta(node, 1, valid, in), 16));
+  const __m256i hi =
+      _mm256_or_si256(Avx2Quanta(node, in.width, valid, in),
+                      _mm256_slli_epi32(Avx2Quanta(node, in.width + 1, valid, in), 16));
+  *g0 = _mm256_unpacklo_epi32(lo, hi);  // points 0 1 4 5
+  *g1 = _mm256_unpackhi_epi32(lo, hi);  // points 2 3 6 7
+}
+
 template <bool kNearest>
 OMNILRF_AVX2 __m256 Avx2Distance(__m256 x, __m256 y, const Avx2Pose& p, const KernelInput& in) {
   const __m256 zero = _mm256_setzero_ps();
@@ -115,9 +175,14 @@ OMNILRF_AVX2 __m256 Avx2Distance(__m256 x, __m256 y, const Avx2Pose& p, const Ke
   const __m256i index = _mm256_permutevar8x32_epi32(
       _mm256_add_epi32(_mm256_mullo_epi32(iv, _mm256_set1_epi32(in.stride)), iu),
       _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7));
-  const auto* cells = reinterpret_cast<const long long*>(in.cells);
-  const __m256i g0 = _mm256_i32gather_epi64(cells, _mm256_castsi256_si128(index), 8);
-  const __m256i g1 = _mm256_i32gather_epi64(cells, _mm256_extracti128_si256(index, 1), 8);
+  __m256i g0, g1;
+  if (in.cells) {
+    const auto* cells = reinterpret_cast<const long long*>(in.cells);
+    g0 = _mm256_i32gather_epi64(cells, _mm256_castsi256_si128(index), 8);
+    g1 = _mm256_i32gather_epi64(cells, _mm256_extracti128_si256(index, 1), 8);
+  } else {
+    Avx2NodeWords(iu, iv, in, &g0, &g1);
+  }
   // 32-bit halves: low = (i, j) | (i+1, j) << 16, high = (i, j+1) | (i+1, j+1) << 16.
   const __m256i low16 = _mm256_set1_epi32(0xFFFF);
   const __m256 lo0 = _mm256_cvtepi32_ps(_mm256_and_si256(g0, low16));
@@ -204,6 +269,35 @@ OMNILRF_AVX512 Avx512Lookup Avx512Locate(__m512 x, __m512 y, const Avx512Pose& p
   return l;
 }
 
+// Quantise(node value at node + offset) for the valid lanes, kQuantum for the others.
+OMNILRF_AVX512 __m512i Avx512Quanta(__m512i node, int offset, __mmask16 valid,
+                                    const KernelInput& in) {
+  const __m512 value = _mm512_mask_i32gather_ps(
+      _mm512_setzero_ps(), valid, _mm512_add_epi32(node, _mm512_set1_epi32(offset)), in.values, 4);
+  const __m512i q = _mm512_cvttps_epi32(
+      _mm512_min_ps(_mm512_mul_ps(value, _mm512_set1_ps(in.to_quanta)), _mm512_set1_ps(kQuantum)));
+  return _mm512_mask_mov_epi32(_mm512_set1_epi32(0xFFFF), valid, q);
+}
+
+// CellAt for 16 points without a packed field: the same words, in gather order.
+OMNILRF_AVX512 void Avx512NodeWords(const Avx512Lookup& l, const KernelInput& in, __m512i* g0,
+                                    __m512i* g1) {
+  const __m512i one = _mm512_set1_epi32(1);
+  const __m512i i = _mm512_sub_epi32(l.iu, one), j = _mm512_sub_epi32(l.iv, one);  // field cell
+  const __mmask16 valid = _mm512_cmpge_epi32_mask(i, _mm512_setzero_si512()) &
+                          _mm512_cmplt_epi32_mask(i, _mm512_set1_epi32(in.width - 1)) &
+                          _mm512_cmpge_epi32_mask(j, _mm512_setzero_si512()) &
+                          _mm512_cmplt_epi32_mask(j, _mm512_set1_epi32(in.height - 1));
+  const __m512i node = _mm512_add_epi32(_mm512_mullo_epi32(j, _mm512_set1_epi32(in.width)), i);
+  const __m512i lo = _mm512_or_si512(Avx512Quanta(node, 0, valid, in),
+                                     _mm512_slli_epi32(Avx512Quanta(node, 1, valid, in), 16));
+  const __m512i hi =
+      _mm512_or_si512(Avx512Quanta(node, in.width, valid, in),
+                      _mm512_slli_epi32(Avx512Quanta(node, in.width + 1, valid, in), 16));
+  *g0 = _mm512_unpacklo_epi32(lo, hi);  // points 0 1 4 5 8 9 12 13
+  *g1 = _mm512_unpackhi_epi32(lo, hi);  // points 2 3 6 7 10 11 14 15
+}
+
 // Distance in quanta of the 16 points from their gathered cells g0, g1.
 template <bool kNearest>
 OMNILRF_AVX512 __m512 Avx512Interpolate(const Avx512Lookup& l, __m512i g0, __m512i g1) {
@@ -247,7 +341,9 @@ OMNILRF_AVX512 void Avx512Tile(const KernelInput& in, const PoseTerms* poses, fl
       const Avx512Lookup l = Avx512Locate(x, y, p[t], in);
       const __mmask16 differs = _mm512_cmpneq_epi32_mask(l.index, previous);
       previous = l.index;
-      if (differs != 0 && _mm_popcnt_u32(differs) <= kFewLanes) {
+      if (!in.cells) {
+        if (differs != 0) Avx512NodeWords(l, in, &g0, &g1);
+      } else if (differs != 0 && _mm_popcnt_u32(differs) <= kFewLanes) {
         // A few cells changed: load them one by one, cheaper than a gather.
         alignas(64) std::int32_t index[16];
         _mm512_store_si512(index, l.index);
@@ -591,26 +687,37 @@ const std::vector<float>& DistanceField::PaddedSquaredValues(int pad) const {
   return padded_squared_;
 }
 
+std::int64_t DistanceField::CountPosesForPacking(size_t poses) const {
+  poses_evaluated_ += static_cast<std::int64_t>(poses);
+  return poses_evaluated_;
+}
+
+float DistanceField::ToQuanta() const {
+  return (kQuantum + 0.5f) / static_cast<float>(truncation_);
+}
+
 const std::vector<std::uint64_t>& DistanceField::PackedCells() const {
   if (packed_cells_.empty()) {
-    const float to_quanta = kQuantum / static_cast<float>(truncation_);
-    std::vector<std::uint64_t> quanta(values_.size());
-    for (size_t k = 0; k < values_.size(); ++k) {
-      quanta[k] = static_cast<std::uint64_t>(std::min(values_[k] * to_quanta + 0.5f, kQuantum));
-    }
+    const float to_quanta = ToQuanta();
     // Packed cell (c, r) is field cell (c − 1, r − 1); the border (c or r = 0, c = width,
     // r = height) is all τ, and so are the field's last column and row, which have no cell.
     const int stride = width_ + 1;
-    const std::uint64_t far = static_cast<std::uint64_t>(kQuantum) * 0x0001000100010001ULL;
-    packed_cells_.assign(static_cast<size_t>(stride) * (height_ + 1), far);
+    packed_cells_.resize(static_cast<size_t>(stride) * (height_ + 1));
+    std::fill_n(packed_cells_.begin(), stride, kFarCell);
+    std::vector<std::uint64_t> row(static_cast<size_t>(width_)), next(row.size());
+    for (int i = 0; i < width_; ++i) next[i] = Quantise(values_[i], to_quanta);
     for (int j = 0; j + 1 < height_; ++j) {
-      const std::uint64_t* row = quanta.data() + static_cast<size_t>(j) * width_;
-      const std::uint64_t* next = row + width_;
-      std::uint64_t* out = packed_cells_.data() + static_cast<size_t>(j + 1) * stride + 1;
+      std::swap(row, next);
+      const float* source = values_.data() + static_cast<size_t>(j + 1) * width_;
+      for (int i = 0; i < width_; ++i) next[i] = Quantise(source[i], to_quanta);
+      std::uint64_t* out = packed_cells_.data() + static_cast<size_t>(j + 1) * stride;
+      out[0] = kFarCell;
       for (int i = 0; i + 1 < width_; ++i) {
-        out[i] = row[i] | row[i + 1] << 16 | next[i] << 32 | next[i + 1] << 48;
+        out[i + 1] = row[i] | row[i + 1] << 16 | next[i] << 32 | next[i + 1] << 48;
       }
+      out[width_] = kFarCell;
     }
+    std::fill_n(packed_cells_.end() - stride, stride, kFarCell);
   }
   return packed_cells_;
 }
@@ -736,11 +843,19 @@ void Objective::EvaluateBatch(std::span<const double> x, std::span<const double>
   }
   CountEvaluation(static_cast<std::int64_t>(x.size()));
   const DistanceField& field = *field_;
+  // Pack the field once it has served kPackAfterPoses poses: before, the nodes are read
+  // directly (the same costs, bit for bit), so a match that only scores a few poses does not
+  // pay for packing a large field.
+  const bool packed = field.CountPosesForPacking(x.size()) >= kPackAfterPoses;
   const KernelInput in{.px = source_x_.data(),
                        .py = source_y_.data(),
                        .pw = source_weight_.data(),
                        .n = source_x_.size(),
-                       .cells = field.PackedCells().data(),
+                       .cells = packed ? field.PackedCells().data() : nullptr,
+                       .values = field.values().data(),
+                       .width = field.width(),
+                       .height = field.height(),
+                       .to_quanta = field.ToQuanta(),
                        .stride = field.width() + 1,
                        .u_max = static_cast<float>(field.width()),
                        .v_max = static_cast<float>(field.height())};

@@ -145,6 +145,11 @@ class DistanceField {
   // all-τ words (first and last row and column) catches every point off the field once its
   // coordinates are clamped, with no test. Built on first use and cached.
   const std::vector<std::uint64_t>& PackedCells() const;
+  // Node value → 16-bit quanta factor of the packed cells.
+  float ToQuanta() const;
+  // Adds `poses` to the poses evaluated on this field and returns the total (the batch path
+  // packs the field once it is worth it).
+  std::int64_t CountPosesForPacking(size_t poses) const;
 
   // Interpolated distance at (x, y) meters, τ outside the grid. Gradient (per meter) optional.
   double Interpolate(double x, double y, Interpolation interpolation, double* d_dx = nullptr,
@@ -166,6 +171,7 @@ class DistanceField {
   mutable int padded_pad_ = -1;
   mutable std::vector<float> padded_squared_;
   mutable std::vector<std::uint64_t> packed_cells_;
+  mutable std::int64_t poses_evaluated_ = 0;
 };
 
 // The value part of a scalar: itself for double, `.a` for an automatic-differentiation type.
@@ -197,7 +203,7 @@ class Objective {
   // F at poses (x[k], y[k], theta[k]) into costs[k]; all spans of equal length. Counts
   // x.size() evaluations. Bilinear (nearest when so configured; bilinear also for bicubic) in
   // single precision: the swarm path. The nodes are read as 16-bit fractions of τ
-  // (DistanceField::PackedCells), within τ/131070 of the field's values. A pose's cost does not
+  // (DistanceField::PackedCells), within τ/65535 of the field's values. A pose's cost does not
   // depend on the other poses of its batch.
   void EvaluateBatch(std::span<const double> x, std::span<const double> y,
                      std::span<const double> theta, std::span<double> costs) const;

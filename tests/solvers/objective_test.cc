@@ -175,8 +175,29 @@ TEST_F(ObjectiveOnRoom, EveryBatchKernelAgreesWithThePortableReference) {
   EXPECT_TRUE(BatchKernelAvailable(ActiveBatchKernel()));
 }
 
+TEST_F(ObjectiveOnRoom, PackingTheFieldChangesNoCost) {
+  // A fresh field is read node by node until it has served enough poses, then packed: every
+  // kernel must give the same costs, bit for bit, before and after.
+  for (Interpolation interpolation : {Interpolation::kBilinear, Interpolation::kNearest}) {
+    for (BatchKernel kernel : {BatchKernel::kPortable, BatchKernel::kAvx2, BatchKernel::kAvx512}) {
+      if (!BatchKernelAvailable(kernel)) continue;
+      const Objective objective(pair_.reference, pair_.source,
+                                ObjectiveOptions{.interpolation = interpolation});
+      std::vector<double> x, y, t;
+      RandomPoses(pair_.truth, 21, &x, &y, &t);
+      std::vector<double> before(x.size()), after(x.size());
+      objective.EvaluateBatch(x, y, t, before, kernel);
+      objective.EvaluateBatch(x, y, t, after, kernel);
+      for (size_t k = 0; k < x.size(); ++k) {
+        EXPECT_EQ(before[k], after[k])
+            << ToString(kernel) << " " << ToString(interpolation) << " pose " << k;
+      }
+    }
+  }
+}
+
 TEST_F(ObjectiveOnRoom, BatchAgreesWithTheDoublePrecisionField) {
-  // The kernels read the field as 16-bit fractions of τ: each distance within τ / 131070.
+  // The kernels read the field as 16-bit fractions of τ: each distance within τ / 65535.
   const Objective objective(pair_.reference, pair_.source);
   std::vector<double> x, y, t;
   RandomPoses(pair_.truth, 64, &x, &y, &t);
@@ -186,7 +207,7 @@ TEST_F(ObjectiveOnRoom, BatchAgreesWithTheDoublePrecisionField) {
     Eigen::VectorXd r;
     objective.Residuals(core::Pose2(x[k], y[k], t[k]), &r);
     const double tau = objective.field().truncation_meters();
-    EXPECT_NEAR(costs[k], r.squaredNorm() / static_cast<double>(r.size()), 2e-5 * tau * tau)
+    EXPECT_NEAR(costs[k], r.squaredNorm() / static_cast<double>(r.size()), 4e-5 * tau * tau)
         << "pose " << k;
   }
 }
@@ -209,10 +230,10 @@ TEST(DistanceField, PackedCellsHoldTheFourNodesOfEachCellAndAnAllTauBorder) {
         EXPECT_EQ(cell, ~std::uint64_t{0}) << c << "," << r;
         continue;
       }
-      EXPECT_NEAR(node(cell, 0), field.At(i, j), 4e-6);
-      EXPECT_NEAR(node(cell, 1), field.At(i + 1, j), 4e-6);
-      EXPECT_NEAR(node(cell, 2), field.At(i, j + 1), 4e-6);
-      EXPECT_NEAR(node(cell, 3), field.At(i + 1, j + 1), 4e-6);
+      EXPECT_NEAR(node(cell, 0), field.At(i, j), 1e-5);  // one quantum: 0.5 m / 65535
+      EXPECT_NEAR(node(cell, 1), field.At(i + 1, j), 1e-5);
+      EXPECT_NEAR(node(cell, 2), field.At(i, j + 1), 1e-5);
+      EXPECT_NEAR(node(cell, 3), field.At(i + 1, j + 1), 1e-5);
     }
   }
 }
