@@ -382,6 +382,8 @@ SweepTables BuildSweepTables(const CollectedSweep& sweep) {
   tr.notes = {
       "Wall time of each task as run (threads as given by --threads); time per match "
       "includes preparing the reference."};
+  tr.timing_columns = {"task wall time (s)", "median time per match (ms)",
+                       "mean time per match (ms)"};
   tr.wall_time_seconds = total_seconds;
 
   std::string& md = out.markdown;
