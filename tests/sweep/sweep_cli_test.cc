@@ -98,6 +98,9 @@ TEST(SweepCli, ListsOneStableLinePerTaskWithoutRunning) {
 }
 
 TEST(SweepCli, FourSlicesThroughGnuParallelMergeToTheUnsplitTables) {
+  if (std::system("command -v parallel >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "GNU parallel not found (scripts/install-deps.sh installs it)";
+  }
   const fs::path dir = omnilrf::testing::ScratchDir("sweep_cli_parallel");
   const std::string spec = WriteSpec(dir);
   const CliRun whole =
