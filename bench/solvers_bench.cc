@@ -100,24 +100,19 @@ void BM_ObjectiveBatchKernel(benchmark::State& state) {
 }
 BENCHMARK(BM_ObjectiveBatchKernel)->ArgsProduct({{361}, {0, 1, 2}});
 
-void BM_PrepareField(benchmark::State& state) {
+// The distance field of the reference, and with `packed` also the batch kernels' packed copy
+// (built once a field has served a few dozen poses, as in every swarm).
+void RunPrepareField(benchmark::State& state, bool packed) {
   const auto pair = PairWithBeams(static_cast<int>(state.range(0)));
   for (auto _ : state) {
     DistanceField field(pair.reference, ObjectiveOptions::Default());
-    benchmark::DoNotOptimize(field.values().data());
+    benchmark::DoNotOptimize(packed ? static_cast<const void*>(field.PackedCells().data())
+                                    : static_cast<const void*>(field.values().data()));
   }
 }
+void BM_PrepareField(benchmark::State& state) { RunPrepareField(state, false); }
 BENCHMARK(BM_PrepareField)->Arg(180)->Arg(361)->Arg(1081)->Unit(benchmark::kMicrosecond);
-
-// The same plus the batch kernels' packed copy (built on a field's first one-pose or batch
-// evaluation, so every match pays it once per field).
-void BM_PrepareFieldPacked(benchmark::State& state) {
-  const auto pair = PairWithBeams(static_cast<int>(state.range(0)));
-  for (auto _ : state) {
-    DistanceField field(pair.reference, ObjectiveOptions::Default());
-    benchmark::DoNotOptimize(field.PackedCells().data());
-  }
-}
+void BM_PrepareFieldPacked(benchmark::State& state) { RunPrepareField(state, true); }
 BENCHMARK(BM_PrepareFieldPacked)->Arg(180)->Arg(361)->Arg(1081)->Unit(benchmark::kMicrosecond);
 
 // The baseline: the same Eq. 3.3/3.4 update written as a plain loop over particles (array of
