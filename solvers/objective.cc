@@ -122,7 +122,7 @@ void PortableKernel(const KernelInput& in, const PoseTerms* poses, size_t count,
 // (each pose still sums its points in the same order as alone, so a pose's cost does not depend
 // on its batch). Compiled for these targets whatever -march says, and run only on CPUs that
 // have them (ActiveBatchKernel).
-constexpr int kTile = 8;
+constexpr int kTile = 4;  // 4 poses' terms and sums fit the 16 ymm registers of AVX2
 // At most this many changed cells are loaded one by one instead of gathered.
 constexpr int kFewLanes = 3;
 
@@ -231,11 +231,7 @@ template <bool kNearest>
 __attribute__((target("avx2,fma"))) void Avx2Kernel(const KernelInput& in, const PoseTerms* poses,
                                                     size_t count, float* sums) {
   size_t k = 0;
-  // 16 ymm registers hold the terms and sums of 4 poses.
-  constexpr int kAvx2Tile = 4;
-  for (; k + kAvx2Tile <= count; k += kAvx2Tile) {
-    Avx2Tile<kNearest, kAvx2Tile>(in, poses + k, sums + k);
-  }
+  for (; k + kTile <= count; k += kTile) Avx2Tile<kNearest, kTile>(in, poses + k, sums + k);
   for (; k < count; ++k) Avx2Tile<kNearest, 1>(in, poses + k, sums + k);
 }
 
