@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   cli::AddCalibrateCommand(app);
   cli::AddSweepCommand(app);
   cli::AddMergeCommand(app);
+  cli::AddTrackCommand(app);
 
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

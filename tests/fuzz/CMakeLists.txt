@@ -8,6 +8,7 @@ set(omnilrf_fuzzers
   trajectory_fuzzer|omnilrf::io
   pairs_csv_fuzzer|omnilrf::io
   rig_file_fuzzer|omnilrf::io
+  people_scans_fuzzer|omnilrf::io
   scene_json_fuzzer|omnilrf::world
   option_map_fuzzer|omnilrf::core)
 set(omnilrf_fuzzer_names "")

@@ -1,0 +1,152 @@
+#include "experiments/metrics/people_tracking.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include "models/core/error.h"
+#include "models/maps/dynamic_map.h"
+#include "solvers/incremental_localizer.h"
+#include "solvers/registry.h"
+
+namespace omnilrf::experiments::metrics {
+
+namespace {
+
+// True when a cell within `radius` of `point` is occupied in `grid`.
+bool NearOccupied(const maps::OccupancyGrid& grid, const Eigen::Vector2d& point, double radius,
+                  double threshold) {
+  int ci = 0, cj = 0;
+  if (!grid.WorldToCell(point, &ci, &cj)) return false;
+  const int reach = static_cast<int>(std::ceil(radius / grid.resolution_meters()));
+  for (int j = cj - reach; j <= cj + reach; ++j) {
+    for (int i = ci - reach; i <= ci + reach; ++i) {
+      if (!grid.Contains(i, j) || (grid.CellCenter(i, j) - point).norm() > radius) continue;
+      if (grid.Probability(i, j) >= threshold) return true;
+    }
+  }
+  return false;
+}
+
+std::vector<bool> CandidateBeams(size_t beams, const std::vector<people::PersonCandidate>& c) {
+  std::vector<bool> skip(beams, false);
+  for (const people::PersonCandidate& p : c) {
+    for (int i = p.first_beam; i <= p.last_beam; ++i) skip[static_cast<size_t>(i)] = true;
+  }
+  return skip;
+}
+
+}  // namespace
+
+std::vector<PeopleFrame> TrackPeople(const std::vector<io::PeopleScan>& scans,
+                                     const PeopleTrackingOptions& options) {
+  std::vector<PeopleFrame> frames(scans.size());
+  // Pass 1: candidates and the ego-motion (the candidates' beams left out of the match: what
+  // walks is not the static world). No odometry: the prediction is the previous pose.
+  std::unique_ptr<solvers::IncrementalLocalizer> localizer;
+  const bool have_odometry = options.odometry != nullptr && !options.odometry->empty();
+  if (options.ego_motion && (!have_odometry || options.refine_ego_motion)) {
+    solvers::IncrementalLocalizerOptions localizer_options;
+    localizer_options.max_range_meters = options.detection.max_range_meters + 2.0;
+    localizer = std::make_unique<solvers::IncrementalLocalizer>(
+        solvers::CreateScanMatcher(options.matcher), localizer_options);
+  }
+  std::vector<sensors::LaserScan> laser;
+  std::vector<core::Pose2> poses;
+  laser.reserve(scans.size());
+  for (size_t k = 0; k < scans.size(); ++k) {
+    PeopleFrame& frame = frames[k];
+    frame.time_seconds = scans[k].scan.time;
+    frame.candidates = people::DetectPeople(scans[k].scan, options.detection);
+    const core::Pose2 predicted =
+        have_odometry && options.ego_motion
+            ? options.odometry->At(frame.time_seconds) * options.laser_mount
+            : core::Pose2();
+    frame.ego = predicted;
+    if (localizer) {
+      const solvers::LocalizedPose& pose = localizer->AddScan(
+          scans[k].scan, predicted, CandidateBeams(scans[k].scan.size(), frame.candidates));
+      frame.ego = pose.pose;
+      frame.ego_matched = pose.matched;
+    }
+    laser.push_back(scans[k].scan);
+    poses.push_back(frame.ego);
+  }
+  // Pass 2: the static-map cue and the tracker.
+  std::optional<maps::DynamicMap> map;
+  if (options.static_map_cue && !scans.empty()) {
+    maps::DynamicMapOptions map_options;
+    map_options.grid.resolution_meters = options.map_resolution_meters;
+    map_options.grid.max_range_meters = options.detection.max_range_meters + 2.0;
+    map.emplace(maps::BoundsOfScans(laser, poses, map_options.grid.max_range_meters, 1.0),
+                map_options);
+  }
+  people::PeopleTracker tracker(options.tracker);
+  for (size_t k = 0; k < scans.size(); ++k) {
+    PeopleFrame& frame = frames[k];
+    std::vector<Eigen::Vector2d> world;
+    world.reserve(frame.candidates.size());
+    for (const people::PersonCandidate& c : frame.candidates) {
+      const Eigen::Vector2d p = frame.ego.TransformPoint(c.position);
+      if (map && NearOccupied(map->static_map(), p, options.static_radius_meters,
+                              options.static_probability)) {
+        ++frame.static_rejected;
+        continue;
+      }
+      world.push_back(p);
+    }
+    if (map) map->InsertScan(scans[k].scan, frame.ego);
+    tracker.Step(scans[k].scan.time, world);
+    const core::Pose2 to_laser = frame.ego.Inverse();
+    for (const people::PersonTrack& t : tracker.Reported()) {
+      frame.tracks.push_back({t.id, to_laser.TransformPoint(t.position)});
+    }
+  }
+  return frames;
+}
+
+std::map<int, std::vector<MotObject>> LabelsByScan(const std::vector<io::PeopleScan>& scans,
+                                                   const std::vector<io::PersonLabel>& labels,
+                                                   const std::string& labels_path) {
+  std::map<double, int> scan_of_time;
+  for (size_t k = 0; k < scans.size(); ++k) {
+    scan_of_time.emplace(scans[k].scan.time, static_cast<int>(k));
+  }
+  std::map<int, std::vector<MotObject>> truth;
+  for (const io::PersonLabel& label : labels) {
+    const auto it = scan_of_time.find(label.time_seconds);
+    if (it == scan_of_time.end()) {
+      throw core::DataError(labels_path, label.line,
+                            "t_sec = " + std::to_string(label.time_seconds) +
+                                " equals the time of no scan (labels match scans by equal time)");
+    }
+    truth[it->second].push_back({label.track_id, {label.x_meters, label.y_meters}});
+  }
+  if (truth.empty()) throw core::DataError(labels_path, 0, "no labelled person: nothing to score");
+  return truth;
+}
+
+PeopleScore ScorePeople(const std::vector<io::PeopleScan>& scans,
+                        const std::vector<PeopleFrame>& frames,
+                        const std::vector<io::PersonLabel>& labels, const std::string& labels_path,
+                        double match_radius_meters) {
+  if (frames.size() != scans.size()) {
+    throw core::InvalidInput("ScorePeople: one frame per scan expected");
+  }
+  const std::map<int, std::vector<MotObject>> truth = LabelsByScan(scans, labels, labels_path);
+  PeopleScore score;
+  score.first_scan = truth.begin()->first;
+  score.last_scan = truth.rbegin()->first;
+  score.labelled_scans = static_cast<int>(truth.size());
+  ClearMot mot(match_radius_meters);
+  static const std::vector<MotObject> kNobody;
+  for (int k = score.first_scan; k <= score.last_scan; ++k) {
+    const auto it = truth.find(k);
+    mot.AddFrame(it == truth.end() ? kNobody : it->second, frames[static_cast<size_t>(k)].tracks);
+  }
+  score.mot = mot.result();
+  return score;
+}
+
+}  // namespace omnilrf::experiments::metrics

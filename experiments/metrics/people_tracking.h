@@ -1,0 +1,80 @@
+// The laser people-tracking pipeline and its CLEAR-MOT score on labelled scans (the leg_tracker
+// benchmark of Leigh et al. 2015, ../shared/data/people):
+//   per scan: laser pre-detection (models/people/laser_people.h) → ego-motion by incremental
+//   scan matching against the scan's static part (the candidates' beams left out; no odometry
+//   needed, so it works for any scan file) → candidates moved into that world frame → the
+//   static-map cue (candidates on what the map holds static are dropped) → the
+//   constant-velocity Kalman tracker (models/people/people_tracker.h) → confirmed tracks moved
+//   back into the laser frame, where the truth is.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "experiments/io/carmen_log.h"
+#include "experiments/io/people_scans.h"
+#include "experiments/metrics/clear_mot.h"
+#include "models/core/pose2.h"
+#include "models/people/laser_people.h"
+#include "models/people/people_tracker.h"
+
+namespace omnilrf::experiments::metrics {
+
+struct PeopleTrackingOptions {
+  people::LaserPeopleOptions detection;
+  people::PeopleTrackerOptions tracker;
+  bool ego_motion = true;  // false: track in the laser frame (a standing robot)
+  // Wheel odometry of the robot base (optional): with it, the ego-motion is odometry(t) ·
+  // laser_mount, refined by scan matching when refine_ego_motion is set; without it, scan
+  // matching alone (the prediction being the previous pose).
+  const io::OdometryTrack* odometry = nullptr;
+  core::Pose2 laser_mount;  // the laser's pose in the base frame
+  bool refine_ego_motion = false;
+  // The dynamic-map cue (thesis §3.3.2, Wolf & Sukhatme 2004): a candidate within
+  // static_radius_meters of a cell the static map holds occupied (before this scan) is furniture,
+  // not a person. People walk through space the map has seen free.
+  bool static_map_cue = true;
+  double static_radius_meters = 0.15;
+  double static_probability = 0.8;  // a cell this sure is static
+  double map_resolution_meters = 0.10;
+  std::string matcher = "icp-line";   // ego-motion scan matcher (registry name)
+  double match_radius_meters = 0.75;  // CLEAR-MOT
+};
+
+struct PeopleFrame {
+  double time_seconds = 0.0;
+  std::vector<people::PersonCandidate> candidates;  // laser frame
+  std::vector<MotObject> tracks;                    // confirmed tracks, laser frame
+  core::Pose2 ego;                                  // laser pose in the world frame
+  bool ego_matched = false;
+  int static_rejected = 0;  // candidates dropped by the static-map cue
+};
+
+// Runs the pipeline over `scans` in order.
+std::vector<PeopleFrame> TrackPeople(const std::vector<io::PeopleScan>& scans,
+                                     const PeopleTrackingOptions& options = {});
+
+struct PeopleScore {
+  ClearMotResult mot;
+  int first_scan = 0;  // the evaluated window: first to last labelled scan (0-based)
+  int last_scan = -1;
+  int labelled_scans = 0;
+};
+
+// The labelled people of each scan (0-based scan index → people). Throws
+// core::DataError(labels_path, line, ...) for a label whose time equals no scan's time, and
+// (labels_path, 0, ...) when there is no label at all.
+std::map<int, std::vector<MotObject>> LabelsByScan(const std::vector<io::PeopleScan>& scans,
+                                                   const std::vector<io::PersonLabel>& labels,
+                                                   const std::string& labels_path);
+
+// Scores `frames` (one per scan of `scans`) against `labels` over the labelled window; a scan
+// of the window without a label has nobody visible. Throws core::DataError(labels_path, line,
+// ...) for a label whose time equals no scan's time.
+PeopleScore ScorePeople(const std::vector<io::PeopleScan>& scans,
+                        const std::vector<PeopleFrame>& frames,
+                        const std::vector<io::PersonLabel>& labels, const std::string& labels_path,
+                        double match_radius_meters = 0.75);
+
+}  // namespace omnilrf::experiments::metrics

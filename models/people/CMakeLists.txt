@@ -1,0 +1,1 @@
+omnilrf_add_library(people PUBLIC_DEPS omnilrf::core omnilrf::sensors)

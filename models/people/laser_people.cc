@@ -1,0 +1,146 @@
+#include "models/people/laser_people.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "models/core/error.h"
+
+namespace omnilrf::people {
+namespace {
+
+void Require(bool ok, const char* field, double value, const char* rule) {
+  if (!ok) {
+    throw core::InvalidOptions("LaserPeopleOptions::" + std::string(field) + " = " +
+                               std::to_string(value) + "; must be " + rule);
+  }
+}
+
+LaserCluster MakeCluster(const sensors::LaserScan& scan, int first, int last) {
+  LaserCluster c;
+  c.first_beam = first;
+  c.last_beam = last;
+  for (int i = first; i <= last; ++i) {
+    c.centroid += scan.Point(static_cast<size_t>(i));
+    ++c.points;
+  }
+  c.centroid /= static_cast<double>(c.points);
+  c.width_meters =
+      (scan.Point(static_cast<size_t>(last)) - scan.Point(static_cast<size_t>(first))).norm();
+  c.range_meters = c.centroid.norm();
+  return c;
+}
+
+PersonCandidate FromClusters(const sensors::LaserScan& scan, const LaserCluster& a,
+                             const LaserCluster* b, int legs) {
+  PersonCandidate p;
+  p.position = b == nullptr ? a.centroid : 0.5 * (a.centroid + b->centroid);
+  p.range_meters = p.position.norm();
+  p.first_beam = a.first_beam;
+  p.last_beam = b == nullptr ? a.last_beam : b->last_beam;
+  p.bearing_min_radians = scan.BeamAngle(static_cast<size_t>(p.first_beam));
+  p.bearing_max_radians = scan.BeamAngle(static_cast<size_t>(p.last_beam));
+  p.legs = legs;
+  return p;
+}
+
+}  // namespace
+
+void LaserPeopleOptions::Validate() const {
+  Require(std::isfinite(c0_meters) && c0_meters >= 0.0, "c0_meters", c0_meters, ">= 0");
+  Require(std::isfinite(c1) && c1 >= 0.0, "c1", c1, ">= 0");
+  Require(beta_degrees > 0.0 && beta_degrees < 90.0, "beta_degrees", beta_degrees, "in (0, 90)");
+  Require(max_range_meters > 0.0, "max_range_meters", max_range_meters, "> 0");
+  Require(min_points >= 1, "min_points", min_points, ">= 1");
+  Require(min_leg_width_meters >= 0.0, "min_leg_width_meters", min_leg_width_meters, ">= 0");
+  Require(max_leg_width_meters > min_leg_width_meters, "max_leg_width_meters", max_leg_width_meters,
+          "> min_leg_width_meters");
+  Require(max_person_width_meters >= max_leg_width_meters, "max_person_width_meters",
+          max_person_width_meters, ">= max_leg_width_meters");
+  Require(max_leg_pair_distance_meters > 0.0, "max_leg_pair_distance_meters",
+          max_leg_pair_distance_meters, "> 0");
+}
+
+double BreakPointThreshold(double r_i, double r_next, double angle_increment,
+                           const LaserPeopleOptions& options) {
+  const double beta = options.beta_degrees * std::numbers::pi / 180.0;
+  const double da = std::abs(angle_increment);
+  const double denominator = std::sin(std::max(beta - da, 1e-6));
+  return options.c0_meters + options.c1 * std::min(r_i, r_next) * std::sin(da) / denominator;
+}
+
+std::vector<LaserCluster> SegmentScan(const sensors::LaserScan& scan,
+                                      const LaserPeopleOptions& options) {
+  options.Validate();
+  std::vector<LaserCluster> clusters;
+  const int n = static_cast<int>(scan.size());
+  int first = -1, previous = -1;
+  const double cos_da = std::cos(scan.angle_increment);
+  for (int i = 0; i <= n; ++i) {
+    const bool valid = i < n && scan.IsValid(static_cast<size_t>(i));
+    bool split = !valid;
+    if (valid && previous >= 0) {
+      const double a = scan.ranges[static_cast<size_t>(previous)];
+      const double b = scan.ranges[static_cast<size_t>(i)];
+      const double d = std::sqrt(std::max(0.0, a * a + b * b - 2.0 * a * b * cos_da));
+      split = previous != i - 1 || d > BreakPointThreshold(a, b, scan.angle_increment, options);
+    }
+    if (split && first >= 0) {
+      clusters.push_back(MakeCluster(scan, first, previous));
+      first = -1;
+    }
+    if (valid) {
+      if (first < 0) first = i;
+      previous = i;
+    } else {
+      previous = -1;
+    }
+  }
+  return clusters;
+}
+
+std::vector<PersonCandidate> DetectPeople(const sensors::LaserScan& scan,
+                                          const LaserPeopleOptions& options) {
+  std::vector<LaserCluster> legs, wide;
+  for (const LaserCluster& c : SegmentScan(scan, options)) {
+    if (c.points < options.min_points || c.range_meters > options.max_range_meters) continue;
+    if (c.width_meters >= options.min_leg_width_meters &&
+        c.width_meters <= options.max_leg_width_meters) {
+      legs.push_back(c);
+    } else if (c.width_meters > options.max_leg_width_meters &&
+               c.width_meters <= options.max_person_width_meters) {
+      wide.push_back(c);
+    }
+  }
+  std::vector<PersonCandidate> people;
+  std::vector<bool> used(legs.size(), false);
+  // Pair each leg with its nearest unused neighbour in beam order (legs are adjacent clusters or
+  // separated by one occluder at most).
+  for (size_t i = 0; i < legs.size(); ++i) {
+    if (used[i]) continue;
+    size_t best = legs.size();
+    double best_distance = options.max_leg_pair_distance_meters;
+    for (size_t j = i + 1; j < legs.size() && j <= i + 2; ++j) {
+      const double d = (legs[j].centroid - legs[i].centroid).norm();
+      if (!used[j] && d <= best_distance) {
+        best = j;
+        best_distance = d;
+      }
+    }
+    if (best < legs.size()) {
+      used[best] = true;
+      people.push_back(FromClusters(scan, legs[i], &legs[best], 2));
+    } else {
+      people.push_back(FromClusters(scan, legs[i], nullptr, 1));
+    }
+    used[i] = true;
+  }
+  for (const LaserCluster& c : wide) people.push_back(FromClusters(scan, c, nullptr, 0));
+  std::sort(people.begin(), people.end(), [](const PersonCandidate& a, const PersonCandidate& b) {
+    return a.first_beam < b.first_beam;
+  });
+  return people;
+}
+
+}  // namespace omnilrf::people
