@@ -23,28 +23,6 @@ nlohmann::json NumberOrNull(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
-// The laser's pose in the base frame from a tf_static.txt of ../shared/data/people
-// (`parent child tx ty tz qx qy qz qw yaw_rad`): the line `base_link <frame_id> ...`; identity
-// when the file or the line is missing.
-core::Pose2 LaserMountFromTf(const std::filesystem::path& path, const std::string& frame_id) {
-  if (!std::filesystem::exists(path)) return core::Pose2();
-  io::LineReader reader(path.string());
-  std::string_view line;
-  std::vector<std::string_view> fields;
-  while (reader.Next(&line)) {
-    io::SplitFields(line, &fields);
-    if (fields.size() != 10 || fields[0] != "base_link" || fields[1] != frame_id) continue;
-    double x = 0, y = 0, yaw = 0;
-    if (!io::ParseDouble(fields[2], &x) || !io::ParseDouble(fields[3], &y) ||
-        !io::ParseDouble(fields[9], &yaw) || !std::isfinite(x) || !std::isfinite(y) ||
-        !std::isfinite(yaw)) {
-      reader.Fail("expected 'base_link " + frame_id + " tx ty tz qx qy qz qw yaw_rad'");
-    }
-    return core::Pose2(x, y, yaw);
-  }
-  return core::Pose2();
-}
-
 }  // namespace
 
 void AddTrackCommand(CLI::App& app) {
@@ -126,18 +104,15 @@ void AddTrackCommand(CLI::App& app) {
       odom_path = (folder / "odom.txt").string();
     }
     if (!odom_path.empty() && !args->no_ego_motion) {
-      std::vector<io::CarmenOdometryRecord> records;
-      for (const io::TrajectoryPose& p : io::ReadTrajectory(odom_path)) {
-        records.push_back({.pose = p.pose, .timestamp_seconds = p.time_seconds});
-      }
-      odometry = io::OdometryTrack(records);
+      odometry = io::ReadOdometryTrack(odom_path);
       options.odometry = &odometry;
       options.refine_ego_motion = args->refine;
       if (args->laser_pose.size() == 3) {
         options.laser_mount =
             core::Pose2(args->laser_pose[0], args->laser_pose[1], args->laser_pose[2]);
       } else {
-        options.laser_mount = LaserMountFromTf(folder / "tf_static.txt", scans.front().frame_id);
+        options.laser_mount =
+            io::ReadLaserMount((folder / "tf_static.txt").string(), scans.front().frame_id);
       }
       std::cout << "ego-motion: odometry " << odom_path << ", laser at (" << options.laser_mount.x()
                 << ", " << options.laser_mount.y() << ", " << options.laser_mount.theta()

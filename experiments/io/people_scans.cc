@@ -1,9 +1,11 @@
 #include "experiments/io/people_scans.h"
 
 #include <cmath>
+#include <filesystem>
 #include <string_view>
 
 #include "experiments/io/line_reader.h"
+#include "experiments/io/trajectory.h"
 #include "models/core/error.h"
 
 namespace omnilrf::experiments::io {
@@ -117,6 +119,28 @@ std::vector<PersonLabel> ReadPersonLabels(LineReader& reader) {
     labels.push_back(label);
   }
   return labels;
+}
+
+core::Pose2 ReadLaserMount(const std::string& path, const std::string& frame_id) {
+  if (!std::filesystem::exists(path)) return core::Pose2();
+  LineReader reader(path);
+  std::string_view line;
+  std::vector<std::string_view> fields;
+  while (reader.Next(&line)) {
+    SplitFields(line, &fields);
+    if (fields.size() != 10 || fields[0] != "base_link" || fields[1] != frame_id) continue;
+    return core::Pose2(Number(reader, fields[2], "tx"), Number(reader, fields[3], "ty"),
+                       Number(reader, fields[9], "yaw_rad"));
+  }
+  return core::Pose2();
+}
+
+OdometryTrack ReadOdometryTrack(const std::string& path) {
+  std::vector<CarmenOdometryRecord> records;
+  for (const TrajectoryPose& p : ReadTrajectory(path)) {
+    records.push_back({.pose = p.pose, .timestamp_seconds = p.time_seconds});
+  }
+  return OdometryTrack(records);
 }
 
 }  // namespace omnilrf::experiments::io

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "experiments/io/carmen_log.h"
+#include "models/core/pose2.h"
 #include "models/sensors/laser_scan.h"
 
 namespace omnilrf::experiments::io {
@@ -42,5 +44,13 @@ struct PersonLabel {
 // finite time, an integer id and finite coordinates.
 std::vector<PersonLabel> ReadPersonLabels(const std::string& path);
 std::vector<PersonLabel> ReadPersonLabels(LineReader& reader);
+
+// The laser's pose in the base frame from a tf_static.txt of ../shared/data/people
+// (`parent child tx ty tz qx qy qz qw yaw_rad` per line): the line `base_link <frame_id> ...`;
+// identity when the file or the line is missing. Throws core::DataError for a malformed line.
+core::Pose2 ReadLaserMount(const std::string& path, const std::string& frame_id);
+
+// Wheel odometry `t_sec x y theta` per line (the trajectory format) as an OdometryTrack.
+OdometryTrack ReadOdometryTrack(const std::string& path);
 
 }  // namespace omnilrf::experiments::io

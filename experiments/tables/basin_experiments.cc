@@ -16,6 +16,7 @@
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/plot.h"
 #include "experiments/metrics/basin.h"
+#include "experiments/tables/real_data.h"
 #include "experiments/tables/registry_entries.h"
 #include "solvers/registry.h"
 
@@ -45,17 +46,6 @@ const std::vector<SolverSpec>& DefaultSolvers() {
 }
 
 constexpr int kQuickPairs = 20;
-
-io::ResultTable DataNotFound(const fs::path& path) {
-  io::ResultTable r;
-  r.status = "data not found";
-  r.table.columns = {"status"};
-  r.table.AddRow({std::string("data not found: ") + path.string()});
-  r.notes = {
-      "Real data (../shared/data/README.md) is not present; pass --data-dir or set "
-      "OMNILRF_DATA."};
-  return r;
-}
 
 // Green (1) to red (0) through yellow, in BGR.
 cv::Scalar SuccessColour(double rate) {
@@ -125,7 +115,7 @@ double RateAt(const metrics::BasinSolverResult& result, double t_m, double r_deg
 
 io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& context) {
   const fs::path path = fs::path(context.data_dir) / log.file;
-  if (context.data_dir.empty() || !fs::is_regular_file(path)) return DataNotFound(path);
+  if (!RealDataPresent(context, log.file)) return RealDataNotFound(context, log.file);
 
   const io::CarmenLog carmen = io::ReadCarmenLog(path.string());
   std::vector<metrics::PosedScan> scans;

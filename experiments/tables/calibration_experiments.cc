@@ -13,6 +13,7 @@
 #include "calibration/rim_detector.h"
 #include "calibration/rotation_offset.h"
 #include "experiments/io/plot.h"
+#include "experiments/tables/real_data.h"
 #include "experiments/tables/registry_entries.h"
 #include "models/camera/image_io.h"
 #include "models/core/error.h"
@@ -175,25 +176,9 @@ io::ResultTable RunTable56(const RunContext&) {
   return r;
 }
 
-bool DataPresent(const RunContext& context, const std::string& folder) {
-  return !context.data_dir.empty() && fs::is_directory(fs::path(context.data_dir) / folder);
-}
-
-io::ResultTable DataNotFound(const RunContext& context, const std::string& folder) {
-  io::ResultTable r;
-  r.status = "data not found";
-  r.table.columns = {"status"};
-  r.table.AddRow(
-      {std::string("data not found: ") + (fs::path(context.data_dir) / folder).string()});
-  r.notes = {
-      "Real data (../shared/data/README.md) is not present; pass --data-dir or set "
-      "OMNILRF_DATA."};
-  return r;
-}
-
 io::ResultTable RunRealOmniCentre(const RunContext& context) {
-  if (!DataPresent(context, "omni/ocamcalib-vmr"))
-    return DataNotFound(context, "omni/ocamcalib-vmr");
+  if (!RealDataPresent(context, "omni/ocamcalib-vmr"))
+    return RealDataNotFound(context, "omni/ocamcalib-vmr");
   struct Set {
     std::string name;
     std::vector<std::string> files;
@@ -324,7 +309,7 @@ io::ResultTable RunRealOmniCentre(const RunContext& context) {
 
 io::ResultTable RunRealIntrinsics(const RunContext& context) {
   const std::string folder = "camera/lcct-checkerboards";
-  if (!DataPresent(context, folder)) return DataNotFound(context, folder);
+  if (!RealDataPresent(context, folder)) return RealDataNotFound(context, folder);
   calibration::IntrinsicsOptions options;
   options.board = {.columns = 7, .rows = 5};
   std::vector<std::vector<cv::Point2f>> corners;

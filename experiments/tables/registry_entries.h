@@ -20,5 +20,6 @@ Experiment RealOmniCentre();
 Experiment RealIntrinsics();
 Experiment RealBasinIntel();
 Experiment RealBasinAces();
+Experiment RealPeopleTracking();
 
 }  // namespace omnilrf::experiments::tables

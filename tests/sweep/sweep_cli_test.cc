@@ -4,6 +4,7 @@
 // own file, and bad input is one line with nothing written.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -28,10 +29,13 @@ using ::testing::StartsWith;
 const char* const kReproducibleFiles[] = {"sweep.json", "sweep.csv", "sweep-trials.csv", "sweep.md",
                                           "sweep-grid-average.png"};
 
-// A simulated stationary log (7 scans) as the data folder, shared by the tests of this file.
+// A simulated stationary log (7 scans) as the data folder, shared by the tests of this process.
+// CTest runs each test in its own process, several at once: each process gets its own folder
+// (ScratchDir empties the folder it is given).
 const fs::path& DataDir() {
   static const fs::path dir = [] {
-    const fs::path d = omnilrf::testing::ScratchDir("sweep_cli_data");
+    const fs::path d =
+        omnilrf::testing::ScratchDir("sweep_cli_data_" + std::to_string(::getpid()));
     const CliRun run =
         RunOmnilrf("simulate --scene ncslab --scans 7 --out '" + (d / "sim").string() + "'", d);
     EXPECT_EQ(run.exit_code, 0) << run.err;

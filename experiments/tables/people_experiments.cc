@@ -1,0 +1,93 @@
+// real-people-tracking: the laser people tracker on the hand-labelled leg_tracker recording
+// general_tracking_moving_1 (../shared/data/people), scored with CLEAR-MOT as the benchmark does
+// (0.75 m match radius, labels matched to scans by equal time, the labelled window), with an
+// ablation: each row adds one part of the pipeline.
+#include <filesystem>
+
+#include "experiments/io/people_scans.h"
+#include "experiments/metrics/people_tracking.h"
+#include "experiments/tables/real_data.h"
+#include "experiments/tables/registry_entries.h"
+#include "models/core/timer.h"
+
+namespace omnilrf::experiments::tables {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kFolder = "people/general_tracking_moving_1";
+
+io::ResultTable RunRealPeopleTracking(const RunContext& context) {
+  if (!RealDataPresent(context, kFolder)) return RealDataNotFound(context, kFolder);
+  const fs::path folder = fs::path(context.data_dir) / kFolder;
+  const auto scans = io::ReadPeopleScans((folder / "scans.txt.gz").string());
+  const std::string labels_path = (folder / "people.txt").string();
+  const auto labels = io::ReadPersonLabels(labels_path);
+  const io::OdometryTrack odometry = io::ReadOdometryTrack((folder / "odom.txt").string());
+  const core::Pose2 mount =
+      io::ReadLaserMount((folder / "tf_static.txt").string(), scans.front().frame_id);
+
+  struct Row {
+    const char* name;
+    metrics::PeopleTrackingOptions options;
+  };
+  std::vector<Row> rows;
+  metrics::PeopleTrackingOptions o;
+  o.ego_motion = false;
+  o.static_map_cue = false;
+  o.tracker.confirm_motion_meters = 0.0;
+  rows.push_back({"laser candidates + tracker (laser frame)", o});
+  o.ego_motion = true;
+  o.odometry = &odometry;
+  o.laser_mount = mount;
+  rows.push_back({"+ odometry ego-motion (world frame)", o});
+  o.tracker.confirm_motion_meters = 0.4;
+  rows.push_back({"+ motion test (confirm after 0.4 m)", o});
+  o.static_map_cue = true;
+  rows.push_back({"+ static-map cue (default of omnilrf track)", o});
+  o.odometry = nullptr;
+  rows.push_back({"default, ego-motion by scan matching only", o});
+
+  io::ResultTable r;
+  r.table.columns = {"pipeline",        "MOTA",   "MOTP (m)", "identity switches",
+                     "false positives", "misses", "matches",  "time per frame (ms)"};
+  r.timing_columns = {"time per frame (ms)"};
+  for (size_t k = 0; k < rows.size(); ++k) {
+    core::Stopwatch watch;
+    const auto frames = metrics::TrackPeople(scans, rows[k].options);
+    const double ms = 1e3 * watch.ElapsedSeconds() / static_cast<double>(scans.size());
+    const metrics::PeopleScore score = metrics::ScorePeople(scans, frames, labels, labels_path);
+    const auto& m = score.mot;
+    r.table.AddRow({std::string(rows[k].name), m.mota(), m.motp_m(), std::int64_t{m.id_switches},
+                    std::int64_t{m.false_positives}, std::int64_t{m.misses},
+                    std::int64_t{m.matches}, ms});
+    context.progress(static_cast<double>(k + 1) / static_cast<double>(rows.size()));
+  }
+  r.notes = {
+      "CLEAR-MOT (Bernardin & Stiefelhagen 2008) over the labelled window of "
+      "general_tracking_moving_1 (scans 133..404, 153 labelled people in 123 of 272 scans; a scan "
+      "of the window without a label has nobody visible), match radius 0.75 m, as the leg_tracker "
+      "benchmark scores trackers (Leigh et al., ICRA 2015).",
+      "Published over all of that benchmark's moving-robot recordings (indicative only for one "
+      "recording): MOTA -22.5 % (ROS leg_detector), 11.2 % and 10.2 % (the paper's two trackers), "
+      "MOTP 0.15-0.27 m. The issue's bound is MOTA >= 0.20.",
+      "About two thirds of the labels (ids 1000-1006) are people standing still (0.1-0.4 m of "
+      "motion in 2-4 s) while the robot passes them: the motion test and the static map, which "
+      "remove furniture, remove them too. Telling a standing person from a chair needs a learned "
+      "leg classifier or the image (the thesis' head and skin test); not done yet.",
+      "No thesis table: the thesis measures detection on its own recordings (Tables 5.11-5.14)."};
+  r.config = {{"folder", kFolder},
+              {"match_radius_m", 0.75},
+              {"max_range_m", metrics::PeopleTrackingOptions{}.detection.max_range_meters}};
+  return r;
+}
+
+}  // namespace
+
+Experiment RealPeopleTracking() {
+  return {"real-people-tracking",
+          "Laser people tracking on the labelled leg_tracker recording (CLEAR-MOT, ablation)",
+          RunRealPeopleTracking};
+}
+
+}  // namespace omnilrf::experiments::tables
