@@ -17,6 +17,9 @@ nlohmann::json ParseRig(const std::string& name, std::string_view text) {
     const size_t before = std::min(e.byte > 0 ? e.byte - 1 : 0, text.size());
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + before, '\n'));
     throw core::DataError(name, line, std::string("rig file is not valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // e.g. out_of_range.406 "number overflow" for 3e841 (found by tests/fuzz).
+    throw core::DataError(name, 0, std::string("rig file is not valid JSON: ") + e.what());
   }
   if (!rig.is_object()) throw core::DataError(name, 0, "rig file must hold a JSON object");
   return rig;

@@ -62,11 +62,17 @@ std::vector<TrajectoryPose> ReadTrajectory(LineReader& reader) {
 
 std::string TrajectoryToText(const std::vector<TrajectoryPose>& trajectory) {
   std::string text = "# omnilrf trajectory: time_seconds x_meters y_meters theta_radians\n";
-  char line[160];
+  std::string line;
   for (const TrajectoryPose& p : trajectory) {
-    std::snprintf(line, sizeof(line), "%.9f %.9f %.9f %.9f\n", p.time_seconds, p.pose.x(),
-                  p.pose.y(), p.pose.theta());
-    text += line;
+    // Sized per line: "%.9f" of a huge (diverged) coordinate needs hundreds of characters, and a
+    // fixed buffer would cut the line and lose its newline (found by tests/fuzz).
+    const char* format = "%.9f %.9f %.9f %.9f\n";
+    const int n =
+        std::snprintf(nullptr, 0, format, p.time_seconds, p.pose.x(), p.pose.y(), p.pose.theta());
+    line.resize(static_cast<size_t>(n) + 1);
+    std::snprintf(line.data(), line.size(), format, p.time_seconds, p.pose.x(), p.pose.y(),
+                  p.pose.theta());
+    text.append(line.data(), static_cast<size_t>(n));
   }
   return text;
 }

@@ -19,6 +19,7 @@
 #include "experiments/io/pairs_csv.h"
 #include "experiments/io/relations.h"
 #include "experiments/io/rig_file.h"
+#include "experiments/io/trajectory.h"
 #include "models/core/error.h"
 
 namespace omnilrf::experiments::io {
@@ -483,6 +484,18 @@ TEST(ParseRig, NamesTheLineOfAJsonErrorAndRefusesNonObjects) {
   EXPECT_THROW(ParseRig("rig.json", "[1, 2]"), core::DataError);
   EXPECT_TRUE(ReadRigFile("").empty());
   EXPECT_TRUE(ReadRigFile(WriteText("absent-dir-check.json", "{}")).empty());
+}
+
+// Fuzzer finding: "%.9f" of a huge coordinate overflowed a fixed line buffer, cutting the line.
+TEST(TrajectoryText, HugeValuesRoundTrip) {
+  const std::vector<TrajectoryPose> poses = {{1.0, core::Pose2(1e200, -3e150, 0.5)},
+                                             {2.0, core::Pose2(0.25, 0.5, -0.5)}};
+  LineReader reader("roundtrip.txt", TrajectoryToText(poses));
+  const auto back = ReadTrajectory(reader);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_DOUBLE_EQ(back[0].pose.x(), 1e200);
+  EXPECT_DOUBLE_EQ(back[0].pose.y(), -3e150);
+  EXPECT_DOUBLE_EQ(back[1].pose.y(), 0.5);
 }
 
 TEST(ParseDouble, AcceptsWholeNumbersOnly) {

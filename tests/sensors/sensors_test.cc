@@ -92,7 +92,8 @@ TEST(LrfSpec, EmptyScanHasTheSpecGeometryAndNoReturns) {
 }
 
 TEST(SurfaceOptics, GlassReflectsStronglyOnlyNearNormalIncidence) {
-  const auto& glass = *Scene().FindMaterial("glass");
+  const auto scene = Scene();  // kept alive: the material is a reference into it
+  const auto& glass = *scene.FindMaterial("glass");
   EXPECT_GT(glass.optics.EffectiveReflectance(0.0), 1.0);
   EXPECT_LT(glass.optics.EffectiveReflectance(core::DegreesToRadians(60.0)), 0.002);
 }
