@@ -12,19 +12,12 @@
 #include "experiments/io/line_reader.h"
 #include "experiments/io/people_scans.h"
 #include "experiments/io/trajectory.h"
+#include "experiments/metrics/basin_json.h"
 #include "experiments/metrics/people_tracking.h"
 #include "models/core/error.h"
 #include "models/core/timer.h"
 
 namespace omnilrf::experiments::cli {
-namespace {
-
-nlohmann::json NumberOrNull(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-
-}  // namespace
-
 void AddTrackCommand(CLI::App& app) {
   struct Args {
     std::string scans;
@@ -168,8 +161,8 @@ void AddTrackCommand(CLI::App& app) {
               << " misses\n";
     if (!args->json.empty()) {
       const nlohmann::json j = {{"frames", m.frames},
-                                {"mota", NumberOrNull(m.mota())},
-                                {"motp_m", NumberOrNull(m.motp_m())},
+                                {"mota", metrics::NumberOrNull(m.mota())},
+                                {"motp_m", metrics::NumberOrNull(m.motp_m())},
                                 {"id_switches", m.id_switches},
                                 {"false_positives", m.false_positives},
                                 {"misses", m.misses},

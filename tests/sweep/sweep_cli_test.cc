@@ -34,8 +34,7 @@ const char* const kReproducibleFiles[] = {"sweep.json", "sweep.csv", "sweep-tria
 // (ScratchDir empties the folder it is given).
 const fs::path& DataDir() {
   static const fs::path dir = [] {
-    const fs::path d =
-        omnilrf::testing::ScratchDir("sweep_cli_data_" + std::to_string(::getpid()));
+    const fs::path d = omnilrf::testing::ScratchDir("sweep_cli_data_" + std::to_string(::getpid()));
     const CliRun run =
         RunOmnilrf("simulate --scene ncslab --scans 7 --out '" + (d / "sim").string() + "'", d);
     EXPECT_EQ(run.exit_code, 0) << run.err;
