@@ -36,6 +36,15 @@ double ThreadSeconds() {
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
+// omnilrf's swarm on `objective`, the whole swarm evaluated per iteration in one batch.
+SwarmResult OmnilrfPso(const Objective& objective, const PsoOptions& options,
+                       const std::array<double, 3>& lower, const std::array<double, 3>& upper) {
+  return MinimizeWithSwarm(
+      options, lower, upper, {0, 0, 0},
+      [&](std::span<const double> x, std::span<const double> y, std::span<const double> t,
+          std::span<double> c) { objective.EvaluateBatch(x, y, t, c); });
+}
+
 testing::ScanPair PairWithBeams(int beams) {
   const testing::ScanSpec spec{.beams = beams,
                                .angle_min = -2.0944,  // ±120°, like a URG / LMS-1xx
@@ -177,10 +186,7 @@ void BM_PsoVersusPlainLoop(benchmark::State& state) {
   double ours = 0.0, plain = 0.0;
   for (auto _ : state) {
     const double t0 = ThreadSeconds();
-    const SwarmResult r = MinimizeWithSwarm(
-        options, lower, upper, {0, 0, 0},
-        [&](std::span<const double> x, std::span<const double> y, std::span<const double> t,
-            std::span<double> c) { objective.EvaluateBatch(x, y, t, c); });
+    const SwarmResult r = OmnilrfPso(objective, options, lower, upper);
     const double t1 = ThreadSeconds();
     benchmark::DoNotOptimize(r.best_cost);
     const auto best = PlainLoopPso(objective, options, lower, upper);
@@ -238,10 +244,7 @@ void BM_PsoVersusPagmo(benchmark::State& state) {
   unsigned seed = 1;
   for (auto _ : state) {
     const double t0 = ThreadSeconds();
-    const SwarmResult r = MinimizeWithSwarm(
-        options, lower, upper, {0, 0, 0},
-        [&](std::span<const double> x, std::span<const double> y, std::span<const double> t,
-            std::span<double> c) { objective.EvaluateBatch(x, y, t, c); });
+    const SwarmResult r = OmnilrfPso(objective, options, lower, upper);
     const double t1 = ThreadSeconds();
     pagmo::population population(
         problem, static_cast<pagmo::population::size_type>(options.swarm_size), seed++);
