@@ -36,13 +36,23 @@ double ThreadSeconds() {
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-// omnilrf's swarm on `objective`, the whole swarm evaluated per iteration in one batch.
+// omnilrf's swarm on `objective` as PsoScanMatcher runs it: the whole swarm evaluated per
+// iteration in one batch, each particle's sum stopped once it cannot beat the particle's best
+// (Objective::EvaluateBatchBelow). With `exact`, every sum runs to the end (EvaluateBatch).
 SwarmResult OmnilrfPso(const Objective& objective, const PsoOptions& options,
-                       const std::array<double, 3>& lower, const std::array<double, 3>& upper) {
+                       const std::array<double, 3>& lower, const std::array<double, 3>& upper,
+                       bool exact = false) {
+  if (exact) {
+    return MinimizeWithSwarm(
+        options, lower, upper, {0, 0, 0},
+        [&](std::span<const double> x, std::span<const double> y, std::span<const double> t,
+            std::span<double> c) { objective.EvaluateBatch(x, y, t, c); });
+  }
   return MinimizeWithSwarm(
       options, lower, upper, {0, 0, 0},
       [&](std::span<const double> x, std::span<const double> y, std::span<const double> t,
-          std::span<double> c) { objective.EvaluateBatch(x, y, t, c); });
+          std::span<const double> bounds,
+          std::span<double> c) { objective.EvaluateBatchBelow(x, y, t, bounds, c); });
 }
 
 testing::ScanPair PairWithBeams(int beams) {
@@ -239,7 +249,7 @@ void BM_PsoVersusPagmo(benchmark::State& state) {
                                               options.max_velocity_fraction, /*variant=*/1u,
                                               /*neighb_type=*/1u, /*neighb_param=*/4u,
                                               /*memory=*/false, /*seed=*/1u));
-  double ours = 0.0, theirs = 0.0, our_cost = 0.0, their_cost = 0.0;
+  double ours = 0.0, exact = 0.0, theirs = 0.0, our_cost = 0.0, their_cost = 0.0;
   std::int64_t our_evaluations = 0, their_evaluations = 0;
   unsigned seed = 1;
   for (auto _ : state) {
@@ -250,6 +260,9 @@ void BM_PsoVersusPagmo(benchmark::State& state) {
         problem, static_cast<pagmo::population::size_type>(options.swarm_size), seed++);
     population = algorithm.evolve(population);
     const double t2 = ThreadSeconds();
+    const SwarmResult full = OmnilrfPso(objective, options, lower, upper, /*exact=*/true);
+    exact += ThreadSeconds() - t2;
+    benchmark::DoNotOptimize(full.best_cost);
     our_cost = r.best_cost;
     their_cost = population.champion_f()[0];
     our_evaluations = r.evaluations;
@@ -263,6 +276,8 @@ void BM_PsoVersusPagmo(benchmark::State& state) {
   state.counters["omnilrf_ms"] = ours / n * 1e3;
   state.counters["pagmo_ms"] = theirs / n * 1e3;
   state.counters["ratio"] = ours / theirs;
+  // The same swarm with every sum run to the end: what the batching alone gives.
+  state.counters["exact_sums_ratio"] = exact / theirs;
   state.counters["omnilrf_evals"] = static_cast<double>(our_evaluations);
   state.counters["pagmo_evals"] = static_cast<double>(their_evaluations);
   state.counters["omnilrf_best"] = our_cost;

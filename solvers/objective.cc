@@ -55,6 +55,8 @@ struct KernelInput {
 
 // See Objective::EvaluateBatch.
 constexpr std::int64_t kPackAfterPoses = 24;
+// EvaluateBatchBelow compares a pose's partial sum with its bound every this many points.
+constexpr size_t kBoundCheckPoints = 32;
 
 constexpr std::uint64_t kFarCell = 0xFFFFFFFFFFFFFFFFull;  // four nodes at τ
 
@@ -85,11 +87,13 @@ struct PoseTerms {
 // (NaN too: the comparisons below map it to 0). The vector kernels compute the same expression
 // and agree with this one up to float rounding (tests/solvers/objective_test.cc).
 template <bool kNearest>
-void PortableKernel(const KernelInput& in, const PoseTerms* poses, size_t count, float* sums) {
+void PortableKernel(const KernelInput& in, const PoseTerms* poses, size_t count, float* sums,
+                    const float* bounds) {
   for (size_t k = 0; k < count; ++k) {
     const PoseTerms p = poses[k];
     float sum = 0.0f;
     for (size_t i = 0; i < in.n; ++i) {
+      if (bounds && i % kBoundCheckPoints == 0 && sum >= bounds[k]) break;
       const float u = p.a * in.px[i] - p.b * in.py[i] + p.tu;
       const float v = p.b * in.px[i] + p.a * in.py[i] + p.tv;
       const float uc = std::min(u > 0.0f ? u : 0.0f, in.u_max);
@@ -201,8 +205,18 @@ OMNILRF_AVX2 __m256 Avx2Distance(__m256 x, __m256 y, const Avx2Pose& p, const Ke
   return _mm256_fmadd_ps(fv, _mm256_sub_ps(d1, d0), d0);
 }
 
-template <bool kNearest, int kPoses>
-OMNILRF_AVX2 void Avx2Tile(const KernelInput& in, const PoseTerms* poses, float* sums) {
+OMNILRF_AVX2 float Avx2Sum(__m256 lanes) {
+  const __m128 half = _mm_add_ps(_mm256_castps256_ps128(lanes), _mm256_extractf128_ps(lanes, 1));
+  const __m128 pair = _mm_add_ps(half, _mm_movehl_ps(half, half));
+  return _mm_cvtss_f32(_mm_add_ss(pair, _mm_shuffle_ps(pair, pair, 1)));
+}
+
+// A tile of poses over all points; with kBounded (one pose) it stops once the pose's partial sum
+// reaches `bound`: every term is >= 0 and rounding is monotone, so the full sum would too.
+template <bool kNearest, int kPoses, bool kBounded = false>
+OMNILRF_AVX2 void Avx2Tile(const KernelInput& in, const PoseTerms* poses, float* sums,
+                           float bound = 0.0f) {
+  static_assert(!kBounded || kPoses == 1);
   Avx2Pose p[kPoses];
   __m256 sum[kPoses];
   for (int t = 0; t < kPoses; ++t) {
@@ -211,6 +225,9 @@ OMNILRF_AVX2 void Avx2Tile(const KernelInput& in, const PoseTerms* poses, float*
     sum[t] = _mm256_setzero_ps();
   }
   for (size_t i = 0; i < in.n; i += 8) {
+    if constexpr (kBounded) {
+      if (i % kBoundCheckPoints == 0 && i > 0 && Avx2Sum(sum[0]) >= bound) break;
+    }
     const __m256 x = _mm256_loadu_ps(in.px + i);
     const __m256 y = _mm256_loadu_ps(in.py + i);
     const __m256 w = _mm256_loadu_ps(in.pw + i);
@@ -219,17 +236,19 @@ OMNILRF_AVX2 void Avx2Tile(const KernelInput& in, const PoseTerms* poses, float*
       sum[t] = _mm256_fmadd_ps(_mm256_mul_ps(w, d), d, sum[t]);
     }
   }
-  for (int t = 0; t < kPoses; ++t) {
-    const __m128 half =
-        _mm_add_ps(_mm256_castps256_ps128(sum[t]), _mm256_extractf128_ps(sum[t], 1));
-    const __m128 pair = _mm_add_ps(half, _mm_movehl_ps(half, half));
-    sums[t] = _mm_cvtss_f32(_mm_add_ss(pair, _mm_shuffle_ps(pair, pair, 1)));
-  }
+  for (int t = 0; t < kPoses; ++t) sums[t] = Avx2Sum(sum[t]);
 }
 
 template <bool kNearest>
 __attribute__((target("avx2,fma"))) void Avx2Kernel(const KernelInput& in, const PoseTerms* poses,
-                                                    size_t count, float* sums) {
+                                                    size_t count, float* sums,
+                                                    const float* bounds) {
+  if (bounds) {
+    for (size_t k = 0; k < count; ++k) {
+      Avx2Tile<kNearest, 1, true>(in, poses + k, sums + k, bounds[k]);
+    }
+    return;
+  }
   size_t k = 0;
   for (; k + kTile <= count; k += kTile) Avx2Tile<kNearest, kTile>(in, poses + k, sums + k);
   for (; k < count; ++k) Avx2Tile<kNearest, 1>(in, poses + k, sums + k);
@@ -244,9 +263,9 @@ struct Avx512Pose {
 };
 // The cells of 16 points at one pose, and where in them the points fall.
 struct Avx512Lookup {
-  __m512 uc, vc;
-  __m512i iu, iv;
-  __m512i index;  // cell per point, in gather order: (0 1 4 5 8 9 12 13) (2 3 6 7 10 11 14 15)
+  __m512 uc, vc;  // packed-grid coordinates, clamped
+  __m512 fu, fv;  // their floors (the cell) and …
+  __m512i index;  // … that cell's word per point, in point order
 };
 OMNILRF_AVX512 Avx512Lookup Avx512Locate(__m512 x, __m512 y, const Avx512Pose& p,
                                          const KernelInput& in) {
@@ -256,12 +275,12 @@ OMNILRF_AVX512 Avx512Lookup Avx512Locate(__m512 x, __m512 y, const Avx512Pose& p
   Avx512Lookup l;
   l.uc = _mm512_min_ps(_mm512_max_ps(u, zero), _mm512_set1_ps(in.u_max));
   l.vc = _mm512_min_ps(_mm512_max_ps(v, zero), _mm512_set1_ps(in.v_max));
-  l.iu = _mm512_cvttps_epi32(l.uc);
-  l.iv = _mm512_cvttps_epi32(l.vc);
-  // That gather order makes the shuffles below return the points in order.
-  l.index = _mm512_permutexvar_epi32(
-      _mm512_setr_epi32(0, 1, 4, 5, 8, 9, 12, 13, 2, 3, 6, 7, 10, 11, 14, 15),
-      _mm512_add_epi32(_mm512_mullo_epi32(l.iv, _mm512_set1_epi32(in.stride)), l.iu));
+  constexpr int kFloor = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
+  l.fu = _mm512_roundscale_ps(l.uc, kFloor);
+  l.fv = _mm512_roundscale_ps(l.vc, kFloor);
+  // Row × stride + column in single precision: exact, as the packed grid has < 2^24 words.
+  l.index = _mm512_cvttps_epi32(
+      _mm512_fmadd_ps(l.fv, _mm512_set1_ps(static_cast<float>(in.stride)), l.fu));
   return l;
 }
 
@@ -275,40 +294,46 @@ OMNILRF_AVX512 __m512i Avx512Quanta(__m512i node, int offset, __mmask16 valid,
   return _mm512_mask_mov_epi32(_mm512_set1_epi32(0xFFFF), valid, q);
 }
 
-// CellAt for 16 points without a packed field: the same words, in gather order.
-OMNILRF_AVX512 void Avx512NodeWords(const Avx512Lookup& l, const KernelInput& in, __m512i* g0,
-                                    __m512i* g1) {
+// The 16 points' cell words as their low halves (nodes (i, j) | (i+1, j) << 16) and high halves
+// ((i, j+1) | (i+1, j+1) << 16), in point order.
+struct Avx512Halves {
+  __m512i low, high;
+};
+
+// CellAt for 16 points without a packed field.
+OMNILRF_AVX512 Avx512Halves Avx512NodeHalves(const Avx512Lookup& l, const KernelInput& in) {
   const __m512i one = _mm512_set1_epi32(1);
-  const __m512i i = _mm512_sub_epi32(l.iu, one), j = _mm512_sub_epi32(l.iv, one);  // field cell
+  const __m512i i = _mm512_sub_epi32(_mm512_cvttps_epi32(l.fu), one);  // field cell
+  const __m512i j = _mm512_sub_epi32(_mm512_cvttps_epi32(l.fv), one);
   const __mmask16 valid = _mm512_cmpge_epi32_mask(i, _mm512_setzero_si512()) &
                           _mm512_cmplt_epi32_mask(i, _mm512_set1_epi32(in.width - 1)) &
                           _mm512_cmpge_epi32_mask(j, _mm512_setzero_si512()) &
                           _mm512_cmplt_epi32_mask(j, _mm512_set1_epi32(in.height - 1));
   const __m512i node = _mm512_add_epi32(_mm512_mullo_epi32(j, _mm512_set1_epi32(in.width)), i);
-  const __m512i lo = _mm512_or_si512(Avx512Quanta(node, 0, valid, in),
-                                     _mm512_slli_epi32(Avx512Quanta(node, 1, valid, in), 16));
-  const __m512i hi =
-      _mm512_or_si512(Avx512Quanta(node, in.width, valid, in),
-                      _mm512_slli_epi32(Avx512Quanta(node, in.width + 1, valid, in), 16));
-  *g0 = _mm512_unpacklo_epi32(lo, hi);  // points 0 1 4 5 8 9 12 13
-  *g1 = _mm512_unpackhi_epi32(lo, hi);  // points 2 3 6 7 10 11 14 15
+  return {_mm512_or_si512(Avx512Quanta(node, 0, valid, in),
+                          _mm512_slli_epi32(Avx512Quanta(node, 1, valid, in), 16)),
+          _mm512_or_si512(Avx512Quanta(node, in.width, valid, in),
+                          _mm512_slli_epi32(Avx512Quanta(node, in.width + 1, valid, in), 16))};
 }
 
-// Distance in quanta of the 16 points from their gathered cells g0, g1.
+// The halves of 64-bit cell words g0 (points 0–7) and g1 (points 8–15).
+OMNILRF_AVX512 Avx512Halves Avx512Split(__m512i g0, __m512i g1) {
+  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
+  return {_mm512_permutex2var_epi32(g0, even, g1), _mm512_permutex2var_epi32(g0, odd, g1)};
+}
+
+// Distance in quanta of the 16 points from their cells' halves.
 template <bool kNearest>
-OMNILRF_AVX512 __m512 Avx512Interpolate(const Avx512Lookup& l, __m512i g0, __m512i g1) {
+OMNILRF_AVX512 __m512 Avx512Interpolate(const Avx512Lookup& l, const Avx512Halves& h) {
   const __m512i low16 = _mm512_set1_epi32(0xFFFF);
-  const __m512 lo0 = _mm512_cvtepi32_ps(_mm512_and_si512(g0, low16));
-  const __m512 lo1 = _mm512_cvtepi32_ps(_mm512_and_si512(g1, low16));
-  const __m512 q00 = _mm512_shuffle_ps(lo0, lo1, _MM_SHUFFLE(2, 0, 2, 0));
+  const __m512 q00 = _mm512_cvtepi32_ps(_mm512_and_si512(h.low, low16));
   if constexpr (kNearest) return q00;
-  const __m512 hi0 = _mm512_cvtepi32_ps(_mm512_srli_epi32(g0, 16));
-  const __m512 hi1 = _mm512_cvtepi32_ps(_mm512_srli_epi32(g1, 16));
-  const __m512 q01 = _mm512_shuffle_ps(lo0, lo1, _MM_SHUFFLE(3, 1, 3, 1));
-  const __m512 q10 = _mm512_shuffle_ps(hi0, hi1, _MM_SHUFFLE(2, 0, 2, 0));
-  const __m512 q11 = _mm512_shuffle_ps(hi0, hi1, _MM_SHUFFLE(3, 1, 3, 1));
-  const __m512 fu = _mm512_sub_ps(l.uc, _mm512_cvtepi32_ps(l.iu));
-  const __m512 fv = _mm512_sub_ps(l.vc, _mm512_cvtepi32_ps(l.iv));
+  const __m512 q10 = _mm512_cvtepi32_ps(_mm512_srli_epi32(h.low, 16));
+  const __m512 q01 = _mm512_cvtepi32_ps(_mm512_and_si512(h.high, low16));
+  const __m512 q11 = _mm512_cvtepi32_ps(_mm512_srli_epi32(h.high, 16));
+  const __m512 fu = _mm512_sub_ps(l.uc, l.fu);
+  const __m512 fv = _mm512_sub_ps(l.vc, l.fv);
   const __m512 d0 = _mm512_fmadd_ps(fu, _mm512_sub_ps(q10, q00), q00);
   const __m512 d1 = _mm512_fmadd_ps(fu, _mm512_sub_ps(q11, q01), q01);
   return _mm512_fmadd_ps(fv, _mm512_sub_ps(d1, d0), d0);
@@ -316,9 +341,12 @@ OMNILRF_AVX512 __m512 Avx512Interpolate(const Avx512Lookup& l, __m512i g0, __m51
 
 // A tile of poses over all points. Poses of a converging swarm put most points in the same
 // cells, so a pose gathers only the cells that differ from the previous pose's (the result is
-// the same as gathering all of them).
-template <bool kNearest, int kPoses>
-OMNILRF_AVX512 void Avx512Tile(const KernelInput& in, const PoseTerms* poses, float* sums) {
+// the same as gathering all of them). With kBounded (one pose) it stops once the pose's partial
+// sum reaches `bound`: every term is >= 0 and rounding is monotone, so the full sum would too.
+template <bool kNearest, int kPoses, bool kBounded = false>
+OMNILRF_AVX512 void Avx512Tile(const KernelInput& in, const PoseTerms* poses, float* sums,
+                               float bound = 0.0f) {
+  static_assert(!kBounded || kPoses == 1);
   Avx512Pose p[kPoses];
   __m512 sum[kPoses];
   for (int t = 0; t < kPoses; ++t) {
@@ -328,37 +356,50 @@ OMNILRF_AVX512 void Avx512Tile(const KernelInput& in, const PoseTerms* poses, fl
   }
   const auto* cells = reinterpret_cast<const long long*>(in.cells);
   for (size_t i = 0; i < in.n; i += 16) {
+    if constexpr (kBounded) {
+      if (i % kBoundCheckPoints == 0 && i > 0 && _mm512_reduce_add_ps(sum[0]) >= bound) break;
+    }
     const __m512 x = _mm512_loadu_ps(in.px + i);
     const __m512 y = _mm512_loadu_ps(in.py + i);
-    const __m512 w = _mm512_loadu_ps(in.pw + i);
+    // Only the last step holds padding (weight 0); the others skip the weights.
+    const bool last = i + 16 >= in.n;
+    const __m512 w = last ? _mm512_loadu_ps(in.pw + i) : _mm512_set1_ps(1.0f);
     __m512i g0 = _mm512_setzero_si512(), g1 = _mm512_setzero_si512();
     __m512i previous = _mm512_set1_epi32(-1);  // no cell
     for (int t = 0; t < kPoses; ++t) {
       const Avx512Lookup l = Avx512Locate(x, y, p[t], in);
-      const __mmask16 differs = _mm512_cmpneq_epi32_mask(l.index, previous);
-      previous = l.index;
+      Avx512Halves h;
       if (!in.cells) {
-        if (differs != 0) Avx512NodeWords(l, in, &g0, &g1);
-      } else if (differs != 0 && _mm_popcnt_u32(differs) <= kFewLanes) {
-        // A few cells changed: load them one by one, cheaper than a gather.
-        alignas(64) std::int32_t index[16];
-        _mm512_store_si512(index, l.index);
-        for (unsigned m = differs; m != 0; m &= m - 1) {
-          const int lane = __builtin_ctz(m);
-          const __m512i cell = _mm512_set1_epi64(cells[index[lane]]);
-          if (lane < 8) {
-            g0 = _mm512_mask_mov_epi64(g0, static_cast<__mmask8>(1u << lane), cell);
-          } else {
-            g1 = _mm512_mask_mov_epi64(g1, static_cast<__mmask8>(1u << (lane - 8)), cell);
+        h = Avx512NodeHalves(l, in);
+      } else if constexpr (kPoses == 1) {
+        g0 = _mm512_i32gather_epi64(_mm512_castsi512_si256(l.index), cells, 8);
+        g1 = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(l.index, 1), cells, 8);
+        h = Avx512Split(g0, g1);
+      } else {
+        const __mmask16 differs = _mm512_cmpneq_epi32_mask(l.index, previous);
+        previous = l.index;
+        if (differs != 0 && _mm_popcnt_u32(differs) <= kFewLanes) {
+          // A few cells changed: load them one by one, cheaper than a gather.
+          alignas(64) std::int32_t index[16];
+          _mm512_store_si512(index, l.index);
+          for (unsigned m = differs; m != 0; m &= m - 1) {
+            const int lane = __builtin_ctz(m);
+            const __m512i cell = _mm512_set1_epi64(cells[index[lane]]);
+            if (lane < 8) {
+              g0 = _mm512_mask_mov_epi64(g0, static_cast<__mmask8>(1u << lane), cell);
+            } else {
+              g1 = _mm512_mask_mov_epi64(g1, static_cast<__mmask8>(1u << (lane - 8)), cell);
+            }
           }
+        } else if (differs != 0) {
+          g0 = _mm512_mask_i32gather_epi64(g0, static_cast<__mmask8>(differs),
+                                           _mm512_castsi512_si256(l.index), cells, 8);
+          g1 = _mm512_mask_i32gather_epi64(g1, static_cast<__mmask8>(differs >> 8),
+                                           _mm512_extracti64x4_epi64(l.index, 1), cells, 8);
         }
-      } else if (differs != 0) {
-        g0 = _mm512_mask_i32gather_epi64(g0, static_cast<__mmask8>(differs),
-                                         _mm512_castsi512_si256(l.index), cells, 8);
-        g1 = _mm512_mask_i32gather_epi64(g1, static_cast<__mmask8>(differs >> 8),
-                                         _mm512_extracti64x4_epi64(l.index, 1), cells, 8);
+        h = Avx512Split(g0, g1);
       }
-      const __m512 d = Avx512Interpolate<kNearest>(l, g0, g1);
+      const __m512 d = Avx512Interpolate<kNearest>(l, h);
       sum[t] = _mm512_fmadd_ps(_mm512_mul_ps(w, d), d, sum[t]);
     }
   }
@@ -368,7 +409,13 @@ OMNILRF_AVX512 void Avx512Tile(const KernelInput& in, const PoseTerms* poses, fl
 template <bool kNearest>
 __attribute__((target("avx512f,avx2,fma"))) void Avx512Kernel(const KernelInput& in,
                                                               const PoseTerms* poses, size_t count,
-                                                              float* sums) {
+                                                              float* sums, const float* bounds) {
+  if (bounds) {
+    for (size_t k = 0; k < count; ++k) {
+      Avx512Tile<kNearest, 1, true>(in, poses + k, sums + k, bounds[k]);
+    }
+    return;
+  }
   size_t k = 0;
   for (; k + kTile <= count; k += kTile) Avx512Tile<kNearest, kTile>(in, poses + k, sums + k);
   for (; k < count; ++k) Avx512Tile<kNearest, 1>(in, poses + k, sums + k);
@@ -448,21 +495,24 @@ bool CpuHas(BatchKernel kernel) {
   return k < 3 && has[k];
 }
 
+// Sums of the `count` poses into `sums`; with `bounds`, a pose whose partial sum reaches its
+// bound stops there (see Objective::EvaluateBatchBelow).
 void RunKernel(BatchKernel kernel, bool nearest, const KernelInput& in, const PoseTerms* poses,
-               size_t count, float* sums) {
+               size_t count, float* sums, const float* bounds = nullptr) {
 #ifdef OMNILRF_X86_KERNELS
   if (kernel == BatchKernel::kAvx512) {
-    nearest ? Avx512Kernel<true>(in, poses, count, sums)
-            : Avx512Kernel<false>(in, poses, count, sums);
+    nearest ? Avx512Kernel<true>(in, poses, count, sums, bounds)
+            : Avx512Kernel<false>(in, poses, count, sums, bounds);
     return;
   }
   if (kernel == BatchKernel::kAvx2) {
-    nearest ? Avx2Kernel<true>(in, poses, count, sums) : Avx2Kernel<false>(in, poses, count, sums);
+    nearest ? Avx2Kernel<true>(in, poses, count, sums, bounds)
+            : Avx2Kernel<false>(in, poses, count, sums, bounds);
     return;
   }
 #endif
-  nearest ? PortableKernel<true>(in, poses, count, sums)
-          : PortableKernel<false>(in, poses, count, sums);
+  nearest ? PortableKernel<true>(in, poses, count, sums, bounds)
+          : PortableKernel<false>(in, poses, count, sums, bounds);
 }
 
 }  // namespace
@@ -830,6 +880,21 @@ void Objective::EvaluateBatch(std::span<const double> x, std::span<const double>
 void Objective::EvaluateBatch(std::span<const double> x, std::span<const double> y,
                               std::span<const double> theta, std::span<double> costs,
                               BatchKernel kernel) const {
+  RunBatch(x, y, theta, nullptr, costs, kernel);
+}
+
+void Objective::EvaluateBatchBelow(std::span<const double> x, std::span<const double> y,
+                                   std::span<const double> theta, std::span<const double> bounds,
+                                   std::span<double> costs, BatchKernel kernel) const {
+  if (bounds.size() != x.size()) {
+    throw core::InvalidInput("Objective::EvaluateBatchBelow: spans of different lengths");
+  }
+  RunBatch(x, y, theta, bounds.data(), costs, kernel);
+}
+
+void Objective::RunBatch(std::span<const double> x, std::span<const double> y,
+                         std::span<const double> theta, const double* bounds,
+                         std::span<double> costs, BatchKernel kernel) const {
   if (y.size() != x.size() || theta.size() != x.size() || costs.size() != x.size()) {
     throw core::InvalidInput("Objective::EvaluateBatch: spans of different lengths");
   }
@@ -865,7 +930,7 @@ void Objective::EvaluateBatch(std::span<const double> x, std::span<const double>
   const double to_cost = quantum * quantum / static_cast<double>(source_.size());
   constexpr size_t kChunk = 64;
   PoseTerms poses[kChunk];
-  float sums[kChunk];
+  float sums[kChunk], sum_bounds[kChunk];
   double sines[kChunk], cosines[kChunk];
   for (size_t first = 0; first < x.size(); first += kChunk) {
     const size_t count = std::min(kChunk, x.size() - first);
@@ -877,7 +942,19 @@ void Objective::EvaluateBatch(std::span<const double> x, std::span<const double>
                   .tu = static_cast<float>((x[q] - origin.x()) * inv_res + offset),
                   .tv = static_cast<float>((y[q] - origin.y()) * inv_res + offset)};
     }
-    RunKernel(kernel, nearest, in, poses, count, sums);
+    if (bounds) {
+      // The smallest float sum whose cost reaches the bound: a partial sum there proves it.
+      for (size_t k = 0; k < count; ++k) {
+        const double bound = bounds[first + k], q = bound / to_cost;
+        float b = std::numeric_limits<float>::infinity();  // NaN, +inf, beyond float: no bound
+        if (q < 1e38) {
+          b = static_cast<float>(std::max(q, 0.0));
+          while (static_cast<double>(b) * to_cost < bound) b = std::nextafter(b, 1e38f);
+        }
+        sum_bounds[k] = b;
+      }
+    }
+    RunKernel(kernel, nearest, in, poses, count, sums, bounds ? sum_bounds : nullptr);
     for (size_t k = 0; k < count; ++k) costs[first + k] = static_cast<double>(sums[k]) * to_cost;
   }
 }

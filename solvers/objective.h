@@ -212,6 +212,13 @@ class Objective {
   void EvaluateBatch(std::span<const double> x, std::span<const double> y,
                      std::span<const double> theta, std::span<double> costs,
                      BatchKernel kernel) const;
+  // EvaluateBatch for a swarm that only needs to know which poses beat their bounds (a particle's
+  // personal best): costs[k] is exact (bit for bit EvaluateBatch's) when it is below bounds[k];
+  // otherwise it is some value >= bounds[k], as a pose's sum stops once its partial sum proves
+  // that (every point's term is >= 0). Counts x.size() evaluations. +inf or NaN: no bound.
+  void EvaluateBatchBelow(std::span<const double> x, std::span<const double> y,
+                          std::span<const double> theta, std::span<const double> bounds,
+                          std::span<double> costs, BatchKernel kernel = ActiveBatchKernel()) const;
   // F with nearest-node lookups at the (2h+1)² poses (center.x + i·res, center.y + j·res,
   // center.θ) for i, j ∈ [−h, h] (res = the field's cell), into costs[(j + h)(2h + 1) + i + h].
   // Counts (2h+1)² evaluations. The exhaustive-search kernel (Olson 2009): one heading's
@@ -240,6 +247,9 @@ class Objective {
 
  private:
   void SetSource(std::span<const Eigen::Vector2d> source);
+  // EvaluateBatch, or EvaluateBatchBelow with `bounds`.
+  void RunBatch(std::span<const double> x, std::span<const double> y, std::span<const double> theta,
+                const double* bounds, std::span<double> costs, BatchKernel kernel) const;
 
   ObjectiveOptions options_;
   std::unique_ptr<DistanceField> owned_field_;

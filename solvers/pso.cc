@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "models/core/angles.h"
@@ -70,6 +71,16 @@ std::int64_t PsoOptions::EvaluationBudget() const {
 SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double, 3>& lower,
                               const std::array<double, 3>& upper,
                               const std::array<double, 3>& start, const SwarmBatchCost& evaluate) {
+  return MinimizeWithSwarm(options, lower, upper, start,
+                           [&evaluate](std::span<const double> x0, std::span<const double> x1,
+                                       std::span<const double> x2, std::span<const double>,
+                                       std::span<double> costs) { evaluate(x0, x1, x2, costs); });
+}
+
+SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double, 3>& lower,
+                              const std::array<double, 3>& upper,
+                              const std::array<double, 3>& start,
+                              const SwarmBoundedBatchCost& evaluate) {
   options.Validate();
   constexpr int kDims = 3;
   const size_t n = static_cast<size_t>(options.swarm_size);
@@ -91,13 +102,14 @@ SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double
     }
     if (options.seed_initial_guess) x[d][0] = std::clamp(start[d], lower[d], upper[d]);
   }
-  std::vector<double> cost(n), pbest_cost(n);
+  std::vector<double> cost(n);
   std::vector<size_t> guide(n, 0);  // ring topology: the pbest each particle follows (lbest)
   std::vector<std::uint64_t> draws(n);
 
   SwarmResult result;
   const std::int64_t budget = options.EvaluationBudget();
-  evaluate(x[0], x[1], x[2], cost);
+  std::vector<double> pbest_cost(n, std::numeric_limits<double>::infinity());
+  evaluate(x[0], x[1], x[2], pbest_cost, cost);
   result.evaluations = static_cast<std::int64_t>(n);
   for (int d = 0; d < kDims; ++d) pbest[d] = x[d];
   pbest_cost = cost;
@@ -163,7 +175,7 @@ SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double
       }
       if (width[d] > 0.0) largest_move = std::max(largest_move, move / width[d]);
     }
-    evaluate(x[0], x[1], x[2], cost);
+    evaluate(x[0], x[1], x[2], pbest_cost, cost);
     result.evaluations += static_cast<std::int64_t>(n);
     result.iterations = t + 1;
     // Personal bests, branch-free (which particles improve is unpredictable).
@@ -216,8 +228,9 @@ SearchOutcome PsoScanMatcher::DoMatch(const MatchProblem& problem, const core::P
   const SwarmResult swarm =
       MinimizeWithSwarm(options_, lower, upper, {start.x(), start.y(), start.theta()},
                         [&objective](std::span<const double> x, std::span<const double> y,
-                                     std::span<const double> theta, std::span<double> costs) {
-                          objective.EvaluateBatch(x, y, theta, costs);
+                                     std::span<const double> theta, std::span<const double> bounds,
+                                     std::span<double> costs) {
+                          objective.EvaluateBatchBelow(x, y, theta, bounds, costs);
                         });
   SearchOutcome outcome;
   outcome.pose = core::Pose2(swarm.best[0], swarm.best[1], swarm.best[2]);

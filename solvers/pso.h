@@ -136,6 +136,17 @@ struct SwarmResult {
 SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double, 3>& lower,
                               const std::array<double, 3>& upper,
                               const std::array<double, 3>& start, const SwarmBatchCost& evaluate);
+// The same, for a cost that can stop early: the swarm only needs to know whether a particle beat
+// its personal best, so `evaluate` gets those bests as `bounds` (+inf at the start) and may
+// return, for a particle whose cost reaches its bound, any value >= the bound
+// (Objective::EvaluateBatchBelow). The swarm moves exactly as with exact costs.
+using SwarmBoundedBatchCost = std::function<void(
+    std::span<const double> x0, std::span<const double> x1, std::span<const double> x2,
+    std::span<const double> bounds, std::span<double> costs)>;
+SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double, 3>& lower,
+                              const std::array<double, 3>& upper,
+                              const std::array<double, 3>& start,
+                              const SwarmBoundedBatchCost& evaluate);
 
 class PsoScanMatcher : public ScanMatcher {
  public:

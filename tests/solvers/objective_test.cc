@@ -3,6 +3,8 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 
 #include "models/core/error.h"
@@ -173,6 +175,49 @@ TEST_F(ObjectiveOnRoom, EveryBatchKernelAgreesWithThePortableReference) {
     }
   }
   EXPECT_TRUE(BatchKernelAvailable(ActiveBatchKernel()));
+}
+
+TEST_F(ObjectiveOnRoom, BoundedBatchIsExactBelowItsBoundsAndAtLeastTheBoundAbove) {
+  // Bounds around each pose's own cost (some just above or below it, some 0, +inf, NaN): a cost
+  // below its bound is EvaluateBatch's bit for bit, any other is reported >= its bound.
+  const std::vector<Eigen::Vector2d> all = pair_.source;
+  const std::vector<Eigen::Vector2d> few(all.begin(), all.begin() + 37);
+  for (Interpolation interpolation : {Interpolation::kBilinear, Interpolation::kNearest}) {
+    for (const std::vector<Eigen::Vector2d>* source : {&all, &few}) {
+      for (BatchKernel kernel :
+           {BatchKernel::kPortable, BatchKernel::kAvx2, BatchKernel::kAvx512}) {
+        if (!BatchKernelAvailable(kernel)) continue;
+        EvaluationCounter counter;
+        const Objective objective(pair_.reference, *source,
+                                  ObjectiveOptions{.interpolation = interpolation}, &counter);
+        std::vector<double> x, y, t;
+        RandomPoses(pair_.truth, 99, &x, &y, &t);
+        std::vector<double> exact(x.size()), bounded(x.size()), bounds(x.size());
+        objective.EvaluateBatch(x, y, t, exact, kernel);
+        const double scale[] = {0.5, 0.9, 0.999999, 1.0, 1.000001, 1.1, 2.0};
+        for (size_t k = 0; k < x.size(); ++k) {
+          bounds[k] = k % 11 == 3   ? 0.0
+                      : k % 11 == 4 ? std::numeric_limits<double>::infinity()
+                      : k % 11 == 5 ? std::numeric_limits<double>::quiet_NaN()
+                      : k % 11 == 6 ? 1e300
+                                    : exact[k] * scale[k % 7];
+        }
+        const std::int64_t before = counter.pose_evaluations;
+        objective.EvaluateBatchBelow(x, y, t, bounds, bounded, kernel);
+        EXPECT_EQ(counter.pose_evaluations - before, static_cast<std::int64_t>(x.size()));
+        for (size_t k = 0; k < x.size(); ++k) {
+          const std::string where = std::string(ToString(kernel)) + " " + ToString(interpolation) +
+                                    " pose " + std::to_string(k);
+          if (exact[k] < bounds[k] || std::isnan(bounds[k])) {
+            EXPECT_EQ(bounded[k], exact[k]) << where;
+          } else {
+            EXPECT_GE(bounded[k], bounds[k]) << where;
+            EXPECT_LE(bounded[k], exact[k]) << where;  // a partial sum of the same terms
+          }
+        }
+      }
+    }
+  }
 }
 
 TEST_F(ObjectiveOnRoom, PackingTheFieldChangesNoCost) {

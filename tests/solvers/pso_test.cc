@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "models/core/error.h"
+#include "solvers/objective.h"
 #include "solvers/registry.h"
 #include "tests/solvers/synthetic_scans.h"
 
@@ -55,6 +57,34 @@ TEST(MinimizeWithSwarm, RespectsTheEvaluationBudget) {
   const SwarmResult r = MinimizeWithSwarm(options, {-1, -1, -1}, {1, 1, 1}, {0, 0, 0}, Bowl);
   EXPECT_LE(r.evaluations, 95);
   EXPECT_EQ(r.termination, TerminationReason::kMaxEvaluations);
+}
+
+TEST(MinimizeWithSwarm, StoppedSumsMoveTheSwarmExactlyAsFullOnes) {
+  // The matcher's path: each particle's sum stops once it cannot beat the particle's best.
+  const testing::ScanPair pair =
+      testing::MakePair(testing::LRoom(), core::Pose2(0.5, 0.3, 0.2), core::Pose2(0.3, -0.2, 0.1));
+  const Objective objective(pair.reference, pair.source);
+  const PsoOptions options{.swarm_size = 37, .max_iterations = 50, .still_tolerance = 0.0};
+  const std::array<double, 3> lower = {-0.5, -0.8, -0.6}, upper = {1.0, 0.6, 0.8};
+  const SwarmResult full = MinimizeWithSwarm(
+      options, lower, upper, {0, 0, 0},
+      [&](std::span<const double> x, std::span<const double> y, std::span<const double> t,
+          std::span<double> c) { objective.EvaluateBatch(x, y, t, c); });
+  int stopped = 0;
+  const SwarmResult bounded = MinimizeWithSwarm(
+      options, lower, upper, {0, 0, 0},
+      [&](std::span<const double> x, std::span<const double> y, std::span<const double> t,
+          std::span<const double> bounds, std::span<double> c) {
+        objective.EvaluateBatchBelow(x, y, t, bounds, c);
+        std::vector<double> exact(c.size());
+        objective.EvaluateBatch(x, y, t, exact);
+        for (size_t k = 0; k < c.size(); ++k) stopped += c[k] != exact[k];
+      });
+  EXPECT_EQ(bounded.best, full.best);
+  EXPECT_EQ(bounded.best_cost, full.best_cost);
+  EXPECT_EQ(bounded.iterations, full.iterations);
+  EXPECT_EQ(bounded.evaluations, full.evaluations);
+  EXPECT_GT(stopped, 0);  // the bounds did stop sums
 }
 
 // Oracle: on a tiny window the swarm's best is no worse than an exhaustive grid's.
