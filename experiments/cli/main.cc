@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   cli::AddSweepCommand(app);
   cli::AddMergeCommand(app);
   cli::AddTrackCommand(app);
+  cli::AddRenderCommand(app);
 
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

@@ -139,8 +139,8 @@ void Scene::AddElement(Element element) {
     const Eigen::Vector2d edge = b - a;
     const double length = edge.norm();
     if (length <= 0.0) return;  // a repeated vertex adds nothing
-    segments_.push_back(
-        {a, edge, Eigen::Vector2d(-edge.y(), edge.x()) / length, bottom, top, optics});
+    segments_.push_back({a, edge, Eigen::Vector2d(-edge.y(), edge.x()) / length, bottom, top,
+                         optics, static_cast<int>(elements_.size())});
   };
   switch (element.type) {
     case ElementType::kWall:
@@ -160,18 +160,18 @@ void Scene::AddElement(Element element) {
       break;
     }
     case ElementType::kPillar:
-      circles_.push_back({element.center_meters, element.radius_meters, bottom, top, optics});
+      circles_.push_back({element.center_meters, element.radius_meters, bottom, top, optics,
+                          static_cast<int>(elements_.size())});
       break;
   }
   elements_.push_back(std::move(element));
 }
 
-void Scene::TraceRay(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
-                     double height_meters, double max_range_meters,
-                     std::vector<sensors::SurfaceHit>* hits) const {
-  hits->clear();
+template <class Spans, class Visit>
+void Scene::ForEachCrossing(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                            double max_range_meters, const Spans& spans, const Visit& visit) const {
   for (const Segment& s : segments_) {
-    if (height_meters < s.bottom_meters || height_meters > s.top_meters) continue;
+    if (!spans(s.bottom_meters, s.top_meters)) continue;
     const double denominator = Cross(direction, s.edge);
     if (denominator == 0.0) continue;  // parallel, including grazing along the wall
     const Eigen::Vector2d to_start = s.start - origin;
@@ -179,11 +179,11 @@ void Scene::TraceRay(const Eigen::Vector2d& origin, const Eigen::Vector2d& direc
     if (t < 0.0 || t > max_range_meters) continue;
     const double u = Cross(to_start, direction) / denominator;
     if (u < -kEndpointTolerance || u > 1.0 + kEndpointTolerance) continue;
-    hits->push_back({t, IncidenceFromCosine(direction.dot(s.normal)),
-                     static_cast<int>(&s - segments_.data()), s.optics});
+    visit(t, s.normal, static_cast<int>(&s - segments_.data()), s.bottom_meters, s.top_meters,
+          s.optics, s.element_index);
   }
   for (const Circle& c : circles_) {
-    if (height_meters < c.bottom_meters || height_meters > c.top_meters) continue;
+    if (!spans(c.bottom_meters, c.top_meters)) continue;
     const Eigen::Vector2d from_center = origin - c.center;
     const double b = direction.dot(from_center);
     const double q = from_center.squaredNorm() - c.radius_meters * c.radius_meters;
@@ -195,17 +195,45 @@ void Scene::TraceRay(const Eigen::Vector2d& origin, const Eigen::Vector2d& direc
     for (double t : {near, far}) {
       if (t < 0.0 || t > max_range_meters) continue;
       const Eigen::Vector2d normal = (from_center + t * direction) / c.radius_meters;
-      hits->push_back(
-          {t, IncidenceFromCosine(direction.dot(normal)),
-           static_cast<int>(segments_.size() + static_cast<size_t>(&c - circles_.data())),
-           c.optics});
+      visit(t, normal,
+            static_cast<int>(segments_.size() + static_cast<size_t>(&c - circles_.data())),
+            c.bottom_meters, c.top_meters, c.optics, c.element_index);
       if (root == 0.0) break;  // tangent: one touching point
     }
   }
+}
+
+void Scene::TraceRay(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                     double height_meters, double max_range_meters,
+                     std::vector<sensors::SurfaceHit>* hits) const {
+  hits->clear();
+  ForEachCrossing(
+      origin, direction, max_range_meters,
+      [height_meters](double bottom, double top) {
+        return !(height_meters < bottom || height_meters > top);
+      },
+      [&](double t, const Eigen::Vector2d& normal, int surface_id, double, double,
+          const sensors::SurfaceOptics& optics, int) {
+        hits->push_back({t, IncidenceFromCosine(direction.dot(normal)), surface_id, optics});
+      });
   std::sort(hits->begin(), hits->end(),
             [](const sensors::SurfaceHit& a, const sensors::SurfaceHit& b) {
               return a.distance_meters < b.distance_meters;
             });
+}
+
+void Scene::TraceCrossings(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                           double max_range_meters, std::vector<Crossing>* crossings) const {
+  crossings->clear();
+  ForEachCrossing(
+      origin, direction, max_range_meters, [](double, double) { return true; },
+      [&](double t, const Eigen::Vector2d& normal, int, double bottom, double top,
+          const sensors::SurfaceOptics&, int element_index) {
+        crossings->push_back({t, element_index, bottom, top, normal});
+      });
+  std::sort(crossings->begin(), crossings->end(), [](const Crossing& a, const Crossing& b) {
+    return a.distance_meters < b.distance_meters;
+  });
 }
 
 Scene MakeWallScene(double distance_meters, const std::string& material) {

@@ -90,6 +90,21 @@ class Scene final : public sensors::RayTracer {
                 double height_meters, double max_range_meters,
                 std::vector<sensors::SurfaceHit>* hits) const override;
 
+  // Where the vertical half-plane above a 2D ray cuts an element's outline, whatever the
+  // element's height: the 3D rays of the omnidirectional renderer (models/camera/omni_renderer.h)
+  // climb or fall along it and check [bottom, top] at each crossing. Same geometry (and the same
+  // end-point and tangent rules) as TraceRay.
+  struct Crossing {
+    double distance_meters = 0.0;  // along the 2D ray
+    int element_index = 0;         // into elements()
+    double bottom_meters = 0.0;
+    double top_meters = 0.0;
+    Eigen::Vector2d normal = Eigen::Vector2d::Zero();  // unit outline normal (either side)
+  };
+  // Fills *crossings (cleared first), nearest first, for t in [0, max_range_meters].
+  void TraceCrossings(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                      double max_range_meters, std::vector<Crossing>* crossings) const;
+
  private:
   struct Segment {
     Eigen::Vector2d start;
@@ -98,6 +113,7 @@ class Scene final : public sensors::RayTracer {
     double bottom_meters;
     double top_meters;
     sensors::SurfaceOptics optics;
+    int element_index;
   };
   struct Circle {
     Eigen::Vector2d center;
@@ -105,7 +121,14 @@ class Scene final : public sensors::RayTracer {
     double bottom_meters;
     double top_meters;
     sensors::SurfaceOptics optics;
+    int element_index;
   };
+  // The one ray-outline intersection of TraceRay and TraceCrossings: calls
+  // visit(t, normal, surface_id, bottom, top, optics, element_index) for every crossing with
+  // t in [0, max_range] of the segments and circles for which spans(bottom, top) holds.
+  template <class Spans, class Visit>
+  void ForEachCrossing(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                       double max_range_meters, const Spans& spans, const Visit& visit) const;
 
   std::string name_ = "unnamed";
   std::string description_;

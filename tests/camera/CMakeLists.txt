@@ -1,1 +1,1 @@
-omnilrf_add_test(camera_test DEPS omnilrf::camera)
+omnilrf_add_test(camera_test DEPS omnilrf::camera omnilrf::world)

@@ -1,0 +1,90 @@
+// Calibration fitters against rendered omnidirectional images with known truth
+// (models/camera/omni_renderer.h): render → fit → recover the truth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "calibration/hyperbola_fit.h"
+#include "calibration/mirror_fit.h"
+#include "calibration/thesis_centre_search.h"
+#include "models/camera/omni_renderer.h"
+#include "models/core/error.h"
+#include "models/world/scene_io.h"
+
+namespace omnilrf::calibration {
+namespace {
+
+cv::Mat RenderWithBoard(const camera::HyperbolicCamera& mirror, std::uint64_t seed) {
+  world::Scene scene = world::LoadScene("corridor-4f");
+  const camera::OmniRig rig{.pose = scene.sensor_pose()};
+  const auto walkers = camera::PlaceWalkers(scene, Eigen::Vector2d::Zero(), 3, seed);
+  camera::AddRoundFloorBoard(&scene, Eigen::Vector2d::Zero());
+  return camera::RenderOmniImage(scene, walkers, mirror, rig, {.seed = seed});
+}
+
+TEST(ThesisCentreSearch, RecoversTheProjectionCentreOfARenderWithinATenthOfAPixel) {
+  const camera::HyperbolicCamera mirror;  // centre (530, 394), as the thesis' Table 5.4
+  const CentreSearchResult result = SearchProjectionCentre(RenderWithBoard(mirror, 3));
+  EXPECT_TRUE(result.converged);
+  ASSERT_GE(result.iterations.size(), 3u);
+  EXPECT_EQ(result.iterations.front().center_px, Eigen::Vector2d(512.0, 384.0));
+  EXPECT_LT((result.fit.circle.center_px - mirror.center_px).norm(), 0.1)
+      << result.fit.circle.center_px.transpose();
+}
+
+TEST(ThesisCentreSearch, FollowsACentreThatIsNotTheThesisOne) {
+  camera::HyperbolicCamera mirror;
+  mirror.center_px = {497.3, 371.6};
+  const CentreSearchResult result = SearchProjectionCentre(RenderWithBoard(mirror, 4));
+  EXPECT_LT((result.fit.circle.center_px - mirror.center_px).norm(), 0.1)
+      << result.fit.circle.center_px.transpose();
+}
+
+TEST(ThesisCentreSearch, AnImageWithoutABoardIsAClearError) {
+  const cv::Mat black(768, 1024, CV_8UC3, cv::Scalar(0, 0, 0));
+  EXPECT_THROW(SearchProjectionCentre(black), core::Error);
+  EXPECT_THROW(SearchProjectionCentre(cv::Mat()), core::InvalidInput);
+}
+
+}  // namespace
+}  // namespace omnilrf::calibration
+
+namespace omnilrf::calibration {
+namespace {
+
+TEST(FitHyperbola, RecoversARotatedShiftedBranchFromAShortArc) {
+  const double a = 8.1, b = 7.9, angle = 0.2;
+  const Eigen::Vector2d center(40.0, -12.0);
+  const Eigen::Vector2d t_axis(std::sin(angle), std::cos(angle));
+  const Eigen::Vector2d c_axis(t_axis.y(), -t_axis.x());
+  std::vector<Eigen::Vector2d> points;
+  for (double t = -1.0; t <= 1.0; t += 0.01) {
+    points.push_back(center + b * std::cosh(t) * t_axis + a * std::sinh(t) * c_axis);
+  }
+  const HyperbolaFit fit = FitHyperbola(points);
+  EXPECT_NEAR(fit.transverse_semi_axis, b, 1e-6);
+  EXPECT_NEAR(fit.conjugate_semi_axis, a, 1e-6);
+  EXPECT_NEAR(fit.focal_distance, std::hypot(a, b), 1e-6);
+  EXPECT_NEAR((fit.center - center).norm(), 0.0, 1e-6);
+  EXPECT_NEAR(std::abs(fit.transverse_axis.dot(t_axis)), 1.0, 1e-9);
+  EXPECT_LT(fit.residual_rms, 1e-8);
+  EXPECT_THROW(FitHyperbola(std::vector<Eigen::Vector2d>(3, Eigen::Vector2d::Zero())),
+               core::InvalidInput);
+}
+
+TEST(FitMirrorProfile, RecoversTheRenderedMirrorWithinOnePercent) {
+  const camera::HyperbolicCamera mirror;  // a = 8.1 mm, b = 7.9 mm (thesis §5.5.1)
+  const double px_per_mm = 25.0;
+  const cv::Mat photo =
+      camera::RenderMirrorProfile(mirror, 18.0, px_per_mm, {800, 520}, {400.0, 470.0});
+  const MirrorFit fit = FitMirrorProfile(photo, {.px_per_mm = px_per_mm});
+  EXPECT_NEAR(fit.a_mm / mirror.a_mm, 1.0, 0.01);
+  EXPECT_NEAR(fit.b_mm / mirror.b_mm, 1.0, 0.01);
+  EXPECT_NEAR(fit.c_mm / mirror.c_mm(), 1.0, 0.01);
+  EXPECT_GT(fit.edge_points_px.size(), 200u);
+  EXPECT_THROW(FitMirrorProfile(cv::Mat(100, 100, CV_8U, cv::Scalar(0)), {.px_per_mm = 1.0}),
+               core::Error);
+}
+
+}  // namespace
+}  // namespace omnilrf::calibration

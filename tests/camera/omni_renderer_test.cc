@@ -1,0 +1,111 @@
+#include "models/camera/omni_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "models/core/error.h"
+#include "models/world/scene_io.h"
+
+namespace omnilrf::camera {
+namespace {
+
+cv::Vec3b At(const cv::Mat& image, const Eigen::Vector2d& pixel) {
+  return image.at<cv::Vec3b>(static_cast<int>(std::lround(pixel.y())),
+                             static_cast<int>(std::lround(pixel.x())));
+}
+
+TEST(OmniRenderer, SameSeedSameImageOtherSeedOtherNoise) {
+  const world::Scene scene = world::LoadScene("corridor-4f");
+  const HyperbolicCamera mirror;
+  const OmniRig rig;
+  const cv::Mat a = RenderOmniImage(scene, {}, mirror, rig, {.seed = 5});
+  const cv::Mat b = RenderOmniImage(scene, {}, mirror, rig, {.seed = 5});
+  const cv::Mat c = RenderOmniImage(scene, {}, mirror, rig, {.seed = 6});
+  ASSERT_EQ(a.size(), cv::Size(1024, 768));
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(a, c, cv::NORM_INF), 0.0);
+}
+
+TEST(OmniRenderer, AWalkersHeadIsSkinColouredWhereTheRigProjectsIt) {
+  const world::Scene scene = world::LoadScene("corridor-4f");
+  const std::vector<world::Walker> walkers = {
+      world::Walker{.waypoints_meters = {{3.0, 0.3}, {4.0, 0.3}}}};
+  const HyperbolicCamera mirror;
+  const OmniRig rig;
+  const cv::Mat image =
+      RenderOmniImage(scene, walkers, mirror, rig, {.exposure = 1.0, .noise_stddev = 0.0});
+  // The head spans 1.45–1.70 m; its front at 1.58 m faces the rig.
+  const auto head = rig.ProjectWorldPoint(mirror, {3.0 - 0.09, 0.3 - 0.009, 1.58});
+  ASSERT_TRUE(head.has_value());
+  const cv::Vec3b skin = At(image, *head);
+  EXPECT_GT(skin[2], skin[1]);  // red > green > blue
+  EXPECT_GT(skin[1], skin[0]);
+  // The shirt (walker 0: red) below it.
+  const cv::Vec3b shirt = At(image, *rig.ProjectWorldPoint(mirror, {2.81, 0.28, 1.1}));
+  EXPECT_GT(shirt[2], 2 * shirt[1]);
+}
+
+TEST(OmniRenderer, TheRotationOffsetTurnsTheImageAboutTheCentre) {
+  // A wall corner straight ahead of the LRF (azimuth 0) appears at image azimuth −offset.
+  const world::Scene scene = world::LoadScene("corridor-4f");
+  const HyperbolicCamera mirror;
+  const OmniRig rig{.rotation_offset_degrees = 4.75};
+  const Eigen::Vector2d p = *rig.ProjectWorldPoint(mirror, {10.0, 0.0, 0.0});
+  const double azimuth = std::atan2(p.y() - mirror.center_px.y(), p.x() - mirror.center_px.x());
+  EXPECT_NEAR(azimuth * 180.0 / 3.14159265358979, -4.75, 1e-9);
+}
+
+TEST(OmniRenderer, TheRoundFloorBoardIsGrayInsideAndFloorOutside) {
+  world::Scene scene = world::LoadScene("corridor-4f");
+  AddRoundFloorBoard(&scene, Eigen::Vector2d::Zero(), 1.0);
+  const HyperbolicCamera mirror;
+  const OmniRig rig;
+  const cv::Mat image = RenderOmniImage(scene, {}, mirror, rig, {.noise_stddev = 0.0});
+  const cv::Vec3b board = At(image, *rig.ProjectWorldPoint(mirror, {0.0, 0.9, 0.0}));
+  const cv::Vec3b floor = At(image, *rig.ProjectWorldPoint(mirror, {0.0, 1.1, 0.0}));
+  EXPECT_LE(std::abs(board[0] - board[2]), 1);
+  EXPECT_GT(floor[2] - floor[0], 10);
+}
+
+TEST(SceneCrossings, AgreeWithTheLaserRaysAtEveryHeight) {
+  // Oracle: the crossings that span a height are exactly TraceRay's hits at that height.
+  const world::Scene scene = world::LoadScene("corridor-4f");
+  std::vector<world::Scene::Crossing> crossings;
+  std::vector<sensors::SurfaceHit> hits;
+  for (double angle = 0.05; angle < 6.2; angle += 0.31) {
+    const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
+    scene.TraceCrossings({0.3, 0.1}, d, 40.0, &crossings);
+    for (double height : {0.005, 0.5, 0.9, 2.12, 2.9}) {
+      scene.TraceRay({0.3, 0.1}, d, height, 40.0, &hits);
+      std::vector<double> expected, got;
+      for (const auto& h : hits) expected.push_back(h.distance_meters);
+      for (const auto& c : crossings) {
+        if (height >= c.bottom_meters && height <= c.top_meters) got.push_back(c.distance_meters);
+      }
+      EXPECT_EQ(got, expected) << angle << " " << height;
+    }
+  }
+}
+
+TEST(OmniRenderer, BrokenOptionsNameTheField) {
+  const world::Scene scene;
+  try {
+    RenderOmniImage(scene, {}, HyperbolicCamera{}, OmniRig{}, {.supersample = 0});
+    FAIL();
+  } catch (const core::InvalidOptions& e) {
+    EXPECT_NE(std::string(e.what()).find("supersample"), std::string::npos);
+  }
+}
+
+TEST(MirrorProfile, IsBrightInsideTheHyperbolaAndDarkOutside) {
+  const HyperbolicCamera mirror;
+  const cv::Mat profile = RenderMirrorProfile(mirror, 20.0, 20.0, {600, 500}, {300.0, 450.0});
+  // Apex at z = b: row 450 − 20 b.
+  const int apex_row = static_cast<int>(std::lround(450.0 - 20.0 * mirror.b_mm));
+  EXPECT_GT(profile.at<std::uint8_t>(apex_row - 5, 300), 200);
+  EXPECT_LT(profile.at<std::uint8_t>(apex_row + 5, 300), 40);
+}
+
+}  // namespace
+}  // namespace omnilrf::camera
