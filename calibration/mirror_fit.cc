@@ -33,6 +33,9 @@ void MirrorFitOptions::Validate() const {
   }
   if (!(smoothing_sigma_px >= 0.0)) fail("smoothing_sigma_px", smoothing_sigma_px, "must be >= 0");
   if (top_margin_px < 0) fail("top_margin_px", top_margin_px, "must be >= 0");
+  if (!(max_residual_rms_px > 0.0)) {
+    fail("max_residual_rms_px", max_residual_rms_px, "must be > 0");
+  }
   fit.Validate();
 }
 
@@ -96,6 +99,12 @@ MirrorFit FitMirrorProfile(const cv::Mat& image, const MirrorFitOptions& options
                       " edge points on the mirror; need >= 20 (is the mirror in the region?)");
   }
   fit.hyperbola = FitHyperbola(fit.edge_points_px, options.fit);
+  if (fit.hyperbola.residual_rms > options.max_residual_rms_px) {
+    throw core::Error("the edges are not one hyperbola (Sampson RMS " +
+                      std::to_string(fit.hyperbola.residual_rms) + " px > " +
+                      std::to_string(options.max_residual_rms_px) +
+                      " px); select the mirror with --region");
+  }
   fit.b_mm = fit.hyperbola.transverse_semi_axis / options.px_per_mm;
   fit.a_mm = fit.hyperbola.conjugate_semi_axis / options.px_per_mm;
   fit.c_mm = std::hypot(fit.a_mm, fit.b_mm);

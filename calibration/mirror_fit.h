@@ -35,6 +35,9 @@ struct MirrorFitOptions {
   int top_margin_px = 6;
   bool subpixel = true;
   HyperbolaFitOptions fit;
+  // Edges that scatter more than this about the fitted curve are not a mirror profile (px; a
+  // rendered profile gives ~0.1 px).
+  double max_residual_rms_px = 2.0;
 
   // Throws core::InvalidOptions naming the field.
   void Validate() const;
@@ -48,7 +51,8 @@ struct MirrorFit {
   std::vector<Eigen::Vector2d> edge_points_px;  // the points fitted
 };
 
-// Throws core::InvalidInput for an empty image, core::Error when too few edges are found.
+// Throws core::InvalidInput for an empty image, core::Error when too few edges are found or they
+// do not lie on one hyperbola.
 MirrorFit FitMirrorProfile(const cv::Mat& image, const MirrorFitOptions& options);
 
 // The overlay a person checks: the photograph, the fitted edge points and the fitted hyperbola.

@@ -64,6 +64,9 @@ void CentreSearchOptions::Validate() const {
   if (seed_support < 0 || seed_support > 8) fail("seed_support", seed_support, "must be in [0, 8]");
   if (max_iterations < 1) fail("max_iterations", max_iterations, "must be >= 1");
   if (!(tolerance_px > 0.0)) fail("tolerance_px", tolerance_px, "must be > 0");
+  if (!(max_residual_rms_px > 0.0)) {
+    fail("max_residual_rms_px", max_residual_rms_px, "must be > 0");
+  }
   if (initial_center_px && !initial_center_px->allFinite()) {
     fail("initial_center_px", initial_center_px->x(), "must be finite");
   }
@@ -110,6 +113,11 @@ CentreSearchResult SearchProjectionCentre(const cv::Mat& bgr, const CentreSearch
     for (const cv::Point& p : *largest) boundary.emplace_back(p.x, p.y);
     if (boundary.size() < 8) throw core::Error("the gray board region is too small to fit");
     result.fit = FitCircle(boundary, options.fit);
+    if (result.fit.residual_rms_px > options.max_residual_rms_px) {
+      throw core::Error("the gray region's outline is not a circle (residual RMS " +
+                        std::to_string(result.fit.residual_rms_px) + " px > " +
+                        std::to_string(options.max_residual_rms_px) + " px)");
+    }
     result.region = filled;
     result.boundary = std::move(boundary);
     const Eigen::Vector2d next = result.fit.circle.center_px;

@@ -42,6 +42,9 @@ struct CentreSearchOptions {
   // Stop when the centre moves less than this (px).
   double tolerance_px = 0.01;
   CircleFitOptions fit;
+  // A board outline that scatters more than this about its circle is not a round board (px; a
+  // rendered board's pixel outline scatters by ~0.3 px).
+  double max_residual_rms_px = 2.0;
 
   // Throws core::InvalidOptions naming the field.
   void Validate() const;
@@ -64,7 +67,7 @@ struct CentreSearchResult {
 };
 
 // Throws core::InvalidInput for an empty or non-BGR image, core::Error ("no gray board ...")
-// when no board pixel is found from the centre.
+// when no board pixel is found from the centre or the region's outline is not a circle.
 CentreSearchResult SearchProjectionCentre(const cv::Mat& bgr,
                                           const CentreSearchOptions& options = {});
 

@@ -1,4 +1,4 @@
-// `omnilrf calibrate center|intrinsics|distance-pixel|rotation`: calibrate a new LRF +
+// `omnilrf calibrate center|mirror|intrinsics|distance-pixel|rotation`: calibrate a new LRF +
 // omnidirectional-camera rig (thesis §4.2, §5.2.2, §5.5.1). Each subcommand prints its result
 // with its uncertainty, writes it as JSON (--json OUT), merges it into a rig file (--rig FILE, one
 // JSON object with one key per calibration step) and, where there is an image, writes an overlay
@@ -16,9 +16,11 @@
 
 #include "calibration/circle_fit.h"
 #include "calibration/intrinsics.h"
+#include "calibration/mirror_fit.h"
 #include "calibration/polynomial_fit.h"
 #include "calibration/rim_detector.h"
 #include "calibration/rotation_offset.h"
+#include "calibration/thesis_centre_search.h"
 #include "experiments/cli/command.h"
 #include "experiments/io/atomic_file.h"
 #include "experiments/io/pairs_csv.h"
@@ -76,9 +78,10 @@ void AddCenterCommand(CLI::App& calibrate) {
                       "write the first image with the circle and its edge points (PNG)");
   command
       ->add_option("--feature", args->feature,
-                   "rim (outer mirror boundary) or inner-disc (the camera's reflection)")
+                   "rim (outer mirror boundary), inner-disc (the camera's reflection) or "
+                   "gray-board (the thesis' search from a round gray floor board, §4.2.3)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"rim", "inner-disc"}));
+      ->check(CLI::IsMember({"rim", "inner-disc", "gray-board"}));
   command->callback([args] {
     nlohmann::json rig = io::ReadRigFile(args->rig);
     const calibration::RimDetectorOptions options =
@@ -91,8 +94,16 @@ void AddCenterCommand(CLI::App& calibrate) {
     for (const auto& path : args->images) {
       const cv::Mat image = camera::LoadColorImage(path);
       calibration::RimDetection detection;
+      std::vector<calibration::CentreSearchIteration> iterations;
       try {
-        detection = calibration::DetectRim(image, options);
+        if (args->feature == "gray-board") {
+          const calibration::CentreSearchResult search = calibration::SearchProjectionCentre(image);
+          detection.fit = search.fit;
+          detection.edge_points_px = search.boundary;
+          iterations = search.iterations;
+        } else {
+          detection = calibration::DetectRim(image, options);
+        }
       } catch (const core::InvalidInput& e) {
         throw core::DataError(path, 0, e.what());
       } catch (const core::InvalidOptions&) {
@@ -105,10 +116,19 @@ void AddCenterCommand(CLI::App& calibrate) {
                 << Fixed(fit.center_stddev_px.x(), 2) << ", " << Fixed(fit.circle.center_px.y(), 2)
                 << " ± " << Fixed(fit.center_stddev_px.y(), 2) << ") px, radius "
                 << Fixed(fit.circle.radius_px, 2) << " px, residual RMS "
-                << Fixed(fit.residual_rms_px, 3) << " px, " << detection.rays_with_rim << " rays\n";
+                << Fixed(fit.residual_rms_px, 3) << " px, "
+                << (iterations.empty() ? std::to_string(detection.rays_with_rim) + " rays"
+                                       : std::to_string(iterations.size() - 1) + " iterations")
+                << "\n";
       nlohmann::json entry = CircleJson(fit);
       entry["image"] = path;
-      entry["rays_with_rim"] = detection.rays_with_rim;
+      if (iterations.empty()) {
+        entry["rays_with_rim"] = detection.rays_with_rim;
+      } else {
+        nlohmann::json steps = nlohmann::json::array();
+        for (const auto& it : iterations) steps.push_back({it.center_px.x(), it.center_px.y()});
+        entry["iterations"] = steps;
+      }
       per_image.push_back(entry);
       sum += fit.circle.center_px;
       radius_sum += fit.circle.radius_px;
@@ -318,11 +338,71 @@ void AddRotationCommand(CLI::App& calibrate) {
 
 }  // namespace
 
+void AddMirrorCommand(CLI::App& calibrate) {
+  struct Args {
+    std::string image;
+    double px_per_mm = 0.0;
+    std::vector<int> region;
+    std::string json;
+    std::string rig;
+    std::string overlay;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* command = calibrate.add_subcommand(
+      "mirror",
+      "Hyperbolic mirror a, b, c (mm) from a side photograph of the mirror: Canny edges and an "
+      "SVD hyperbola fit (thesis §4.3.2, Eq. 5.7)");
+  command->add_option("--image", args->image, "side photograph, mirror axis vertical")->required();
+  command->add_option("--px-per-mm", args->px_per_mm, "scale of the photograph at the mirror")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--region", args->region, "the mirror's region: X Y WIDTH HEIGHT (px)")
+      ->expected(4);
+  command->add_option("--json", args->json,
+                      "write {\"a_mm\", \"b_mm\", \"c_mm\", \"conic\", \"residual_rms_px\", ...}");
+  command->add_option("--rig", args->rig, "merge the result into this rig file (key \"mirror\")");
+  command->add_option("--overlay", args->overlay, "write the edges and the fitted curve (PNG)");
+  command->callback([args] {
+    nlohmann::json rig = io::ReadRigFile(args->rig);
+    const cv::Mat image = camera::LoadColorImage(args->image);
+    calibration::MirrorFitOptions options{.px_per_mm = args->px_per_mm};
+    if (!args->region.empty()) {
+      options.region = cv::Rect(args->region[0], args->region[1], args->region[2], args->region[3]);
+    }
+    calibration::MirrorFit fit;
+    try {
+      fit = calibration::FitMirrorProfile(image, options);
+    } catch (const core::InvalidOptions&) {
+      throw;
+    } catch (const core::Error& e) {
+      throw core::DataError(args->image, 0, e.what());
+    }
+    std::cout << args->image << ": a = " << Fixed(fit.a_mm, 3) << " mm, b = " << Fixed(fit.b_mm, 3)
+              << " mm, c = " << Fixed(fit.c_mm, 3) << " mm (" << fit.edge_points_px.size()
+              << " edge points, Sampson RMS " << Fixed(fit.hyperbola.residual_rms, 3) << " px"
+              << (fit.hyperbola.constrained ? ", hyperbola constraint active" : "") << ")\n";
+    const nlohmann::json result = {
+        {"a_mm", fit.a_mm},
+        {"b_mm", fit.b_mm},
+        {"c_mm", fit.c_mm},
+        {"conic", fit.hyperbola.conic},
+        {"centre_px", {fit.hyperbola.center.x(), fit.hyperbola.center.y()}},
+        {"residual_rms_px", fit.hyperbola.residual_rms},
+        {"edge_points", fit.edge_points_px.size()},
+        {"px_per_mm", args->px_per_mm},
+        {"image", args->image}};
+    if (!args->overlay.empty())
+      io::WritePng(args->overlay, calibration::DrawMirrorOverlay(image, fit));
+    WriteOutputs(args->json, args->rig, std::move(rig), "mirror", result);
+  });
+}
+
 void AddCalibrateCommand(CLI::App& app) {
   CLI::App* calibrate = app.add_subcommand(
       "calibrate", "Calibrate an LRF + omnidirectional-camera rig, one step at a time");
   calibrate->require_subcommand(1);
   AddCenterCommand(*calibrate);
+  AddMirrorCommand(*calibrate);
   AddIntrinsicsCommand(*calibrate);
   AddDistancePixelCommand(*calibrate);
   AddRotationCommand(*calibrate);

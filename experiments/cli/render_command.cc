@@ -31,6 +31,7 @@ void AddRenderCommand(CLI::App& app) {
     double noise = camera::OmniRenderOptions{}.noise_stddev;
     int supersample = 1;
     std::uint64_t seed = 1;
+    std::string mirror_photo;
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = app.add_subcommand(
@@ -61,6 +62,9 @@ void AddRenderCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--seed", args->seed, "seed of the walkers and the noise")
       ->capture_default_str();
+  command->add_option("--mirror-photo", args->mirror_photo,
+                      "also write a side photograph of the mirror at 25 px/mm (PNG; for "
+                      "`calibrate mirror --px-per-mm 25`)");
   command->callback([args, command] {
     world::Scene scene = world::LoadScene(args->scene);
     core::Pose2 pose = scene.sensor_pose();
@@ -112,12 +116,17 @@ void AddRenderCommand(CLI::App& app) {
         {"time_seconds", args->time_seconds},
         {"exposure", args->exposure},
         {"noise_stddev", args->noise},
-        {"seed", args->seed}};
+        {"seed", args->seed},
+        {"mirror_photo_px_per_mm", 25.0}};
     std::string truth_path = args->truth;
     if (truth_path.empty()) {
       truth_path = std::filesystem::path(args->out).replace_extension(".json").string();
     }
     io::WritePng(args->out, image);
+    if (!args->mirror_photo.empty()) {
+      io::WritePng(args->mirror_photo,
+                   camera::RenderMirrorProfile(mirror, 18.0, 25.0, {960, 520}, {480.0, 470.0}));
+    }
     io::WriteFileAtomically(truth_path, truth.dump(2) + "\n");
     std::cout << "wrote " << args->out << " and " << truth_path << " (rendered in " << seconds
               << " s)\n";

@@ -16,6 +16,8 @@ Experiment Table57();
 Experiment Table58();
 Experiment Table55();
 Experiment Table56();
+Experiment Table54();
+Experiment Eq57();
 Experiment RealOmniCentre();
 Experiment RealIntrinsics();
 Experiment RealBasinIntel();
