@@ -9,12 +9,15 @@
 #include <vector>
 
 #include "calibration/hyperbola_fit.h"
+#include "calibration/lower_line.h"
 #include "calibration/mirror_fit.h"
 #include "calibration/thesis_centre_search.h"
 #include "experiments/io/plot.h"
 #include "experiments/tables/registry_entries.h"
 #include "models/camera/omni_renderer.h"
+#include "models/core/angles.h"
 #include "models/core/rng.h"
+#include "models/sensors/lrf_simulator.h"
 #include "models/world/scene_io.h"
 
 namespace omnilrf::experiments::tables {
@@ -242,7 +245,225 @@ io::ResultTable RunEq57(const RunContext& context) {
   return r;
 }
 
+// `scene` with every element dark from the floor to `height_meters`: a horizontal colour edge at
+// that height on every wall, door and pillar (the thesis' gray board at a known height, Fig. 5.33).
+world::Scene WithDarkBand(const world::Scene& scene, double height_meters) {
+  world::Scene banded;
+  banded.set_name(scene.name() + "-band");
+  for (const world::Material& m : scene.materials()) {
+    if (!world::IsBuiltinMaterial(m.name)) banded.AddMaterial(m);
+  }
+  for (const world::Element& e : scene.elements()) {
+    const double top = e.bottom_meters + e.height_meters;
+    if (top <= height_meters) {
+      world::Element dark = e;
+      dark.material = "dark";
+      banded.AddElement(dark);
+    } else if (e.bottom_meters < height_meters) {
+      world::Element dark = e, upper = e;
+      dark.material = "dark";
+      dark.height_meters = height_meters - e.bottom_meters;
+      upper.bottom_meters = height_meters;
+      upper.height_meters = top - height_meters;
+      banded.AddElement(dark);
+      banded.AddElement(upper);
+    } else {
+      banded.AddElement(e);
+    }
+  }
+  return banded;
+}
+
+// The radius of the dark-to-bright edge along the ray at `azimuth` nearest to `expected_px`
+// (within ±window), sub-pixel by linear interpolation at the mid level; NaN when there is none.
+double MeasureBandEdgePx(const cv::Mat& gray, const Eigen::Vector2d& centre, double azimuth,
+                         double expected_px, double window_px) {
+  constexpr double kStep = 0.1;
+  const Eigen::Vector2d direction(std::cos(azimuth), std::sin(azimuth));
+  std::vector<double> radius, level;
+  for (double r = expected_px - window_px; r <= expected_px + window_px; r += kStep) {
+    const Eigen::Vector2d p = centre + r * direction;
+    if (p.x() < 0 || p.y() < 0 || p.x() >= gray.cols - 1 || p.y() >= gray.rows - 1) continue;
+    const int x0 = static_cast<int>(p.x()), y0 = static_cast<int>(p.y());
+    const double ax = p.x() - x0, ay = p.y() - y0;
+    level.push_back(
+        (1 - ax) * (1 - ay) * gray.at<float>(y0, x0) + ax * (1 - ay) * gray.at<float>(y0, x0 + 1) +
+        (1 - ax) * ay * gray.at<float>(y0 + 1, x0) + ax * ay * gray.at<float>(y0 + 1, x0 + 1));
+    radius.push_back(r);
+  }
+  if (level.size() < 3) return std::nan("");
+  const auto [lo, hi] = std::minmax_element(level.begin(), level.end());
+  if (*hi - *lo < 8.0) return std::nan("");
+  const double mid = 0.5 * (*lo + *hi);
+  double best = std::nan("");
+  for (size_t i = 0; i + 1 < level.size(); ++i) {
+    if (level[i] < mid && level[i + 1] >= mid) {
+      const double r = radius[i] + kStep * (mid - level[i]) / (level[i + 1] - level[i]);
+      if (std::isnan(best) || std::abs(r - expected_px) < std::abs(best - expected_px)) best = r;
+    }
+  }
+  return best;
+}
+
+// Thesis Table 5.10 (= Table A.2): height (cm), mean and standard deviation of the error (%).
+constexpr double kTable510[17][3] = {{30.8, 1.85, 0.89},  {37.4, 2.35, 0.99},  {47.3, 2.80, 1.23},
+                                     {58.0, 2.72, 1.46},  {67.8, 3.21, 1.33},  {76.6, 3.27, 1.28},
+                                     {87.2, 3.36, 1.41},  {97.4, 3.73, 1.51},  {106.3, 3.93, 1.53},
+                                     {115.6, 3.96, 1.43}, {125.8, 3.42, 1.73}, {136.4, 4.20, 1.75},
+                                     {144.2, 4.90, 1.91}, {162.2, 5.05, 1.62}, {168.8, 5.30, 1.53},
+                                     {174.2, 4.82, 1.72}, {187.9, 3.98, 1.38}};
+
+io::ResultTable RunTable510(const RunContext& context) {
+  const world::Scene scene = world::LoadScene("corridor-4f");
+  const camera::HyperbolicCamera truth;
+  const camera::OmniRig rig{.pose = scene.sensor_pose()};
+  const camera::OmniRenderOptions render_options{.seed = context.seed};
+  // The calibration chain first: centre (Table 5.4's search), mirror (Eq. 5.7's fit), HPVCL
+  // radius (the band edge at the viewpoint's height, Fig. 5.15–5.16).
+  const calibration::CentreSearchResult centre = calibration::SearchProjectionCentre(
+      RenderCentreScene(truth, core::DeriveSeed(context.seed, "table-5.10/centre")));
+  const calibration::MirrorFit mirror = calibration::FitMirrorProfile(
+      camera::RenderMirrorProfile(truth, 18.0, 25.0, {960, 520}, {480.0, 470.0}),
+      {.px_per_mm = 25.0});
+  const sensors::LrfSimulator lrf(sensors::LrfSpec::ByName("lms100"));
+  core::Rng lrf_rng(core::DeriveSeed(context.seed, "table-5.10/lrf"));
+  const sensors::LaserScan scan = lrf.Simulate(scene, rig.pose, 0.9, 0.0, lrf_rng);
+  const auto render_gray = [&](double height) {
+    cv::Mat gray;
+    cv::cvtColor(
+        camera::RenderOmniImage(WithDarkBand(scene, height), {}, truth, rig, render_options), gray,
+        cv::COLOR_BGR2GRAY);
+    gray.convertTo(gray, CV_32F);
+    return gray;
+  };
+  calibration::LowerLineModel model{.a_mm = mirror.a_mm,
+                                    .b_mm = mirror.b_mm,
+                                    .center_px = centre.fit.circle.center_px,
+                                    .viewpoint_height_meters = rig.viewpoint_height_meters,
+                                    .rotation_offset_degrees = rig.rotation_offset_degrees};
+  // HPVCL: every edge at the viewpoint's height lies on one circle; its median radius.
+  {
+    const cv::Mat gray = render_gray(rig.viewpoint_height_meters);
+    std::vector<double> radii;
+    for (size_t i = 0; i < scan.size(); ++i) {
+      if (!scan.IsValid(i)) continue;
+      const double azimuth =
+          scan.BeamAngle(i) - core::DegreesToRadians(model.rotation_offset_degrees);
+      const double r = MeasureBandEdgePx(gray, model.center_px, azimuth, 300.0, 40.0);
+      if (std::isfinite(r)) radii.push_back(r);
+    }
+    std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+    model.horizon_radius_px = radii[radii.size() / 2];
+  }
+  io::ResultTable r;
+  r.table.columns = {"height (cm)",   "mean error (%)", "std error (%)",
+                     "max error (%)", "beams measured", "mean error (px)"};
+  io::Table trials;
+  trials.columns = {"height (cm)",          "beam",     "LRF range (m)", "predicted radius (px)",
+                    "measured radius (px)", "error (%)"};
+  io::PlotSeries ours{.label = "ours (mean)", .style = io::PlotSeries::Style::kLineMarkers};
+  io::PlotSeries theirs{.label = "thesis Table 5.10 (mean)",
+                        .style = io::PlotSeries::Style::kLineMarkers};
+  double worst_mean = 0.0;
+  const int step = context.quick ? 6 : 1;
+  for (int k = 0; k < 17; k += step) {
+    const double height = kTable510[k][0] / 100.0;
+    const cv::Mat gray = render_gray(height);
+    std::vector<double> errors;
+    double pixel_sum = 0.0, worst = 0.0;
+    for (size_t i = 0; i < scan.size(); ++i) {
+      if (!scan.IsValid(i)) continue;
+      const double predicted = model.RadiusPx(scan.ranges[i], height);
+      if (!std::isfinite(predicted) || predicted > truth.rim_radius_px - 5.0 ||
+          predicted < truth.inner_radius_px + 5.0) {
+        continue;
+      }
+      const double azimuth =
+          scan.BeamAngle(i) - core::DegreesToRadians(model.rotation_offset_degrees);
+      const double measured = MeasureBandEdgePx(gray, model.center_px, azimuth, predicted, 25.0);
+      if (!std::isfinite(measured)) continue;
+      const double error = 100.0 * std::abs(predicted - measured) / measured;
+      errors.push_back(error);
+      pixel_sum += std::abs(predicted - measured);
+      worst = std::max(worst, error);
+      if (i % 10 == 0) {
+        trials.AddRow(
+            {kTable510[k][0], static_cast<double>(i), scan.ranges[i], predicted, measured, error});
+      }
+    }
+    const double n = std::max<double>(1.0, static_cast<double>(errors.size()));
+    double mean = 0.0, var = 0.0;
+    for (double e : errors) mean += e / n;
+    for (double e : errors) var += (e - mean) * (e - mean) / n;
+    worst_mean = std::max(worst_mean, mean);
+    r.table.AddRow({kTable510[k][0], mean, std::sqrt(var), worst,
+                    static_cast<double>(errors.size()), pixel_sum / n});
+    ours.x.push_back(kTable510[k][0]);
+    ours.y.push_back(mean);
+    context.progress(static_cast<double>(k + 1) / 17.0);
+  }
+  r.thesis = io::Table{};
+  r.thesis->columns = {"height (cm)", "mean error (%)", "standard difference (%)"};
+  for (const auto& row : kTable510) {
+    r.thesis->AddRow({row[0], row[1], row[2]});
+    theirs.x.push_back(row[0]);
+    theirs.y.push_back(row[1]);
+  }
+  r.thesis_source = "thesis Table 5.10 / Table A.2";
+  r.trials = trials;
+  r.notes = {
+      "Rendered corridor-4f (no walkers), one LMS-100 scan at 0.9 m (simulated, ~1 % range "
+      "noise). For each height every element is dark from the floor up to it, so the image "
+      "shows a colour edge at that height on every wall (the thesis' gray board at a known "
+      "height). Per valid beam, the lower-line model (calibration/lower_line.h) predicts the "
+      "edge's image radius from the LRF range; the measurement is the dark-to-bright edge along "
+      "the beam's image azimuth (sub-pixel, nearest to the prediction within 25 px). Error = "
+      "|predicted - measured| / measured (Eq. 5.3-5.4), mean and std over the beams (Eq. 5.1, "
+      "5.6).",
+      "Every input of the model comes from the calibration chain on renders, not from the truth: "
+      "centre (" +
+          Fixed(model.center_px.x(), 3) + ", " + Fixed(model.center_px.y(), 3) +
+          ") px from the gray-board search, a = " + Fixed(mirror.a_mm, 4) +
+          " mm, b = " + Fixed(mirror.b_mm, 4) + " mm from the profile fit, HPVCL radius " +
+          Fixed(model.horizon_radius_px, 2) + " px (truth " + Fixed(truth.HorizonRadiusPx(), 2) +
+          ") as the median edge radius at the viewpoint's height; the rotation offset is the "
+          "rig's true 4.75 deg (its calibration on renders is not built yet).",
+      "Worst mean error " + Fixed(worst_mean, 3) +
+          " % over the heights (done-when: <= 1 %; thesis 1.85-5.30 %). What remains is the LRF's "
+          "range noise (it matters most for low edges seen steeply) and the pixel grid.",
+      "The model is the thesis' Eq. 4.7-4.13 once corrected (tests/calibration: the corrected "
+      "equations, with Eq. 4.9's printed '-sqrt' root, agree with it to 1e-6 px). Taken as "
+      "printed, Eq. 4.8's d_c = sqrt(a^2 / ((c/b)^2 - 1)) = b instead of a^2/b would scale every "
+      "radius by a^2/b^2, i.e. by " +
+          Fixed(100.0 * (8.1 * 8.1 / (7.9 * 7.9) - 1.0), 1) +
+          " % for the thesis' mirror - the size of the thesis' errors; whether that is their cause "
+          "cannot be checked without its data.",
+      "Fig. 5.34 (table-5.10-fig-5.34.png): mean error against height, ours and the thesis'."};
+  r.config = {{"scene", "corridor-4f"},
+              {"lrf", "lms100"},
+              {"lrf_height_meters", 0.9},
+              {"viewpoint_height_meters", 1.8},
+              {"heights", context.quick ? "every 6th" : "all 17"}};
+  r.seeds = {context.seed};
+  const std::string figure = "table-5.10-fig-5.34.png";
+  io::WritePlotPng((fs::path(context.out_dir) / figure).string(),
+                   io::PlotSpec{.title = "Fig. 5.34: lower line of the bounding box, mean error",
+                                .x_label = "height (cm)",
+                                .y_label = "mean error (%)",
+                                .series = {ours, theirs},
+                                .y_min = 0.0});
+  r.figures = {figure};
+  r.figure_captions = {"Fig. 5.34 — mean lower-line error against height, ours and the thesis'"};
+  return r;
+}
+
 }  // namespace
+
+Experiment Table510() {
+  return {"table-5.10",
+          "Lower line of the bounding box from the mirror model at the thesis' heights",
+          RunTable510};
+}
 
 Experiment Table54() {
   return {"table-5.4",

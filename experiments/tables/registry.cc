@@ -5,12 +5,25 @@ namespace omnilrf::experiments::tables {
 
 const std::vector<Experiment>& Registry() {
   static const std::vector<Experiment> registry = {
-      Table51(),        Table52(),        Table53(),
-      Fig54(),          Fig56(),          Fig58(),
-      Fig59(),          Table57(),        Table58(),
-      Table55(),        Table56(),        Table54(),
-      Eq57(),           RealOmniCentre(), RealIntrinsics(),
-      RealBasinIntel(), RealBasinAces(),  RealPeopleTracking(),
+      Table51(),
+      Table52(),
+      Table53(),
+      Fig54(),
+      Fig56(),
+      Fig58(),
+      Fig59(),
+      Table57(),
+      Table58(),
+      Table55(),
+      Table56(),
+      Table54(),
+      Eq57(),
+      Table510(),
+      RealOmniCentre(),
+      RealIntrinsics(),
+      RealBasinIntel(),
+      RealBasinAces(),
+      RealPeopleTracking(),
   };
   return registry;
 }

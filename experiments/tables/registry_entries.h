@@ -18,6 +18,7 @@ Experiment Table55();
 Experiment Table56();
 Experiment Table54();
 Experiment Eq57();
+Experiment Table510();
 Experiment RealOmniCentre();
 Experiment RealIntrinsics();
 Experiment RealBasinIntel();

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "calibration/hyperbola_fit.h"
+#include "calibration/lower_line.h"
 #include "calibration/mirror_fit.h"
 #include "calibration/thesis_centre_search.h"
 #include "models/camera/omni_renderer.h"
@@ -84,6 +85,44 @@ TEST(FitMirrorProfile, RecoversTheRenderedMirrorWithinOnePercent) {
   EXPECT_GT(fit.edge_points_px.size(), 200u);
   EXPECT_THROW(FitMirrorProfile(cv::Mat(100, 100, CV_8U, cv::Scalar(0)), {.px_per_mm = 1.0}),
                core::Error);
+}
+
+}  // namespace
+}  // namespace omnilrf::calibration
+
+namespace omnilrf::calibration {
+namespace {
+
+// The thesis' Eq. 4.7–4.13 with the typos corrected (models/camera/hyperbolic_camera.h): the
+// line from (d2, z2) through the focus (0, c), its intersection with z²/b² − d²/a² = 1 (Eq. 4.9,
+// the root printed with "−√"), and the pinhole projection onto z = −c/2 scaled by the HPVCL.
+double ThesisLowerLineRadius(double a, double b, double horizon_px, double d2, double z2) {
+  const double c = std::hypot(a, b);
+  const double z1 = c;
+  const double dis = (z2 - z1) / d2;                         // Eq. 4.7 (d2, not d1)
+  const double dc = a * std::sqrt((c / b) * (c / b) - 1.0);  // Eq. 4.8 corrected: a²/b
+  const double k = dis * dis - (b / a) * (b / a);
+  const double d = (-dis * z1 - std::sqrt(dis * z1 * dis * z1 - k * (z1 * z1 - b * b))) / k;
+  const double z = z1 + dis * d;              // Eq. 4.10
+  const double d0 = 0.25 * dc;                // Eq. 4.11
+  const double dp = d * c / (2.0 * (c + z));  // Eq. 4.13
+  return horizon_px * dp / d0;
+}
+
+TEST(LowerLineModel, AgreesWithTheThesisEquationsOnceTheirTyposAreCorrected) {
+  const LowerLineModel model;
+  const double scale = 1000.0 / model.a_mm;  // Eq. 4.7-4.13 in mirror units: metres → mm-ish
+  for (double distance : {1.2, 3.0, 8.0}) {
+    for (double height : {0.0, 0.308, 0.9, 1.879}) {
+      const double z2 =
+          std::hypot(model.a_mm, model.b_mm) + (height - model.viewpoint_height_meters) * scale;
+      const double thesis = ThesisLowerLineRadius(model.a_mm, model.b_mm, model.horizon_radius_px,
+                                                  distance * scale, z2);
+      EXPECT_NEAR(model.RadiusPx(distance, height), thesis, 1e-6) << distance << " " << height;
+    }
+  }
+  // At the viewpoint's height the radius is the HPVCL radius, whatever the distance.
+  EXPECT_NEAR(model.RadiusPx(4.0, 1.8), model.horizon_radius_px, 1e-9);
 }
 
 }  // namespace
