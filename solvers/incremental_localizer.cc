@@ -1,6 +1,8 @@
 #include "solvers/incremental_localizer.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 #include <string>
 
@@ -33,15 +35,27 @@ std::vector<Eigen::Vector2d> ScanPoints(const sensors::LaserScan& scan,
 
 }  // namespace
 
-std::string_view ToString(LocalizerMode mode) {
+const char* ToString(LocalizerMode mode) {
   return mode == LocalizerMode::kScanToScan ? "scan" : "map";
 }
 
+bool FromString(std::string_view text, LocalizerMode* mode) {
+  for (const LocalizerMode candidate : {LocalizerMode::kScanToScan, LocalizerMode::kScanToMap}) {
+    if (text == ToString(candidate)) {
+      *mode = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string KnownValues(LocalizerMode) { return "scan, map"; }
+
 LocalizerMode LocalizerModeFromString(std::string_view name) {
-  if (name == "scan") return LocalizerMode::kScanToScan;
-  if (name == "map") return LocalizerMode::kScanToMap;
+  LocalizerMode mode;
+  if (FromString(name, &mode)) return mode;
   throw core::InvalidOptions("unknown localizer mode '" + std::string(name) +
-                             "'; known: scan, map");
+                             "'; known: " + KnownValues(mode));
 }
 
 void IncrementalLocalizerOptions::Validate() const {
@@ -52,6 +66,7 @@ void IncrementalLocalizerOptions::Validate() const {
     Fail("keyframe_angle_degrees", keyframe_angle_degrees, "finite and >= 0");
   }
   if (local_map_keyframes < 1) Fail("local_map_keyframes", local_map_keyframes, ">= 1");
+  if (kept_keyframes < 0) Fail("kept_keyframes", kept_keyframes, ">= 0");
   if (!(max_cost_fraction > 0.0 && max_cost_fraction <= 1.0)) {
     Fail("max_cost_fraction", max_cost_fraction, "in (0, 1]");
   }
@@ -72,16 +87,27 @@ IncrementalLocalizer::IncrementalLocalizer(std::unique_ptr<ScanMatcher> matcher,
   options_.Validate();
 }
 
-std::vector<Eigen::Vector2d> IncrementalLocalizer::Reference() const {
-  const Keyframe& newest = keyframes_.back();
-  if (options_.mode == LocalizerMode::kScanToScan) return newest.points;
+std::vector<Eigen::Vector2d> IncrementalLocalizer::Reference(const core::Pose2& prediction) const {
+  std::vector<size_t> chosen = {keyframes_.size() - 1};
+  if (options_.mode == LocalizerMode::kScanToMap) {
+    chosen.resize(keyframes_.size());
+    std::iota(chosen.begin(), chosen.end(), size_t{0});
+    const size_t count = std::min<size_t>(keyframes_.size(), options_.local_map_keyframes);
+    // Nearest first; ties (and the order of the merged points) go to the older keyframe.
+    std::partial_sort(chosen.begin(), chosen.begin() + count, chosen.end(),
+                      [&](size_t a, size_t b) {
+                        const double da = keyframes_[a].pose.TranslationDistance(prediction);
+                        const double db = keyframes_[b].pose.TranslationDistance(prediction);
+                        return da < db || (da == db && a < b);
+                      });
+    chosen.resize(count);
+    std::sort(chosen.begin(), chosen.end());
+  }
   std::vector<Eigen::Vector2d> merged;
-  const size_t count = std::min<size_t>(keyframes_.size(), options_.local_map_keyframes);
-  // Oldest first, so the newest scan's points keep their order at the end.
-  for (size_t k = keyframes_.size() - count; k < keyframes_.size(); ++k) {
-    const core::Pose2 into_newest = core::Pose2::Between(newest.pose, keyframes_[k].pose);
+  for (const size_t k : chosen) {
+    const core::Pose2 into_prediction = core::Pose2::Between(prediction, keyframes_[k].pose);
     for (const Eigen::Vector2d& p : keyframes_[k].points) {
-      merged.push_back(into_newest.TransformPoint(p));
+      merged.push_back(into_prediction.TransformPoint(p));
     }
   }
   return merged;
@@ -129,11 +155,10 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
     trajectory_.push_back(result);
     return trajectory_.back();
   }
-  const Keyframe& newest = keyframes_.back();
-  const core::Pose2 guess = core::Pose2::Between(newest.pose, prediction);
+  const core::Pose2 guess;  // the prediction, in its own frame
 
   if (points.size() >= 2) {
-    const std::vector<Eigen::Vector2d> reference = Reference();
+    const std::vector<Eigen::Vector2d> reference = Reference(prediction);
     std::vector<Eigen::Vector2d> source;
     if (options_.overlap_trim_meters > 0.0) {
       const KdTree2 tree(reference);
@@ -176,7 +201,7 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
                            corrected.RotationDistance(guess) <=
                                core::DegreesToRadians(options_.max_correction_degrees);
       if (cost_ok && jump_ok) {
-        result.pose = newest.pose * corrected;
+        result.pose = prediction * corrected;
         result.matched = true;
         result.cost = match.cost;
         ++stats_.matched;
@@ -200,7 +225,9 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
     result.keyframe = true;
     keyframes_.push_back({result.pose, std::move(points)});
     ++stats_.keyframes;
-    const size_t keep = static_cast<size_t>(options_.local_map_keyframes);
+    const size_t keep = options_.mode == LocalizerMode::kScanToScan ? 1
+                        : options_.kept_keyframes > 0 ? static_cast<size_t>(options_.kept_keyframes)
+                                                      : keyframes_.size();
     while (keyframes_.size() > keep) keyframes_.pop_front();
   }
   trajectory_.push_back(result);

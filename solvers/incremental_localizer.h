@@ -3,12 +3,15 @@
 // registry, so every solver is compared on the same pipeline.
 //
 // Per scan k with odometry o_k: the odometry increment Δ = o_{k−1}⁻¹ o_k predicts the pose
-// P = T_{k−1} Δ, and the solver matches scan k against a reference from the initial guess
-// K⁻¹ P (K the newest keyframe's pose). The reference is
+// P = T_{k−1} Δ, and the solver matches scan k against a reference moved into P's frame, from
+// the identity as initial guess. The reference is
 //  - kScanToScan: the newest keyframe's scan;
-//  - kScanToMap: the points of the newest `local_map_keyframes` keyframes, moved into K's frame
-//    (a local map; "the recent scans" of the issue, the submap of Hess et al. 2016 without its
-//    probability grid).
+//  - kScanToMap: the points of the `local_map_keyframes` keyframes nearest to the prediction P
+//    among all kept keyframes (a growing map: when the robot comes back to a place it matches
+//    against what it saw there before, as Hector mapping's scan-to-map matching does, Kohlbrecher
+//    et al. 2011; there is no loop closure, no pose is ever changed afterwards). With
+//    `kept_keyframes` = `local_map_keyframes` it is the map of the recent scans (the submap of
+//    Hess et al. 2016 without its probability grid).
 // A scan becomes a keyframe when it is `keyframe_distance_meters` or `keyframe_angle_degrees`
 // away from the previous keyframe (Konolige & Agrawal 2008's keyframe rule), so a slow or
 // standing robot does not drift by matching noise against noise.
@@ -28,6 +31,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -39,9 +43,12 @@ namespace omnilrf::solvers {
 
 enum class LocalizerMode { kScanToScan, kScanToMap };
 // "scan", "map".
-std::string_view ToString(LocalizerMode mode);
+const char* ToString(LocalizerMode mode);
 // Throws core::InvalidOptions for another name.
 LocalizerMode LocalizerModeFromString(std::string_view name);
+// The option-reader forms (solvers/option_schema.h).
+bool FromString(std::string_view text, LocalizerMode* mode);
+std::string KnownValues(LocalizerMode);
 
 struct IncrementalLocalizerOptions {
   LocalizerMode mode = LocalizerMode::kScanToMap;
@@ -49,23 +56,32 @@ struct IncrementalLocalizerOptions {
   // that their noise is independent.
   double keyframe_distance_meters = 0.2;
   double keyframe_angle_degrees = 5.0;
-  // Map mode: 10 keyframes ≈ 2 m of travel, as much as odometry-free drift stays consistent.
-  int local_map_keyframes = 10;
+  // Map mode: keyframes in the reference, the nearest to the prediction. 15 (≈ 8 m of intel's
+  // travel): on the intel relations 12, 15 and 20 give the same error, 7 fails at turns.
+  int local_map_keyframes = 15;
+  // Map mode: keyframes remembered (the newest; 0 = all, a growing map). On intel, the growing
+  // map halves the relation error of the recent-keyframes map (10 kept).
+  int kept_keyframes = 0;
   // A match costing more than this fraction of τ² (the cost of a point with no counterpart) is
-  // rejected: most points then lie far from the reference.
-  double max_cost_fraction = 0.4;
+  // rejected. 1 = never: a fallback to wheel odometry costs more than a poor match (intel's
+  // odometry errs by 2.7° per step on average), and points newly seen outside the map's
+  // coverage raise a good match's cost as much as misalignment does.
+  double max_cost_fraction = 1.0;
   // Corrections of the odometry prediction beyond these are rejected as jumps: wheel odometry
   // does not err by a metre or 30° between two scans.
   double max_correction_meters = 1.0;
   double max_correction_degrees = 30.0;
-  // Keep odometry along the weakest direction of a degenerate match.
-  bool project_degenerate = true;
+  // Keep odometry along the weakest direction of a degenerate match. Off: the weakest direction
+  // is often mostly rotation, and restoring odometry's heading there is worse than the match
+  // (on intel it doubles the relation error).
+  bool project_degenerate = false;
   // Source points farther than this from every reference point at the initial guess are left
   // out of the match (0 = keep all). The shared objective charges an unmatched point τ², so in
   // a corridor the points the robot newly sees ahead (outside the reference's coverage) pull
   // the match back towards the reference pose by whole decimetres; trimming them at the guess
-  // removes that pull (the overlap trimming of Chetverikov et al. 2002's trimmed ICP).
-  double overlap_trim_meters = 0.3;
+  // removes that pull (the overlap trimming of Chetverikov et al. 2002's trimmed ICP). 1 m
+  // keeps the points of a prediction a few degrees off (0.3 m lost them at intel's turns).
+  double overlap_trim_meters = 1.0;
   // Points beyond this range are not used (0 = all): at grazing incidence far wall samples are
   // metres apart and alias the distance field.
   double max_range_meters = 0.0;
@@ -73,6 +89,24 @@ struct IncrementalLocalizerOptions {
   int max_source_points = 0;
   // Base seed of stochastic solvers; scan k uses core::DeriveSeed(seed, "localizer", k).
   std::uint64_t seed = 1;
+  template <typename Visitor>
+  void Visit(Visitor& v) {
+    v("mode", mode, "", "scan: scan-to-keyframe | map: scan-to-map");
+    v("keyframe_distance", keyframe_distance_meters, "m", "new keyframe after this travel");
+    v("keyframe_angle", keyframe_angle_degrees, "deg", "new keyframe after this turn");
+    v("local_map_keyframes", local_map_keyframes, "keyframes",
+      "map mode: keyframes nearest to the prediction in the reference");
+    v("kept_keyframes", kept_keyframes, "keyframes", "map mode: keyframes kept (0 = all)");
+    v("max_cost_fraction", max_cost_fraction, "", "reject matches costing more than this tau^2");
+    v("max_correction", max_correction_meters, "m", "reject larger corrections of odometry");
+    v("max_correction_angle", max_correction_degrees, "deg",
+      "reject larger corrections of odometry");
+    v("project_degenerate", project_degenerate, "", "keep odometry along a degenerate direction");
+    v("overlap_trim", overlap_trim_meters, "m", "drop source points this far from the reference");
+    v("max_range", max_range_meters, "m", "ignore farther readings (0 = none)");
+    v("max_source_points", max_source_points, "points", "source points per match (0 = all)");
+    v("seed", seed, "", "base seed of stochastic solvers");
+  }
   // Throws core::InvalidOptions("IncrementalLocalizerOptions::<field> = <value>; must be ...").
   void Validate() const;
 };
@@ -116,13 +150,14 @@ class IncrementalLocalizer {
     core::Pose2 pose;
     std::vector<Eigen::Vector2d> points;  // sensor frame
   };
-  std::vector<Eigen::Vector2d> Reference() const;
+  // The reference points in the frame of `prediction`.
+  std::vector<Eigen::Vector2d> Reference(const core::Pose2& prediction) const;
 
   std::unique_ptr<ScanMatcher> matcher_;
   IncrementalLocalizerOptions options_;
   core::Pose2 start_;
   core::Pose2 previous_odometry_;
-  std::deque<Keyframe> keyframes_;
+  std::deque<Keyframe> keyframes_;  // oldest first
   std::vector<LocalizedPose> trajectory_;
   LocalizerStats stats_;
 };

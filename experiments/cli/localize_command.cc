@@ -14,9 +14,10 @@ namespace omnilrf::experiments::cli {
 void AddLocalizeCommand(CLI::App& app) {
   struct Args {
     std::string log;
-    std::string solver = "icp-line";
+    std::string solver = "ceres";
     std::string solver_options;
     std::string mode = "map";
+    std::string localizer_options;
     std::string out;
     double max_range_meters = 0.0;
   };
@@ -32,6 +33,9 @@ void AddLocalizeCommand(CLI::App& app) {
   command->add_option("--mode", args->mode, "scan: scan-to-keyframe; map: scan-to-local-map")
       ->check(CLI::IsMember({"scan", "map"}))
       ->capture_default_str();
+  command->add_option("--localizer-options", args->localizer_options,
+                      "key=value,... for the localiser (keyframe_distance, local_map_keyframes, "
+                      "kept_keyframes, max_cost_fraction, overlap_trim, ...; see README)");
   command->add_option("--out", args->out, "trajectory file to write")->required();
   command
       ->add_option("--max-range", args->max_range_meters,
@@ -41,8 +45,10 @@ void AddLocalizeCommand(CLI::App& app) {
     io::CarmenReadOptions read_options;
     if (args->max_range_meters > 0) read_options.max_range_meters = args->max_range_meters;
     const io::CarmenLog log = io::ReadCarmenLog(args->log, read_options);
-    solvers::IncrementalLocalizerOptions options;
-    options.mode = solvers::LocalizerModeFromString(args->mode);
+    solvers::IncrementalLocalizerOptions defaults;
+    defaults.mode = solvers::LocalizerModeFromString(args->mode);
+    const solvers::IncrementalLocalizerOptions options =
+        tables::ParseLocalizerOptions(args->localizer_options, defaults);
     Progress progress(ShowProgress());
     const tables::LocalizationRun run =
         tables::LocalizeLog(log, args->solver, args->solver_options, options,

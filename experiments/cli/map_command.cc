@@ -18,7 +18,8 @@ void AddMapCommand(CLI::App& app) {
     std::string log;
     std::string out;
     std::string trajectory;
-    std::string solver = "icp-line";
+    std::string solver = "ceres";
+    std::string localizer_options;
     std::string poses = "localize";
     double resolution_meters = 0.05;
   };
@@ -39,6 +40,8 @@ void AddMapCommand(CLI::App& app) {
                       "use this trajectory file (one pose per scan) instead of --poses");
   command->add_option("--solver", args->solver, "solver for --poses localize")
       ->capture_default_str();
+  command->add_option("--localizer-options", args->localizer_options,
+                      "key=value,... for the localiser (as `omnilrf localize`)");
   command->add_option("--resolution", args->resolution_meters, "cell size (m)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -57,7 +60,8 @@ void AddMapCommand(CLI::App& app) {
     } else if (args->poses == "localize") {
       Progress progress(ShowProgress());
       const auto run = tables::LocalizeLog(
-          log, args->solver, "", {}, [&](double fraction) { progress.Set("localize", fraction); });
+          log, args->solver, "", tables::ParseLocalizerOptions(args->localizer_options),
+          [&](double fraction) { progress.Set("localize", fraction); });
       for (const auto& p : run.trajectory) poses.push_back(p.pose);
     } else {
       for (const auto& record : log.scans) {

@@ -349,6 +349,8 @@ CarmenLog ReadCarmenLog(LineReader& reader, const CarmenReadOptions& options) {
   const CarmenLaserRecord* last_laser = nullptr;  // set while the previous message was a laser
   // ODOM anchor lines: (index in log.odometry of the next ODOM record, anchor pose).
   std::vector<std::pair<size_t, core::Pose2>> anchors;
+  // Per scan, how many ODOM records came before it in the file.
+  std::vector<size_t> odometry_before_scan;
   bool has_robot_laser = false;
   while (reader.Next(&line)) {
     SplitFields(line, &fields);
@@ -358,18 +360,25 @@ CarmenLog ReadCarmenLog(LineReader& reader, const CarmenReadOptions& options) {
     }
     const std::string_view type = fields[0];
     const CarmenLaserRecord* previous_laser = last_laser;
+    const double previous_laser_time =
+        previous_laser != nullptr ? previous_laser->timestamp_seconds : 0.0;
     last_laser = nullptr;
     if (type.front() == '#') {
       ++log.comment_lines;
     } else if (type == "FLASER") {
       last_laser = &log.scans.emplace_back(ParseFlaser(reader, fields));
+      odometry_before_scan.push_back(log.odometry.size());
     } else if (type == "ROBOTLASER1") {
       last_laser = &log.scans.emplace_back(ParseRobotLaser1(reader, fields));
+      odometry_before_scan.push_back(log.odometry.size());
       has_robot_laser = true;
     } else if (type == "ODOM") {
       CarmenOdometryRecord record = ParseOdom(reader, fields);
-      if (previous_laser != nullptr && record.timestamp_seconds == 0.0 &&
-          record.logger_timestamp_seconds == 0.0 &&
+      // Anchors are stamped 0, or (intel) with a corrupt clock far behind the scan's.
+      const bool corrupt_time =
+          record.timestamp_seconds == 0.0 ||
+          record.timestamp_seconds < previous_laser_time - options.odometry_max_time_lag_seconds;
+      if (previous_laser != nullptr && corrupt_time &&
           SamePose(record.pose, previous_laser->reported_pose)) {
         ++log.odometry_anchor_lines_dropped;
         anchors.push_back({log.odometry.size(), record.pose});
@@ -400,15 +409,19 @@ CarmenLog ReadCarmenLog(LineReader& reader, const CarmenReadOptions& options) {
   };
   if (options.laser_messages != CarmenLaserMessages::kBoth) {
     std::vector<CarmenLaserRecord> kept;
+    std::vector<size_t> kept_odometry_before;
     kept.reserve(log.scans.size());
-    for (CarmenLaserRecord& record : log.scans) {
+    for (size_t k = 0; k < log.scans.size(); ++k) {
+      CarmenLaserRecord& record = log.scans[k];
       if (keep(record.kind)) {
         kept.push_back(std::move(record));
+        kept_odometry_before.push_back(odometry_before_scan[k]);
       } else {
         ++log.skipped_messages[record.kind == CarmenLaserKind::kFlaser ? "FLASER" : "ROBOTLASER1"];
       }
     }
     log.scans = std::move(kept);
+    odometry_before_scan = std::move(kept_odometry_before);
   }
 
   // Declared maximum from PARAM.
@@ -495,8 +508,15 @@ CarmenLog ReadCarmenLog(LineReader& reader, const CarmenReadOptions& options) {
     if (log.odometry_track.empty() && !log.scans.empty()) {
       throw core::DataError(path, 0, "odometry from ODOM lines requested, but the log has none");
     }
-    for (CarmenLaserRecord& record : log.scans) {
-      record.odometry_pose = log.odometry_track.At(record.timestamp_seconds);
+    for (size_t k = 0; k < log.scans.size(); ++k) {
+      CarmenLaserRecord& record = log.scans[k];
+      const size_t before = odometry_before_scan[k];
+      // A re-chained log's ODOM clock stalls and jumps (intel: seven lines of one 30° turn share
+      // a timestamp), while its file order is the order of the motion, each scan following the
+      // ODOM line of its own time: take that line's pose rather than interpolating by time.
+      record.odometry_pose = log.odometry_rechained && before > 0
+                                 ? log.odometry[before - 1].pose
+                                 : log.odometry_track.At(record.timestamp_seconds);
     }
     log.odometry_from_odom_lines = true;
   }

@@ -2,9 +2,18 @@
 
 #include "models/core/error.h"
 #include "models/core/timer.h"
+#include "solvers/option_schema.h"
 #include "solvers/registry.h"
 
 namespace omnilrf::experiments::tables {
+
+solvers::IncrementalLocalizerOptions ParseLocalizerOptions(
+    const std::string& text, const solvers::IncrementalLocalizerOptions& defaults) {
+  core::OptionMap map = core::OptionMap::Parse(text, "the localizer");
+  const solvers::IncrementalLocalizerOptions options = solvers::ReadOptions(&map, defaults);
+  map.RejectUnknown();
+  return options;
+}
 
 LocalizationRun LocalizeLog(const io::CarmenLog& log, const std::string& solver,
                             const std::string& solver_options,

@@ -23,6 +23,11 @@ struct LocalizationRun {
   double wall_time_seconds = 0.0;
 };
 
+// Localiser options from "key=value,..." (IncrementalLocalizerOptions::Visit keys) over
+// `defaults`; throws core::InvalidOptions naming an unknown key or a bad value.
+solvers::IncrementalLocalizerOptions ParseLocalizerOptions(
+    const std::string& text, const solvers::IncrementalLocalizerOptions& defaults = {});
+
 // Localises every scan of `log` from its raw odometry (odometry_pose), starting at the first
 // scan's odometry pose. `solver` and `solver_options` go to solvers::CreateScanMatcher.
 LocalizationRun LocalizeLog(

@@ -302,6 +302,25 @@ TEST(ReadCarmenLog, RechainsAnchoredOdometryAndTakesScanOdometryFromIt) {
   EXPECT_TRUE(fields.scans[1].odometry_pose.IsApprox(core::Pose2(2.2, 0.1, 0)));
 }
 
+// intel: some anchors carry a corrupt clock instead of 0, and the ODOM clock stalls during a
+// turn (several lines, one timestamp); the scan's odometry is the ODOM line just before it in
+// the file, not the first line of its timestamp.
+TEST(ReadCarmenLog, DropsAnchorsWithCorruptClocksAndFollowsFileOrderWhereTheClockStalls) {
+  const std::string path = WriteText("stalled.log",
+                                     "ODOM 0 0 0 0 0 0 100.0 h 100.0\n"
+                                     "FLASER 3 1 2 3 0.1 0 0 0.1 0 0 100.0 h 100.0\n"
+                                     "ODOM 0.1 0 0 0 0 0 5.33 h 5.33\n"
+                                     "ODOM 0.1 0 0.2 0 0 0 101.0 h 101.0\n"
+                                     "ODOM 0.1 0 0.4 0 0 0 101.0 h 101.0\n"
+                                     "ODOM 0.1 0 0.6 0 0 0 101.0 h 101.0\n"
+                                     "FLASER 3 1 2 3 0.1 0 0.5 0.1 0 0.5 101.0 h 101.0\n");
+  const CarmenLog log = ReadCarmenLog(path);
+  EXPECT_EQ(log.odometry_anchor_lines_dropped, 1u);
+  ASSERT_EQ(log.scans.size(), 2u);
+  EXPECT_TRUE(log.scans[0].odometry_pose.IsApprox(core::Pose2(0, 0, 0), 1e-12, 1e-12));
+  EXPECT_TRUE(log.scans[1].odometry_pose.IsApprox(core::Pose2(0, 0, 0.6), 1e-12, 1e-12));
+}
+
 TEST(ReadCarmenLog, RejectsTruncatedFlaserWithFileAndLine) {
   const std::string path = WriteText("truncated.log", "# ok\nFLASER 180 1 2 3 4 5\n");
   ExpectCarmenError(path, path +

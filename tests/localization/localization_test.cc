@@ -72,6 +72,25 @@ TEST(IncrementalLocalizer, FallsBackToOdometryWhenThereIsNothingToMatch) {
   EXPECT_EQ(localizer.stats().fallbacks, 1);
 }
 
+TEST(IncrementalLocalizerOptions, ReadFromKeyValueTextOverDefaultsAndRejectUnknownKeys) {
+  solvers::IncrementalLocalizerOptions defaults;
+  defaults.mode = solvers::LocalizerMode::kScanToScan;
+  const auto options = experiments::tables::ParseLocalizerOptions(
+      "local_map_keyframes=7,project_degenerate=true,overlap_trim=0.5", defaults);
+  EXPECT_EQ(options.mode, solvers::LocalizerMode::kScanToScan);
+  EXPECT_EQ(options.local_map_keyframes, 7);
+  EXPECT_TRUE(options.project_degenerate);
+  EXPECT_DOUBLE_EQ(options.overlap_trim_meters, 0.5);
+  EXPECT_EQ(experiments::tables::ParseLocalizerOptions("mode=scan").mode,
+            solvers::LocalizerMode::kScanToScan);
+  EXPECT_THAT([] { experiments::tables::ParseLocalizerOptions("keyframes=3"); },
+              ::testing::ThrowsMessage<core::InvalidOptions>(HasSubstr("keyframes")));
+  EXPECT_THAT([] { experiments::tables::ParseLocalizerOptions("mode=grid"); },
+              ::testing::ThrowsMessage<core::InvalidOptions>(HasSubstr("known: scan, map")));
+  EXPECT_THROW(experiments::tables::ParseLocalizerOptions("kept_keyframes=-1"),
+               core::InvalidOptions);
+}
+
 TEST(IncrementalLocalizerOptions, ValidateNamesFieldAndRule) {
   EXPECT_THAT([] { solvers::IncrementalLocalizerOptions{.local_map_keyframes = 0}.Validate(); },
               ::testing::ThrowsMessage<core::InvalidOptions>(
