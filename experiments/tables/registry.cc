@@ -24,6 +24,7 @@ const std::vector<Experiment>& Registry() {
       RealBasinIntel(),
       RealBasinAces(),
       RealPeopleTracking(),
+      ThesisAppearanceExamples(),
   };
   return registry;
 }

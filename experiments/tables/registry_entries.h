@@ -24,5 +24,6 @@ Experiment RealIntrinsics();
 Experiment RealBasinIntel();
 Experiment RealBasinAces();
 Experiment RealPeopleTracking();
+Experiment ThesisAppearanceExamples();
 
 }  // namespace omnilrf::experiments::tables

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace omnilrf::core {
 
@@ -40,5 +41,9 @@ class DataError : public Error {
   int line_;
   std::string problem_;
 };
+
+// Throws InvalidOptions("<owner>::<field> = <value>; must be <rule>") unless `ok`.
+void RequireOption(bool ok, std::string_view owner, std::string_view field, double value,
+                   std::string_view rule);
 
 }  // namespace omnilrf::core

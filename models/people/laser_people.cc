@@ -11,10 +11,7 @@ namespace omnilrf::people {
 namespace {
 
 void Require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok) {
-    throw core::InvalidOptions("LaserPeopleOptions::" + std::string(field) + " = " +
-                               std::to_string(value) + "; must be " + rule);
-  }
+  core::RequireOption(ok, "LaserPeopleOptions", field, value, rule);
 }
 
 LaserCluster MakeCluster(const sensors::LaserScan& scan, int first, int last) {

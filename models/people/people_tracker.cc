@@ -12,10 +12,7 @@ namespace omnilrf::people {
 namespace {
 
 void Require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok) {
-    throw core::InvalidOptions("PeopleTrackerOptions::" + std::string(field) + " = " +
-                               std::to_string(value) + "; must be " + rule);
-  }
+  core::RequireOption(ok, "PeopleTrackerOptions", field, value, rule);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-omnilrf_add_test(people_test SOURCES people_test.cc DEPS omnilrf::people omnilrf::metrics omnilrf::io
-                 LABELS unit)
+omnilrf_add_test(people_test SOURCES people_test.cc appearance_test.cc
+                 DEPS omnilrf::people omnilrf::metrics omnilrf::io LABELS unit)
 omnilrf_add_test(people_real_data_test SOURCES people_real_data_test.cc LABELS real-data)
 add_dependencies(people_real_data_test omnilrf)
