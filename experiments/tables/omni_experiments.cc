@@ -4,6 +4,7 @@
 // side photograph, §4.3.2, §5.5.1).
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -11,12 +12,15 @@
 #include "calibration/hyperbola_fit.h"
 #include "calibration/lower_line.h"
 #include "calibration/mirror_fit.h"
+#include "calibration/rotation_offset.h"
 #include "calibration/thesis_centre_search.h"
 #include "experiments/io/plot.h"
 #include "experiments/tables/registry_entries.h"
+#include "models/camera/image_ops.h"
 #include "models/camera/omni_renderer.h"
 #include "models/core/angles.h"
 #include "models/core/rng.h"
+#include "models/people/laser_people.h"
 #include "models/sensors/lrf_simulator.h"
 #include "models/world/scene_io.h"
 
@@ -48,8 +52,8 @@ io::ResultTable RunTable54(const RunContext& context) {
   r.table.columns = {"step",      "centre x (px)",   "centre y (px)",      "radius (px)",
                      "move (px)", "boundary points", "error to truth (px)"};
   io::Table trials;
-  trials.columns = {"render",        "seed",          "iterations",
-                    "centre x (px)", "centre y (px)", "error to truth (px)"};
+  trials.columns = {"render",      "seed",          "iterations",    "true x (px)",
+                    "true y (px)", "centre x (px)", "centre y (px)", "error to truth (px)"};
   double max_error = 0.0, sum_error = 0.0;
   for (int k = 0; k < renders; ++k) {
     const std::uint64_t seed = core::DeriveSeed(context.seed, "table-5.4", k);
@@ -125,8 +129,9 @@ io::ResultTable RunTable54(const RunContext& context) {
       "of 200 px about the current centre, RGB gray threshold, region growing from the first "
       "board pixel below the centre, hole filling, geometric least-squares circle (Gander et "
       "al. 1994) on the outer boundary, repeat from the fitted centre until it moves < 0.01 px.",
-      "Like the thesis, the search converges in two fits from the image centre (512, 384); "
-      "the third only confirms. Error to the truth: mean " +
+      "From the image centre (512, 384) the first fit lands on the centre and the second only "
+      "confirms it (moves < 0.01 px); the thesis' second iteration still moved 0.025 px, as a "
+      "real board's outline is not an exact circle. Error to the truth: mean " +
           Fixed(sum_error / renders, 3) + " px, max " + Fixed(max_error, 3) +
           " px over the renders (done-when: 0.1 px).",
       "Thesis: the 'final result' (530, 394) is the second iteration rounded to whole pixels, not "
@@ -457,7 +462,221 @@ io::ResultTable RunTable510(const RunContext& context) {
   return r;
 }
 
+// LRF corner azimuths (radians, LRF frame) within `max_range`: break points (between the two
+// beams of a jump, Eq. 4.4-4.5 via people::SegmentScan) and angular points (the farthest point
+// from the chord of a cluster when it exceeds `delta_meters`, split recursively; Jia et al.
+// 2010, Fig. 4.6).
+std::vector<double> LrfCornerAzimuths(const sensors::LaserScan& scan, double max_range,
+                                      double delta_meters) {
+  std::vector<double> corners;
+  const auto clusters = people::SegmentScan(scan);
+  const auto point = [&](int i) {
+    return Eigen::Vector2d(scan.ranges[i] * std::cos(scan.BeamAngle(i)),
+                           scan.ranges[i] * std::sin(scan.BeamAngle(i)));
+  };
+  for (size_t k = 0; k + 1 < clusters.size(); ++k) {
+    const int a = clusters[k].last_beam, b = clusters[k + 1].first_beam;
+    if (b != a + 1) continue;  // a gap of invalid beams: no edge position
+    if (std::min(scan.ranges[a], scan.ranges[b]) > max_range) continue;
+    corners.push_back(0.5 * (scan.BeamAngle(a) + scan.BeamAngle(b)));
+  }
+  std::function<void(int, int)> split = [&](int first, int last) {
+    if (last - first < 4) return;
+    const Eigen::Vector2d p = point(first), q = point(last);
+    const Eigen::Vector2d chord = (q - p).normalized();
+    int best = -1;
+    double best_distance = delta_meters;
+    for (int i = first + 2; i <= last - 2; ++i) {
+      const Eigen::Vector2d v = point(i) - p;
+      const double distance = std::abs(v.x() * chord.y() - v.y() * chord.x());
+      if (distance > best_distance) {
+        best_distance = distance;
+        best = i;
+      }
+    }
+    if (best < 0) return;
+    if (scan.ranges[best] <= max_range) corners.push_back(scan.BeamAngle(best));
+    split(first, best);
+    split(best, last);
+  };
+  for (const auto& c : clusters) split(c.first_beam, c.last_beam);
+  std::sort(corners.begin(), corners.end());
+  return corners;
+}
+
+io::ResultTable RunFig517(const RunContext& context) {
+  // Ming-Da 6F's lab (the thesis' Fig. 5.10-5.11 site): cabinets, pillars and desks give vertical
+  // edges at many azimuths.
+  const world::Scene scene = world::LoadScene("ncslab");
+  const camera::HyperbolicCamera truth;
+  const std::uint64_t seed = core::DeriveSeed(context.seed, "fig-5.17");
+  // The centre from the thesis' search (same camera), then per rig pose: a render without the
+  // board, its panorama and vertical lines, and one LRF scan with its corners.
+  const calibration::CentreSearchResult centre =
+      calibration::SearchProjectionCentre(RenderCentreScene(truth, seed));
+  const camera::PanoramaOptions panorama{.center_px = centre.fit.circle.center_px,
+                                         .min_radius_px = truth.inner_radius_px + 5.0,
+                                         .max_radius_px = truth.rim_radius_px - 5.0};
+  const sensors::LrfSimulator lrf(sensors::LrfSpec::ByName("lms100"));
+  struct View {
+    camera::OmniRig rig;
+    cv::Mat image, pano;
+    camera::VerticalLineResult lines;
+    std::vector<double> corners;  // radians
+  };
+  std::vector<View> views;
+  const double offsets[4][3] = {{0, 0, 0}, {0.4, 0.3, 25}, {-0.4, -0.3, -30}, {0.3, -0.4, 60}};
+  const int pose_count = context.quick ? 2 : 4;
+  std::vector<sensors::SurfaceHit> hits;
+  for (int k = 0; k < pose_count; ++k) {
+    View view;
+    view.rig.pose = scene.sensor_pose() * core::Pose2(offsets[k][0], offsets[k][1],
+                                                      core::DegreesToRadians(offsets[k][2]));
+    const camera::OmniRenderOptions options{.seed = core::DeriveSeed(seed, "view", k)};
+    view.image = camera::RenderOmniImage(scene, {}, truth, view.rig, options);
+    view.pano = camera::UnwrapPanorama(view.image, panorama);
+    view.lines = camera::DetectVerticalLines(view.pano, panorama, {.min_length_fraction = 0.08});
+    core::Rng lrf_rng(core::DeriveSeed(seed, "lrf", k));
+    view.corners =
+        LrfCornerAzimuths(lrf.Simulate(scene, view.rig.pose, 0.9, 0.0, lrf_rng), 8.0, 0.1);
+    views.push_back(std::move(view));
+    context.progress(0.2 * (k + 1));
+  }
+  const camera::OmniRig& rig = views.front().rig;
+  // Association (per view, votes pooled): the offset most corner/line differences agree on
+  // (±20°, 0.25° bins smoothed over ±1°), then each corner's nearest line of its own view.
+  std::vector<double> votes(161, 0.0);
+  size_t corner_count = 0, line_count = 0;
+  for (const View& view : views) {
+    corner_count += view.corners.size();
+    line_count += view.lines.lines.size();
+    for (double c : view.corners) {
+      for (const auto& line : view.lines.lines) {
+        const double d = calibration::WrapDegrees(core::RadiansToDegrees(c) - line.azimuth_degrees);
+        for (int b = 0; b < 161; ++b) {
+          if (std::abs(d - (-20.0 + 0.25 * b)) <= 1.0) votes[b] += 1.0;
+        }
+      }
+    }
+  }
+  const double guess =
+      -20.0 +
+      0.25 * static_cast<double>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+  const auto pair_up = [&](double offset, double tolerance) {
+    std::vector<calibration::AnglePair> pairs;
+    for (const View& view : views) {
+      for (double c : view.corners) {
+        const double lrf_degrees = core::RadiansToDegrees(c);
+        double best = 1e9, best_line = 0.0;
+        for (const auto& line : view.lines.lines) {
+          const double residual =
+              std::abs(calibration::WrapDegrees(lrf_degrees - line.azimuth_degrees - offset));
+          if (residual < best) {
+            best = residual;
+            best_line = line.azimuth_degrees;
+          }
+        }
+        if (best <= tolerance) pairs.push_back({lrf_degrees, best_line});
+      }
+    }
+    return pairs;
+  };
+  std::vector<calibration::AnglePair> pairs = pair_up(guess, 1.5);
+  calibration::RotationOffset fit = calibration::FitRotationOffset(pairs);
+  pairs = pair_up(fit.offset_degrees, 0.75);
+  fit = calibration::FitRotationOffset(pairs);
+  const std::vector<double>& corners = views.front().corners;
+  const camera::VerticalLineResult& lines = views.front().lines;
+  const cv::Mat& image = views.front().image;
+  const cv::Mat& pano = views.front().pano;
+  io::ResultTable r;
+  r.table.columns = {"feature", "LRF angle (deg)", "camera angle (deg)", "difference (deg)",
+                     "residual (deg)"};
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    r.table.AddRow({"pair " + std::to_string(i + 1), pairs[i].lrf_degrees, pairs[i].camera_degrees,
+                    fit.differences_degrees[i], fit.residuals_degrees[i]});
+  }
+  r.table.AddRow({std::string("offset (circular mean)"), io::Cell{}, io::Cell{}, fit.offset_degrees,
+                  io::Cell{}});
+  r.table.AddRow({std::string("standard error"), io::Cell{}, io::Cell{}, fit.standard_error_degrees,
+                  io::Cell{}});
+  r.table.AddRow(
+      {std::string("truth"), io::Cell{}, io::Cell{}, rig.rotation_offset_degrees, io::Cell{}});
+  r.table.AddRow({std::string("error (offset - truth)"), io::Cell{}, io::Cell{},
+                  fit.offset_degrees - rig.rotation_offset_degrees, io::Cell{}});
+  r.thesis = io::Table{};
+  r.thesis->columns = {"item", "angle 1 (deg)", "angle 2 (deg)", "angle 3 (deg)", "angle 4 (deg)"};
+  r.thesis->AddRow({std::string("LRF"), 158.0, 117.5, 25.5, 14.5});
+  r.thesis->AddRow({std::string("omnidirectional camera"), 156.5, 113.0, 19.0, 9.0});
+  r.thesis_source = "thesis Table 5.6 (its four hand-matched pairs; printed mean 4.75)";
+  r.notes = {
+      "Rendered ncslab (Ming-Da 601, the thesis' 6F site) from " + std::to_string(pose_count) +
+          " rig poses (true rotation offset " + Fixed(rig.rotation_offset_degrees, 2) +
+          " deg). Camera side (Fig. 4.13): projection centre from the gray-board search, "
+          "panorama 350x721 (0.5 deg columns) between the inner disc and the rim, histogram "
+          "equalisation, Sobel vertical edges, area filter, vertical lines with their azimuths. "
+          "LRF side: one simulated LMS-100 scan per pose; break points (Eq. 4.4-4.5, the edge "
+          "placed "
+          "between the two beams of the jump) and angular points (split at > 0.1 m from the "
+          "chord) within 8 m.",
+      "Association (automatic, where the thesis matched by hand): the offset most corner/line "
+      "differences agree on, then each corner's nearest line within 1.5 deg, refitted and "
+      "re-paired within 0.75 deg. " +
+          std::to_string(corner_count) + " LRF corners, " + std::to_string(line_count) +
+          " vertical lines, " + std::to_string(pairs.size()) + " pairs; offset " +
+          Fixed(fit.offset_degrees, 3) + " ± " + Fixed(fit.standard_error_degrees, 3) +
+          " deg, error " + Fixed(fit.offset_degrees - rig.rotation_offset_degrees, 3) +
+          " deg (done-when: 0.2 deg).",
+      "Fig. 5.14 (fig-5.17-fig-5.14.png): the first pose's render and its panorama; Fig. 5.17 "
+      "(fig-5.17.png): its equalised panorama's vertical edges with the detected lines (red) and "
+      "the LRF corners moved by the fitted offset (green ticks)."};
+  r.config = {{"scene", "corridor-4f"},
+              {"panorama", "350x721"},
+              {"corner_max_range_meters", 8.0},
+              {"angular_delta_meters", 0.1},
+              {"pair_tolerance_degrees", 0.75}};
+  r.seeds = {seed};
+  // Figures.
+  cv::Mat small;
+  cv::resize(image, small, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+  cv::Mat pano_small = pano.clone();
+  cv::Mat left(std::max(small.rows, pano_small.rows), small.cols + pano_small.cols, CV_8UC3,
+               cv::Scalar(255, 255, 255));
+  small.copyTo(left(cv::Rect(0, 0, small.cols, small.rows)));
+  pano_small.copyTo(left(cv::Rect(small.cols, 0, pano_small.cols, pano_small.rows)));
+  io::WritePng((fs::path(context.out_dir) / "fig-5.17-fig-5.14.png").string(), left);
+  cv::Mat edges;
+  cv::cvtColor(lines.edges, edges, cv::COLOR_GRAY2BGR);
+  cv::Mat equalised = camera::EqualizeHistogram(pano);
+  cv::Mat figure;
+  cv::vconcat(equalised, edges, figure);
+  for (const auto& line : lines.lines) {
+    const int x = static_cast<int>(std::lround(line.column_px));
+    cv::line(figure, {x, pano.rows}, {x, 2 * pano.rows - 1}, cv::Scalar(0, 0, 255), 1);
+  }
+  for (double c : corners) {
+    const double column =
+        (core::RadiansToDegrees(c) - fit.offset_degrees) / 360.0 * (panorama.width_px - 1);
+    const double wrapped = column < 0 ? column + panorama.width_px - 1 : column;
+    const int x = static_cast<int>(std::lround(wrapped));
+    cv::line(figure, {x, pano.rows - 12}, {x, pano.rows + 12}, cv::Scalar(0, 255, 0), 2);
+  }
+  io::WritePng((fs::path(context.out_dir) / "fig-5.17.png").string(), figure);
+  r.figures = {"fig-5.17-fig-5.14.png", "fig-5.17.png"};
+  r.figure_captions = {"Fig. 5.14 — rendered omnidirectional image and its 350x721 panorama",
+                       "Fig. 5.17 — equalised panorama, Sobel vertical edges, detected lines "
+                       "(red) and LRF corners at the fitted offset (green)"};
+  return r;
+}
+
 }  // namespace
+
+Experiment Fig517() {
+  return {"fig-5.17",
+          "Vertical lines and LRF corners on a render: the rotation offset (Table 5.6, Figs. "
+          "5.14, 5.17)",
+          RunFig517};
+}
 
 Experiment Table510() {
   return {"table-5.10",

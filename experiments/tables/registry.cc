@@ -19,6 +19,7 @@ const std::vector<Experiment>& Registry() {
       Table54(),
       Eq57(),
       Table510(),
+      Fig517(),
       RealOmniCentre(),
       RealIntrinsics(),
       RealBasinIntel(),

@@ -19,6 +19,7 @@ Experiment Table56();
 Experiment Table54();
 Experiment Eq57();
 Experiment Table510();
+Experiment Fig517();
 Experiment RealOmniCentre();
 Experiment RealIntrinsics();
 Experiment RealBasinIntel();
