@@ -71,6 +71,9 @@ void IncrementalLocalizerOptions::Validate() const {
     Fail("max_cost_fraction", max_cost_fraction, "in (0, 1]");
   }
   if (!(max_correction_meters > 0.0)) Fail("max_correction_meters", max_correction_meters, "> 0");
+  if (!(max_correction_per_meter >= 0.0)) {
+    Fail("max_correction_per_meter", max_correction_per_meter, ">= 0");
+  }
   if (!(max_correction_degrees > 0.0)) {
     Fail("max_correction_degrees", max_correction_degrees, "> 0");
   }
@@ -139,8 +142,8 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
     return trajectory_.back();
   }
 
-  const core::Pose2 prediction =
-      trajectory_.back().pose * core::Pose2::Between(previous_odometry_, odometry);
+  const core::Pose2 increment = core::Pose2::Between(previous_odometry_, odometry);
+  const core::Pose2 prediction = trajectory_.back().pose * increment;
   previous_odometry_ = odometry;
   result.pose = prediction;
   if (keyframes_.empty()) {
@@ -197,7 +200,9 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
         ++stats_.degenerate;
       }
       const bool cost_ok = std::isfinite(match.cost) && match.cost <= max_cost;
-      const bool jump_ok = corrected.TranslationDistance(guess) <= options_.max_correction_meters &&
+      const double max_jump = options_.max_correction_meters +
+                              options_.max_correction_per_meter * increment.TranslationDistance({});
+      const bool jump_ok = corrected.TranslationDistance(guess) <= max_jump &&
                            corrected.RotationDistance(guess) <=
                                core::DegreesToRadians(options_.max_correction_degrees);
       if (cost_ok && jump_ok) {

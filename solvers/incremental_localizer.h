@@ -18,8 +18,8 @@
 //
 // Guarding against bad matches (a motion prior in its simplest form):
 //  - cost above max_cost_fraction·τ² (τ the shared objective's truncation), a correction of the
-//    prediction beyond max_correction_{meters,degrees}, or a solver error → the prediction is
-//    kept (fallback to odometry);
+//    prediction beyond max_correction_meters + max_correction_per_meter·|Δ| or
+//    max_correction_degrees, or a solver error → the prediction is kept (fallback to odometry);
 //  - a degenerate match (MatchResult::degeneracy, e.g. a featureless corridor) keeps the
 //    solver's correction only across the weakest direction, the odometry along it.
 //
@@ -67,9 +67,14 @@ struct IncrementalLocalizerOptions {
   // odometry errs by 2.7° per step on average), and points newly seen outside the map's
   // coverage raise a good match's cost as much as misalignment does.
   double max_cost_fraction = 1.0;
-  // Corrections of the odometry prediction beyond these are rejected as jumps: wheel odometry
-  // does not err by a metre or 30° between two scans.
+  // Corrections of the odometry prediction beyond max_correction_meters +
+  // max_correction_per_meter · |odometry increment| or max_correction_degrees are rejected as
+  // jumps. 1 m / 30° by default: on intel (scans 0.55 m apart, odometry off by up to 0.22 m and
+  // 10°) every fallback to odometry costs more than a match does, and a tighter gate (0.1 m +
+  // 0.3 per metre) triples the relation error; dense scans, where a larger correction can only
+  // be a match sliding along a corridor, want the tight gate (table-5.7/5.8 use it).
   double max_correction_meters = 1.0;
+  double max_correction_per_meter = 0.0;
   double max_correction_degrees = 30.0;
   // Keep odometry along the weakest direction of a degenerate match. Off: the weakest direction
   // is often mostly rotation, and restoring odometry's heading there is worse than the match
@@ -99,6 +104,8 @@ struct IncrementalLocalizerOptions {
     v("kept_keyframes", kept_keyframes, "keyframes", "map mode: keyframes kept (0 = all)");
     v("max_cost_fraction", max_cost_fraction, "", "reject matches costing more than this tau^2");
     v("max_correction", max_correction_meters, "m", "reject larger corrections of odometry");
+    v("max_correction_per_meter", max_correction_per_meter, "m/m",
+      "... plus this per metre of odometry");
     v("max_correction_angle", max_correction_degrees, "deg",
       "reject larger corrections of odometry");
     v("project_degenerate", project_degenerate, "", "keep odometry along a degenerate direction");

@@ -41,14 +41,19 @@
 // Quirks of the GMapping-corrected benchmark logs (intel, aces, fr079), handled here:
 //  - FLASER odom_x odom_y odom_theta equal the corrected x y theta on every scan, so they are not
 //    raw odometry. With OdometrySource::kAuto the reader then takes each scan's odometry_pose
-//    from the ODOM lines instead (OdometryTrack at the scan's time) and sets
-//    odometry_from_odom_lines, so that truth never leaks into a method's input.
+//    from the ODOM lines instead and sets odometry_from_odom_lines, so that truth never leaks
+//    into a method's input.
 //  - The ODOM stream is re-anchored at every scan: each FLASER is followed by an "ODOM <the
-//    scan's corrected pose> 0 0 0 0 host 0" line (timestamp 0), and the ODOM lines after it
+//    scan's corrected pose> 0 0 0 0 host 0" line (timestamp 0, or in intel now and then a
+//    corrupt clock such as 5.33 s in the middle of a 2500 s log), and the ODOM lines after it
 //    continue from that corrected pose. The reader drops these anchor lines (counted) and
 //    re-chains the ODOM poses into one continuous raw odometry: the motion between consecutive
 //    ODOM lines is kept, the jump at each anchor is discarded (odometry_rechained). A log
-//    without anchor lines keeps its ODOM poses bit for bit.
+//    without anchor lines keeps its ODOM poses bit for bit. In a re-chained log a scan's
+//    odometry_pose is the ODOM line just before it in the file (written at the scan's time),
+//    not OdometryTrack at the scan's time: intel's ODOM clock stalls during turns (seven lines
+//    of one 30° turn share a timestamp), so interpolating by time put 20° errors into the
+//    odometry increments between scans.
 //  - ODOM lines are written out of time order by up to ~1 s (sorting them by time fits the
 //    relations better than file order does), and some timestamps are garbage (1e-42, or 5 s in
 //    the middle of a 1000 s clock). OdometryTrack drops records far behind the clock and sorts

@@ -20,13 +20,27 @@ const std::vector<std::string>& Methods() {
   return methods;
 }
 
+// The localiser for the simulated rig: scans 0.15 s apart, so between two scans the odometry
+// errs by millimetres, and a correction beyond 0.1 m + 0.3 per metre driven is a match sliding
+// along the corridor (the distance-field solvers did, by up to 1.5 m at once); points farther
+// than 0.3 m from the map at the prediction are new structure, not misalignment (on the circle
+// the best solver's error is 0.026 m with 0.3 m, 0.037 m with the default 1 m, which suits
+// intel's sparse scans). Everything else is the default.
+solvers::IncrementalLocalizerOptions DenseScanOptions() {
+  solvers::IncrementalLocalizerOptions options;
+  options.max_correction_meters = 0.1;
+  options.max_correction_per_meter = 0.3;
+  options.overlap_trim_meters = 0.3;
+  return options;
+}
+
 io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
                           const RunContext& context, io::Table thesis) {
   const world::Scene scene = world::LoadScene("corridor-4f");
   const int seeds = context.quick ? 1 : 3;
   world::ScenarioOptions scenario;
   scenario.path = path;
-  const solvers::IncrementalLocalizerOptions localizer;
+  const solvers::IncrementalLocalizerOptions localizer = DenseScanOptions();
 
   io::ResultTable result;
   result.table.columns = {"method",        "mean error (m)",         "SD (m)",
@@ -113,6 +127,11 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
       {"localizer_mode", solvers::ToString(localizer.mode)},
       {"keyframe_distance_meters", localizer.keyframe_distance_meters},
       {"local_map_keyframes", localizer.local_map_keyframes},
+      {"kept_keyframes", localizer.kept_keyframes},
+      {"overlap_trim_meters", localizer.overlap_trim_meters},
+      {"max_correction_meters", localizer.max_correction_meters},
+      {"max_correction_per_meter", localizer.max_correction_per_meter},
+      {"project_degenerate", localizer.project_degenerate},
       {"odometry",
        {{"left_wheel_radius_scale", scenario.odometry.left_wheel_radius_scale},
         {"right_wheel_radius_scale", scenario.odometry.right_wheel_radius_scale},
@@ -126,8 +145,8 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
       "with an LMS-100 at 0.90 m scanning every 0.15 s; its wheel odometry has the systematic and "
       "random errors of OdometryErrorOptions::Pioneer3DxMingDa4F (models/world/robot.h), set so "
       "the Encoder row lands near the thesis'. Each solver runs the same incremental localiser "
-      "(scan-to-local-map, odometry increment as initial guess, fallback to odometry on bad "
-      "matches) from the true start pose.",
+      "(scan-to-map over the nearest keyframes, odometry increment as initial guess, fallback to "
+      "odometry on jumps; the dense-scan settings of the config) from the true start pose.",
       "Error: Eq. 5.5 per scan against the simulator's truth, mean over the path's scans, "
       "averaged over the seeds; SD is the population SD over the scans (Eq. 5.6 as printed "
       "lacks the square inside the sum and would always be 0; we use the standard form), "
