@@ -5,20 +5,11 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "models/camera/image_ops.h"
 #include "models/core/error.h"
 
 namespace omnilrf::calibration {
-namespace {
-
-double Bilinear(const cv::Mat& f, double x, double y) {
-  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
-  if (x0 < 0 || y0 < 0 || x0 + 1 >= f.cols || y0 + 1 >= f.rows) return 0.0;
-  const double ax = x - x0, ay = y - y0;
-  return (1 - ax) * (1 - ay) * f.at<float>(y0, x0) + ax * (1 - ay) * f.at<float>(y0, x0 + 1) +
-         (1 - ax) * ay * f.at<float>(y0 + 1, x0) + ax * ay * f.at<float>(y0 + 1, x0 + 1);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 void MirrorFitOptions::Validate() const {
   const auto fail = [](const std::string& field, double value, const char* rule) {
@@ -82,9 +73,9 @@ MirrorFit FitMirrorProfile(const cv::Mat& image, const MirrorFitOptions& options
       const Eigen::Vector2d g(gx.at<float>(p), gy.at<float>(p));
       if (g.norm() > 0.0) {
         const Eigen::Vector2d n = g.normalized();
-        const double m0 = Bilinear(magnitude, p.x - n.x(), p.y - n.y());
+        const double m0 = camera::SampleBilinear(magnitude, p.x - n.x(), p.y - n.y());
         const double m1 = magnitude.at<float>(p);
-        const double m2 = Bilinear(magnitude, p.x + n.x(), p.y + n.y());
+        const double m2 = camera::SampleBilinear(magnitude, p.x + n.x(), p.y + n.y());
         const double denominator = m0 - 2.0 * m1 + m2;
         if (denominator < 0.0) {
           const double offset = 0.5 * (m0 - m2) / denominator;

@@ -5,20 +5,12 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "models/camera/image_ops.h"
 #include "models/core/angles.h"
 #include "models/core/error.h"
 
 namespace omnilrf::calibration {
 namespace {
-
-float Bilinear(const cv::Mat& image, double x, double y) {
-  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
-  const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
-  const float* r0 = image.ptr<float>(y0);
-  const float* r1 = image.ptr<float>(y0 + 1);
-  return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) +
-         fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
-}
 
 struct Candidate {
   Eigen::Vector2d point;
@@ -43,7 +35,7 @@ std::vector<Candidate> ProfileCandidates(const cv::Mat& gray, const Eigen::Vecto
     for (double r = min_radius; r <= max_radius; r += options.step_px) {
       const Eigen::Vector2d p = center + r * dir;
       if (p.x() < lo_x || p.y() < lo_y || p.x() > hi_x || p.y() > hi_y) break;
-      profile.push_back(Bilinear(gray, p.x(), p.y()));
+      profile.push_back(static_cast<float>(camera::SampleBilinear(gray, p.x(), p.y())));
     }
     const int n = static_cast<int>(profile.size());
     if (n < 2 * half + 3) continue;

@@ -289,11 +289,7 @@ double MeasureBandEdgePx(const cv::Mat& gray, const Eigen::Vector2d& centre, dou
   for (double r = expected_px - window_px; r <= expected_px + window_px; r += kStep) {
     const Eigen::Vector2d p = centre + r * direction;
     if (p.x() < 0 || p.y() < 0 || p.x() >= gray.cols - 1 || p.y() >= gray.rows - 1) continue;
-    const int x0 = static_cast<int>(p.x()), y0 = static_cast<int>(p.y());
-    const double ax = p.x() - x0, ay = p.y() - y0;
-    level.push_back(
-        (1 - ax) * (1 - ay) * gray.at<float>(y0, x0) + ax * (1 - ay) * gray.at<float>(y0, x0 + 1) +
-        (1 - ax) * ay * gray.at<float>(y0 + 1, x0) + ax * ay * gray.at<float>(y0 + 1, x0 + 1));
+    level.push_back(camera::SampleBilinear(gray, p.x(), p.y()));
     radius.push_back(r);
   }
   if (level.size() < 3) return std::nan("");

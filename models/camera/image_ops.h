@@ -16,6 +16,10 @@
 
 namespace omnilrf::camera {
 
+// Bilinear interpolation of a one-channel float (CV_32F) image at (x, y) (pixel centres at
+// integers); 0 where the 2 × 2 neighbourhood leaves the image.
+double SampleBilinear(const cv::Mat& image, double x, double y);
+
 // Eq. 4.3: s_k = Σ_{j<=k} p_r(r_j), written as round(255·s_k), for an 8-bit one-channel image.
 // A colour (BGR) image is equalised on its luma (Y of YCrCb) and converted back. Throws
 // core::InvalidInput for an empty image or an unsupported type.
