@@ -56,7 +56,7 @@ struct KernelInput {
 // See Objective::EvaluateBatch.
 constexpr std::int64_t kPackAfterPoses = 24;
 // EvaluateBatchBelow compares a pose's partial sum with its bound every this many points.
-constexpr size_t kBoundCheckPoints = 32;
+constexpr size_t kBoundCheckPoints = 64;
 
 constexpr std::uint64_t kFarCell = 0xFFFFFFFFFFFFFFFFull;  // four nodes at τ
 
