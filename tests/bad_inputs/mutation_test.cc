@@ -126,6 +126,11 @@ struct Kind {
   std::string command;  // arguments, {file} = the damaged file, {out} = the output folder
 };
 
+// GoogleTest prints a parameter when a test fails.
+void PrintTo(const Kind& kind, std::ostream* os) {
+  *os << kind.name << " (" << kind.fixture << ")";
+}
+
 std::string Replace(std::string text, const std::string& key, const std::string& value) {
   for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
     text.replace(at, key.size(), value);
