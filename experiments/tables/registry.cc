@@ -20,6 +20,7 @@ const std::vector<Experiment>& Registry() {
       Eq57(),
       Table510(),
       Fig517(),
+      Table59(),
       RealOmniCentre(),
       RealIntrinsics(),
       RealBasinIntel(),

@@ -20,6 +20,7 @@ Experiment Table54();
 Experiment Eq57();
 Experiment Table510();
 Experiment Fig517();
+Experiment Table59();
 Experiment RealOmniCentre();
 Experiment RealIntrinsics();
 Experiment RealBasinIntel();
