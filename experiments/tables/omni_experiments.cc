@@ -4,11 +4,11 @@
 // side photograph, §4.3.2, §5.5.1).
 #include <cmath>
 #include <filesystem>
-#include <functional>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
+#include "calibration/angle_matching.h"
 #include "calibration/hyperbola_fit.h"
 #include "calibration/lower_line.h"
 #include "calibration/mirror_fit.h"
@@ -20,7 +20,6 @@
 #include "models/camera/omni_renderer.h"
 #include "models/core/angles.h"
 #include "models/core/rng.h"
-#include "models/people/laser_people.h"
 #include "models/sensors/lrf_simulator.h"
 #include "models/world/scene_io.h"
 
@@ -458,48 +457,6 @@ io::ResultTable RunTable510(const RunContext& context) {
   return r;
 }
 
-// LRF corner azimuths (radians, LRF frame) within `max_range`: break points (between the two
-// beams of a jump, Eq. 4.4-4.5 via people::SegmentScan) and angular points (the farthest point
-// from the chord of a cluster when it exceeds `delta_meters`, split recursively; Jia et al.
-// 2010, Fig. 4.6).
-std::vector<double> LrfCornerAzimuths(const sensors::LaserScan& scan, double max_range,
-                                      double delta_meters) {
-  std::vector<double> corners;
-  const auto clusters = people::SegmentScan(scan);
-  const auto point = [&](int i) {
-    return Eigen::Vector2d(scan.ranges[i] * std::cos(scan.BeamAngle(i)),
-                           scan.ranges[i] * std::sin(scan.BeamAngle(i)));
-  };
-  for (size_t k = 0; k + 1 < clusters.size(); ++k) {
-    const int a = clusters[k].last_beam, b = clusters[k + 1].first_beam;
-    if (b != a + 1) continue;  // a gap of invalid beams: no edge position
-    if (std::min(scan.ranges[a], scan.ranges[b]) > max_range) continue;
-    corners.push_back(0.5 * (scan.BeamAngle(a) + scan.BeamAngle(b)));
-  }
-  std::function<void(int, int)> split = [&](int first, int last) {
-    if (last - first < 4) return;
-    const Eigen::Vector2d p = point(first), q = point(last);
-    const Eigen::Vector2d chord = (q - p).normalized();
-    int best = -1;
-    double best_distance = delta_meters;
-    for (int i = first + 2; i <= last - 2; ++i) {
-      const Eigen::Vector2d v = point(i) - p;
-      const double distance = std::abs(v.x() * chord.y() - v.y() * chord.x());
-      if (distance > best_distance) {
-        best_distance = distance;
-        best = i;
-      }
-    }
-    if (best < 0) return;
-    if (scan.ranges[best] <= max_range) corners.push_back(scan.BeamAngle(best));
-    split(first, best);
-    split(best, last);
-  };
-  for (const auto& c : clusters) split(c.first_beam, c.last_beam);
-  std::sort(corners.begin(), corners.end());
-  return corners;
-}
-
 io::ResultTable RunFig517(const RunContext& context) {
   // Ming-Da 6F's lab (the thesis' Fig. 5.10-5.11 site): cabinets, pillars and desks give vertical
   // edges at many azimuths.
@@ -518,7 +475,7 @@ io::ResultTable RunFig517(const RunContext& context) {
     camera::OmniRig rig;
     cv::Mat image, pano;
     camera::VerticalLineResult lines;
-    std::vector<double> corners;  // radians
+    calibration::AngleFeatures features;
   };
   std::vector<View> views;
   const double offsets[4][3] = {{0, 0, 0}, {0.4, 0.3, 25}, {-0.4, -0.3, -30}, {0.3, -0.4, 60}};
@@ -533,55 +490,26 @@ io::ResultTable RunFig517(const RunContext& context) {
     view.pano = camera::UnwrapPanorama(view.image, panorama);
     view.lines = camera::DetectVerticalLines(view.pano, panorama, {.min_length_fraction = 0.08});
     core::Rng lrf_rng(core::DeriveSeed(seed, "lrf", k));
-    view.corners =
-        LrfCornerAzimuths(lrf.Simulate(scene, view.rig.pose, 0.9, 0.0, lrf_rng), 8.0, 0.1);
+    view.features.lrf_degrees =
+        calibration::ScanCornerDegrees(lrf.Simulate(scene, view.rig.pose, 0.9, 0.0, lrf_rng));
+    for (const auto& line : view.lines.lines) {
+      view.features.camera_degrees.push_back(line.azimuth_degrees);
+    }
     views.push_back(std::move(view));
     context.progress(0.2 * (k + 1));
   }
   const camera::OmniRig& rig = views.front().rig;
-  // Association (per view, votes pooled): the offset most corner/line differences agree on
-  // (±20°, 0.25° bins smoothed over ±1°), then each corner's nearest line of its own view.
-  std::vector<double> votes(161, 0.0);
   size_t corner_count = 0, line_count = 0;
+  std::vector<calibration::AngleFeatures> features;
   for (const View& view : views) {
-    corner_count += view.corners.size();
-    line_count += view.lines.lines.size();
-    for (double c : view.corners) {
-      for (const auto& line : view.lines.lines) {
-        const double d = calibration::WrapDegrees(core::RadiansToDegrees(c) - line.azimuth_degrees);
-        for (int b = 0; b < 161; ++b) {
-          if (std::abs(d - (-20.0 + 0.25 * b)) <= 1.0) votes[b] += 1.0;
-        }
-      }
-    }
+    corner_count += view.features.lrf_degrees.size();
+    line_count += view.features.camera_degrees.size();
+    features.push_back(view.features);
   }
-  const double guess =
-      -20.0 +
-      0.25 * static_cast<double>(std::max_element(votes.begin(), votes.end()) - votes.begin());
-  const auto pair_up = [&](double offset, double tolerance) {
-    std::vector<calibration::AnglePair> pairs;
-    for (const View& view : views) {
-      for (double c : view.corners) {
-        const double lrf_degrees = core::RadiansToDegrees(c);
-        double best = 1e9, best_line = 0.0;
-        for (const auto& line : view.lines.lines) {
-          const double residual =
-              std::abs(calibration::WrapDegrees(lrf_degrees - line.azimuth_degrees - offset));
-          if (residual < best) {
-            best = residual;
-            best_line = line.azimuth_degrees;
-          }
-        }
-        if (best <= tolerance) pairs.push_back({lrf_degrees, best_line});
-      }
-    }
-    return pairs;
-  };
-  std::vector<calibration::AnglePair> pairs = pair_up(guess, 1.5);
-  calibration::RotationOffset fit = calibration::FitRotationOffset(pairs);
-  pairs = pair_up(fit.offset_degrees, 0.75);
-  fit = calibration::FitRotationOffset(pairs);
-  const std::vector<double>& corners = views.front().corners;
+  const calibration::AngleMatch match = calibration::MatchAngles(features);
+  const std::vector<calibration::AnglePair>& pairs = match.pairs;
+  const calibration::RotationOffset& fit = match.offset;
+  const std::vector<double>& corners = views.front().features.lrf_degrees;
   const camera::VerticalLineResult& lines = views.front().lines;
   const cv::Mat& image = views.front().image;
   const cv::Mat& pano = views.front().pano;

@@ -3,13 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <numbers>
 
+#include "calibration/angle_matching.h"
 #include "calibration/hyperbola_fit.h"
 #include "calibration/lower_line.h"
 #include "calibration/mirror_fit.h"
 #include "calibration/thesis_centre_search.h"
 #include "models/camera/omni_renderer.h"
 #include "models/core/error.h"
+#include "models/core/rng.h"
 #include "models/world/scene_io.h"
 
 namespace omnilrf::calibration {
@@ -123,6 +127,60 @@ TEST(LowerLineModel, AgreesWithTheThesisEquationsOnceTheirTyposAreCorrected) {
   }
   // At the viewpoint's height the radius is the HPVCL radius, whatever the distance.
   EXPECT_NEAR(model.RadiusPx(4.0, 1.8), model.horizon_radius_px, 1e-9);
+}
+
+}  // namespace
+}  // namespace omnilrf::calibration
+
+namespace omnilrf::calibration {
+namespace {
+
+TEST(MatchAngles, RecoversAnOffsetAmongClutterLines) {
+  core::Rng rng(11);
+  std::vector<AngleFeatures> views(3);
+  for (AngleFeatures& view : views) {
+    for (int i = 0; i < 8; ++i) {
+      const double lrf = rng.Uniform(-90.0, 90.0);
+      view.lrf_degrees.push_back(lrf);
+      view.camera_degrees.push_back(WrapDegrees(lrf - 4.75 + rng.Normal(0.0, 0.15)));
+    }
+    for (int i = 0; i < 6; ++i) view.camera_degrees.push_back(rng.Uniform(-180.0, 180.0));
+  }
+  const AngleMatch match = MatchAngles(views);
+  EXPECT_NEAR(match.offset.offset_degrees, 4.75, 0.1);
+  EXPECT_GE(match.pairs.size(), 20u);
+  EXPECT_THROW(MatchAngles(std::vector<AngleFeatures>(1)), core::InvalidInput);
+}
+
+TEST(ScanCornerDegrees, FindsTheCornersOfABoxInFrontOfAWall) {
+  world::Scene scene = world::MakeWallScene(5.0);
+  scene.AddElement(world::Element{.type = world::ElementType::kBox,
+                                  .material = "matte",
+                                  .center_meters = {2.0, 0.0},
+                                  .size_meters = {0.6, 0.6},
+                                  .theta_degrees = 45.0});
+  sensors::LaserScan scan;
+  scan.angle_min = -std::numbers::pi / 2;
+  scan.angle_increment = std::numbers::pi / 360.0;
+  scan.range_min = 0.05;
+  scan.range_max = 20.0;
+  std::vector<sensors::SurfaceHit> hits;
+  for (int i = 0; i < 361; ++i) {
+    const double a = scan.BeamAngle(i);
+    scene.TraceRay({0, 0}, {std::cos(a), std::sin(a)}, 0.9, 30.0, &hits);
+    scan.ranges.push_back(hits.empty() ? std::numeric_limits<double>::infinity()
+                                       : hits.front().distance_meters);
+  }
+  const std::vector<double> corners = ScanCornerDegrees(scan);
+  // The box's silhouette edges (two jumps) and its front corner (an angular point, at 0°).
+  const double half_width = std::atan2(0.3 * std::sqrt(2.0), 2.0) * 180.0 / std::numbers::pi;
+  int near_edges = 0, front = 0;
+  for (double c : corners) {
+    near_edges += std::abs(std::abs(c) - half_width) < 1.0 ? 1 : 0;
+    front += std::abs(c) < 0.5 ? 1 : 0;
+  }
+  EXPECT_EQ(near_edges, 2) << corners.size();
+  EXPECT_EQ(front, 1);
 }
 
 }  // namespace
