@@ -21,9 +21,9 @@ void ScanCornerOptions::Validate() const {
 
 void AngleMatchOptions::Validate() const {
   if (!(search_degrees > 0.0 && bin_degrees > 0.0 && vote_window_degrees >= 0.0 &&
-        first_tolerance_degrees > 0.0 && final_tolerance_degrees > 0.0)) {
+        first_tolerance_degrees > 0.0 && final_tolerance_degrees > 0.0 && min_pairs >= 1)) {
     throw core::InvalidOptions(
-        "AngleMatchOptions: search, bin and tolerances must be > 0 (window >= 0)");
+        "AngleMatchOptions: search, bin and tolerances must be > 0 (window >= 0, min_pairs >= 1)");
   }
 }
 
@@ -108,10 +108,12 @@ AngleMatch MatchAngles(std::span<const AngleFeatures> views, const AngleMatchOpt
         if (found) pairs.push_back({c, best_line});
       }
     }
-    if (pairs.empty()) {
-      throw core::InvalidInput("MatchAngles: no LRF corner has an image line within " +
+    if (static_cast<int>(pairs.size()) < options.min_pairs) {
+      throw core::InvalidInput("MatchAngles: " + std::to_string(pairs.size()) +
+                               " LRF corners have an image line within " +
                                std::to_string(tolerance) + " deg of the offset " +
-                               std::to_string(offset) + " deg");
+                               std::to_string(offset) +
+                               " deg; need >= " + std::to_string(options.min_pairs));
     }
     return pairs;
   };

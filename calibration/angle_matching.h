@@ -49,6 +49,8 @@ struct AngleMatchOptions {
   // Pairing tolerance around the voted offset, then around the first fit (degrees).
   double first_tolerance_degrees = 1.5;
   double final_tolerance_degrees = 0.75;
+  // Fewer pairs than this are no evidence of an offset (one line can pair with anything).
+  int min_pairs = 3;
 
   void Validate() const;
 };
@@ -59,7 +61,7 @@ struct AngleMatch {
   double voted_offset_degrees = 0.0;
 };
 
-// Throws core::InvalidInput when no pair is found.
+// Throws core::InvalidInput when fewer than min_pairs pairs are found.
 AngleMatch MatchAngles(std::span<const AngleFeatures> views, const AngleMatchOptions& options = {});
 
 }  // namespace omnilrf::calibration

@@ -14,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "calibration/angle_matching.h"
 #include "calibration/circle_fit.h"
 #include "calibration/intrinsics.h"
 #include "calibration/mirror_fit.h"
@@ -23,10 +24,12 @@
 #include "calibration/thesis_centre_search.h"
 #include "experiments/cli/command.h"
 #include "experiments/io/atomic_file.h"
+#include "experiments/io/carmen_log.h"
 #include "experiments/io/pairs_csv.h"
 #include "experiments/io/plot.h"
 #include "experiments/io/rig_file.h"
 #include "models/camera/image_io.h"
+#include "models/camera/image_ops.h"
 #include "models/core/error.h"
 
 namespace omnilrf::experiments::cli {
@@ -304,6 +307,11 @@ void AddDistancePixelCommand(CLI::App& calibrate) {
 void AddRotationCommand(CLI::App& calibrate) {
   struct Args {
     std::string pairs;
+    std::string scan;
+    std::string image;
+    std::vector<double> centre;
+    double min_radius_px = 65.0;
+    double max_radius_px = 375.0;
     std::string json;
     std::string rig;
   };
@@ -312,14 +320,64 @@ void AddRotationCommand(CLI::App& calibrate) {
       "rotation",
       "LRF ↔ camera rotation offset from matched feature azimuths (thesis Table 5.6): circular "
       "mean of LRF − camera ± its standard error");
-  command->add_option("--pairs", args->pairs, "CSV: lrf_degrees,camera_degrees per line")
-      ->required();
+  CLI::Option* pairs_option =
+      command->add_option("--pairs", args->pairs, "CSV: lrf_degrees,camera_degrees per line");
+  CLI::Option* scan_option = command->add_option(
+      "--scan", args->scan,
+      "CARMEN log whose first scan is matched with --image (LRF break and angular points vs the "
+      "image's vertical lines, paired automatically)");
+  command->add_option("--image", args->image, "omnidirectional image taken with --scan");
+  command
+      ->add_option("--centre", args->centre,
+                   "projection centre U V (px; default: the rig file's \"centre\")")
+      ->expected(2);
+  command->add_option("--min-radius", args->min_radius_px, "panorama inner radius (px)")
+      ->capture_default_str();
+  command->add_option("--max-radius", args->max_radius_px, "panorama outer radius (px)")
+      ->capture_default_str();
+  pairs_option->excludes(scan_option);
   command->add_option("--json", args->json, "write the offset and per-pair differences");
   command->add_option("--rig", args->rig, "merge into this rig file (key \"rotation\")");
   command->callback([args] {
     nlohmann::json rig = io::ReadRigFile(args->rig);
     std::vector<calibration::AnglePair> pairs;
-    for (const auto& [a, b] : io::ReadPairsCsv(args->pairs)) pairs.push_back({a, b});
+    if (!args->pairs.empty()) {
+      for (const auto& [a, b] : io::ReadPairsCsv(args->pairs)) pairs.push_back({a, b});
+    } else if (!args->scan.empty() && !args->image.empty()) {
+      Eigen::Vector2d centre;
+      if (args->centre.size() == 2) {
+        centre = {args->centre[0], args->centre[1]};
+      } else if (rig.contains("centre")) {
+        centre = {rig["centre"]["centre"][0].get<double>(),
+                  rig["centre"]["centre"][1].get<double>()};
+      } else {
+        throw core::InvalidInput(
+            "calibrate rotation: --scan needs the projection centre (--centre U V, or a --rig "
+            "file with \"centre\" from `calibrate center`)");
+      }
+      const io::CarmenLog log = io::ReadCarmenLog(args->scan);
+      if (log.scans.empty()) throw core::DataError(args->scan, 0, "no laser scan in the log");
+      const cv::Mat image = camera::LoadColorImage(args->image);
+      const camera::PanoramaOptions panorama{.center_px = centre,
+                                             .min_radius_px = args->min_radius_px,
+                                             .max_radius_px = args->max_radius_px};
+      calibration::AngleFeatures features;
+      features.lrf_degrees = calibration::ScanCornerDegrees(log.scans.front().scan);
+      for (const auto& line : camera::DetectVerticalLines(camera::UnwrapPanorama(image, panorama),
+                                                          panorama, {.min_length_fraction = 0.08})
+                                  .lines) {
+        features.camera_degrees.push_back(line.azimuth_degrees);
+      }
+      std::cout << features.lrf_degrees.size() << " LRF corners, " << features.camera_degrees.size()
+                << " vertical lines\n";
+      try {
+        pairs = calibration::MatchAngles(std::span(&features, 1)).pairs;
+      } catch (const core::InvalidInput& e) {
+        throw core::DataError(args->image, 0, e.what());
+      }
+    } else {
+      throw core::InvalidInput("calibrate rotation: give --pairs CSV, or --scan LOG and --image F");
+    }
     const calibration::RotationOffset r = calibration::FitRotationOffset(pairs);
     std::cout << "differences (LRF − camera):";
     for (double d : r.differences_degrees) std::cout << " " << Fixed(d, 2);
@@ -335,8 +393,6 @@ void AddRotationCommand(CLI::App& calibrate) {
     WriteOutputs(args->json, args->rig, std::move(rig), "rotation", result);
   });
 }
-
-}  // namespace
 
 void AddMirrorCommand(CLI::App& calibrate) {
   struct Args {
@@ -396,6 +452,8 @@ void AddMirrorCommand(CLI::App& calibrate) {
     WriteOutputs(args->json, args->rig, std::move(rig), "mirror", result);
   });
 }
+
+}  // namespace
 
 void AddCalibrateCommand(CLI::App& app) {
   CLI::App* calibrate = app.add_subcommand(

@@ -552,7 +552,8 @@ io::ResultTable RunFig517(const RunContext& context) {
           " deg, error " + Fixed(fit.offset_degrees - rig.rotation_offset_degrees, 3) +
           " deg (done-when: 0.2 deg).",
       "Fig. 5.14 (fig-5.17-fig-5.14.png): the first pose's render and its panorama; Fig. 5.17 "
-      "(fig-5.17.png): its equalised panorama's vertical edges with the detected lines (red) and "
+      "(fig-5.17-vertical-lines.png): its equalised panorama's vertical edges with the detected "
+      "lines (red) and "
       "the LRF corners moved by the fitted offset (green ticks)."};
   r.config = {{"scene", "corridor-4f"},
               {"panorama", "350x721"},
@@ -585,8 +586,8 @@ io::ResultTable RunFig517(const RunContext& context) {
     const int x = static_cast<int>(std::lround(wrapped));
     cv::line(figure, {x, pano.rows - 12}, {x, pano.rows + 12}, cv::Scalar(0, 255, 0), 2);
   }
-  io::WritePng((fs::path(context.out_dir) / "fig-5.17.png").string(), figure);
-  r.figures = {"fig-5.17-fig-5.14.png", "fig-5.17.png"};
+  io::WritePng((fs::path(context.out_dir) / "fig-5.17-vertical-lines.png").string(), figure);
+  r.figures = {"fig-5.17-fig-5.14.png", "fig-5.17-vertical-lines.png"};
   r.figure_captions = {"Fig. 5.14 — rendered omnidirectional image and its 350x721 panorama",
                        "Fig. 5.17 — equalised panorama, Sobel vertical edges, detected lines "
                        "(red) and LRF corners at the fitted offset (green)"};

@@ -55,4 +55,26 @@ TEST(RenderCli, RenderedTruthIsRecoveredByTheCalibrateCommands) {
   EXPECT_EQ(no_board.exit_code, 2);
 }
 
+TEST(RenderCli, RotationOffsetFromASimulatedScanAndARender) {
+  const fs::path dir = omnilrf::testing::ScratchDir("render_cli_rotation");
+  ASSERT_EQ(RunOmnilrf("simulate --scene ncslab --sensor lms100 --scans 1 --out '" +
+                           (dir / "sim").string() + "'",
+                       dir)
+                .exit_code,
+            0);
+  const std::string image = (dir / "ncslab.png").string();
+  ASSERT_EQ(
+      RunOmnilrf("render --scene ncslab --walkers 0 --board-radius 0 --out '" + image + "'", dir)
+          .exit_code,
+      0);
+  const CliRun rotation = RunOmnilrf(
+      "calibrate rotation --scan '" + (dir / "sim" / "scans.log").string() + "' --image '" + image +
+          "' --centre 530 394 --json '" + (dir / "rotation.json").string() + "'",
+      dir);
+  ASSERT_EQ(rotation.exit_code, 0) << rotation.err;
+  const auto r = nlohmann::json::parse(Slurp(dir / "rotation.json"));
+  EXPECT_NEAR(r["offset_degrees"].get<double>(), 4.75, 0.5);  // one view; fig-5.17 pools four
+  EXPECT_GE(r["pairs"].get<int>(), 5);
+}
+
 }  // namespace
