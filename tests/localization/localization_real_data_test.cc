@@ -1,6 +1,6 @@
 // The incremental localiser on the Intel log against the relations of Kümmerle et al. 2009
 // (the bar: no loop closure, mean translational error <= 0.15 m; published scan
-// matching 0.220 m). Needs ../shared/data; about 10 s.
+// matching 0.220 m). Needs ../shared/data; a few seconds.
 #include <gtest/gtest.h>
 
 #include <iostream>
