@@ -13,7 +13,8 @@
 // pillar it is above (below) when it reaches that face's height, at the floor, or at the
 // ceiling. Walkers are added to a copy of the scene as stacked pillars (trousers, shirt, head).
 // Surfaces are Lambertian under a fixed diffuse light; colours come from the element's material
-// name (SurfaceColours()).
+// name (SurfaceColours()). Simplifications: glass is an opaque tinted surface (no view through
+// it), there are no shadows, reflections or ceiling lamps, and the mirror has no blur.
 //
 // Deterministic for a fixed seed. Thread-safe (pure function of its inputs).
 #pragma once
