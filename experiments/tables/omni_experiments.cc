@@ -2,8 +2,10 @@
 // omni_renderer.h): Table 5.4 (the thesis' projection-centre search and its iterations, §4.2.3,
 // §5.2.2 II) and Eq. 5.7–5.8 (the mirror's a, b, c from an SVD hyperbola fit to the edges of a
 // side photograph, §4.3.2, §5.5.1).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -594,7 +596,93 @@ io::ResultTable RunFig517(const RunContext& context) {
   return r;
 }
 
+// Fig. 5.16: how constant the HPVCL radius is. Every element is dark up to the viewpoint's height,
+// so the edge it makes lies on the HPVCL circle in every direction; its radius is measured every
+// 0.5° around the calibrated centre and compared with their median (the thesis' Pixel_Radius).
+io::ResultTable RunFig516(const RunContext& context) {
+  const world::Scene scene = world::LoadScene("corridor-4f");
+  const camera::HyperbolicCamera truth;
+  const camera::OmniRig rig{.pose = scene.sensor_pose()};
+  const std::uint64_t seed = core::DeriveSeed(context.seed, "fig-5.16");
+  const Eigen::Vector2d centre =
+      calibration::SearchProjectionCentre(RenderCentreScene(truth, seed)).fit.circle.center_px;
+  cv::Mat gray;
+  cv::cvtColor(camera::RenderOmniImage(WithDarkBand(scene, rig.viewpoint_height_meters), {}, truth,
+                                       rig, {.seed = seed}),
+               gray, cv::COLOR_BGR2GRAY);
+  gray.convertTo(gray, CV_32F);
+  std::vector<double> radii;
+  for (int k = 0; k < 720; ++k) {
+    const double azimuth = core::DegreesToRadians(0.5 * k);
+    const double r = MeasureBandEdgePx(gray, centre, azimuth, truth.HorizonRadiusPx(), 40.0);
+    if (std::isfinite(r)) radii.push_back(r);
+  }
+  std::vector<double> sorted = radii;
+  std::sort(sorted.begin(), sorted.end());
+  const double pixel_radius = sorted[sorted.size() / 2];
+  io::PlotSeries differences{.label = "azimuths", .style = io::PlotSeries::Style::kBars};
+  io::PlotSeries errors{.label = "azimuths", .style = io::PlotSeries::Style::kBars};
+  constexpr double kBin = 0.1;  // px
+  std::map<int, int> difference_counts, error_counts;
+  double sum_abs = 0.0, max_abs = 0.0;
+  for (double r : radii) {
+    const double d = r - pixel_radius;
+    ++difference_counts[static_cast<int>(std::floor(d / kBin))];
+    ++error_counts[static_cast<int>(std::floor(100.0 * std::abs(d) / pixel_radius / 0.01))];
+    sum_abs += std::abs(d);
+    max_abs = std::max(max_abs, std::abs(d));
+  }
+  io::ResultTable r;
+  r.table.columns = {"difference of pixel from (px)", "difference of pixel to (px)",
+                     "azimuths (count)"};
+  for (const auto& [bin, count] : difference_counts) {
+    r.table.AddRow({bin * kBin, (bin + 1) * kBin, static_cast<double>(count)});
+    differences.x.push_back((bin + 0.5) * kBin);
+    differences.y.push_back(count);
+  }
+  for (const auto& [bin, count] : error_counts) {
+    errors.x.push_back((bin + 0.5) * 0.01);
+    errors.y.push_back(count);
+  }
+  const double n = static_cast<double>(radii.size());
+  r.notes = {
+      "Rendered corridor-4f with every element dark up to 1.80 m (the viewpoint's height), so the "
+      "dark-to-bright edge is the HPVCL in every direction (the thesis' gray-board line, "
+      "Fig. 5.15). Its radius is measured every 0.5 deg (" +
+          std::to_string(radii.size()) +
+          " of 720 azimuths found) about the centre from the "
+          "gray-board search; Difference of Pixel = Current_Radius - Pixel_Radius (Eq. 5.3) with "
+          "Pixel_Radius their median, " +
+          Fixed(pixel_radius, 3) + " px (the mirror's true HPVCL radius: " +
+          Fixed(truth.HorizonRadiusPx(), 3) + " px; thesis: 308).",
+      "Mean |difference| " + Fixed(sum_abs / n, 3) + " px, max " + Fixed(max_abs, 3) +
+          " px; Error Pixel (Eq. 5.4) mean " + Fixed(100.0 * sum_abs / n / pixel_radius, 4) +
+          " %. The thesis' histograms (Fig. 5.16) are not tabulated, so there is no thesis "
+          "column.",
+      "Figures: fig-5.16-difference.png (Fig. 5.16a) and fig-5.16-error.png (Fig. 5.16b)."};
+  r.config = {{"scene", "corridor-4f"}, {"azimuth_step_degrees", 0.5}, {"bin_px", kBin}};
+  r.seeds = {seed};
+  io::WritePlotPng((fs::path(context.out_dir) / "fig-5.16-difference.png").string(),
+                   io::PlotSpec{.title = "Fig. 5.16a: Current_Radius - Pixel_Radius",
+                                .x_label = "difference of pixel (px)",
+                                .y_label = "azimuths (count)",
+                                .series = {differences}});
+  io::WritePlotPng((fs::path(context.out_dir) / "fig-5.16-error.png").string(),
+                   io::PlotSpec{.title = "Fig. 5.16b: error pixel",
+                                .x_label = "error pixel (%)",
+                                .y_label = "azimuths (count)",
+                                .series = {errors}});
+  r.figures = {"fig-5.16-difference.png", "fig-5.16-error.png"};
+  r.figure_captions = {"Fig. 5.16a — HPVCL radius minus Pixel_Radius over 720 azimuths",
+                       "Fig. 5.16b — the same as a percentage of Pixel_Radius"};
+  return r;
+}
+
 }  // namespace
+
+Experiment Fig516() {
+  return {"fig-5.16", "HPVCL radius constancy on a render (Eq. 5.3-5.4 histograms)", RunFig516};
+}
 
 Experiment Fig517() {
   return {"fig-5.17",

@@ -21,6 +21,7 @@ const std::vector<Experiment>& Registry() {
       Table510(),
       Fig517(),
       Table59(),
+      Fig516(),
       RealOmniCentre(),
       RealIntrinsics(),
       RealBasinIntel(),

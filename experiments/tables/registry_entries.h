@@ -21,6 +21,7 @@ Experiment Eq57();
 Experiment Table510();
 Experiment Fig517();
 Experiment Table59();
+Experiment Fig516();
 Experiment RealOmniCentre();
 Experiment RealIntrinsics();
 Experiment RealBasinIntel();
