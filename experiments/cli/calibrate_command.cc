@@ -71,8 +71,8 @@ void AddCenterCommand(CLI::App& calibrate) {
   auto args = std::make_shared<Args>();
   CLI::App* command = calibrate.add_subcommand(
       "center",
-      "Projection centre of omnidirectional images from the circular mirror rim (or the inner "
-      "black disc): centre ± 1σ, radius, residual RMS");
+      "Projection centre of omnidirectional images from the circular mirror rim, the inner black "
+      "disc, or the thesis' gray-board search (§4.2.3): centre ± 1σ, radius, residual RMS");
   command->add_option("--image", args->images, "omnidirectional image(s)")->required();
   command->add_option("--json", args->json,
                       "write {\"centre\": [u, v], \"radius_px\": r, \"residual_rms_px\": e, ...}");
@@ -318,8 +318,8 @@ void AddRotationCommand(CLI::App& calibrate) {
   auto args = std::make_shared<Args>();
   CLI::App* command = calibrate.add_subcommand(
       "rotation",
-      "LRF ↔ camera rotation offset from matched feature azimuths (thesis Table 5.6): circular "
-      "mean of LRF − camera ± its standard error");
+      "LRF ↔ camera rotation offset from matched feature azimuths, given as pairs or found in a "
+      "scan and an image (thesis Table 5.6): circular mean of LRF − camera ± its standard error");
   CLI::Option* pairs_option =
       command->add_option("--pairs", args->pairs, "CSV: lrf_degrees,camera_degrees per line");
   CLI::Option* scan_option = command->add_option(
