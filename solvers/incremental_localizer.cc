@@ -77,6 +77,9 @@ void IncrementalLocalizerOptions::Validate() const {
   if (!(max_correction_degrees > 0.0)) {
     Fail("max_correction_degrees", max_correction_degrees, "> 0");
   }
+  if (!(degenerate_condition >= 0.0 && degenerate_condition <= 1.0)) {
+    Fail("degenerate_condition", degenerate_condition, "in [0, 1]");
+  }
   if (!(overlap_trim_meters >= 0.0)) Fail("overlap_trim_meters", overlap_trim_meters, ">= 0");
   if (!(max_range_meters >= 0.0)) Fail("max_range_meters", max_range_meters, ">= 0");
   if (max_source_points < 0) Fail("max_source_points", max_source_points, ">= 0");
@@ -184,7 +187,8 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
                               matcher_->scoring_options().truncation_meters *
                               matcher_->scoring_options().truncation_meters;
       core::Pose2 corrected = match.pose;
-      if (options_.project_degenerate && match.degeneracy && match.degeneracy->degenerate) {
+      if (options_.project_degenerate && match.degeneracy &&
+          match.degeneracy->condition < options_.degenerate_condition) {
         // Remove the correction's component along the weakest direction (x, y, θ·radius).
         double radius2 = 0.0;
         for (const Eigen::Vector2d& p : source) radius2 += p.squaredNorm();

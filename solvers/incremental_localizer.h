@@ -80,6 +80,8 @@ struct IncrementalLocalizerOptions {
   // is often mostly rotation, and restoring odometry's heading there is worse than the match
   // (on intel it doubles the relation error).
   bool project_degenerate = false;
+  // A match is degenerate when Degeneracy::condition (λ_min / λ_max) is below this.
+  double degenerate_condition = Degeneracy::kDegenerateCondition;
   // Source points farther than this from every reference point at the initial guess are left
   // out of the match (0 = keep all). The shared objective charges an unmatched point τ², so in
   // a corridor the points the robot newly sees ahead (outside the reference's coverage) pull
@@ -109,6 +111,7 @@ struct IncrementalLocalizerOptions {
     v("max_correction_angle", max_correction_degrees, "deg",
       "reject larger corrections of odometry");
     v("project_degenerate", project_degenerate, "", "keep odometry along a degenerate direction");
+    v("degenerate_condition", degenerate_condition, "", "degenerate below this condition");
     v("overlap_trim", overlap_trim_meters, "m", "drop source points this far from the reference");
     v("max_range", max_range_meters, "m", "ignore farther readings (0 = none)");
     v("max_source_points", max_source_points, "points", "source points per match (0 = all)");

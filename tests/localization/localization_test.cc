@@ -95,6 +95,9 @@ TEST(IncrementalLocalizerOptions, ValidateNamesFieldAndRule) {
   EXPECT_THAT([] { solvers::IncrementalLocalizerOptions{.local_map_keyframes = 0}.Validate(); },
               ::testing::ThrowsMessage<core::InvalidOptions>(
                   HasSubstr("IncrementalLocalizerOptions::local_map_keyframes = 0; must be >= 1")));
+  EXPECT_THAT([] { solvers::IncrementalLocalizerOptions{.degenerate_condition = 2}.Validate(); },
+              ::testing::ThrowsMessage<core::InvalidOptions>(HasSubstr(
+                  "IncrementalLocalizerOptions::degenerate_condition = 2; must be in [0, 1]")));
   EXPECT_THROW(solvers::LocalizerModeFromString("grid"), core::InvalidOptions);
 }
 
