@@ -27,6 +27,7 @@
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/pairs_csv.h"
 #include "experiments/io/plot.h"
+#include "experiments/io/result_table.h"
 #include "experiments/io/rig_file.h"
 #include "models/camera/image_io.h"
 #include "models/camera/image_ops.h"
@@ -35,11 +36,7 @@
 namespace omnilrf::experiments::cli {
 namespace {
 
-std::string Fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
-  return buffer;
-}
+using io::FormatFixed;
 
 // Writes --json and --rig outputs; `key` names the step in the rig file.
 void WriteOutputs(const std::string& json_path, const std::string& rig_path, nlohmann::json rig,
@@ -115,11 +112,12 @@ void AddCenterCommand(CLI::App& calibrate) {
         throw core::DataError(path, 0, e.what());
       }
       const auto& fit = detection.fit;
-      std::cout << path << ": centre (" << Fixed(fit.circle.center_px.x(), 2) << " ± "
-                << Fixed(fit.center_stddev_px.x(), 2) << ", " << Fixed(fit.circle.center_px.y(), 2)
-                << " ± " << Fixed(fit.center_stddev_px.y(), 2) << ") px, radius "
-                << Fixed(fit.circle.radius_px, 2) << " px, residual RMS "
-                << Fixed(fit.residual_rms_px, 3) << " px, "
+      std::cout << path << ": centre (" << FormatFixed(fit.circle.center_px.x(), 2) << " ± "
+                << FormatFixed(fit.center_stddev_px.x(), 2) << ", "
+                << FormatFixed(fit.circle.center_px.y(), 2) << " ± "
+                << FormatFixed(fit.center_stddev_px.y(), 2) << ") px, radius "
+                << FormatFixed(fit.circle.radius_px, 2) << " px, residual RMS "
+                << FormatFixed(fit.residual_rms_px, 3) << " px, "
                 << (iterations.empty() ? std::to_string(detection.rays_with_rim) + " rays"
                                        : std::to_string(iterations.size() - 1) + " iterations")
                 << "\n";
@@ -156,9 +154,9 @@ void AddCenterCommand(CLI::App& calibrate) {
                 {"radius_px", radius_sum / n},
                 {"residual_rms_px", std::sqrt(rms_sq_sum / n)},
                 {"images", per_image}};
-      std::cout << "mean centre (" << Fixed(mean.x(), 2) << ", " << Fixed(mean.y(), 2)
-                << ") px, spread (" << Fixed(std::sqrt(var_x / n), 2) << ", "
-                << Fixed(std::sqrt(var_y / n), 2) << ") px over " << per_image.size()
+      std::cout << "mean centre (" << FormatFixed(mean.x(), 2) << ", " << FormatFixed(mean.y(), 2)
+                << ") px, spread (" << FormatFixed(std::sqrt(var_x / n), 2) << ", "
+                << FormatFixed(std::sqrt(var_y / n), 2) << ") px over " << per_image.size()
                 << " images\n";
     }
     result["feature"] = args->feature;
@@ -231,13 +229,15 @@ void AddIntrinsicsCommand(CLI::App& calibrate) {
     const calibration::IntrinsicsResult r =
         calibration::CalibrateIntrinsics(corners, size, options);
     std::cout << "views " << r.views << ", image " << size.width << "x" << size.height << "\n"
-              << "fc = [" << Fixed(r.fx_px, 2) << ", " << Fixed(r.fy_px, 2) << "] ± ["
-              << Fixed(r.fx_stddev_px, 2) << ", " << Fixed(r.fy_stddev_px, 2) << "] px (1σ)\n"
-              << "cc = [" << Fixed(r.cx_px, 2) << ", " << Fixed(r.cy_px, 2) << "] ± ["
-              << Fixed(r.cx_stddev_px, 2) << ", " << Fixed(r.cy_stddev_px, 2) << "] px (1σ)\n"
+              << "fc = [" << FormatFixed(r.fx_px, 2) << ", " << FormatFixed(r.fy_px, 2) << "] ± ["
+              << FormatFixed(r.fx_stddev_px, 2) << ", " << FormatFixed(r.fy_stddev_px, 2)
+              << "] px (1σ)\n"
+              << "cc = [" << FormatFixed(r.cx_px, 2) << ", " << FormatFixed(r.cy_px, 2) << "] ± ["
+              << FormatFixed(r.cx_stddev_px, 2) << ", " << FormatFixed(r.cy_stddev_px, 2)
+              << "] px (1σ)\n"
               << "kc = [";
-    for (int i = 0; i < 5; ++i) std::cout << (i ? ", " : "") << Fixed(r.distortion[i], 5);
-    std::cout << "]\nreprojection RMS " << Fixed(r.rms_px, 4) << " px\n";
+    for (int i = 0; i < 5; ++i) std::cout << (i ? ", " : "") << FormatFixed(r.distortion[i], 5);
+    std::cout << "]\nreprojection RMS " << FormatFixed(r.rms_px, 4) << " px\n";
     const nlohmann::json result = {
         {"fc", {r.fx_px, r.fy_px}},
         {"fc_stddev", {r.fx_stddev_px, r.fy_stddev_px}},
@@ -289,11 +289,12 @@ void AddDistancePixelCommand(CLI::App& calibrate) {
     std::cout << "pixel(d) =";
     for (size_t k = fit.coefficients.size(); k-- > 0;) {
       std::cout << " " << (k + 1 < fit.coefficients.size() ? "+ " : "") << "("
-                << Fixed(fit.coefficients[k], 4) << " ± " << Fixed(fit.coefficient_stddev[k], 4)
-                << ")" << (k ? "·d^" + std::to_string(k) : "");
+                << FormatFixed(fit.coefficients[k], 4) << " ± "
+                << FormatFixed(fit.coefficient_stddev[k], 4) << ")"
+                << (k ? "·d^" + std::to_string(k) : "");
     }
-    std::cout << "\nresidual RMS " << Fixed(fit.residual_rms, 3) << " px, max "
-              << Fixed(fit.max_abs_residual, 3) << " px over " << pairs.size() << " pairs\n";
+    std::cout << "\nresidual RMS " << FormatFixed(fit.residual_rms, 3) << " px, max "
+              << FormatFixed(fit.max_abs_residual, 3) << " px over " << pairs.size() << " pairs\n";
     const nlohmann::json result = {{"degree", args->degree},
                                    {"coefficients_ascending", fit.coefficients},
                                    {"coefficient_stddev", fit.coefficient_stddev},
@@ -380,10 +381,11 @@ void AddRotationCommand(CLI::App& calibrate) {
     }
     const calibration::RotationOffset r = calibration::FitRotationOffset(pairs);
     std::cout << "differences (LRF − camera):";
-    for (double d : r.differences_degrees) std::cout << " " << Fixed(d, 2);
-    std::cout << " deg\noffset " << Fixed(r.offset_degrees, 3) << " ± "
-              << Fixed(r.standard_error_degrees, 3) << " deg (circular mean ± standard error; "
-              << "spread " << Fixed(r.stddev_degrees, 3) << " deg)\n";
+    for (double d : r.differences_degrees) std::cout << " " << FormatFixed(d, 2);
+    std::cout << " deg\noffset " << FormatFixed(r.offset_degrees, 3) << " ± "
+              << FormatFixed(r.standard_error_degrees, 3)
+              << " deg (circular mean ± standard error; "
+              << "spread " << FormatFixed(r.stddev_degrees, 3) << " deg)\n";
     const nlohmann::json result = {{"offset_degrees", r.offset_degrees},
                                    {"standard_error_degrees", r.standard_error_degrees},
                                    {"stddev_degrees", r.stddev_degrees},
@@ -433,9 +435,10 @@ void AddMirrorCommand(CLI::App& calibrate) {
     } catch (const core::Error& e) {
       throw core::DataError(args->image, 0, e.what());
     }
-    std::cout << args->image << ": a = " << Fixed(fit.a_mm, 3) << " mm, b = " << Fixed(fit.b_mm, 3)
-              << " mm, c = " << Fixed(fit.c_mm, 3) << " mm (" << fit.edge_points_px.size()
-              << " edge points, Sampson RMS " << Fixed(fit.hyperbola.residual_rms, 3) << " px"
+    std::cout << args->image << ": a = " << FormatFixed(fit.a_mm, 3)
+              << " mm, b = " << FormatFixed(fit.b_mm, 3) << " mm, c = " << FormatFixed(fit.c_mm, 3)
+              << " mm (" << fit.edge_points_px.size() << " edge points, Sampson RMS "
+              << FormatFixed(fit.hyperbola.residual_rms, 3) << " px"
               << (fit.hyperbola.constrained ? ", hyperbola constraint active" : "") << ")\n";
     const nlohmann::json result = {
         {"a_mm", fit.a_mm},

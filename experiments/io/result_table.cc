@@ -162,6 +162,12 @@ std::string TableToCsv(const Table& table) {
   return out;
 }
 
+std::string FormatFixed(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
+  return buffer;
+}
+
 std::string FormatCell(const Cell& cell) {
   if (std::holds_alternative<std::monostate>(cell)) return "";
   if (const auto* i = std::get_if<std::int64_t>(&cell)) return std::to_string(*i);

@@ -62,6 +62,8 @@ std::string SideBySideMarkdown(const ResultTable& result);
 
 // Human formatting of a cell (as in Markdown): integers plainly, reals with 4 significant digits.
 std::string FormatCell(const Cell& cell);
+// `value` with `digits` decimals (printf %.*f), for numbers quoted in notes.
+std::string FormatFixed(double value, int digits);
 
 // Writes DIR/<id>.json, DIR/<id>.csv and, if present, DIR/<id>-trials.csv, each atomically.
 void WriteResultFiles(const ResultTable& result, const std::string& out_dir);

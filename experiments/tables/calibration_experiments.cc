@@ -41,11 +41,7 @@ constexpr double kTable56Camera[4] = {156.5, 113.0, 19.0, 9.0};
 constexpr double kTable56PrintedDifference[4] = {2.5, 4.5, 6.5, 5.5};
 constexpr double kTable56PrintedMean = 4.75;
 
-std::string Fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
-  return buffer;
-}
+using io::FormatFixed;
 
 io::ResultTable RunTable55(const RunContext& context) {
   const std::vector<double> x(std::begin(kTable55Distance), std::end(kTable55Distance));
@@ -86,17 +82,17 @@ io::ResultTable RunTable55(const RunContext& context) {
       "printed) fitted to the 20 pairs of Table 5.5. The coefficients agree with the published "
       "y = 0.0015x^4 - 0.0245x^3 - 1.0363x^2 + 22.4902x + 160.0462 to the printed 4 decimals; "
       "the largest gap between the two curves over the pairs is " +
-          Fixed(max_curve_gap, 4) + " px, so the thesis' curve is reproduced from its data.",
+          FormatFixed(max_curve_gap, 4) + " px, so the thesis' curve is reproduced from its data.",
       "The fit is poorly conditioned: the 1-sigma of each coefficient (from sigma^2 (A^T A)^-1, "
       "sigma = residual scatter) exceeds the coefficient itself for x^2..x^4; the curve is "
       "determined, its individual coefficients are not. Residual RMS " +
-          Fixed(fit.residual_rms, 2) + " px, max " + Fixed(fit.max_abs_residual, 2) +
+          FormatFixed(fit.residual_rms, 2) + " px, max " + FormatFixed(fit.max_abs_residual, 2) +
           " px (the pixels are integers and the suitcase corner was picked by hand).",
       "Thesis discrepancies: the text calls the quartic a \"Quadratic function\"; the 8th pair "
       "(5.63 m, 255 px) lies at a shorter distance than the 7th (5.66 m, 250 px) but further "
       "out in the image, against the monotone mirror geometry (probably a typo, e.g. 5.93 m); "
       "the fitted curve stops rising at " +
-          (turn > 0.0 ? Fixed(turn, 2) + " m" : std::string("no point")) +
+          (turn > 0.0 ? FormatFixed(turn, 2) + " m" : std::string("no point")) +
           " inside the data range, so it cannot be inverted there; Fig. 5.18 places the LRF at "
           "60 cm for this experiment while the rig of §1 and Table 5.10 has it at 90 cm.",
       "Fig. 5.19 (table-5.5-fig-5.19.png) is written by this experiment: the 20 pairs, our fit and "
@@ -163,12 +159,13 @@ io::ResultTable RunTable56(const RunContext&) {
       "The offset is computed from the thesis' angle pairs (LRF minus camera), not copied from its "
       "difference column: differences 1.5, 4.5, 6.5, 5.5 deg, arithmetic mean 4.5 deg, circular "
       "mean " +
-          Fixed(offset.offset_degrees, 4) + " deg ± " + Fixed(offset.standard_error_degrees, 2) +
-          " deg (standard error, circular std " + Fixed(offset.stddev_degrees, 2) + " deg, n = 4).",
+          FormatFixed(offset.offset_degrees, 4) + " deg ± " +
+          FormatFixed(offset.standard_error_degrees, 2) + " deg (standard error, circular std " +
+          FormatFixed(offset.stddev_degrees, 2) + " deg, n = 4).",
       "Thesis discrepancy: the first printed difference is 2.5 deg, but its pair gives "
       "158.0 - 156.5 = 1.5 deg. The printed mean 4.75 deg is exactly the mean of the printed "
       "column (2.5 + 4.5 + 6.5 + 5.5) / 4 = " +
-          Fixed(printed_mean, 2) +
+          FormatFixed(printed_mean, 2) +
           " deg; from the pairs the mean is 4.5 deg. Either the difference or one angle of the "
           "first pair is mistyped; the 0.25 deg gap is a quarter of the standard error, so the "
           "offset is 4.5 ± 0.9 deg either way.",
@@ -271,12 +268,12 @@ io::ResultTable RunRealOmniCentre(const RunContext& context) {
     r.table.AddRow({s.name, std::string("mean (population std in the sigma columns)"), mean.x(),
                     mean.y(), spread.x(), spread.y(), io::Cell{}, io::Cell{},
                     (mean - s.reference).norm(), io::Cell{}, io::Cell{}, io::Cell{}});
-    summaries.push_back(s.name + ": mean rim centre (" + Fixed(mean.x(), 2) + ", " +
-                        Fixed(mean.y(), 2) + ") px, spread (" + Fixed(spread.x(), 2) + ", " +
-                        Fixed(spread.y(), 2) + ") px, worst distance to the reference (" +
-                        Fixed(s.reference.x(), 1) + ", " + Fixed(s.reference.y(), 1) + ") " +
-                        Fixed(worst, 2) + " px over " + std::to_string(centres.size()) +
-                        " images.");
+    summaries.push_back(
+        s.name + ": mean rim centre (" + FormatFixed(mean.x(), 2) + ", " +
+        FormatFixed(mean.y(), 2) + ") px, spread (" + FormatFixed(spread.x(), 2) + ", " +
+        FormatFixed(spread.y(), 2) + ") px, worst distance to the reference (" +
+        FormatFixed(s.reference.x(), 1) + ", " + FormatFixed(s.reference.y(), 1) + ") " +
+        FormatFixed(worst, 2) + " px over " + std::to_string(centres.size()) + " images.");
   }
   r.notes = {
       "Outer rim: 720 radial profiles from the image centre, the strongest radial-derivative "
@@ -455,7 +452,7 @@ io::ResultTable RunTable59(const RunContext& context) {
           "printed fc and cc and a barrel distortion kc = (-0.12, 0.05, 0, 0); detection and "
           "calibration as in real-intrinsics (cornerSubPix, calibrateCamera with k3 fixed). "
           "Worst fc/cc error " +
-          Fixed(worst, 3) + " % (done-when: 0.5 %).",
+          FormatFixed(worst, 3) + " % (done-when: 0.5 %).",
       "kc 2 is not determined by a few near, moderately tilted views (its 1 sigma exceeds its "
       "value), as on the real views; fc, cc and kc 1 are.",
       "The thesis' Table 5.9 values are the Bouguet toolbox's initial guesses (see "

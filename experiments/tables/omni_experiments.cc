@@ -30,11 +30,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
-  return buffer;
-}
+using io::FormatFixed;
 
 // The rendered rig of Table 5.4: corridor-4f at the scene's pose with a round gray board under
 // the robot, walkers around it.
@@ -133,7 +129,7 @@ io::ResultTable RunTable54(const RunContext& context) {
       "From the image centre (512, 384) the first fit lands on the centre and the second only "
       "confirms it (moves < 0.01 px); the thesis' second iteration still moved 0.025 px, as a "
       "real board's outline is not an exact circle. Error to the truth: mean " +
-          Fixed(sum_error / renders, 3) + " px, max " + Fixed(max_error, 3) +
+          FormatFixed(sum_error / renders, 3) + " px, max " + FormatFixed(max_error, 3) +
           " px over the renders (done-when: 0.1 px).",
       "Thesis: the 'final result' (530, 394) is the second iteration rounded to whole pixels, not "
       "a further iteration; the thesis does not say how the image was cut or where the region "
@@ -220,14 +216,14 @@ io::ResultTable RunEq57(const RunContext& context) {
       "differently in each photo); Canny edges (40/100, L2 gradient) refined to sub-pixel along "
       "the gradient, the flat top cut dropped, SVD conic fit on Hartley-normalised points, "
       "refined on the Sampson distance (calibration/hyperbola_fit.h). Worst error " +
-          Fixed(worst, 3) + " % (done-when: 1 %).",
+          FormatFixed(worst, 3) + " % (done-when: 1 %).",
       "Thesis discrepancies: (1) Eq. 5.7 names a the vertical semi-axis (y^2/a^2 - x^2/b^2 = 1) "
       "while Eq. 4.9 uses b as the vertical one; we follow Eq. 4.9 (Yagi's convention). (2) The "
       "printed conic Eq. 5.8 is a hyperbola with centre (" +
-          Fixed(thesis.center.x(), 2) + ", " + Fixed(thesis.center.y(), 2) + ") and semi-axes " +
-          Fixed(thesis.transverse_semi_axis, 3) + " (vertical) and " +
-          Fixed(thesis.conjugate_semi_axis, 3) +
-          " (horizontal), c = " + Fixed(thesis.focal_distance, 3) +
+          FormatFixed(thesis.center.x(), 2) + ", " + FormatFixed(thesis.center.y(), 2) +
+          ") and semi-axes " + FormatFixed(thesis.transverse_semi_axis, 3) + " (vertical) and " +
+          FormatFixed(thesis.conjugate_semi_axis, 3) +
+          " (horizontal), c = " + FormatFixed(thesis.focal_distance, 3) +
           ", not the printed a = 0.81, b = 0.79, c = 1.13 (about 12 % apart); the printed c does "
           "equal sqrt(0.81^2 + 0.79^2), so the three printed values agree with each other but "
           "not with the printed conic. (3) The thesis gives the semi-axes in cm from a "
@@ -424,20 +420,21 @@ io::ResultTable RunTable510(const RunContext& context) {
       "5.6).",
       "Every input of the model comes from the calibration chain on renders, not from the truth: "
       "centre (" +
-          Fixed(model.center_px.x(), 3) + ", " + Fixed(model.center_px.y(), 3) +
-          ") px from the gray-board search, a = " + Fixed(mirror.a_mm, 4) +
-          " mm, b = " + Fixed(mirror.b_mm, 4) + " mm from the profile fit, HPVCL radius " +
-          Fixed(model.horizon_radius_px, 2) + " px (truth " + Fixed(truth.HorizonRadiusPx(), 2) +
+          FormatFixed(model.center_px.x(), 3) + ", " + FormatFixed(model.center_px.y(), 3) +
+          ") px from the gray-board search, a = " + FormatFixed(mirror.a_mm, 4) +
+          " mm, b = " + FormatFixed(mirror.b_mm, 4) + " mm from the profile fit, HPVCL radius " +
+          FormatFixed(model.horizon_radius_px, 2) + " px (truth " +
+          FormatFixed(truth.HorizonRadiusPx(), 2) +
           ") as the median edge radius at the viewpoint's height; the rotation offset is the "
           "rig's true 4.75 deg (its calibration on renders is not built yet).",
-      "Worst mean error " + Fixed(worst_mean, 3) +
+      "Worst mean error " + FormatFixed(worst_mean, 3) +
           " % over the heights (done-when: <= 1 %; thesis 1.85-5.30 %). What remains is the LRF's "
           "range noise (it matters most for low edges seen steeply) and the pixel grid.",
       "The model is the thesis' Eq. 4.7-4.13 once corrected (tests/calibration: the corrected "
       "equations, with Eq. 4.9's printed '-sqrt' root, agree with it to 1e-6 px). Taken as "
       "printed, Eq. 4.8's d_c = sqrt(a^2 / ((c/b)^2 - 1)) = b instead of a^2/b would scale every "
       "radius by a^2/b^2, i.e. by " +
-          Fixed(100.0 * (8.1 * 8.1 / (7.9 * 7.9) - 1.0), 1) +
+          FormatFixed(100.0 * (8.1 * 8.1 / (7.9 * 7.9) - 1.0), 1) +
           " % for the thesis' mirror - the size of the thesis' errors; whether that is their cause "
           "cannot be checked without its data.",
       "Fig. 5.34 (table-5.10-fig-5.34.png): mean error against height, ours and the thesis'."};
@@ -537,7 +534,7 @@ io::ResultTable RunFig517(const RunContext& context) {
   r.thesis_source = "thesis Table 5.6 (its four hand-matched pairs; printed mean 4.75)";
   r.notes = {
       "Rendered ncslab (Ming-Da 601, the thesis' 6F site) from " + std::to_string(pose_count) +
-          " rig poses (true rotation offset " + Fixed(rig.rotation_offset_degrees, 2) +
+          " rig poses (true rotation offset " + FormatFixed(rig.rotation_offset_degrees, 2) +
           " deg). Camera side (Fig. 4.13): projection centre from the gray-board search, "
           "panorama 350x721 (0.5 deg columns) between the inner disc and the rim, histogram "
           "equalisation, Sobel vertical edges, area filter, vertical lines with their azimuths. "
@@ -550,8 +547,8 @@ io::ResultTable RunFig517(const RunContext& context) {
       "re-paired within 0.75 deg. " +
           std::to_string(corner_count) + " LRF corners, " + std::to_string(line_count) +
           " vertical lines, " + std::to_string(pairs.size()) + " pairs; offset " +
-          Fixed(fit.offset_degrees, 3) + " ± " + Fixed(fit.standard_error_degrees, 3) +
-          " deg, error " + Fixed(fit.offset_degrees - rig.rotation_offset_degrees, 3) +
+          FormatFixed(fit.offset_degrees, 3) + " ± " + FormatFixed(fit.standard_error_degrees, 3) +
+          " deg, error " + FormatFixed(fit.offset_degrees - rig.rotation_offset_degrees, 3) +
           " deg (done-when: 0.2 deg).",
       "Fig. 5.14 (fig-5.17-fig-5.14.png): the first pose's render and its panorama; Fig. 5.17 "
       "(fig-5.17-vertical-lines.png): its equalised panorama's vertical edges with the detected "
@@ -653,10 +650,10 @@ io::ResultTable RunFig516(const RunContext& context) {
           " of 720 azimuths found) about the centre from the "
           "gray-board search; Difference of Pixel = Current_Radius - Pixel_Radius (Eq. 5.3) with "
           "Pixel_Radius their median, " +
-          Fixed(pixel_radius, 3) + " px (the mirror's true HPVCL radius: " +
-          Fixed(truth.HorizonRadiusPx(), 3) + " px; thesis: 308).",
-      "Mean |difference| " + Fixed(sum_abs / n, 3) + " px, max " + Fixed(max_abs, 3) +
-          " px; Error Pixel (Eq. 5.4) mean " + Fixed(100.0 * sum_abs / n / pixel_radius, 4) +
+          FormatFixed(pixel_radius, 3) + " px (the mirror's true HPVCL radius: " +
+          FormatFixed(truth.HorizonRadiusPx(), 3) + " px; thesis: 308).",
+      "Mean |difference| " + FormatFixed(sum_abs / n, 3) + " px, max " + FormatFixed(max_abs, 3) +
+          " px; Error Pixel (Eq. 5.4) mean " + FormatFixed(100.0 * sum_abs / n / pixel_radius, 4) +
           " %. The thesis' histograms (Fig. 5.16) are not tabulated, so there is no thesis "
           "column.",
       "Figures: fig-5.16-difference.png (Fig. 5.16a) and fig-5.16-error.png (Fig. 5.16b)."};
