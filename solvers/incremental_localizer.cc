@@ -187,8 +187,14 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
                               matcher_->scoring_options().truncation_meters *
                               matcher_->scoring_options().truncation_meters;
       core::Pose2 corrected = match.pose;
-      if (options_.project_degenerate && match.degeneracy &&
-          match.degeneracy->condition < options_.degenerate_condition) {
+      // Degenerate matches are counted (and reported) whether or not they are projected.
+      const bool degenerate =
+          match.degeneracy && match.degeneracy->condition < options_.degenerate_condition;
+      if (degenerate) {
+        result.degenerate = true;
+        ++stats_.degenerate;
+      }
+      if (options_.project_degenerate && degenerate) {
         // Remove the correction's component along the weakest direction (x, y, θ·radius).
         double radius2 = 0.0;
         for (const Eigen::Vector2d& p : source) radius2 += p.squaredNorm();
@@ -200,8 +206,6 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
         delta -= delta.dot(w) * w;
         corrected = core::Pose2(guess.x() + delta.x(), guess.y() + delta.y(),
                                 guess.theta() + delta.z() / radius);
-        result.degenerate = true;
-        ++stats_.degenerate;
       }
       const bool cost_ok = std::isfinite(match.cost) && match.cost <= max_cost;
       const double max_jump = options_.max_correction_meters +

@@ -20,8 +20,10 @@
 //  - cost above max_cost_fraction·τ² (τ the shared objective's truncation), a correction of the
 //    prediction beyond max_correction_meters + max_correction_per_meter·|Δ| or
 //    max_correction_degrees, or a solver error → the prediction is kept (fallback to odometry);
-//  - a degenerate match (MatchResult::degeneracy, e.g. a featureless corridor) keeps the
-//    solver's correction only across the weakest direction, the odometry along it.
+//  - a degenerate match (MatchResult::degeneracy, e.g. a featureless corridor) is counted and
+//    flagged; with project_degenerate it keeps the solver's correction only across the weakest
+//    direction, the odometry along it (off by default: on the real logs it put odometry's
+//    heading errors back in).
 //
 // Poses are of the sensor; with the LRF at the robot centre (the simulator, the benchmark logs)
 // they are the robot's. Deterministic for deterministic solvers; stochastic solvers are
@@ -125,7 +127,7 @@ struct LocalizedPose {
   double time_seconds = 0.0;
   core::Pose2 pose;         // estimate, world (= first odometry) frame
   bool matched = false;     // false: the odometry prediction was kept
-  bool degenerate = false;  // the match was degenerate (projected)
+  bool degenerate = false;  // the match was degenerate (projected with project_degenerate)
   bool keyframe = false;
   double cost = 0.0;  // the match's shared-objective cost (m²), 0 when not matched
 };

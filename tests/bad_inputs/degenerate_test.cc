@@ -46,10 +46,13 @@ TEST(DegenerateData, RobotStandingStillStaysPut) {
   const CliRun run =
       RunOmnilrf("localize --log '" + Log("identical.log") + "' --out '" + out + "'", dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
+  // Within a few millimetres: the reference is simplified into segments within 1 cm of its
+  // points, so the objective's minimum for identical scans sits ~1 mm from the identity; every
+  // scan matches the same keyframe, so this does not accumulate.
   for (const auto& p : omnilrf::experiments::io::ReadTrajectory(out)) {
-    EXPECT_NEAR(p.pose.x(), 0.0, 1e-3);
-    EXPECT_NEAR(p.pose.y(), 0.0, 1e-3);
-    EXPECT_NEAR(p.pose.theta(), 0.0, 1e-3);
+    EXPECT_NEAR(p.pose.x(), 0.0, 5e-3);
+    EXPECT_NEAR(p.pose.y(), 0.0, 5e-3);
+    EXPECT_NEAR(p.pose.theta(), 0.0, 5e-3);
   }
 }
 
