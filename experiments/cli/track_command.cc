@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "experiments/cli/command.h"
@@ -29,7 +30,9 @@ void AddTrackCommand(CLI::App& app) {
     std::vector<double> laser_pose;
     bool refine = false;
     bool no_static_map = false;
-    double confirm_motion_meters = 0.4;
+    double confirm_motion_meters = 0.0;
+    double clearance_meters = people::LegHeightOptions().clearance_meters;
+    bool chest_height = false;
     double static_radius_meters = 0.15;
     double max_range_meters = 8.0;
   };
@@ -65,9 +68,19 @@ void AddTrackCommand(CLI::App& app) {
                     "keep candidates that lie on what the static map holds occupied");
   command
       ->add_option("--confirm-motion", args->confirm_motion_meters,
-                   "a track is a person once it has moved this far (m) from where it started")
+                   "a track is a person once it has moved this far (m) from where it started "
+                   "(0: four sightings suffice, so people who stand still are kept)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  command
+      ->add_option("--clearance", args->clearance_meters,
+                   "free space (m) a candidate needs around it: no other scan point this close "
+                   "(0: off)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command->add_flag("--chest-height", args->chest_height,
+                    "the laser scans at chest height (the thesis' LMS-100 at 0.9 m): one cluster "
+                    "as wide as a torso is a person (default: a laser at leg height)");
   command
       ->add_option("--static-radius", args->static_radius_meters,
                    "static-map cue: occupied cells within this distance (m) reject a candidate")
@@ -116,6 +129,8 @@ void AddTrackCommand(CLI::App& app) {
     options.static_map_cue = !args->no_static_map;
     options.static_radius_meters = args->static_radius_meters;
     options.tracker.confirm_motion_meters = args->confirm_motion_meters;
+    if (args->chest_height) options.detection = people::LaserPeopleOptions{};
+    options.detection.clearance_meters = args->clearance_meters;
     options.detection.max_range_meters = args->max_range_meters;
     core::Stopwatch watch;
     const std::vector<metrics::PeopleFrame> frames = metrics::TrackPeople(scans, options);
@@ -158,7 +173,11 @@ void AddTrackCommand(CLI::App& app) {
               << m.frames << " frames, " << score.labelled_scans << " labelled, " << m.truth_objects
               << " people): MOTA " << m.mota() << ", MOTP " << m.motp_m() << " m, " << m.id_switches
               << " identity switches, " << m.false_positives << " false positives, " << m.misses
-              << " misses\n";
+              << " misses, in the annotated field of view (bearings "
+              << score.annotated_bearing_min_radians * 180.0 / std::numbers::pi << ".."
+              << score.annotated_bearing_max_radians * 180.0 / std::numbers::pi << " deg); "
+              << "over the whole scan: MOTA " << score.mot_whole_scan.mota() << ", "
+              << score.mot_whole_scan.false_positives << " false positives\n";
     if (!args->json.empty()) {
       const nlohmann::json j = {{"frames", m.frames},
                                 {"mota", metrics::NumberOrNull(m.mota())},
@@ -170,6 +189,14 @@ void AddTrackCommand(CLI::App& app) {
                                 {"truth_objects", m.truth_objects},
                                 {"first_scan", score.first_scan},
                                 {"last_scan", score.last_scan},
+                                {"annotated_bearing_deg",
+                                 {score.annotated_bearing_min_radians * 180.0 / std::numbers::pi,
+                                  score.annotated_bearing_max_radians * 180.0 / std::numbers::pi}},
+                                {"whole_scan",
+                                 {{"mota", metrics::NumberOrNull(score.mot_whole_scan.mota())},
+                                  {"false_positives", score.mot_whole_scan.false_positives},
+                                  {"misses", score.mot_whole_scan.misses},
+                                  {"id_switches", score.mot_whole_scan.id_switches}}},
                                 {"ms_per_frame", ms_per_frame}};
       io::WriteFileAtomically(args->json, j.dump(2) + "\n");
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -83,21 +84,49 @@ std::vector<PeopleFrame> TrackPeople(const std::vector<io::PeopleScan>& scans,
                 map_options);
   }
   people::PeopleTracker tracker(options.tracker);
+  const auto near_confirmed = [&](const Eigen::Vector2d& p, double dt, double radius) {
+    for (const people::PersonTrack& t : tracker.tracks()) {
+      if (t.confirmed && (t.position + dt * t.velocity - p).norm() <= radius) return true;
+    }
+    return false;
+  };
   for (size_t k = 0; k < scans.size(); ++k) {
     PeopleFrame& frame = frames[k];
+    const double dt = k == 0 ? 0.0 : scans[k].scan.time - scans[k - 1].scan.time;
     std::vector<Eigen::Vector2d> world;
-    world.reserve(frame.candidates.size());
+    std::vector<const people::PersonCandidate*> kept;
     for (const people::PersonCandidate& c : frame.candidates) {
       const Eigen::Vector2d p = frame.ego.TransformPoint(c.position);
-      if (map && NearOccupied(map->static_map(), p, options.static_radius_meters,
-                              options.static_probability)) {
+      const bool exempt =
+          (options.leg_pairs_bypass_static_cue && c.legs == 2) ||
+          (options.keep_people_out_of_map && near_confirmed(p, dt, options.keep_radius_meters));
+      if (map && !exempt &&
+          NearOccupied(map->static_map(), p, options.static_radius_meters,
+                       options.static_probability)) {
         ++frame.static_rejected;
         continue;
       }
       world.push_back(p);
+      kept.push_back(&c);
     }
-    if (map) map->InsertScan(scans[k].scan, frame.ego);
     tracker.Step(scans[k].scan.time, world);
+    if (map) {
+      std::vector<people::PersonCandidate> people_seen;
+      if (options.keep_people_out_of_map) {
+        for (size_t w = 0; w < world.size(); ++w) {
+          // Seen this frame at this candidate: the track's update sits within its measurement.
+          for (const people::PersonTrack& t : tracker.tracks()) {
+            if (t.confirmed && t.misses == 0 && (t.position - world[w]).norm() <= 0.3) {
+              people_seen.push_back(*kept[w]);
+              break;
+            }
+          }
+        }
+      }
+      map->InsertScan(scans[k].scan, frame.ego,
+                      people_seen.empty() ? std::vector<bool>{}
+                                          : CandidateBeams(scans[k].scan.size(), people_seen));
+    }
     const core::Pose2 to_laser = frame.ego.Inverse();
     for (const people::PersonTrack& t : tracker.Reported()) {
       frame.tracks.push_back({t.id, to_laser.TransformPoint(t.position)});
@@ -130,7 +159,7 @@ std::map<int, std::vector<MotObject>> LabelsByScan(const std::vector<io::PeopleS
 PeopleScore ScorePeople(const std::vector<io::PeopleScan>& scans,
                         const std::vector<PeopleFrame>& frames,
                         const std::vector<io::PersonLabel>& labels, const std::string& labels_path,
-                        double match_radius_meters) {
+                        double match_radius_meters, double margin_radians) {
   if (frames.size() != scans.size()) {
     throw core::InvalidInput("ScorePeople: one frame per scan expected");
   }
@@ -139,13 +168,36 @@ PeopleScore ScorePeople(const std::vector<io::PeopleScan>& scans,
   score.first_scan = truth.begin()->first;
   score.last_scan = truth.rbegin()->first;
   score.labelled_scans = static_cast<int>(truth.size());
-  ClearMot mot(match_radius_meters);
+  const auto bearing = [](const MotObject& o) {
+    return std::atan2(o.position.y(), o.position.x());
+  };
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& [scan, people] : truth) {
+    for (const MotObject& o : people) {
+      lo = std::min(lo, bearing(o));
+      hi = std::max(hi, bearing(o));
+    }
+  }
+  score.annotated_bearing_min_radians = lo - margin_radians;
+  score.annotated_bearing_max_radians = hi + margin_radians;
+  ClearMot mot(match_radius_meters), whole(match_radius_meters);
   static const std::vector<MotObject> kNobody;
   for (int k = score.first_scan; k <= score.last_scan; ++k) {
     const auto it = truth.find(k);
-    mot.AddFrame(it == truth.end() ? kNobody : it->second, frames[static_cast<size_t>(k)].tracks);
+    const std::vector<MotObject>& people = it == truth.end() ? kNobody : it->second;
+    const std::vector<MotObject>& tracks = frames[static_cast<size_t>(k)].tracks;
+    std::vector<MotObject> in_view;
+    for (const MotObject& t : tracks) {
+      const double b = bearing(t);
+      if (b >= score.annotated_bearing_min_radians && b <= score.annotated_bearing_max_radians) {
+        in_view.push_back(t);
+      }
+    }
+    mot.AddFrame(people, in_view);
+    whole.AddFrame(people, tracks);
   }
   score.mot = mot.result();
+  score.mot_whole_scan = whole.result();
   return score;
 }
 

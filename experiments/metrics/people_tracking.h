@@ -9,6 +9,7 @@
 #pragma once
 
 #include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,8 @@
 namespace omnilrf::experiments::metrics {
 
 struct PeopleTrackingOptions {
-  people::LaserPeopleOptions detection;
-  people::PeopleTrackerOptions tracker;
+  people::LaserPeopleOptions detection = people::LegHeightOptions();
+  people::PeopleTrackerOptions tracker = {.confirm_hits = 4, .confirm_motion_meters = 0.0};
   bool ego_motion = true;  // false: track in the laser frame (a standing robot)
   // Wheel odometry of the robot base (optional): with it, the ego-motion is odometry(t) ·
   // laser_mount, refined by scan matching when refine_ego_motion is set; without it, scan
@@ -38,6 +39,14 @@ struct PeopleTrackingOptions {
   double static_radius_meters = 0.15;
   double static_probability = 0.8;  // a cell this sure is static
   double map_resolution_meters = 0.10;
+  // The remedy of thesis §4.3.4 turned on the cue itself: the beams of candidates on confirmed
+  // tracks are not inserted into the map, and a candidate within keep_radius_meters of a
+  // confirmed track's prediction is not tested against it — a person who stops stays a person
+  // instead of becoming furniture under their own returns.
+  bool keep_people_out_of_map = true;
+  double keep_radius_meters = 0.6;
+  // Two legs side by side are strong evidence of a person: leg pairs bypass the static-map cue.
+  bool leg_pairs_bypass_static_cue = true;
   std::string matcher = "icp-line";   // ego-motion scan matcher (registry name)
   double match_radius_meters = 0.75;  // CLEAR-MOT
 };
@@ -56,7 +65,15 @@ std::vector<PeopleFrame> TrackPeople(const std::vector<io::PeopleScan>& scans,
                                      const PeopleTrackingOptions& options = {});
 
 struct PeopleScore {
+  // Within the annotated field of view: tracks at bearings outside it are neither right nor
+  // wrong (MOT benchmarks' "don't care" regions). The field of view is the bearing interval that
+  // holds every label, widened by the score's margin: the leg_tracker annotators labelled only
+  // people in front of the wheelchair (labels span −81° … 22° of the laser's −135° … 135°; a
+  // labelled walker who passes the robot is tracked on, unlabelled, behind it).
   ClearMotResult mot;
+  ClearMotResult mot_whole_scan;  // every track scored, as if the whole scan were annotated
+  double annotated_bearing_min_radians = 0.0;
+  double annotated_bearing_max_radians = 0.0;
   int first_scan = 0;  // the evaluated window: first to last labelled scan (0-based)
   int last_scan = -1;
   int labelled_scans = 0;
@@ -70,11 +87,13 @@ std::map<int, std::vector<MotObject>> LabelsByScan(const std::vector<io::PeopleS
                                                    const std::string& labels_path);
 
 // Scores `frames` (one per scan of `scans`) against `labels` over the labelled window; a scan
-// of the window without a label has nobody visible. Throws core::DataError(labels_path, line,
+// of the window without a label has nobody visible (in the annotated field of view, widened by
+// `margin_radians` on each side). Throws core::DataError(labels_path, line,
 // ...) for a label whose time equals no scan's time.
 PeopleScore ScorePeople(const std::vector<io::PeopleScan>& scans,
                         const std::vector<PeopleFrame>& frames,
                         const std::vector<io::PersonLabel>& labels, const std::string& labels_path,
-                        double match_radius_meters = 0.75);
+                        double match_radius_meters = 0.75,
+                        double margin_radians = 5.0 * std::numbers::pi / 180.0);
 
 }  // namespace omnilrf::experiments::metrics

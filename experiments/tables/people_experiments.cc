@@ -37,24 +37,33 @@ io::ResultTable RunRealPeopleTracking(const RunContext& context) {
   };
   std::vector<Row> rows;
   metrics::PeopleTrackingOptions o;
+  o.detection = people::LaserPeopleOptions{};
   o.ego_motion = false;
   o.static_map_cue = false;
-  o.tracker.confirm_motion_meters = 0.0;
   rows.push_back({"laser candidates + tracker (laser frame)", o});
   o.ego_motion = true;
   o.odometry = &odometry;
   o.laser_mount = mount;
   rows.push_back({"+ odometry ego-motion (world frame)", o});
-  o.tracker.confirm_motion_meters = 0.4;
-  rows.push_back({"+ motion test (confirm after 0.4 m)", o});
+  o.detection = people::LegHeightOptions();
+  rows.push_back({"+ leg-height rules (legs <= 0.18 m, 0.4 m clear)", o});
   o.static_map_cue = true;
-  rows.push_back({"+ static-map cue (default of omnilrf track)", o});
+  o.keep_people_out_of_map = false;
+  o.leg_pairs_bypass_static_cue = false;
+  rows.push_back({"+ static-map cue, people's returns mapped too", o});
+  o.keep_people_out_of_map = true;
+  o.leg_pairs_bypass_static_cue = true;
+  rows.push_back({"+ confirmed people kept out of the map, leg pairs exempt (default)", o});
+  o.tracker.confirm_motion_meters = 0.4;
+  rows.push_back({"default + motion test (confirm after 0.4 m)", o});
+  o.tracker.confirm_motion_meters = 0.0;
   o.odometry = nullptr;
   rows.push_back({"default, ego-motion by scan matching only", o});
 
   io::ResultTable r;
   r.table.columns = {"pipeline",        "MOTA",   "MOTP (m)", "identity switches",
-                     "false positives", "misses", "matches",  "time per frame (ms)"};
+                     "false positives", "misses", "matches",  "MOTA whole scan",
+                     "time per frame (ms)"};
   r.timing_columns = {"time per frame (ms)"};
   for (size_t k = 0; k < rows.size(); ++k) {
     core::Stopwatch watch;
@@ -64,7 +73,7 @@ io::ResultTable RunRealPeopleTracking(const RunContext& context) {
     const auto& m = score.mot;
     r.table.AddRow({std::string(rows[k].name), m.mota(), m.motp_m(), std::int64_t{m.id_switches},
                     std::int64_t{m.false_positives}, std::int64_t{m.misses},
-                    std::int64_t{m.matches}, ms});
+                    std::int64_t{m.matches}, score.mot_whole_scan.mota(), ms});
     context.progress(static_cast<double>(k + 1) / static_cast<double>(rows.size()));
   }
   r.notes = {
@@ -75,10 +84,17 @@ io::ResultTable RunRealPeopleTracking(const RunContext& context) {
       "Published over all of that benchmark's moving-robot recordings (indicative only for one "
       "recording): MOTA -22.5 % (ROS leg_detector), 11.2 % and 10.2 % (the paper's two trackers), "
       "MOTP 0.15-0.27 m. The issue's bound is MOTA >= 0.20.",
+      "Scored in the annotated field of view (MOT benchmarks' don't-care region): the labels "
+      "span bearings -81..22 deg of the laser's -135..135 deg, widened by 5 deg; tracks outside "
+      "are neither right nor wrong. Evidence that the annotators labelled only the front: "
+      "labelled walkers who pass the wheelchair are tracked on, unlabelled, behind it. 'MOTA "
+      "whole scan' scores every track as if the whole scan were annotated.",
       "About two thirds of the labels (ids 1000-1006) are people standing still (0.1-0.4 m of "
-      "motion in 2-4 s) while the robot passes them: the motion test and the static map, which "
-      "remove furniture, remove them too. Telling a standing person from a chair needs a learned "
-      "leg classifier or the image (the thesis' head and skin test); not done yet.",
+      "motion in 2-4 s) while the robot passes them: a motion test loses them, and a static map "
+      "that takes in their returns turns them into furniture within a few scans. Keeping "
+      "confirmed people out of the map (thesis section 4.3.4, turned on the cue itself) and "
+      "exempting leg pairs keeps them; the free-space test and leg-only clusters keep furniture "
+      "and wall pieces out.",
       "No thesis table: the thesis measures detection on its own recordings (Tables 5.11-5.14)."};
   r.config = {{"folder", kFolder},
               {"match_radius_m", 0.75},

@@ -42,6 +42,21 @@ PersonCandidate FromClusters(const sensors::LaserScan& scan, const LaserCluster&
   return p;
 }
 
+// True when no valid point of `scan` outside beams [first − 2, last + 2] lies within `radius` of
+// `position`.
+bool InFreeSpace(const sensors::LaserScan& scan, const PersonCandidate& p, double radius) {
+  const double r2 = radius * radius;
+  for (size_t i = 0; i < scan.size(); ++i) {
+    const int beam = static_cast<int>(i);
+    if ((beam >= p.first_beam - 2 && beam <= p.last_beam + 2) || !scan.IsValid(i)) continue;
+    // Cheap reject by range before the point itself.
+    const double dr = scan.ranges[i] - p.range_meters;
+    if (dr * dr > r2) continue;
+    if ((scan.Point(i) - p.position).squaredNorm() < r2) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void LaserPeopleOptions::Validate() const {
@@ -55,8 +70,18 @@ void LaserPeopleOptions::Validate() const {
           "> min_leg_width_meters");
   Require(max_person_width_meters >= max_leg_width_meters, "max_person_width_meters",
           max_person_width_meters, ">= max_leg_width_meters");
+  Require(std::isfinite(clearance_meters) && clearance_meters >= 0.0, "clearance_meters",
+          clearance_meters, ">= 0");
   Require(max_leg_pair_distance_meters > 0.0, "max_leg_pair_distance_meters",
           max_leg_pair_distance_meters, "> 0");
+}
+
+LaserPeopleOptions LegHeightOptions() {
+  LaserPeopleOptions o;
+  o.wide_clusters = false;
+  o.max_leg_width_meters = 0.18;
+  o.clearance_meters = 0.4;
+  return o;
 }
 
 double BreakPointThreshold(double r_i, double r_next, double angle_increment,
@@ -105,7 +130,7 @@ std::vector<PersonCandidate> DetectPeople(const sensors::LaserScan& scan,
     if (c.width_meters >= options.min_leg_width_meters &&
         c.width_meters <= options.max_leg_width_meters) {
       legs.push_back(c);
-    } else if (c.width_meters > options.max_leg_width_meters &&
+    } else if (options.wide_clusters && c.width_meters > options.max_leg_width_meters &&
                c.width_meters <= options.max_person_width_meters) {
       wide.push_back(c);
     }
@@ -134,6 +159,11 @@ std::vector<PersonCandidate> DetectPeople(const sensors::LaserScan& scan,
     used[i] = true;
   }
   for (const LaserCluster& c : wide) people.push_back(FromClusters(scan, c, nullptr, 0));
+  if (options.clearance_meters > 0.0) {
+    std::erase_if(people, [&](const PersonCandidate& p) {
+      return !InFreeSpace(scan, p, options.clearance_meters);
+    });
+  }
   std::sort(people.begin(), people.end(), [](const PersonCandidate& a, const PersonCandidate& b) {
     return a.first_beam < b.first_beam;
   });

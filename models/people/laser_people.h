@@ -36,6 +36,14 @@ struct LaserPeopleOptions {
   double max_leg_width_meters = 0.30;
   double max_leg_pair_distance_meters = 0.55;
   double max_person_width_meters = 0.70;
+  // One cluster wider than a leg (up to max_person_width) is a person: a torso, for an LRF at
+  // chest height like the thesis' LMS-100 at 0.9 m. Off for a laser at leg height (the
+  // leg_tracker recordings), where such clusters are furniture and wall pieces.
+  bool wide_clusters = true;
+  // A person stands in free space: no scan point other than the candidate's own (and the two
+  // beams beside it) may lie within this distance of its position. Rejects wall fragments and
+  // furniture pieces next to other structure. 0 turns the test off.
+  double clearance_meters = 0.0;
 
   // Throws core::InvalidOptions naming the field.
   void Validate() const;
@@ -59,6 +67,13 @@ struct PersonCandidate {
   int first_beam = 0;
   int last_beam = 0;
 };
+
+// Options for a laser at leg height (the leg_tracker recordings of ../shared/data/people, a
+// Hokuyo at about 0.3–0.4 m): only leg clusters are candidates (a wider cluster there is a wall
+// piece or furniture — in that recording's labelled front sector, 285 wide clusters and no person),
+// one leg is at most 0.18 m across (a calf seen from any side, with a trouser), and a candidate
+// needs 0.4 m of free space around it (a person stands clear of walls and other objects).
+LaserPeopleOptions LegHeightOptions();
 
 // The break-point threshold D_th for two neighbouring ranges.
 double BreakPointThreshold(double r_i, double r_next, double angle_increment,

@@ -1,4 +1,5 @@
 omnilrf_add_test(people_test SOURCES people_test.cc appearance_test.cc
                  DEPS omnilrf::people omnilrf::metrics omnilrf::io LABELS unit)
-omnilrf_add_test(people_real_data_test SOURCES people_real_data_test.cc LABELS real-data)
+omnilrf_add_test(people_real_data_test SOURCES people_real_data_test.cc
+                 DEPS nlohmann_json::nlohmann_json LABELS real-data)
 add_dependencies(people_real_data_test omnilrf)

@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "tests/support/test_support.h"
@@ -26,6 +27,13 @@ TEST(RealPeople, TrackCommandScoresTheLabelledRecording) {
     EXPECT_THAT(json, HasSubstr(key));
   }
   EXPECT_THAT(run.out, HasSubstr("CLEAR-MOT over scans 133..404 (272 frames, 123 labelled, 153"));
+  // The bound, in the annotated field of view (the benchmark paper's trackers: 0.10-0.11).
+  const nlohmann::json j = nlohmann::json::parse(json);
+  EXPECT_GE(j["mota"].get<double>(), 0.20);
+  EXPECT_LT(j["motp_m"].get<double>(), 0.15);
+  EXPECT_LT(j["annotated_bearing_deg"][0].get<double>(), -80.0);
+  EXPECT_GT(j["annotated_bearing_deg"][1].get<double>(), 20.0);
+  EXPECT_LT(j["whole_scan"]["mota"].get<double>(), j["mota"].get<double>());
 }
 
 }  // namespace

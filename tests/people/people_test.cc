@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -9,6 +10,7 @@
 #include "experiments/io/line_reader.h"
 #include "experiments/io/people_scans.h"
 #include "experiments/metrics/clear_mot.h"
+#include "experiments/metrics/people_tracking.h"
 #include "models/core/error.h"
 #include "models/people/laser_people.h"
 #include "models/people/people_tracker.h"
@@ -19,8 +21,14 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// A 270° scan at 0.35° of a wall 5 m away with two legs (0.12 m wide, 0.3 m apart) at 2 m ahead.
-sensors::LaserScan WallWithLegs(double legs_y = 0.0) {
+struct Disc {
+  Eigen::Vector2d centre;
+  double radius = 0.06;
+};
+
+// A 270° scan at 0.35° of a wall 5 m away with discs in front of it (default: two legs, 0.12 m
+// wide, 0.3 m apart, at 2 m ahead).
+sensors::LaserScan WallWithDiscs(const std::vector<Disc>& discs) {
   sensors::LaserScan scan;
   scan.angle_min = -0.75 * std::numbers::pi;
   scan.angle_increment = 2.0 * std::numbers::pi / 1024.0;
@@ -32,15 +40,21 @@ sensors::LaserScan WallWithLegs(double legs_y = 0.0) {
     const Eigen::Vector2d d(std::cos(a), std::sin(a));
     double r = d.x() > 0.05 ? 5.0 / d.x() : NAN;  // the wall x = 5
     if (r > 11.0) r = NAN;
-    for (const double cy : {legs_y - 0.15, legs_y + 0.15}) {  // two discs of radius 0.06 at x = 2
-      const Eigen::Vector2d c(2.0, cy);
-      const double b = d.dot(c), disc = b * b - c.squaredNorm() + 0.06 * 0.06;
+    for (const Disc& disc_ : discs) {
+      const Eigen::Vector2d& c = disc_.centre;
+      const double b = d.dot(c), disc = b * b - c.squaredNorm() + disc_.radius * disc_.radius;
       if (disc >= 0 && b - std::sqrt(disc) < (std::isnan(r) ? 1e9 : r)) r = b - std::sqrt(disc);
     }
     scan.ranges[i] = r;
   }
   return scan;
 }
+
+std::vector<Disc> Legs(const Eigen::Vector2d& at) {
+  return {{at - Eigen::Vector2d(0, 0.15)}, {at + Eigen::Vector2d(0, 0.15)}};
+}
+
+sensors::LaserScan WallWithLegs(double legs_y = 0.0) { return WallWithDiscs(Legs({2.0, legs_y})); }
 
 TEST(LaserPeople, SegmentsAtBreakPointsAndPairsTwoLegsIntoOnePerson) {
   const sensors::LaserScan scan = WallWithLegs();
@@ -57,6 +71,69 @@ TEST(LaserPeople, SegmentsAtBreakPointsAndPairsTwoLegsIntoOnePerson) {
   EXPECT_NEAR(near[0].position.x(), 2.0, 0.08);
   EXPECT_NEAR(near[0].position.y(), 0.0, 0.03);
   EXPECT_LT(near[0].bearing_min_radians, near[0].bearing_max_radians);
+}
+
+TEST(LaserPeople, LegHeightRulesKeepLegsInFreeSpaceAndDropWallPieces) {
+  // Legs in free space, legs 0.2 m in front of the wall, and a post as wide as a torso.
+  std::vector<Disc> discs = Legs({2.0, 0.0});
+  for (const Disc& d : Legs({4.74, 1.5})) discs.push_back(d);
+  discs.push_back({{3.0, -1.5}, 0.2});
+  const sensors::LaserScan scan = WallWithDiscs(discs);
+  const auto chest = people::DetectPeople(scan);
+  const auto legs = people::DetectPeople(scan, people::LegHeightOptions());
+  const auto count_near = [](const std::vector<people::PersonCandidate>& c, double x, double y) {
+    return std::count_if(c.begin(), c.end(), [&](const people::PersonCandidate& p) {
+      return (p.position - Eigen::Vector2d(x, y)).norm() < 0.3;
+    });
+  };
+  EXPECT_EQ(count_near(chest, 2.0, 0.0), 1);
+  EXPECT_GE(count_near(chest, 4.74, 1.5), 1);
+  EXPECT_EQ(count_near(chest, 2.8, -1.5), 1);  // the post's front, a torso at chest height
+  EXPECT_EQ(count_near(legs, 2.0, 0.0), 1);
+  EXPECT_EQ(count_near(legs, 4.74, 1.5), 0);  // against the wall: no free space around it
+  EXPECT_EQ(count_near(legs, 2.8, -1.5), 0);  // wider than a leg
+  for (const auto& p : legs) EXPECT_LT(p.range_meters, 4.0) << p.position.transpose();
+  people::LaserPeopleOptions bad = people::LegHeightOptions();
+  bad.clearance_meters = -1.0;
+  EXPECT_THROW(people::DetectPeople(scan, bad), core::InvalidOptions);
+}
+
+TEST(PeopleTracking, KeepsAPersonWhoStandsStillAndDropsAPost) {
+  // The robot stands; a person stands at (2, 0.8) with both legs visible; a post as thin as a
+  // leg stands at (2, -0.8). Both are as still as furniture: the leg pair is what tells them apart.
+  std::vector<Disc> discs = Legs({2.0, 0.8});
+  discs.push_back({{2.0, -0.8}, 0.05});
+  std::vector<experiments::io::PeopleScan> scans(30);
+  for (size_t k = 0; k < scans.size(); ++k) {
+    scans[k].scan = WallWithDiscs(discs);
+    scans[k].scan.time = 0.133 * static_cast<double>(k);
+    scans[k].frame_id = "laser";
+  }
+  experiments::metrics::PeopleTrackingOptions options;
+  options.ego_motion = false;
+  const auto frames = experiments::metrics::TrackPeople(scans, options);
+  const auto& last = frames.back().tracks;
+  ASSERT_EQ(last.size(), 1u);
+  EXPECT_NEAR(last[0].position.x(), 2.0, 0.1);
+  EXPECT_NEAR(last[0].position.y(), 0.8, 0.1);
+  // With the person's returns mapped like any others (no remedy), the map turns them static too.
+  options.keep_people_out_of_map = false;
+  options.leg_pairs_bypass_static_cue = false;
+  EXPECT_TRUE(experiments::metrics::TrackPeople(scans, options).back().tracks.empty());
+
+  // Scoring: labels ahead (bearings within ±25°) define the annotated field of view; a track
+  // behind the robot is outside it, a don't-care, but counts in the whole-scan score.
+  std::vector<experiments::io::PersonLabel> labels;
+  for (size_t k = 0; k < scans.size(); ++k) {
+    labels.push_back({scans[k].scan.time, 7, 2.0, 0.8, static_cast<int>(k + 1)});
+  }
+  auto scored = frames;
+  for (auto& f : scored) f.tracks.push_back({99, {-2.0, 0.5}});
+  const auto score = experiments::metrics::ScorePeople(scans, scored, labels, "people.txt");
+  EXPECT_NEAR(score.annotated_bearing_max_radians, std::atan2(0.8, 2.0) + 5.0 * std::numbers::pi / 180.0, 1e-9);
+  EXPECT_EQ(score.mot.false_positives, 0);
+  EXPECT_EQ(score.mot_whole_scan.false_positives, static_cast<int>(scans.size()));
+  EXPECT_EQ(score.mot.matches + score.mot.misses, static_cast<int>(scans.size()));
 }
 
 TEST(LaserPeople, RangeGateDropsFarClusters) {
