@@ -15,6 +15,7 @@ const std::vector<Experiment>& Registry() {
       Table57(),
       Table58(),
       Table55(),
+      Table55Sim(),
       Table56(),
       Table54(),
       Eq57(),

@@ -15,6 +15,7 @@ Experiment Fig59();
 Experiment Table57();
 Experiment Table58();
 Experiment Table55();
+Experiment Table55Sim();
 Experiment Table56();
 Experiment Table54();
 Experiment Eq57();
