@@ -10,6 +10,7 @@ endfunction()
 
 omnilrf_add_bench(bench_raycast SOURCES raycast_bench.cc DEPS omnilrf::sensors omnilrf::world)
 omnilrf_add_bench(bench_solvers SOURCES solvers_bench.cc DEPS omnilrf::solvers)
+omnilrf_add_bench(bench_pedestrians SOURCES pedestrian_bench.cc DEPS omnilrf::tables)
 
 # pagmo2 (Debian libpagmo-dev) is optional: without it the omnilrf-vs-pagmo pso benchmark is
 # left out and everything else builds as before.

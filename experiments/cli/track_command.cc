@@ -1,24 +1,126 @@
 // `omnilrf track`: laser people detection and tracking on a scan file, scored with CLEAR-MOT
-// when labels are given (experiments/metrics/people_tracking.h).
+// when labels are given (experiments/metrics/people_tracking.h); or, with --scenario, the
+// simulated target-following cases (experiments/tables/pedestrian_cases.h): laser detection,
+// image confirmation and target tracking per frame as JSON and a contact sheet PNG.
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <numbers>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "experiments/cli/command.h"
 #include "experiments/io/atomic_file.h"
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/line_reader.h"
+#include "experiments/io/plot.h"
 #include "experiments/io/people_scans.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/metrics/basin_json.h"
 #include "experiments/metrics/people_tracking.h"
+#include "experiments/tables/pedestrian_cases.h"
 #include "models/core/error.h"
 #include "models/core/timer.h"
+#include "models/people/image_confirmation.h"
 
 namespace omnilrf::experiments::cli {
+namespace {
+
+// --scenario NAME --out DIR: frames.json, scenario.json, summary.json, contact-sheet.png.
+void TrackScenario(const std::string& name, const std::string& out_dir, bool full_images) {
+  const tables::PedestrianCase c = tables::PedestrianCaseByName(name);
+  if (out_dir.empty()) throw core::InvalidOptions("--scenario needs --out DIR");
+  std::filesystem::create_directories(out_dir);
+  const auto frames = tables::SimulatePedestrianCase(c, {.full_images = full_images});
+  const tables::PipelineResult r = tables::RunPedestrianPipeline(c, frames);
+  nlohmann::json out = nlohmann::json::array();
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const auto& f = frames[k];
+    const auto& fr = r.frames[k];
+    nlohmann::json detections = nlohmann::json::array();
+    for (const auto& cr : fr.candidates) {
+      nlohmann::json d = {{"x_m", cr.world.x()},
+                          {"y_m", cr.world.y()},
+                          {"range_m", cr.candidate.range_meters},
+                          {"bearing_min_rad", cr.candidate.bearing_min_radians},
+                          {"bearing_max_rad", cr.candidate.bearing_max_radians},
+                          {"confirmed", cr.detected},
+                          {"reason", people::ConfirmationReasonName(cr.confirmation.reason)},
+                          {"truth_walker", cr.walker},
+                          {"box_panorama_px",
+                           {cr.confirmation.box.panorama.x, cr.confirmation.box.panorama.y,
+                            cr.confirmation.box.panorama.width,
+                            cr.confirmation.box.panorama.height}},
+                          {"skin_fraction", cr.confirmation.skin_fraction},
+                          {"head_body_ratio", cr.confirmation.head_body_ratio}};
+      if (cr.confirmation.head) d["head_diameter_m"] = cr.confirmation.head->diameter_meters;
+      detections.push_back(d);
+    }
+    nlohmann::json walkers = nlohmann::json::array();
+    for (const auto& w : f.walkers) {
+      walkers.push_back({{"x_m", w.position.x()},
+                         {"y_m", w.position.y()},
+                         {"present", w.present},
+                         {"beams", w.beams},
+                         {"visible", w.visible}});
+    }
+    nlohmann::json target = nullptr;
+    if (fr.target_estimate) {
+      target = {{"x_m", fr.target_estimate->x()},
+                {"y_m", fr.target_estimate->y()},
+                {"detection", fr.target ? nlohmann::json(*fr.target) : nlohmann::json(nullptr)},
+                {"correct", fr.target_correct}};
+    }
+    out.push_back({{"frame", k},
+                   {"t_s", f.time_seconds},
+                   {"robot", {f.robot.x(), f.robot.y(), f.robot.theta()}},
+                   {"detections", detections},
+                   {"target", target},
+                   {"truth_walkers", walkers}});
+  }
+  const std::filesystem::path dir(out_dir);
+  io::WriteFileAtomically((dir / "frames.json").string(), out.dump(1) + "\n");
+  io::WriteFileAtomically((dir / "scenario.json").string(), tables::PedestrianCaseToJson(c).dump(2) + "\n");
+  const nlohmann::json summary = {
+      {"scenario", c.name},
+      {"frames", frames.size()},
+      {"detection", {{"tp", r.detection.tp}, {"tn", r.detection.tn}, {"fp", r.detection.fp},
+                     {"fn", r.detection.fn}, {"acc", r.detection.Accuracy()}}},
+      {"tracking", {{"tp", r.tracking.tp}, {"tn", r.tracking.tn}, {"fp", r.tracking.fp},
+                    {"fn", r.tracking.fn}, {"acc", r.tracking.Accuracy()}}},
+      {"ms_per_frame", 1e3 * r.seconds_per_frame}};
+  io::WriteFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
+  // Contact sheet: every 8th frame's panorama strip (robot's forward half), 2 columns.
+  std::vector<cv::Mat> strips;
+  for (size_t k = 0; k < frames.size(); k += 8) {
+    cv::Mat pano = tables::DrawPedestrianFrame(frames[k], r.frames[k]);
+    cv::Mat strip;
+    cv::resize(pano, strip, cv::Size(pano.cols / 2, pano.rows / 2));
+    cv::putText(strip, "frame " + std::to_string(k), cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX,
+                0.45, cv::Scalar(255, 255, 255), 1);
+    strips.push_back(strip);
+  }
+  if (strips.size() % 2 == 1) strips.push_back(cv::Mat::zeros(strips[0].size(), strips[0].type()));
+  std::vector<cv::Mat> rows;
+  for (size_t k = 0; k < strips.size(); k += 2) {
+    cv::Mat row;
+    cv::hconcat(strips[k], strips[k + 1], row);
+    rows.push_back(row);
+  }
+  cv::Mat sheet;
+  cv::vconcat(rows, sheet);
+  io::WritePng((dir / "contact-sheet.png").string(), sheet);
+  std::cout << c.name << ": " << frames.size() << " frames; detection TP " << r.detection.tp
+            << " TN " << r.detection.tn << " FP " << r.detection.fp << " FN " << r.detection.fn
+            << " ACC " << r.detection.Accuracy() << "; tracking TP " << r.tracking.tp << " TN "
+            << r.tracking.tn << " FP " << r.tracking.fp << " FN " << r.tracking.fn << " ACC "
+            << r.tracking.Accuracy() << "; " << 1e3 * r.seconds_per_frame
+            << " ms per frame (rendering excluded); wrote " << out_dir << "\n";
+}
+
+}  // namespace
+
 void AddTrackCommand(CLI::App& app) {
   struct Args {
     std::string scans;
@@ -35,6 +137,9 @@ void AddTrackCommand(CLI::App& app) {
     bool chest_height = false;
     double static_radius_meters = 0.15;
     double max_range_meters = 8.0;
+    std::string scenario;
+    std::string out;
+    bool full_images = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = app.add_subcommand(
@@ -45,8 +150,21 @@ void AddTrackCommand(CLI::App& app) {
   command
       ->add_option("--scans", args->scans,
                    "scan file, one scan per line: t_sec frame_id angle_min angle_increment "
-                   "range_min range_max n r1..rn (plain or .gz; ../shared/data/people)")
-      ->required();
+                   "range_min range_max n r1..rn (plain or .gz; ../shared/data/people)");
+  command->add_option("--scenario", args->scenario,
+                      "a simulated target-following case instead of --scans: " +
+                          [] {
+                            std::string known;
+                            for (const auto& n : tables::PedestrianCaseNames()) {
+                              known += (known.empty() ? "" : ", ") + n;
+                            }
+                            return known;
+                          }());
+  command->add_option("--out", args->out,
+                      "with --scenario: write frames.json, scenario.json, summary.json and "
+                      "contact-sheet.png here");
+  command->add_flag("--full-images", args->full_images,
+                    "with --scenario: ray-trace whole images (slow) instead of the boxes only");
   command->add_option(
       "--truth", args->truth,
       "labelled people, one per line: t_sec frame_id track_id x y (laser frame, m)");
@@ -94,6 +212,12 @@ void AddTrackCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->callback([args] {
+    if (!args->scenario.empty()) {
+      if (!args->scans.empty()) throw core::InvalidOptions("give --scans or --scenario, not both");
+      TrackScenario(args->scenario, args->out, args->full_images);
+      return;
+    }
+    if (args->scans.empty()) throw core::InvalidOptions("track needs --scans FILE or --scenario NAME");
     if (!args->json.empty() && args->truth.empty()) {
       throw core::InvalidOptions("--json needs --truth (the summary is a CLEAR-MOT score)");
     }

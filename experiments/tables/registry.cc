@@ -29,6 +29,11 @@ const std::vector<Experiment>& Registry() {
       RealBasinAces(),
       RealPeopleTracking(),
       ThesisAppearanceExamples(),
+      Table511(),
+      Table512(),
+      Table513(),
+      Table514(),
+      PedestrianAblation(),
   };
   return registry;
 }

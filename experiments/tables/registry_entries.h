@@ -29,5 +29,10 @@ Experiment RealBasinIntel();
 Experiment RealBasinAces();
 Experiment RealPeopleTracking();
 Experiment ThesisAppearanceExamples();
+Experiment Table511();
+Experiment Table512();
+Experiment Table513();
+Experiment Table514();
+Experiment PedestrianAblation();
 
 }  // namespace omnilrf::experiments::tables

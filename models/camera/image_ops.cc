@@ -113,15 +113,24 @@ double PanoramaRowRadiusPx(double row, const PanoramaOptions& options) {
 }
 
 cv::Mat UnwrapPanorama(const cv::Mat& image, const PanoramaOptions& options) {
+  return UnwrapPanoramaRegion(image, options, cv::Rect(0, 0, options.width_px, options.height_px));
+}
+
+cv::Mat UnwrapPanoramaRegion(const cv::Mat& image, const PanoramaOptions& options,
+                             const cv::Rect& region) {
   options.Validate();
   if (image.empty()) throw core::InvalidInput("UnwrapPanorama: image is empty");
-  cv::Mat map_x(options.height_px, options.width_px, CV_32F);
-  cv::Mat map_y(options.height_px, options.width_px, CV_32F);
-  for (int j = 0; j < options.width_px; ++j) {
-    const double phi = core::DegreesToRadians(PanoramaColumnAzimuthDegrees(j, options));
+  if (region.width <= 0 || region.height <= 0) {
+    throw core::InvalidInput("UnwrapPanoramaRegion: empty region");
+  }
+  cv::Mat map_x(region.height, region.width, CV_32F);
+  cv::Mat map_y(region.height, region.width, CV_32F);
+  for (int j = 0; j < region.width; ++j) {
+    const double phi =
+        core::DegreesToRadians(PanoramaColumnAzimuthDegrees(region.x + j, options));
     const double c = std::cos(phi), s = std::sin(phi);
-    for (int i = 0; i < options.height_px; ++i) {
-      const double r = PanoramaRowRadiusPx(i, options);
+    for (int i = 0; i < region.height; ++i) {
+      const double r = PanoramaRowRadiusPx(region.y + i, options);
       map_x.at<float>(i, j) = static_cast<float>(options.center_px.x() + r * c);
       map_y.at<float>(i, j) = static_cast<float>(options.center_px.y() + r * s);
     }

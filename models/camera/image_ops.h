@@ -44,6 +44,10 @@ struct PanoramaOptions {
 
 // Unwraps an omnidirectional image to a panorama by bilinear sampling (outside pixels are 0).
 cv::Mat UnwrapPanorama(const cv::Mat& image, const PanoramaOptions& options = {});
+// The part `region` (columns × rows of the full panorama; columns may run past width_px, which
+// continues the azimuth past 360°) of UnwrapPanorama's output, sampled alone.
+cv::Mat UnwrapPanoramaRegion(const cv::Mat& image, const PanoramaOptions& options,
+                             const cv::Rect& region);
 // The azimuth (degrees) of panorama column `column` (may be fractional).
 double PanoramaColumnAzimuthDegrees(double column, const PanoramaOptions& options);
 // The radius (px) of panorama row `row`.

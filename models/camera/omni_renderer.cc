@@ -227,7 +227,8 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
     walkers[k].Validate();
     const auto center = walkers[k].PositionAt(options.time_seconds);
     if (!center) continue;
-    const auto [shirt, trousers] = WalkerClothing(k);
+    const auto [shirt, trousers] =
+        k < options.walker_clothing.size() ? options.walker_clothing[k] : WalkerClothing(k);
     const std::string prefix = "walker-" + std::to_string(k) + "-";
     const world::Material material{.name = prefix + "body",
                                    .description = "a walker (colour from the renderer)",
@@ -260,9 +261,24 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
   cv::Mat image(camera.height_px, camera.width_px, CV_8UC3);
   const int n = options.supersample;
   const double rim2 = camera.rim_radius_px * camera.rim_radius_px;
+  const bool masked = !options.render_mask.empty();
+  if (masked && (options.render_mask.type() != CV_8UC1 || options.render_mask.rows != camera.height_px ||
+                 options.render_mask.cols != camera.width_px)) {
+    throw core::InvalidOptions("OmniRenderOptions::render_mask must be 8-bit, " +
+                               std::to_string(camera.width_px) + "x" +
+                               std::to_string(camera.height_px));
+  }
   for (int v = 0; v < camera.height_px; ++v) {
     auto* row = image.ptr<cv::Vec3b>(v);
+    const std::uint8_t* mask_row = masked ? options.render_mask.ptr<std::uint8_t>(v) : nullptr;
     for (int u = 0; u < camera.width_px; ++u) {
+      if (masked && mask_row[u] == 0) {
+        if (options.noise_stddev > 0.0) {
+          for (int k = 0; k < 3; ++k) rng.Normal();
+        }
+        row[u] = cv::Vec3b(0, 0, 0);
+        continue;
+      }
       Bgr sum = {0.0, 0.0, 0.0};
       for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {

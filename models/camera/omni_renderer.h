@@ -25,6 +25,8 @@
 #include <opencv2/core.hpp>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "models/camera/hyperbolic_camera.h"
 #include "models/core/pose2.h"
@@ -80,6 +82,13 @@ struct OmniRenderOptions {
   double walker_hip_meters = 0.85;
   double walker_shoulder_meters = 1.45;
   double walker_head_radius_meters = 0.1;
+  // Clothing (shirt, trousers) of walker k when k < walker_clothing.size(); WalkerClothing(k)
+  // otherwise. Lets a scenario dress two walkers alike.
+  std::vector<std::pair<Bgr, Bgr>> walker_clothing;
+  // When not empty (8-bit, camera size): only pixels where it is non-zero are ray-traced; the
+  // rest are left black (0). Noise is drawn for every pixel either way, so a traced pixel has
+  // the value it has in the full image. For pipelines that look only at a few regions.
+  cv::Mat render_mask;
 
   void Validate() const;
 };

@@ -1,1 +1,1 @@
-omnilrf_add_library(people PUBLIC_DEPS omnilrf::core omnilrf::sensors ${OpenCV_LIBS})
+omnilrf_add_library(people PUBLIC_DEPS omnilrf::core omnilrf::sensors omnilrf::camera ${OpenCV_LIBS})

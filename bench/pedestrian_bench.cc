@@ -1,0 +1,57 @@
+// One frame of the pedestrian pipeline at 1024 × 768 (experiments/tables/pedestrian_cases.h):
+// laser detection (break points, leg clusters), image confirmation of every candidate (box,
+// local panorama crop, equalisation, Hough head circle, head/body ratio, skin) and target
+// tracking (appearance histograms, Bhattacharyya, Kalman fusion) — rendering excluded: the
+// frames of Case I are rendered once before timing. Reports ms per frame as the mean over the
+// case's frames; the laser-only detection is measured alone as the baseline in the same run.
+#include <benchmark/benchmark.h>
+
+#include "experiments/tables/pedestrian_cases.h"
+#include "models/people/laser_people.h"
+
+namespace {
+
+using omnilrf::experiments::tables::CachedPedestrianFrames;
+using omnilrf::experiments::tables::PedestrianCaseByName;
+using omnilrf::experiments::tables::RunPedestrianPipeline;
+
+constexpr int kFrames = 40;  // a prefix of Case I keeps the setup short
+
+const std::vector<omnilrf::experiments::tables::PedestrianFrame>& Frames() {
+  static const auto frames = [] {
+    auto all = CachedPedestrianFrames("case-1");
+    all.resize(std::min<size_t>(all.size(), kFrames));
+    return all;
+  }();
+  return frames;
+}
+
+// Whole pipeline over the frames; one iteration = kFrames frames, reported per frame.
+void BM_PedestrianPipelinePerFrame(benchmark::State& state) {
+  const auto c = PedestrianCaseByName("case-1");
+  const auto& frames = Frames();
+  for (auto _ : state) {
+    auto result = RunPedestrianPipeline(c, frames);
+    benchmark::DoNotOptimize(result);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(frames.size()));
+  state.counters["ms_per_frame"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * frames.size()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+}
+BENCHMARK(BM_PedestrianPipelinePerFrame)->Unit(benchmark::kMillisecond);
+
+// Baseline: laser detection alone, per frame.
+void BM_LaserDetectionPerFrame(benchmark::State& state) {
+  const auto& frames = Frames();
+  size_t k = 0;
+  for (auto _ : state) {
+    auto candidates = omnilrf::people::DetectPeople(frames[k++ % frames.size()].scan);
+    benchmark::DoNotOptimize(candidates);
+  }
+}
+BENCHMARK(BM_LaserDetectionPerFrame)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,455 @@
+#include "experiments/tables/pedestrian_cases.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+
+#include "models/camera/image_ops.h"
+#include "models/core/angles.h"
+#include "models/core/error.h"
+#include "models/core/rng.h"
+#include "models/core/timer.h"
+#include "models/sensors/lrf_simulator.h"
+#include "models/sensors/lrf_spec.h"
+#include "models/world/scene_io.h"
+#include "models/world/walkers.h"
+
+namespace omnilrf::experiments::tables {
+namespace {
+
+using V = Eigen::Vector2d;
+
+// Clothing palette (B, G, R), the renderer's (camera::WalkerClothing).
+camera::Bgr Shirt(size_t k) { return camera::WalkerClothing(k).first; }
+camera::Bgr Trousers(size_t k) { return camera::WalkerClothing(k).second; }
+
+ScriptedWalker MakeWalker(std::string name, size_t clothing,
+                          std::vector<std::pair<double, V>> keyframes) {
+  return ScriptedWalker{.name = std::move(name),
+                        .keyframes = std::move(keyframes),
+                        .shirt = Shirt(clothing),
+                        .trousers = Trousers(clothing)};
+}
+
+// Appends a leg walked at `speed` from the last keyframe to `to`.
+void WalkTo(ScriptedWalker* w, const V& to, double speed = 1.0) {
+  const auto& [t, from] = w->keyframes.back();
+  w->keyframes.emplace_back(t + (to - from).norm() / speed, to);
+}
+void WaitUntil(ScriptedWalker* w, double time) {
+  const V at = w->keyframes.back().second;
+  w->keyframes.emplace_back(time, at);
+}
+
+PedestrianCase CaseOne() {
+  PedestrianCase c{.name = "case-1",
+                   .description =
+                       "Case I (thesis Fig. 5.35a, Table 5.11/5.13): the robot follows the target "
+                       "east along the corridor; a newcomer crosses 2 m in front of it, a second "
+                       "steps out of the south door 2 and walks beside it, 0.7 m away",
+                   .frames = 126,
+                   .target = 0,
+                   .robot_start = core::Pose2(0.0, -0.2, 0.0),
+                   .seed = 511};
+  ScriptedWalker target = MakeWalker("target", 0, {{0.0, V(2.0, 0.0)}});
+  WalkTo(&target, V(21.0, 0.0));
+  ScriptedWalker crosser = MakeWalker("newcomer-crossing", 1, {{5.0, V(9.0, 1.75)}});
+  WalkTo(&crosser, V(8.6, -1.7));
+  ScriptedWalker beside = MakeWalker("newcomer-beside", 2, {{12.6, V(16.9, -2.1)}});
+  WalkTo(&beside, V(16.9, -0.7));
+  WalkTo(&beside, V(22.0, -0.7));
+  c.walkers = {target, crosser, beside};
+  return c;
+}
+
+PedestrianCase CaseTwoOne(bool alike) {
+  PedestrianCase c{
+      .name = alike ? "case-2-1-alike" : "case-2-1",
+      .description = std::string("Case II-1 (thesis Fig. 5.35b, Table 5.12/5.14): the target steps "
+                                 "into the bay behind pillar-3, where another pedestrian waits; "
+                                 "both are hidden, then reappear together and part") +
+                     (alike ? "; the other is dressed as the target (hard extra case)" : ""),
+      .frames = 148,
+      .target = 0,
+      .robot_start = core::Pose2(0.0, 0.0, 0.0),
+      .seed = alike ? 5213u : 5121u};
+  ScriptedWalker target = MakeWalker("target", 0, {{0.0, V(2.0, 0.3)}});
+  WalkTo(&target, V(11.8, 0.5));
+  WalkTo(&target, V(13.1, 1.72));
+  WaitUntil(&target, 14.6);
+  WalkTo(&target, V(14.8, 0.6));
+  WalkTo(&target, V(21.5, 0.5));
+  ScriptedWalker other = MakeWalker("other", alike ? 0 : 1, {{8.6, V(16.8, 1.72)}});
+  WalkTo(&other, V(13.7, 1.72), 0.9);
+  WaitUntil(&other, 14.6);
+  WalkTo(&other, V(15.3, -0.3));
+  WalkTo(&other, V(16.9, -2.1));
+  c.walkers = {target, other};
+  return c;
+}
+
+PedestrianCase CaseTwoTwo() {
+  PedestrianCase c{.name = "case-2-2",
+                   .description =
+                       "Case II-2 (thesis Fig. 5.35b, Table 5.12/5.14): target and other walk "
+                       "into the bay behind pillar-3 together; the other reappears first and "
+                       "walks on along the corridor for a long time, then the target comes out "
+                       "and walks in front of the robot",
+                   .frames = 159,
+                   .target = 0,
+                   .robot_start = core::Pose2(0.0, 0.0, 0.0),
+                   .seed = 5122};
+  ScriptedWalker target = MakeWalker("target", 0, {{0.0, V(2.0, 0.2)}});
+  WalkTo(&target, V(11.8, 0.4));
+  WalkTo(&target, V(13.0, 1.72));
+  WaitUntil(&target, 16.2);
+  WalkTo(&target, V(13.2, 0.2));
+  WalkTo(&target, V(12.9, -1.0), 0.8);
+  WalkTo(&target, V(17.5, -0.9));
+  ScriptedWalker other = MakeWalker("other", 1, {{0.0, V(1.6, 0.9)}});
+  WalkTo(&other, V(11.6, 0.95));
+  WalkTo(&other, V(13.6, 1.72));
+  WaitUntil(&other, 13.4);
+  WalkTo(&other, V(15.0, 0.9));
+  WalkTo(&other, V(26.0, 0.9));
+  c.walkers = {target, other};
+  return c;
+}
+
+// Robot pose after one control step towards the point short of the target.
+core::Pose2 FollowStep(const core::Pose2& robot, const V& target, double follow, double minimum,
+                       double dt) {
+  const V at(robot.x(), robot.y());
+  const V to_target = target - at;
+  const double distance = to_target.norm();
+  double theta = robot.theta();
+  if (distance > 1e-6) {
+    const double wanted = std::atan2(to_target.y(), to_target.x());
+    const double max_turn = core::DegreesToRadians(120.0) * dt;
+    theta += std::clamp(core::AngleDifference(wanted, theta), -max_turn, max_turn);
+  }
+  V next = at;
+  if (distance > minimum) {
+    const V goal = target - follow * to_target / distance;
+    const V step = goal - at;
+    const double max_step = 1.3 * dt;
+    if (step.norm() > 1e-9 && (goal - at).dot(to_target) > 0.0) {
+      next = at + step * std::min(1.0, max_step / step.norm());
+    }
+  }
+  next.y() = std::clamp(next.y(), -1.5, 0.9);  // stay clear of the pillars and the walls
+  return core::Pose2(next.x(), next.y(), core::NormalizeAngle(theta));
+}
+
+// A walker that stands at `p` at `t` (the renderer and the LRF take world::Walker).
+world::Walker Snapshot(const V& p, double t) {
+  return world::Walker{.waypoints_meters = {p, p + V(1e-4, 0.0)},
+                       .speed_meters_per_second = 1.0,
+                       .start_time_seconds = t};
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector2d> ScriptedWalker::PositionAt(double t) const {
+  if (keyframes.empty() || t < keyframes.front().first || t > keyframes.back().first) {
+    return std::nullopt;
+  }
+  for (size_t k = 1; k < keyframes.size(); ++k) {
+    const auto& [t0, p0] = keyframes[k - 1];
+    const auto& [t1, p1] = keyframes[k];
+    if (t <= t1) return t1 > t0 ? V(p0 + (p1 - p0) * ((t - t0) / (t1 - t0))) : p1;
+  }
+  return keyframes.back().second;
+}
+
+std::vector<std::string> PedestrianCaseNames() {
+  return {"case-1", "case-2-1", "case-2-2", "case-2-1-alike"};
+}
+
+PedestrianCase PedestrianCaseByName(const std::string& name) {
+  if (name == "case-1") return CaseOne();
+  if (name == "case-2-1") return CaseTwoOne(false);
+  if (name == "case-2-2") return CaseTwoTwo();
+  if (name == "case-2-1-alike") return CaseTwoOne(true);
+  std::string known;
+  for (const auto& n : PedestrianCaseNames()) known += (known.empty() ? "" : ", ") + n;
+  throw core::InvalidInput("unknown scenario '" + name + "'; known: " + known);
+}
+
+nlohmann::json PedestrianCaseToJson(const PedestrianCase& c) {
+  nlohmann::json walkers = nlohmann::json::array();
+  for (const auto& w : c.walkers) {
+    nlohmann::json keys = nlohmann::json::array();
+    for (const auto& [t, p] : w.keyframes) keys.push_back({t, p.x(), p.y()});
+    walkers.push_back({{"name", w.name},
+                       {"keyframes_t_x_y", keys},
+                       {"shirt_bgr", w.shirt},
+                       {"trousers_bgr", w.trousers}});
+  }
+  return {{"name", c.name},
+          {"description", c.description},
+          {"scene", c.scene},
+          {"frames", c.frames},
+          {"frame_period_seconds", c.frame_period_seconds},
+          {"target", c.target},
+          {"robot_start", {c.robot_start.x(), c.robot_start.y(), c.robot_start.theta()}},
+          {"follow_distance_meters", c.follow_distance_meters},
+          {"follow_min_meters", c.follow_min_meters},
+          {"controller", "on the true target position"},
+          {"seed", c.seed},
+          {"walkers", walkers}};
+}
+
+people::ConfirmationRig PedestrianRig() {
+  people::ConfirmationRig rig;
+  rig.panorama.width_px = 1441;  // 0.25° per column
+  return rig;
+}
+
+std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
+                                                    const SimulationOptions& options) {
+  if (c.target >= c.walkers.size()) {
+    throw core::InvalidInput("pedestrian case '" + c.name + "': target index out of range");
+  }
+  const world::Scene scene = world::LoadScene(c.scene);
+  const sensors::LrfSimulator lrf(sensors::LrfSpec::Lms100(),
+                                  sensors::LrfSimulatorOptions{.sub_rays_per_beam = 1});
+  const people::ConfirmationRig rig = PedestrianRig();
+  const people::ImageConfirmer boxes(rig);
+  core::Rng rng(core::DeriveSeed(c.seed, "pedestrian-lrf"));
+  std::vector<std::pair<camera::Bgr, camera::Bgr>> clothing;
+  for (const auto& w : c.walkers) clothing.emplace_back(w.shirt, w.trousers);
+
+  std::vector<PedestrianFrame> frames;
+  core::Pose2 robot = c.robot_start;
+  for (int k = 0; k < c.frames; ++k) {
+    const double t = k * c.frame_period_seconds;
+    PedestrianFrame f;
+    f.time_seconds = t;
+    if (k > 0) {
+      if (const auto p = c.walkers[c.target].PositionAt(t)) {
+        robot = FollowStep(robot, *p, c.follow_distance_meters, c.follow_min_meters,
+                           c.frame_period_seconds);
+      }
+    }
+    f.robot = robot;
+    // Absent walkers are parked far outside the corridor so indices (clothing) stay fixed.
+    std::vector<world::Walker> snapshot;
+    for (const auto& w : c.walkers) {
+      const auto p = w.PositionAt(t);
+      WalkerTruth truth;
+      truth.present = p.has_value();
+      truth.position = p.value_or(V(-1000.0, -1000.0));
+      f.walkers.push_back(truth);
+      snapshot.push_back(Snapshot(truth.position, t));
+    }
+    const world::WalkersInScene world(scene, snapshot, t);
+    f.scan = lrf.Simulate(world, robot, 0.9, t, rng);
+    for (size_t i = 0; i < f.scan.size(); ++i) {
+      if (!f.scan.IsValid(i)) continue;
+      const V end = robot.TransformPoint(f.scan.Point(i));
+      for (size_t w = 0; w < f.walkers.size(); ++w) {
+        if (f.walkers[w].present &&
+            (end - f.walkers[w].position).norm() <= snapshot[w].radius_meters + 0.1) {
+          ++f.walkers[w].beams;
+        }
+      }
+    }
+    for (auto& w : f.walkers) {
+      const double range = (w.position - V(robot.x(), robot.y())).norm();
+      w.visible = w.present && w.beams >= 3 && range <= 8.0;
+    }
+    camera::OmniRenderOptions render{.time_seconds = t,
+                                     .seed = core::DeriveSeed(c.seed, "pedestrian-image",
+                                                              static_cast<std::uint64_t>(k))};
+    render.walker_clothing = clothing;
+    if (!options.full_images) {
+      cv::Mat mask = cv::Mat::zeros(rig.camera.height_px, rig.camera.width_px, CV_8UC1);
+      for (const auto& cand : people::DetectPeople(f.scan)) {
+        const people::PanoramaBox box = boxes.Box(cand);
+        if (box.azimuth_span_degrees <= 0.0) continue;
+        // The annular sector, as a polygon, dilated by 8 px.
+        std::vector<cv::Point> polygon;
+        const int steps = 8;
+        for (int s = 0; s <= steps; ++s) {
+          const double a = core::DegreesToRadians(box.azimuth_start_degrees +
+                                                  box.azimuth_span_degrees * s / steps);
+          polygon.emplace_back(
+              cv::Point(static_cast<int>(rig.camera.center_px.x() + (box.radius_top_px + 8) * std::cos(a)),
+                        static_cast<int>(rig.camera.center_px.y() + (box.radius_top_px + 8) * std::sin(a))));
+        }
+        for (int s = steps; s >= 0; --s) {
+          const double a = core::DegreesToRadians(box.azimuth_start_degrees +
+                                                  box.azimuth_span_degrees * s / steps);
+          const double r = std::max(0.0, box.radius_bottom_px - 8);
+          polygon.emplace_back(cv::Point(static_cast<int>(rig.camera.center_px.x() + r * std::cos(a)),
+                                         static_cast<int>(rig.camera.center_px.y() + r * std::sin(a))));
+        }
+        cv::fillConvexPoly(mask, polygon, cv::Scalar(255));
+        cv::polylines(mask, polygon, true, cv::Scalar(255), 17);
+      }
+      render.render_mask = mask;
+    }
+    f.image = camera::RenderOmniImage(scene, snapshot, rig.camera,
+                                      camera::OmniRig{.pose = robot}, render);
+    frames.push_back(std::move(f));
+  }
+  return frames;
+}
+
+const std::vector<PedestrianFrame>& CachedPedestrianFrames(const std::string& name) {
+  static std::mutex mutex;
+  static std::map<std::string, std::vector<PedestrianFrame>> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    it = cache.emplace(name, SimulatePedestrianCase(PedestrianCaseByName(name))).first;
+  }
+  return it->second;
+}
+
+double Counts::Accuracy() const {
+  const std::int64_t all = tp + tn + fp + fn;
+  return all > 0 ? static_cast<double>(tp + tn) / static_cast<double>(all) : 0.0;
+}
+
+namespace {
+
+void Add(Counts* total, const Counts& c) {
+  total->tp += c.tp;
+  total->tn += c.tn;
+  total->fp += c.fp;
+  total->fn += c.fn;
+}
+
+}  // namespace
+
+PipelineResult RunPedestrianPipeline(const PedestrianCase& c,
+                                     const std::vector<PedestrianFrame>& frames,
+                                     const PedestrianPipelineOptions& options, bool keep_crops) {
+  options.laser.Validate();
+  const people::ImageConfirmer confirmer(PedestrianRig(), options.confirmation);
+  people::TargetTrackerOptions tracker_options = options.tracker;
+  if (!options.colour_tracker) {
+    // No appearance: every detection passes, and the laser track (or, without fusion, the
+    // nearest detection within the gate) decides.
+    tracker_options.appearance.thresholds = {0.0, 0.0, 0.0, 0.0};
+    tracker_options.keep_min_similarity = 0.0;
+  }
+  people::TargetTracker tracker(tracker_options);
+  PipelineResult result;
+  double seconds = 0.0;
+  for (const PedestrianFrame& frame : frames) {
+    FrameResult fr;
+    core::Stopwatch watch;
+    std::vector<people::TargetObservation> observations;
+    std::vector<size_t> observation_candidate;
+    for (const auto& cand : people::DetectPeople(frame.scan, options.laser)) {
+      CandidateResult cr;
+      cr.candidate = cand;
+      cr.world = frame.robot.TransformPoint(cand.position);
+      if (options.image_confirmation || options.colour_tracker) {
+        cr.confirmation = confirmer.Confirm(frame.image, cand);
+      }
+      cr.detected = options.image_confirmation ? cr.confirmation.confirmed
+                                               : cand.range_meters <= options.laser.max_range_meters;
+      if (cr.detected) {
+        people::TargetObservation o{.position = cr.world};
+        if (!cr.confirmation.crop.empty() && cr.confirmation.body_region.area() > 0) {
+          o.appearance = people::DescribeRegion(cr.confirmation.crop, cr.confirmation.body_region);
+        }
+        observations.push_back(o);
+        observation_candidate.push_back(fr.candidates.size());
+      }
+      if (!keep_crops) cr.confirmation.crop.release();
+      fr.candidates.push_back(std::move(cr));
+    }
+    people::TargetDecision decision;
+    const bool first = !tracker.initialised();
+    if (first) {
+      // The user points at the target: the detection on it in the first frame it is detected.
+      const auto& truth = frame.walkers[c.target];
+      for (size_t i = 0; i < observations.size(); ++i) {
+        if (truth.present && (observations[i].position - truth.position).norm() <=
+                                 options.match_radius_meters) {
+          tracker.Initialise(frame.time_seconds, observations, i);
+          decision.observation = i;
+          decision.estimate = observations[i].position;
+          break;
+        }
+      }
+    } else {
+      decision = tracker.Step(frame.time_seconds, observations);
+    }
+    seconds += watch.ElapsedSeconds();
+
+    // Truth and scores.
+    std::vector<bool> has_candidate(frame.walkers.size(), false);
+    for (auto& cr : fr.candidates) {
+      double best = options.match_radius_meters;
+      for (size_t w = 0; w < frame.walkers.size(); ++w) {
+        if (!frame.walkers[w].present) continue;
+        const double d = (cr.world - frame.walkers[w].position).norm();
+        if (d <= best) {
+          best = d;
+          cr.walker = static_cast<int>(w);
+        }
+      }
+      if (cr.candidate.range_meters > options.laser.max_range_meters) continue;
+      if (cr.walker >= 0) has_candidate[cr.walker] = true;
+      const bool person = cr.walker >= 0;
+      if (person && cr.detected) ++fr.detection.tp;
+      if (person && !cr.detected) ++fr.detection.fn;
+      if (!person && cr.detected) ++fr.detection.fp;
+      if (!person && !cr.detected) ++fr.detection.tn;
+    }
+    for (size_t w = 0; w < frame.walkers.size(); ++w) {
+      if (frame.walkers[w].visible && !has_candidate[w]) {
+        ++fr.missed_walkers;
+        ++fr.detection.fn;
+      }
+    }
+    fr.target_visible = frame.walkers[c.target].visible;
+    if (decision.observation) fr.target = observation_candidate[*decision.observation];
+    fr.target_estimate = decision.estimate;
+    if (tracker.initialised() && !first) {
+      ++result.tracked_frames;
+      if (fr.target) {
+        fr.target_correct = fr.candidates[*fr.target].walker == static_cast<int>(c.target);
+        ++(fr.target_correct ? fr.tracking.tp : fr.tracking.fp);
+      } else {
+        ++(fr.target_visible ? fr.tracking.fn : fr.tracking.tn);
+      }
+    }
+    Add(&result.detection, fr.detection);
+    Add(&result.tracking, fr.tracking);
+    result.frames.push_back(std::move(fr));
+  }
+  result.seconds_per_frame = frames.empty() ? 0.0 : seconds / static_cast<double>(frames.size());
+  return result;
+}
+
+cv::Mat DrawPedestrianFrame(const PedestrianFrame& frame, const FrameResult& result) {
+  const people::ConfirmationRig rig = PedestrianRig();
+  cv::Mat pano = camera::UnwrapPanorama(camera::EqualizeHistogram(frame.image), rig.panorama);
+  for (size_t i = 0; i < result.candidates.size(); ++i) {
+    const auto& cr = result.candidates[i];
+    const cv::Rect2d& b = cr.confirmation.box.panorama;
+    if (b.width <= 0.0) continue;
+    const bool is_target = result.target && *result.target == i;
+    const cv::Scalar colour = is_target ? cv::Scalar(0, 255, 255)
+                              : cr.detected ? cv::Scalar(0, 220, 0)
+                                            : cv::Scalar(0, 0, 230);
+    for (double shift : {0.0, -static_cast<double>(rig.panorama.width_px - 1)}) {
+      cv::rectangle(pano, cv::Rect(cv::Point(static_cast<int>(b.x + shift), static_cast<int>(b.y)),
+                                   cv::Size(static_cast<int>(b.width), static_cast<int>(b.height))),
+                    colour, is_target ? 3 : 1);
+    }
+  }
+  return pano;
+}
+
+}  // namespace omnilrf::experiments::tables

@@ -1,0 +1,156 @@
+// The target-following cases of thesis §5.5.3 and §5.6 (Fig. 5.35, Tables 5.11–5.14), simulated
+// in the 5F corridor (data/scenes/corridor-5f.json, pillars every 5 m), and the pipeline that
+// runs on them: laser pre-detection (people/laser_people.h) → image confirmation
+// (people/image_confirmation.h) → target tracking (people/target_tracker.h).
+//
+// Cases (defined in code, printed by `omnilrf track --scenario NAME --out DIR` as scenario.json):
+//  - case-1     (126 frames): a newcomer crosses in front of the target, a second one steps out
+//                of a door and walks beside it (0.7 m apart);
+//  - case-2-1   (148 frames): the target steps into the bay behind pillar-3 where another
+//                pedestrian waits; both are hidden, then reappear together;
+//  - case-2-2   (159 frames): target and other walk into the same bay behind pillar-3; the other
+//                reappears first and walks on for a long time, then the target comes out and walks
+//                in front of the robot;
+//  - case-2-1-alike: case-2-1 with the other pedestrian dressed as the target (the hard case).
+// Walkers follow keyframes (time, position), linear in between and standing still where two
+// keyframes share a position; before the first and after the last keyframe they are absent.
+// Frames are 0.15 s apart (the thesis' frame counts over ~19–24 s).
+//
+// The robot follows the target with a simple controller on the TRUE target position (not the
+// tracker's estimate, so every tracker variant sees the same frames): it drives towards the point
+// `follow_distance_meters` short of the target at up to 1.3 m/s, facing the target (turn rate
+// limited to 120°/s), standing still while closer than `follow_min_meters`. The LRF and the
+// omnidirectional camera are coaxial on the robot (camera 1.80 m, LMS-100 0.90 m).
+//
+// Images are 1024 × 768 renders (models/camera/omni_renderer.h). To keep the tables cheap only
+// the pixels of the laser candidates' boxes (ImageConfirmer::Box, default laser options,
+// dilated by 8 px) are ray-traced unless `full_images` is set; the rest of the frame is black.
+//
+// Truth per frame: each walker's position, whether it is present, the number of LRF beams that
+// end on it and `visible` (>= 3 beams within 8 m — what the thesis' distance factor and cluster
+// size could detect).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "models/camera/omni_renderer.h"
+#include "models/core/pose2.h"
+#include "models/people/image_confirmation.h"
+#include "models/people/laser_people.h"
+#include "models/people/target_tracker.h"
+#include "models/sensors/laser_scan.h"
+
+namespace omnilrf::experiments::tables {
+
+struct ScriptedWalker {
+  std::string name;
+  std::vector<std::pair<double, Eigen::Vector2d>> keyframes;  // (time s, position m), increasing
+  camera::Bgr shirt{}, trousers{};
+  std::optional<Eigen::Vector2d> PositionAt(double time_seconds) const;
+};
+
+struct PedestrianCase {
+  std::string name;
+  std::string description;
+  std::string scene = "corridor-5f";
+  int frames = 0;
+  double frame_period_seconds = 0.15;
+  size_t target = 0;  // index into walkers
+  std::vector<ScriptedWalker> walkers;
+  core::Pose2 robot_start;
+  double follow_distance_meters = 2.0;
+  double follow_min_meters = 1.5;
+  std::uint64_t seed = 1;
+};
+
+// The built-in cases, in report order.
+std::vector<std::string> PedestrianCaseNames();
+// Throws core::InvalidInput "unknown scenario 'X'; known: a, b, ..." for an unknown name.
+PedestrianCase PedestrianCaseByName(const std::string& name);
+nlohmann::json PedestrianCaseToJson(const PedestrianCase& c);
+
+struct WalkerTruth {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // world (m)
+  bool present = false;
+  int beams = 0;
+  bool visible = false;
+};
+
+struct PedestrianFrame {
+  double time_seconds = 0.0;
+  core::Pose2 robot;  // = LRF = camera axis, world frame
+  sensors::LaserScan scan;
+  cv::Mat image;  // 1024 × 768 BGR
+  std::vector<WalkerTruth> walkers;
+};
+
+struct SimulationOptions {
+  bool full_images = false;  // ray-trace every pixel (figures) instead of the candidate boxes
+};
+
+// The rig every case is rendered and confirmed with (the thesis' calibration values).
+people::ConfirmationRig PedestrianRig();
+
+// Deterministic for a case (its seed).
+std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
+                                                    const SimulationOptions& options = {});
+// The frames of a built-in case, simulated once per process (a cache shared by the tables).
+const std::vector<PedestrianFrame>& CachedPedestrianFrames(const std::string& name);
+
+// Which parts of the pipeline run (the ablation's rows).
+struct PedestrianPipelineOptions {
+  bool image_confirmation = true;  // false: every laser candidate is a detection
+  bool colour_tracker = true;      // false: the target is the laser track nearest its last
+                                   // position (no appearance)
+  people::LaserPeopleOptions laser;
+  people::ImageConfirmationOptions confirmation;
+  people::TargetTrackerOptions tracker;  // fuse_laser_tracks: + Kalman fusion
+  double match_radius_meters = 0.45;     // a candidate within this of a walker is that walker
+};
+
+struct CandidateResult {
+  people::PersonCandidate candidate;
+  Eigen::Vector2d world = Eigen::Vector2d::Zero();
+  people::Confirmation confirmation;  // crop/box (crop dropped unless keep_crops)
+  bool detected = false;              // confirmed (or laser-only)
+  int walker = -1;                    // truth: the walker it lies on, or -1
+};
+
+struct Counts {
+  std::int64_t tp = 0, tn = 0, fp = 0, fn = 0;
+  double Accuracy() const;  // Eq. 5.9: (TP + TN) / (P + N)
+};
+
+struct FrameResult {
+  std::vector<CandidateResult> candidates;
+  int missed_walkers = 0;          // visible walkers without any candidate (FN of detection)
+  std::optional<size_t> target;    // index into candidates labelled as the target
+  std::optional<Eigen::Vector2d> target_estimate;
+  bool target_visible = false;     // truth
+  bool target_correct = false;     // labelled the true target
+  Counts detection, tracking;      // this frame's contribution
+};
+
+struct PipelineResult {
+  std::vector<FrameResult> frames;
+  Counts detection, tracking;
+  int tracked_frames = 0;  // frames after the initialisation frame
+  double seconds_per_frame = 0.0;  // detection + confirmation + tracking (rendering excluded)
+};
+
+PipelineResult RunPedestrianPipeline(const PedestrianCase& c,
+                                     const std::vector<PedestrianFrame>& frames,
+                                     const PedestrianPipelineOptions& options = {},
+                                     bool keep_crops = false);
+
+// A panorama strip of `frame` with every candidate's box (green: confirmed, red: rejected; the
+// target's box thick yellow), for figures and contact sheets.
+cv::Mat DrawPedestrianFrame(const PedestrianFrame& frame, const FrameResult& result);
+
+}  // namespace omnilrf::experiments::tables
