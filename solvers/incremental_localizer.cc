@@ -1,7 +1,9 @@
 #include "solvers/incremental_localizer.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -10,7 +12,6 @@
 #include "models/core/error.h"
 #include "models/core/rng.h"
 #include "models/core/timer.h"
-#include "solvers/kd_tree.h"
 
 namespace omnilrf::solvers {
 namespace {
@@ -22,7 +23,8 @@ namespace {
 }
 
 std::vector<Eigen::Vector2d> ScanPoints(const sensors::LaserScan& scan,
-                                        const std::vector<bool>& skip, double max_range) {
+                                        const std::vector<bool>& skip, double max_range,
+                                        double max_spacing) {
   std::vector<Eigen::Vector2d> points;
   points.reserve(scan.size());
   for (size_t i = 0; i < scan.size(); ++i) {
@@ -30,7 +32,18 @@ std::vector<Eigen::Vector2d> ScanPoints(const sensors::LaserScan& scan,
     if (max_range > 0.0 && scan.ranges[i] > max_range) continue;
     points.push_back(scan.Point(i));
   }
-  return points;
+  if (max_spacing <= 0.0 || points.size() < 2) return points;
+  // Neighbours in the kept order (a no-return beam between two readings does not separate them).
+  const double max_squared = max_spacing * max_spacing;
+  std::vector<Eigen::Vector2d> dense;
+  dense.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    const bool near_previous = i > 0 && (points[i] - points[i - 1]).squaredNorm() <= max_squared;
+    const bool near_next =
+        i + 1 < points.size() && (points[i] - points[i + 1]).squaredNorm() <= max_squared;
+    if (near_previous || near_next) dense.push_back(points[i]);
+  }
+  return dense;
 }
 
 }  // namespace
@@ -82,6 +95,20 @@ void IncrementalLocalizerOptions::Validate() const {
   }
   if (!(overlap_trim_meters >= 0.0)) Fail("overlap_trim_meters", overlap_trim_meters, ">= 0");
   if (!(max_range_meters >= 0.0)) Fail("max_range_meters", max_range_meters, ">= 0");
+  if (!(max_point_spacing_meters >= 0.0)) {
+    Fail("max_point_spacing_meters", max_point_spacing_meters, ">= 0");
+  }
+  if (!(odometry_sigma_per_meter >= 0.0)) {
+    Fail("odometry_sigma_per_meter", odometry_sigma_per_meter, ">= 0");
+  }
+  if (!(odometry_sigma_meters > 0.0)) Fail("odometry_sigma_meters", odometry_sigma_meters, "> 0");
+  if (!(odometry_sigma_degrees > 0.0)) {
+    Fail("odometry_sigma_degrees", odometry_sigma_degrees, "> 0");
+  }
+  if (!(odometry_sigma_per_degree >= 0.0)) {
+    Fail("odometry_sigma_per_degree", odometry_sigma_per_degree, ">= 0");
+  }
+  if (map_rebuild_keyframes < 1) Fail("map_rebuild_keyframes", map_rebuild_keyframes, ">= 1");
   if (max_source_points < 0) Fail("max_source_points", max_source_points, ">= 0");
 }
 
@@ -93,30 +120,68 @@ IncrementalLocalizer::IncrementalLocalizer(std::unique_ptr<ScanMatcher> matcher,
   options_.Validate();
 }
 
-std::vector<Eigen::Vector2d> IncrementalLocalizer::Reference(const core::Pose2& prediction) const {
-  std::vector<size_t> chosen = {keyframes_.size() - 1};
-  if (options_.mode == LocalizerMode::kScanToMap) {
-    chosen.resize(keyframes_.size());
-    std::iota(chosen.begin(), chosen.end(), size_t{0});
-    const size_t count = std::min<size_t>(keyframes_.size(), options_.local_map_keyframes);
-    // Nearest first; ties (and the order of the merged points) go to the older keyframe.
-    std::partial_sort(chosen.begin(), chosen.begin() + count, chosen.end(),
-                      [&](size_t a, size_t b) {
-                        const double da = keyframes_[a].pose.TranslationDistance(prediction);
-                        const double db = keyframes_[b].pose.TranslationDistance(prediction);
-                        return da < db || (da == db && a < b);
-                      });
-    chosen.resize(count);
-    std::sort(chosen.begin(), chosen.end());
-  }
-  std::vector<Eigen::Vector2d> merged;
-  for (const size_t k : chosen) {
-    const core::Pose2 into_prediction = core::Pose2::Between(prediction, keyframes_[k].pose);
-    for (const Eigen::Vector2d& p : keyframes_[k].points) {
-      merged.push_back(into_prediction.TransformPoint(p));
+std::vector<std::uint64_t> IncrementalLocalizer::ChooseKeyframes(
+    const core::Pose2& prediction) const {
+  if (options_.mode == LocalizerMode::kScanToScan) return {keyframes_.back().id};
+  std::vector<size_t> chosen(keyframes_.size());
+  std::iota(chosen.begin(), chosen.end(), size_t{0});
+  const size_t count = std::min<size_t>(keyframes_.size(), options_.local_map_keyframes);
+  // Nearest first; ties (and the order of the merged points) go to the older keyframe.
+  std::partial_sort(chosen.begin(), chosen.begin() + count, chosen.end(), [&](size_t a, size_t b) {
+    const double da = keyframes_[a].pose.TranslationDistance(prediction);
+    const double db = keyframes_[b].pose.TranslationDistance(prediction);
+    return da < db || (da == db && a < b);
+  });
+  chosen.resize(count);
+  std::vector<std::uint64_t> ids;
+  ids.reserve(count);
+  for (const size_t k : chosen) ids.push_back(keyframes_[k].id);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+bool IncrementalLocalizer::UpdateReference(const core::Pose2& prediction) {
+  std::vector<std::uint64_t> ids = ChooseKeyframes(prediction);
+  if (reference_.prepared) {
+    std::vector<std::uint64_t> missing;
+    std::set_difference(ids.begin(), ids.end(), reference_.keyframe_ids.begin(),
+                        reference_.keyframe_ids.end(), std::back_inserter(missing));
+    const bool same = ids == reference_.keyframe_ids;
+    if (same ||
+        (!missing.empty() &&
+         missing.size() < static_cast<size_t>(options_.map_rebuild_keyframes)) ||
+        (missing.empty() && options_.map_rebuild_keyframes > 1)) {
+      return true;
     }
   }
-  return merged;
+  // Keyframes are stored in id order, so a merge walk finds the chosen ones.
+  std::vector<Eigen::Vector2d> merged;
+  size_t next = 0;
+  for (const Keyframe& keyframe : keyframes_) {
+    if (next == ids.size()) break;
+    if (keyframe.id != ids[next]) continue;
+    ++next;
+    const core::Pose2 into_anchor = core::Pose2::Between(prediction, keyframe.pose);
+    for (const Eigen::Vector2d& p : keyframe.points)
+      merged.push_back(into_anchor.TransformPoint(p));
+  }
+  reference_.keyframe_ids = std::move(ids);
+  reference_.anchor = prediction;
+  reference_.prepared.reset();
+  reference_.tree.reset();
+  ++stats_.reference_builds;
+  if (merged.size() < 2) return false;
+  reference_.prepared = std::make_unique<PreparedReference>(merged, matcher_->scoring_options());
+  if (options_.overlap_trim_meters > 0.0) {
+    reference_.tree = std::make_unique<KdTree2>(reference_.prepared->points());
+  }
+  return true;
+}
+
+void IncrementalLocalizer::AddKeyframe(const core::Pose2& pose,
+                                       std::vector<Eigen::Vector2d> points) {
+  keyframes_.push_back({pose, std::move(points), next_keyframe_id_++});
+  ++stats_.keyframes;
 }
 
 const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& scan,
@@ -127,7 +192,8 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
                              std::to_string(skip.size()) + " entries for " +
                              std::to_string(scan.size()) + " beams");
   }
-  std::vector<Eigen::Vector2d> points = ScanPoints(scan, skip, options_.max_range_meters);
+  std::vector<Eigen::Vector2d> points =
+      ScanPoints(scan, skip, options_.max_range_meters, options_.max_point_spacing_meters);
   LocalizedPose result;
   result.time_seconds = scan.time;
   const size_t index = trajectory_.size();
@@ -137,8 +203,7 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
     result.pose = start_;
     if (points.size() >= 2) {
       result.keyframe = true;
-      keyframes_.push_back({result.pose, points});
-      ++stats_.keyframes;
+      AddKeyframe(result.pose, std::move(points));
     }
     previous_odometry_ = odometry;
     trajectory_.push_back(result);
@@ -155,33 +220,36 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
     ++stats_.fallbacks;
     if (points.size() >= 2) {
       result.keyframe = true;
-      keyframes_.push_back({result.pose, std::move(points)});
-      ++stats_.keyframes;
+      AddKeyframe(result.pose, std::move(points));
     }
     trajectory_.push_back(result);
     return trajectory_.back();
   }
-  const core::Pose2 guess;  // the prediction, in its own frame
-
   if (points.size() >= 2) {
-    const std::vector<Eigen::Vector2d> reference = Reference(prediction);
+    const core::Stopwatch stopwatch;
+    const bool have_reference = UpdateReference(prediction);
+    // The prediction in the reference's frame (the identity when the reference was built now).
+    const core::Pose2 guess = core::Pose2::Between(reference_.anchor, prediction);
     std::vector<Eigen::Vector2d> source;
-    if (options_.overlap_trim_meters > 0.0) {
-      const KdTree2 tree(reference);
+    if (reference_.tree) {
       const double max_squared = options_.overlap_trim_meters * options_.overlap_trim_meters;
       std::vector<Eigen::Vector2d> overlapping;
       overlapping.reserve(points.size());
       for (const Eigen::Vector2d& p : points) {
-        if (tree.Nearest(guess.TransformPoint(p), max_squared).index >= 0) overlapping.push_back(p);
+        if (reference_.tree->Nearest(guess.TransformPoint(p), max_squared).index >= 0) {
+          overlapping.push_back(p);
+        }
       }
       source = Subsample(overlapping, options_.max_source_points);
     } else {
       source = Subsample(points, options_.max_source_points);
     }
     matcher_->set_seed(core::DeriveSeed(options_.seed, "localizer", index));
-    const core::Stopwatch stopwatch;
     try {
-      const MatchResult match = matcher_->Match(reference, source, guess);
+      if (!have_reference) {
+        throw core::InvalidInput("IncrementalLocalizer: fewer than two reference points");
+      }
+      const MatchResult match = matcher_->Match(*reference_.prepared, source, guess);
       stats_.match_seconds += stopwatch.ElapsedSeconds();
       const double max_cost = options_.max_cost_fraction *
                               matcher_->scoring_options().truncation_meters *
@@ -207,6 +275,29 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
         corrected = core::Pose2(guess.x() + delta.x(), guess.y() + delta.y(),
                                 guess.theta() + delta.z() / radius);
       }
+      if (options_.odometry_sigma_per_meter > 0.0 && match.degeneracy) {
+        const double radius = match.degeneracy->radius_meters;
+        const double floor = 0.005;  // residual σ floor (m): a perfect match is not infinitely sure
+        const Eigen::Matrix3d match_information =
+            match.degeneracy->information / std::max(match.cost, floor * floor);
+        const double sigma_t =
+            options_.odometry_sigma_meters +
+            options_.odometry_sigma_per_meter * increment.TranslationDistance({});
+        const double sigma_r = core::DegreesToRadians(options_.odometry_sigma_degrees) +
+                               core::DegreesToRadians(options_.odometry_sigma_per_degree) *
+                                   std::abs(core::RadiansToDegrees(increment.theta()));
+        const Eigen::Vector3d odometry_information(1.0 / (sigma_t * sigma_t),
+                                                   1.0 / (sigma_t * sigma_t),
+                                                   1.0 / (sigma_r * sigma_r * radius * radius));
+        const Eigen::Vector3d delta(
+            corrected.x() - guess.x(), corrected.y() - guess.y(),
+            core::AngleDifference(corrected.theta(), guess.theta()) * radius);
+        Eigen::Matrix3d total = match_information;
+        total.diagonal() += odometry_information;
+        const Eigen::Vector3d fused = total.ldlt().solve(match_information * delta);
+        corrected = core::Pose2(guess.x() + fused.x(), guess.y() + fused.y(),
+                                guess.theta() + fused.z() / radius);
+      }
       const bool cost_ok = std::isfinite(match.cost) && match.cost <= max_cost;
       const double max_jump = options_.max_correction_meters +
                               options_.max_correction_per_meter * increment.TranslationDistance({});
@@ -214,7 +305,7 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
                            corrected.RotationDistance(guess) <=
                                core::DegreesToRadians(options_.max_correction_degrees);
       if (cost_ok && jump_ok) {
-        result.pose = prediction * corrected;
+        result.pose = reference_.anchor * corrected;
         result.matched = true;
         result.cost = match.cost;
         ++stats_.matched;
@@ -236,8 +327,7 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
        result.pose.RotationDistance(last_key) >=
            core::DegreesToRadians(options_.keyframe_angle_degrees))) {
     result.keyframe = true;
-    keyframes_.push_back({result.pose, std::move(points)});
-    ++stats_.keyframes;
+    AddKeyframe(result.pose, std::move(points));
     const size_t keep = options_.mode == LocalizerMode::kScanToScan ? 1
                         : options_.kept_keyframes > 0 ? static_cast<size_t>(options_.kept_keyframes)
                                                       : keyframes_.size();

@@ -23,7 +23,13 @@
 //  - a degenerate match (MatchResult::degeneracy, e.g. a featureless corridor) is counted and
 //    flagged; with project_degenerate it keeps the solver's correction only across the weakest
 //    direction, the odometry along it (off by default: on the real logs it put odometry's
-//    heading errors back in).
+//    heading errors back in);
+//  - with odometry_sigma_per_meter > 0 the match is fused with the odometry increment as two
+//    Gaussian measurements of the correction: the match's information is Degeneracy's
+//    Σ JᵢᵀJᵢ over its mean squared residual, the odometry's diagonal from its σ's; the fused
+//    correction (Ω_match + Ω_odometry)⁻¹ Ω_match δ_match keeps the odometry exactly where the
+//    scan says nothing (a corridor's length) and the match where it is sure (its width, the
+//    heading), with every direction in between weighed instead of a yes/no degeneracy test.
 //
 // Poses are of the sensor; with the LRF at the robot centre (the simulator, the benchmark logs)
 // they are the robot's. Deterministic for deterministic solvers; stochastic solvers are
@@ -39,6 +45,7 @@
 
 #include "models/core/pose2.h"
 #include "models/sensors/laser_scan.h"
+#include "solvers/kd_tree.h"
 #include "solvers/scan_matcher.h"
 
 namespace omnilrf::solvers {
@@ -61,6 +68,11 @@ struct IncrementalLocalizerOptions {
   // Map mode: keyframes in the reference, the nearest to the prediction. 15 (≈ 8 m of intel's
   // travel): on the intel relations 12, 15 and 20 give the same error, 7 fails at turns.
   int local_map_keyframes = 15;
+  // Map mode: the reference (its merged points, distance field and overlap kd-tree) is rebuilt
+  // when this many of the keyframes nearest to the prediction are not in it (1 = whenever the
+  // nearest set changes); until then scans match against the prepared reference, moved into
+  // their prediction's frame. Building the field of ~15 keyframes is most of a scan's time.
+  int map_rebuild_keyframes = 1;
   // Map mode: keyframes remembered (the newest; 0 = all, a growing map). On intel, the growing
   // map halves the relation error of the recent-keyframes map (10 kept).
   int kept_keyframes = 0;
@@ -84,6 +96,15 @@ struct IncrementalLocalizerOptions {
   bool project_degenerate = false;
   // A match is degenerate when Degeneracy::condition (λ_min / λ_max) is below this.
   double degenerate_condition = Degeneracy::kDegenerateCondition;
+  // Fusion with the odometry increment (0 = off): the match's information (Degeneracy, scaled by
+  // the match's mean squared residual) and the odometry's, σ = odometry_sigma + this · |Δ| for
+  // translation and odometry_sigma_degrees + odometry_sigma_per_degree · |Δθ| for the heading,
+  // are combined direction by direction, so a direction the scan does not constrain keeps the
+  // odometry and the others the match.
+  double odometry_sigma_per_meter = 0.0;
+  double odometry_sigma_meters = 0.002;
+  double odometry_sigma_degrees = 0.5;
+  double odometry_sigma_per_degree = 0.2;
   // Source points farther than this from every reference point at the initial guess are left
   // out of the match (0 = keep all). The shared objective charges an unmatched point τ², so in
   // a corridor the points the robot newly sees ahead (outside the reference's coverage) pull
@@ -94,6 +115,13 @@ struct IncrementalLocalizerOptions {
   // Points beyond this range are not used (0 = all): at grazing incidence far wall samples are
   // metres apart and alias the distance field.
   double max_range_meters = 0.0;
+  // Points whose nearer scan neighbour is farther than this are not used (0 = all). A wall seen
+  // at grazing incidence is sampled at the beam angles, r·Δα/cos(incidence) apart: beyond the
+  // field's segment gap the samples stay dots, and a scan taken elsewhere along the wall puts
+  // its own dots at the same beam angles, so the objective prefers the reference's pose and a
+  // corridor drive is lost scan by scan (table-5.8: every solver kept 0-1 cm of each 4.5 cm
+  // step). Depth edges keep their near side, whose neighbour is close.
+  double max_point_spacing_meters = 0.0;
   // Source points per match (evenly strided; 0 = all): bounds the cost of 0.25° scans.
   int max_source_points = 0;
   // Base seed of stochastic solvers; scan k uses core::DeriveSeed(seed, "localizer", k).
@@ -105,6 +133,8 @@ struct IncrementalLocalizerOptions {
     v("keyframe_angle", keyframe_angle_degrees, "deg", "new keyframe after this turn");
     v("local_map_keyframes", local_map_keyframes, "keyframes",
       "map mode: keyframes nearest to the prediction in the reference");
+    v("map_rebuild_keyframes", map_rebuild_keyframes, "keyframes",
+      "map mode: rebuild the reference when this many nearest keyframes are new");
     v("kept_keyframes", kept_keyframes, "keyframes", "map mode: keyframes kept (0 = all)");
     v("max_cost_fraction", max_cost_fraction, "", "reject matches costing more than this tau^2");
     v("max_correction", max_correction_meters, "m", "reject larger corrections of odometry");
@@ -114,8 +144,17 @@ struct IncrementalLocalizerOptions {
       "reject larger corrections of odometry");
     v("project_degenerate", project_degenerate, "", "keep odometry along a degenerate direction");
     v("degenerate_condition", degenerate_condition, "", "degenerate below this condition");
+    v("odometry_sigma_per_meter", odometry_sigma_per_meter, "m/m",
+      "fuse with odometry: its translation sigma per metre (0 = no fusion)");
+    v("odometry_sigma", odometry_sigma_meters, "m", "fusion: odometry translation sigma floor");
+    v("odometry_sigma_angle", odometry_sigma_degrees, "deg",
+      "fusion: odometry heading sigma floor");
+    v("odometry_sigma_per_degree", odometry_sigma_per_degree, "deg/deg",
+      "fusion: odometry heading sigma per degree turned");
     v("overlap_trim", overlap_trim_meters, "m", "drop source points this far from the reference");
     v("max_range", max_range_meters, "m", "ignore farther readings (0 = none)");
+    v("max_point_spacing", max_point_spacing_meters, "m",
+      "ignore readings this far from both scan neighbours (0 = none)");
     v("max_source_points", max_source_points, "points", "source points per match (0 = all)");
     v("seed", seed, "", "base seed of stochastic solvers");
   }
@@ -138,6 +177,7 @@ struct LocalizerStats {
   int fallbacks = 0;  // rejected matches and solver errors
   int degenerate = 0;
   int keyframes = 0;
+  int reference_builds = 0;  // references (fields) built
   double match_seconds = 0.0;
 };
 
@@ -161,15 +201,30 @@ class IncrementalLocalizer {
   struct Keyframe {
     core::Pose2 pose;
     std::vector<Eigen::Vector2d> points;  // sensor frame
+    std::uint64_t id = 0;                 // in order of creation
   };
-  // The reference points in the frame of `prediction`.
-  std::vector<Eigen::Vector2d> Reference(const core::Pose2& prediction) const;
+  // The reference: the chosen keyframes' points merged in the frame of `anchor` (the prediction
+  // of the scan that built it), their field, and the kd-tree of the overlap trim.
+  struct Reference {
+    std::vector<std::uint64_t> keyframe_ids;  // ascending
+    core::Pose2 anchor;
+    std::unique_ptr<PreparedReference> prepared;
+    std::unique_ptr<KdTree2> tree;
+  };
+  // The keyframes the reference of a scan predicted at `prediction` is made of (ascending ids).
+  std::vector<std::uint64_t> ChooseKeyframes(const core::Pose2& prediction) const;
+  // Rebuilds reference_ when map_rebuild_keyframes of the chosen keyframes are not in it; false
+  // when the reference has fewer than two points.
+  bool UpdateReference(const core::Pose2& prediction);
+  void AddKeyframe(const core::Pose2& pose, std::vector<Eigen::Vector2d> points);
 
   std::unique_ptr<ScanMatcher> matcher_;
   IncrementalLocalizerOptions options_;
   core::Pose2 start_;
   core::Pose2 previous_odometry_;
   std::deque<Keyframe> keyframes_;  // oldest first
+  std::uint64_t next_keyframe_id_ = 0;
+  Reference reference_;
   std::vector<LocalizedPose> trajectory_;
   LocalizerStats stats_;
 };

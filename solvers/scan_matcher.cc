@@ -25,6 +25,14 @@ std::vector<Eigen::Vector2d> FinitePoints(std::span<const Eigen::Vector2d> point
   return finite;
 }
 
+void RequireFiniteGuess(const core::Pose2& initial_guess) {
+  if (!std::isfinite(initial_guess.x()) || !std::isfinite(initial_guess.y()) ||
+      !std::isfinite(initial_guess.theta())) {
+    throw core::InvalidInput("ScanMatcher::Match: initial guess " + initial_guess.ToString() +
+                             " is not finite");
+  }
+}
+
 }  // namespace
 
 const char* ToString(TerminationReason reason) {
@@ -66,7 +74,34 @@ MatchProblem::MatchProblem(std::span<const Eigen::Vector2d> reference,
   objective_ = std::make_unique<Objective>(&Field(options), source, options, &counter_);
 }
 
+MatchProblem::MatchProblem(const PreparedReference& reference,
+                           std::span<const Eigen::Vector2d> source,
+                           const core::Pose2& initial_guess)
+    : reference_(reference.points()),
+      source_(source),
+      initial_guess_(initial_guess),
+      prepared_(&reference) {
+  objective_ =
+      std::make_unique<Objective>(&reference.field(), source, reference.options(), &counter_);
+}
+
+PreparedReference::PreparedReference(std::span<const Eigen::Vector2d> reference,
+                                     const ObjectiveOptions& options)
+    : points_(FinitePoints(reference, "reference")), options_(options) {
+  options_.Validate();
+  fields_.emplace_back(options_, std::make_unique<DistanceField>(points_, options_));
+}
+
+const DistanceField& PreparedReference::Field(const ObjectiveOptions& options) const {
+  for (const auto& [key, field] : fields_) {
+    if (key == options) return *field;
+  }
+  fields_.emplace_back(options, std::make_unique<DistanceField>(points_, options));
+  return *fields_.back().second;
+}
+
 const DistanceField& MatchProblem::Field(const ObjectiveOptions& options) const {
+  if (prepared_ != nullptr) return prepared_->Field(options);
   for (const auto& [key, field] : fields_) {
     if (key == options) return *field;
   }
@@ -90,14 +125,31 @@ MatchResult ScanMatcher::Match(std::span<const Eigen::Vector2d> reference,
                                std::span<const Eigen::Vector2d> source,
                                const core::Pose2& initial_guess) {
   core::Stopwatch stopwatch;
-  if (!std::isfinite(initial_guess.x()) || !std::isfinite(initial_guess.y()) ||
-      !std::isfinite(initial_guess.theta())) {
-    throw core::InvalidInput("ScanMatcher::Match: initial guess " + initial_guess.ToString() +
-                             " is not finite");
-  }
+  RequireFiniteGuess(initial_guess);
   const std::vector<Eigen::Vector2d> reference_points = FinitePoints(reference, "reference");
   const std::vector<Eigen::Vector2d> source_points = FinitePoints(source, "source");
   const MatchProblem problem(reference_points, source_points, initial_guess, scoring_options_);
+  return Run(problem, source_points, initial_guess, stopwatch);
+}
+
+MatchResult ScanMatcher::Match(const PreparedReference& reference,
+                               std::span<const Eigen::Vector2d> source,
+                               const core::Pose2& initial_guess) {
+  core::Stopwatch stopwatch;
+  if (!(reference.options() == scoring_options_)) {
+    throw core::InvalidInput(
+        "ScanMatcher::Match: the prepared reference was built with other objective options "
+        "than this matcher's scoring options");
+  }
+  RequireFiniteGuess(initial_guess);
+  const std::vector<Eigen::Vector2d> source_points = FinitePoints(source, "source");
+  const MatchProblem problem(reference, source_points, initial_guess);
+  return Run(problem, source_points, initial_guess, stopwatch);
+}
+
+MatchResult ScanMatcher::Run(const MatchProblem& problem,
+                             std::span<const Eigen::Vector2d> source_points,
+                             const core::Pose2& initial_guess, const core::Stopwatch& stopwatch) {
   // Scoring shares the field but not the counter: re-scoring is not the search's work.
   const Objective scorer(&problem.objective().field(), source_points, scoring_options_);
 
@@ -169,6 +221,8 @@ Degeneracy AnalyzeDegeneracy(const Objective& objective, const core::Pose2& pose
   degeneracy.condition = values(2) > 0.0 ? std::max(0.0, values(0)) / values(2) : 0.0;
   degeneracy.weakest_direction = eigen.eigenvectors().col(0);
   degeneracy.degenerate = degeneracy.condition < Degeneracy::kDegenerateCondition;
+  degeneracy.information = information;
+  degeneracy.radius_meters = radius;
   return degeneracy;
 }
 

@@ -50,6 +50,10 @@ struct Degeneracy {
   Eigen::Vector3d weakest_direction = Eigen::Vector3d::Zero();
   // condition < kDegenerateCondition.
   bool degenerate = false;
+  // The scaled information matrix itself (Σ J_iᵀ J_i over the matched points, axes x, y, θ·radius)
+  // and the radius, for callers that weigh the match against a prior direction by direction.
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  double radius_meters = 1.0;
   static constexpr double kDegenerateCondition = 0.02;
 };
 
@@ -75,12 +79,39 @@ struct SolverBudget {
   std::int64_t max_evaluations = 0;
 };
 
+// A reference prepared once for many matches (a localiser's map between keyframe changes): its
+// finite points and the shared objective's field of them, built with `options` (a matcher's
+// scoring_options()), plus any other field a solver's stages ask for (a coarse field), built on
+// first use and kept. Matching against it gives the same result as matching against its points,
+// without rebuilding the fields every time. Throws core::InvalidInput when fewer than two points
+// are finite. Not thread-safe (fields are added on first use), like a match.
+class PreparedReference {
+ public:
+  PreparedReference(std::span<const Eigen::Vector2d> reference, const ObjectiveOptions& options);
+
+  std::span<const Eigen::Vector2d> points() const { return points_; }
+  const ObjectiveOptions& options() const { return options_; }
+  // The field of options(), built at construction.
+  const DistanceField& field() const { return *fields_.front().second; }
+  // The field of the points with `options`, built on first use.
+  const DistanceField& Field(const ObjectiveOptions& options) const;
+
+ private:
+  std::vector<Eigen::Vector2d> points_;
+  ObjectiveOptions options_;
+  mutable std::vector<std::pair<ObjectiveOptions, std::unique_ptr<DistanceField>>> fields_;
+};
+
 // What a solver's search sees: the validated points, the initial guess and the shared objective.
 // Further objectives (a coarse field, a subsampled source) made here count into the same total.
 class MatchProblem {
  public:
   MatchProblem(std::span<const Eigen::Vector2d> reference, std::span<const Eigen::Vector2d> source,
                const core::Pose2& initial_guess, const ObjectiveOptions& options);
+  // On a prepared reference, whose fields serve every Field() request (it must outlive the
+  // problem).
+  MatchProblem(const PreparedReference& reference, std::span<const Eigen::Vector2d> source,
+               const core::Pose2& initial_guess);
 
   std::span<const Eigen::Vector2d> reference() const { return reference_; }
   std::span<const Eigen::Vector2d> source() const { return source_; }
@@ -103,6 +134,7 @@ class MatchProblem {
   mutable EvaluationCounter counter_;
   std::unique_ptr<Objective> objective_;
   mutable std::vector<std::pair<ObjectiveOptions, std::unique_ptr<DistanceField>>> fields_;
+  const PreparedReference* prepared_ = nullptr;
 };
 
 // What DoMatch returns; Match turns it into a MatchResult.
@@ -124,6 +156,12 @@ class ScanMatcher {
   MatchResult Match(std::span<const Eigen::Vector2d> reference,
                     std::span<const Eigen::Vector2d> source, const core::Pose2& initial_guess);
   MatchResult Match(const sensors::LaserScan& reference, const sensors::LaserScan& source,
+                    const core::Pose2& initial_guess);
+  // The same against a prepared reference, whose field is reused instead of rebuilt; the result
+  // equals Match(reference.points(), source, initial_guess) (wall time aside). Throws
+  // core::InvalidInput when the reference was prepared with other options than
+  // scoring_options(), or as above for the source and the guess.
+  MatchResult Match(const PreparedReference& reference, std::span<const Eigen::Vector2d> source,
                     const core::Pose2& initial_guess);
 
   // The search alone from `start` on a prepared problem (used by hybrids to chain stages).
@@ -149,6 +187,10 @@ class ScanMatcher {
   virtual SearchOutcome DoMatch(const MatchProblem& problem, const core::Pose2& start) = 0;
 
  private:
+  // Match's body on validated points; `problem` holds the reference and the field.
+  MatchResult Run(const MatchProblem& problem, std::span<const Eigen::Vector2d> source_points,
+                  const core::Pose2& initial_guess, const core::Stopwatch& stopwatch);
+
   ObjectiveOptions scoring_options_;
 };
 

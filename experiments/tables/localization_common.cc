@@ -1,11 +1,20 @@
 #include "experiments/tables/localization_common.h"
 
+#include <algorithm>
+
 #include "models/core/error.h"
 #include "models/core/timer.h"
 #include "solvers/option_schema.h"
 #include "solvers/registry.h"
 
 namespace omnilrf::experiments::tables {
+namespace {
+
+// Relation end points up to this far outside the trajectory still count (their pose is moved
+// along the odometry), as in `omnilrf evaluate relations`.
+constexpr double kSpanToleranceSeconds = 1.0;
+
+}  // namespace
 
 solvers::IncrementalLocalizerOptions ParseLocalizerOptions(
     const std::string& text, const solvers::IncrementalLocalizerOptions& defaults) {
@@ -35,6 +44,31 @@ LocalizationRun LocalizeLog(const io::CarmenLog& log, const std::string& solver,
   run.stats = localizer.stats();
   progress(1.0);
   return run;
+}
+
+metrics::RelationErrors LogRelationErrors(const io::CarmenLog& log,
+                                          std::span<const io::TrajectoryPose> trajectory,
+                                          std::span<const io::Relation> relations,
+                                          double offset_seconds) {
+  if (trajectory.empty()) throw core::InvalidInput(log.path + ": empty trajectory");
+  std::vector<metrics::TimedPose> timed;
+  timed.reserve(trajectory.size());
+  double begin = trajectory.front().time_seconds, end = begin;
+  for (const io::TrajectoryPose& p : trajectory) {
+    timed.push_back({p.time_seconds, p.pose});
+    begin = std::min(begin, p.time_seconds);
+    end = std::max(end, p.time_seconds);
+  }
+  std::vector<io::Relation> inside;
+  for (const io::Relation& r : relations) {
+    const double t1 = r.t1_seconds - offset_seconds, t2 = r.t2_seconds - offset_seconds;
+    if (t1 >= begin - kSpanToleranceSeconds && t1 <= end + kSpanToleranceSeconds &&
+        t2 >= begin - kSpanToleranceSeconds && t2 <= end + kSpanToleranceSeconds) {
+      inside.push_back(r);
+    }
+  }
+  const metrics::RelationPoseLookup lookup(timed, log.odometry_track);
+  return metrics::EvaluateRelations(lookup, inside, {.time_offset_seconds = offset_seconds});
 }
 
 LocalizationRun LocalizeScenario(const world::ScenarioRun& scenario, const std::string& solver,

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "experiments/io/carmen_log.h"
+#include "experiments/io/relations.h"
+#include "experiments/metrics/relations.h"
 #include "experiments/io/trajectory.h"
 #include "models/maps/occupancy_grid.h"
 #include "models/world/scenario.h"
@@ -34,6 +36,15 @@ LocalizationRun LocalizeLog(
     const io::CarmenLog& log, const std::string& solver, const std::string& solver_options,
     const solvers::IncrementalLocalizerOptions& options,
     const std::function<void(double)>& progress = [](double) {});
+
+// The relation errors (Kümmerle et al. 2009) of `trajectory` on `log`, with `offset_seconds`
+// added to the log's clock; relations whose end points fall outside the trajectory's time span
+// by more than 1 s are left out, as `omnilrf evaluate relations --skip-outside` does
+// (RelationErrors::count says how many were used).
+metrics::RelationErrors LogRelationErrors(const io::CarmenLog& log,
+                                          std::span<const io::TrajectoryPose> trajectory,
+                                          std::span<const io::Relation> relations,
+                                          double offset_seconds);
 
 // Localises a simulated run from its true start pose; `drop_walkers` leaves the walkers' beams
 // (the truth masks) out of matching.

@@ -25,12 +25,24 @@ const std::vector<std::string>& Methods() {
 // along the corridor (the distance-field solvers did, by up to 1.5 m at once); points farther
 // than 0.3 m from the map at the prediction are new structure, not misalignment (on the circle
 // the best solver's error is 0.026 m with 0.3 m, 0.037 m with the default 1 m, which suits
-// intel's sparse scans). Everything else is the default.
+// intel's sparse scans). The corridor constrains the drive along it only through the sparse
+// samples of its walls at grazing incidence, which pin every match to the reference's pose
+// (every solver kept 0-1 cm of each 4.5 cm step and lost 0.2-1.1 m per square): readings more
+// than 0.2 m from both scan neighbours are dropped, and the match is fused with the odometry
+// increment direction by direction (1 mm + 1 % of the step in translation), so the drive along
+// the corridor comes from the encoders and the heading and cross-corridor position from the
+// scan. Keyframes every 10° instead of 5° (fewer, so the point turns match against an older,
+// less drifted keyframe). Measured (3 seeds, icp-line): square 0.205 -> 0.026 m, circle
+// 0.026 -> 0.004 m.
 solvers::IncrementalLocalizerOptions DenseScanOptions() {
   solvers::IncrementalLocalizerOptions options;
   options.max_correction_meters = 0.1;
   options.max_correction_per_meter = 0.3;
   options.overlap_trim_meters = 0.3;
+  options.max_point_spacing_meters = 0.2;
+  options.odometry_sigma_per_meter = 0.01;
+  options.odometry_sigma_meters = 0.001;
+  options.keyframe_angle_degrees = 10.0;
   return options;
 }
 
@@ -132,6 +144,12 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
       {"max_correction_meters", localizer.max_correction_meters},
       {"max_correction_per_meter", localizer.max_correction_per_meter},
       {"project_degenerate", localizer.project_degenerate},
+      {"max_point_spacing_meters", localizer.max_point_spacing_meters},
+      {"keyframe_angle_degrees", localizer.keyframe_angle_degrees},
+      {"odometry_sigma_meters", localizer.odometry_sigma_meters},
+      {"odometry_sigma_per_meter", localizer.odometry_sigma_per_meter},
+      {"odometry_sigma_degrees", localizer.odometry_sigma_degrees},
+      {"odometry_sigma_per_degree", localizer.odometry_sigma_per_degree},
       {"odometry",
        {{"left_wheel_radius_scale", scenario.odometry.left_wheel_radius_scale},
         {"right_wheel_radius_scale", scenario.odometry.right_wheel_radius_scale},
@@ -145,8 +163,10 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
       "with an LMS-100 at 0.90 m scanning every 0.15 s; its wheel odometry has the systematic and "
       "random errors of OdometryErrorOptions::Pioneer3DxMingDa4F (models/world/robot.h), set so "
       "the Encoder row lands near the thesis'. Each solver runs the same incremental localiser "
-      "(scan-to-map over the nearest keyframes, odometry increment as initial guess, fallback to "
-      "odometry on jumps; the dense-scan settings of the config) from the true start pose.",
+      "(scan-to-map over the nearest keyframes, odometry increment as initial guess, the match "
+      "fused with the odometry increment direction by direction so the drive along the corridor, "
+      "which the walls do not constrain, comes from the encoders; fallback to odometry on jumps; "
+      "the dense-scan settings of the config) from the true start pose.",
       "Error: Eq. 5.5 per scan against the simulator's truth, mean over the path's scans, "
       "averaged over the seeds; SD is the population SD over the scans (Eq. 5.6 as printed "
       "lacks the square inside the sum and would always be 0; we use the standard form), "

@@ -77,6 +77,26 @@ TEST_P(SolverConformance, SameSeedGivesTheSameResult) {
   EXPECT_EQ(ra.pose.theta(), ra2.pose.theta());
 }
 
+TEST_P(SolverConformance, MatchesAPreparedReferenceAsItsPoints) {
+  auto matcher = Make();
+  const PreparedReference prepared(pair_.reference, matcher->scoring_options());
+  matcher->set_seed(11);
+  const MatchResult plain = matcher->Match(pair_.reference, pair_.source, guess_);
+  for (int round = 0; round < 2; ++round) {  // the second round reuses the prepared fields
+    matcher->set_seed(11);
+    const MatchResult r = matcher->Match(prepared, pair_.source, guess_);
+    EXPECT_EQ(r.pose.x(), plain.pose.x()) << round;
+    EXPECT_EQ(r.pose.y(), plain.pose.y()) << round;
+    EXPECT_EQ(r.pose.theta(), plain.pose.theta()) << round;
+    EXPECT_EQ(r.cost, plain.cost) << round;
+    EXPECT_EQ(r.evaluations, plain.evaluations) << round;
+  }
+  ObjectiveOptions other = matcher->scoring_options();
+  other.truncation_meters *= 2.0;
+  const PreparedReference mismatched(pair_.reference, other);
+  EXPECT_THROW(matcher->Match(mismatched, pair_.source, guess_), core::InvalidInput);
+}
+
 TEST_P(SolverConformance, RejectsEmptyNanAndSinglePointInput) {
   auto matcher = Make();
   const std::vector<Eigen::Vector2d> empty;

@@ -59,6 +59,52 @@ TEST(IncrementalLocalizer, BeatsSlippingOdometryOnTheCirclePathOnAverage) {
   EXPECT_LT(localized_error, encoder);
 }
 
+// The first side of the square drives along the corridor, which its walls do not constrain:
+// matched alone the scans pin the estimate to the first keyframe (the samples of the walls at
+// grazing incidence sit at the same beam angles in every scan); fused with the odometry the drive
+// comes from the encoders.
+TEST(IncrementalLocalizer, KeepsTheOdometrysDriveAlongAFeaturelessCorridor) {
+  const world::Scene scene = world::LoadScene("corridor-4f");
+  world::ScenarioOptions options;
+  options.path = world::ScenarioPathKind::kStraight;
+  options.path_options.straight_length_meters = 1.5;
+  const world::ScenarioRun run = world::RunScenario(scene, options, 5);
+  solvers::IncrementalLocalizerOptions plain;
+  plain.max_correction_meters = 0.1;
+  plain.max_correction_per_meter = 0.3;
+  solvers::IncrementalLocalizerOptions fused = plain;
+  fused.max_point_spacing_meters = 0.2;
+  fused.odometry_sigma_per_meter = 0.01;
+  fused.odometry_sigma_meters = 0.001;
+  const double end_plain = experiments::tables::LocalizeScenario(run, "ceres", "", plain)
+                               .trajectory.back()
+                               .pose.TranslationDistance(run.frames.back().truth);
+  const double end_fused = experiments::tables::LocalizeScenario(run, "ceres", "", fused)
+                               .trajectory.back()
+                               .pose.TranslationDistance(run.frames.back().truth);
+  EXPECT_GT(end_plain, 0.3);
+  EXPECT_LT(end_fused, 0.05);
+}
+
+// Rebuilding the map's field only every few keyframes changes which keyframes a scan sees, not
+// whether it is localised; with map_rebuild_keyframes = 1 every change of the nearest set
+// rebuilds it.
+TEST(IncrementalLocalizer, RebuildsTheMapReferenceOnlyWhenEnoughKeyframesAreNew) {
+  const world::Scene scene = world::LoadScene("corridor-4f");
+  world::ScenarioOptions options;
+  options.path = world::ScenarioPathKind::kCircle;
+  const world::ScenarioRun run = world::RunScenario(scene, options, 3);
+  solvers::IncrementalLocalizerOptions every;
+  every.local_map_keyframes = 3;
+  solvers::IncrementalLocalizerOptions lazy = every;
+  lazy.map_rebuild_keyframes = 3;
+  const auto a = experiments::tables::LocalizeScenario(run, "icp-point", "", every);
+  const auto b = experiments::tables::LocalizeScenario(run, "icp-point", "", lazy);
+  EXPECT_GT(a.stats.reference_builds, b.stats.reference_builds);
+  EXPECT_GE(a.stats.reference_builds, a.stats.keyframes - 1);
+  EXPECT_LT(MeanError(b, run), 0.1);
+}
+
 TEST(IncrementalLocalizer, FallsBackToOdometryWhenThereIsNothingToMatch) {
   solvers::IncrementalLocalizer localizer(solvers::CreateScanMatcher("icp-line"));
   sensors::LaserScan empty;
