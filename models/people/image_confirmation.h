@@ -64,14 +64,14 @@ struct ImageConfirmationOptions {
   double head_diameter_max_meters = 0.24;   // 0.20 m + pixel quantisation at 8 m
   double head_body_ratio_min = 4.0;         // thesis §4.3.3
   double head_body_ratio_max = 9.0;
-  double min_skin_fraction = 0.35;          // of the pixels inside the head circle
+  double min_skin_fraction = 0.25;          // of the pixels inside the head circle
   double max_surround_skin_fraction = 0.3;  // of a ring 1.3–1.8 radii around it: a head is skin
                                             // against something else (not a skin-coloured floor)
   double head_max_offset_meters = 0.15;     // the head sits over the laser cluster's centre
   bool normalise_brightness = true;         // see the header comment
   SkinOptions skin{.cb_min = 77.0, .cb_max = 127.0, .cr_min = 145.0, .cr_max = 173.0};
   double canny_high_threshold = 60.0;       // HoughCircles param1 on the equalised crop
-  double accumulator_threshold = 7.0;       // HoughCircles param2 (votes)
+  double accumulator_threshold = 5.0;       // HoughCircles param2 (votes)
   double max_range_meters = 8.0;            // beyond, the head is a few pixels (the thesis' 8 m)
 
   // Throws core::InvalidOptions naming the field.

@@ -162,10 +162,18 @@ TargetDecision TargetTracker::Step(double time_seconds,
       }
     }
   } else if (track != nullptr) {
-    decision.hidden = true;
-    decision.estimate = track->position;
+    // Missed: hidden, unless the target is plainly there (the assignment gave its detection to
+    // a neighbour's track).
+    double s = 0.0;
     last_estimate_ = track->position;
-    return decision;
+    decision.observation = Reacquire(time_seconds, observations, &s);
+    if (!decision.observation) {
+      decision.hidden = true;
+      decision.estimate = track->position;
+      return decision;
+    }
+    decision.similarity = s;
+    target_track_id_ = TrackNearest(observations[*decision.observation].position);
   }
   if (!decision.observation) {
     double s = 0.0;
