@@ -3,3 +3,5 @@ omnilrf_add_test(people_test SOURCES people_test.cc appearance_test.cc
 omnilrf_add_test(people_real_data_test SOURCES people_real_data_test.cc
                  DEPS nlohmann_json::nlohmann_json LABELS real-data)
 add_dependencies(people_real_data_test omnilrf)
+omnilrf_add_test(pedestrian_test SOURCES pedestrian_test.cc DEPS omnilrf::tables LABELS unit)
+add_dependencies(pedestrian_test omnilrf)

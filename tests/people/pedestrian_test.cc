@@ -1,0 +1,141 @@
+// The simulated target-following cases and the image side of the pedestrian pipeline:
+// box geometry against rendered pixels, the head/skin test on walkers and pillars, the scenario
+// generator's determinism, the tracker through Case II-1, bad inputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/core.hpp>
+
+#include "experiments/tables/pedestrian_cases.h"
+#include "models/camera/omni_renderer.h"
+#include "models/core/error.h"
+#include "models/people/image_confirmation.h"
+#include "models/world/scene_io.h"
+#include "tests/support/test_support.h"
+
+namespace omnilrf {
+namespace {
+
+using experiments::tables::PedestrianCaseByName;
+using experiments::tables::PedestrianRig;
+using experiments::tables::RunPedestrianPipeline;
+using experiments::tables::SimulatePedestrianCase;
+
+TEST(ImageConfirmer, BoxContainsTheRenderedWalkersPixels) {
+  const world::Scene scene = world::LoadScene("corridor-5f");
+  const people::ConfirmationRig rig = PedestrianRig();
+  const core::Pose2 robot(0.0, -0.5, 0.3);
+  // A walker 3 m away at 20° left of the robot's heading.
+  const double range = 3.0, bearing = 0.35;
+  const Eigen::Vector2d centre = robot.TransformPoint(
+      Eigen::Vector2d(range * std::cos(bearing), range * std::sin(bearing)));
+  const std::vector<world::Walker> walkers = {
+      world::Walker{.waypoints_meters = {centre, centre + Eigen::Vector2d(1e-4, 0.0)}}};
+  camera::OmniRenderOptions options{.noise_stddev = 0.0};
+  const cv::Mat with = camera::RenderOmniImage(scene, walkers, rig.camera,
+                                               camera::OmniRig{.pose = robot}, options);
+  const cv::Mat without = camera::RenderOmniImage(scene, {}, rig.camera,
+                                                  camera::OmniRig{.pose = robot}, options);
+  people::PersonCandidate candidate;
+  const double half = std::asin(0.2 / range);
+  candidate.range_meters = range - 0.2;
+  candidate.bearing_min_radians = bearing - half;
+  candidate.bearing_max_radians = bearing + half;
+  candidate.position = Eigen::Vector2d(range * std::cos(bearing), range * std::sin(bearing));
+  const people::ImageConfirmer confirmer(rig);
+  const people::PanoramaBox box = confirmer.Box(candidate);
+  int walker_pixels = 0, inside = 0;
+  for (int v = 0; v < with.rows; ++v) {
+    for (int u = 0; u < with.cols; ++u) {
+      if (with.at<cv::Vec3b>(v, u) == without.at<cv::Vec3b>(v, u)) continue;
+      ++walker_pixels;
+      inside += box.Contains(Eigen::Vector2d(u, v), rig.camera.center_px) ? 1 : 0;
+    }
+  }
+  ASSERT_GT(walker_pixels, 500);
+  EXPECT_GE(inside, 0.97 * walker_pixels) << inside << " of " << walker_pixels;
+  // And the box is not much larger than the walker (a 0.6 m × 2 m frame at most).
+  EXPECT_LT(box.azimuth_span_degrees, 2.0 * 180.0 / M_PI * std::atan(0.3 / (range - 0.2)) + 1.0);
+}
+
+TEST(ImageConfirmer, AcceptsRenderedWalkersAndRejectsPillarsAndThePlant) {
+  auto c = PedestrianCaseByName("case-2-2");
+  c.frames = 24;  // both walkers in view, the robot passing pillar-1 and the plant behind
+  const auto frames = SimulatePedestrianCase(c);
+  const auto result = RunPedestrianPipeline(c, frames);
+  int people = 0, confirmed_people = 0, others = 0;
+  for (const auto& f : result.frames) {
+    for (const auto& cr : f.candidates) {
+      if (cr.candidate.range_meters > 8.0) continue;
+      if (cr.walker >= 0) {
+        ++people;
+        confirmed_people += cr.detected ? 1 : 0;
+      } else {
+        ++others;
+        EXPECT_FALSE(cr.detected) << "a non-person at " << cr.world.transpose() << " confirmed";
+      }
+    }
+  }
+  EXPECT_GT(others, 10);
+  ASSERT_GT(people, 30);
+  EXPECT_GE(confirmed_people, 0.9 * people) << confirmed_people << " of " << people;
+}
+
+TEST(PedestrianCases, SimulationIsDeterministic) {
+  auto c = PedestrianCaseByName("case-1");
+  c.frames = 3;
+  const auto a = SimulatePedestrianCase(c);
+  const auto b = SimulatePedestrianCase(c);
+  ASSERT_EQ(a.size(), 3u);
+  for (size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].scan.ranges, b[k].scan.ranges);
+    EXPECT_EQ(cv::norm(a[k].image, b[k].image, cv::NORM_INF), 0.0);
+    EXPECT_EQ(a[k].robot.x(), b[k].robot.x());
+  }
+}
+
+TEST(TargetTracker, KeepsTheTargetThroughCaseTwoOne) {
+  auto c = PedestrianCaseByName("case-2-1");
+  c.frames = 125;  // hidden behind pillar-3 from ~frame 73, reappears with the other at ~101
+  const auto frames = SimulatePedestrianCase(c);
+  const auto result = RunPedestrianPipeline(c, frames);
+  EXPECT_EQ(result.tracking.fp, 0);
+  EXPECT_GE(result.tracking.tn, 15);  // the hidden frames are reported as hidden
+  EXPECT_GE(result.tracking.Accuracy(), 0.9);
+  EXPECT_TRUE(result.frames.back().target_correct);
+}
+
+TEST(PedestrianBadInput, WrongImageSizeIsAClearError) {
+  const people::ImageConfirmer confirmer(PedestrianRig());
+  people::PersonCandidate candidate{.position = {2.0, 0.0},
+                                    .range_meters = 2.0,
+                                    .bearing_min_radians = -0.1,
+                                    .bearing_max_radians = 0.1};
+  const cv::Mat small(480, 640, CV_8UC3, cv::Scalar::all(0));
+  try {
+    confirmer.Confirm(small, candidate);
+    FAIL() << "no error";
+  } catch (const core::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("640x480"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1024x768"), std::string::npos) << e.what();
+  }
+  const cv::Mat gray(768, 1024, CV_8UC1, cv::Scalar::all(0));
+  EXPECT_THROW(confirmer.Confirm(gray, candidate), core::InvalidInput);
+}
+
+TEST(PedestrianBadInput, UnknownScenarioListsTheKnownOnes) {
+  try {
+    PedestrianCaseByName("case-3");
+    FAIL() << "no error";
+  } catch (const core::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("case-2-1"), std::string::npos) << e.what();
+  }
+  const auto scratch = testing::ScratchDir("pedestrian_bad_scenario");
+  const auto run = testing::RunOmnilrf("track --scenario case-3 --out '" + (scratch / "out").string() + "'", scratch);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find("known: case-1"), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+}
+
+}  // namespace
+}  // namespace omnilrf
