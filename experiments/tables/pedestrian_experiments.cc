@@ -114,7 +114,7 @@ std::vector<size_t> TrueFrames(const CaseRun& run, size_t count) {
 }
 
 io::ResultTable CountsTable(const RunContext& context, const std::vector<std::string>& cases,
-                            bool tracking) {
+                            bool tracking, std::vector<CaseRun>* runs_out = nullptr) {
   io::ResultTable r;
   r.table.columns = {"case", "frames", "TP", "TN", "FP", "FN", "ACC (%)",
                      "time per frame (ms)"};
@@ -130,15 +130,17 @@ io::ResultTable CountsTable(const RunContext& context, const std::vector<std::st
   }
   r.config = PipelineConfig();
   r.notes = {kSimulationNote, kCountingNote, kThesisSlipNote};
+  if (runs_out != nullptr) *runs_out = std::move(runs);
   return r;
 }
 
 io::ResultTable RunTable511(const RunContext& context) {
-  io::ResultTable r = CountsTable(context, {"case-1"}, false);
+  std::vector<CaseRun> runs;
+  io::ResultTable r = CountsTable(context, {"case-1"}, false, &runs);
   r.thesis = io::Table{{"case", "ACC (%)", "true : false"}, {{"Case I", 74.0, "110 : 37"}}};
   r.thesis_source = "thesis Table 5.11 (§5.5.3)";
   // Fig. 5.37: one frame's boxes with the head test's verdicts.
-  const CaseRun run = RunCase("case-1");
+  const CaseRun& run = runs[0];
   size_t busiest = 0;
   for (size_t k = 0; k < run.result.frames.size(); ++k) {
     if (run.result.frames[k].candidates.size() > run.result.frames[busiest].candidates.size()) {
@@ -161,22 +163,24 @@ io::ResultTable RunTable512(const RunContext& context) {
 }
 
 io::ResultTable RunTable513(const RunContext& context) {
-  io::ResultTable r = CountsTable(context, {"case-1"}, true);
+  std::vector<CaseRun> runs;
+  io::ResultTable r = CountsTable(context, {"case-1"}, true, &runs);
   r.thesis = io::Table{{"case", "ACC (%)", "true : false"}, {{"Case I", 73.0, "84 : 31"}}};
   r.thesis_source = "thesis Table 5.13 (§5.6.2)";
-  const CaseRun run = RunCase("case-1");
+  const CaseRun& run = runs[0];
   r.figures = {WriteStrips(context, "table-5.13-fig-5.39.png", run, TrueFrames(run, 5))};
   r.figure_captions = {"Like Fig. 5.39: Case I frames with the target (yellow) tracked"};
   return r;
 }
 
 io::ResultTable RunTable514(const RunContext& context) {
-  io::ResultTable r = CountsTable(context, {"case-2-1", "case-2-2"}, true);
+  std::vector<CaseRun> runs;
+  io::ResultTable r = CountsTable(context, {"case-2-1", "case-2-2"}, true, &runs);
   r.thesis = io::Table{{"case", "ACC (%)", "true : false"},
                        {{"Case II-1", 48.0, "29 : 32"}, {"Case II-2", 53.0, "41 : 36"}}};
   r.thesis_source = "thesis Table 5.14 (§5.6.2)";
-  const CaseRun a = RunCase("case-2-1");
-  const CaseRun b = RunCase("case-2-2");
+  const CaseRun& a = runs[0];
+  const CaseRun& b = runs[1];
   r.figures = {WriteStrips(context, "table-5.14-fig-5.40.png", a, TrueFrames(a, 3)),
                WriteStrips(context, "table-5.14-fig-5.41.png", b, TrueFrames(b, 3))};
   r.figure_captions = {"Like Fig. 5.40: Case II-1 frames with the target (yellow) tracked",
