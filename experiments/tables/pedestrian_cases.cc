@@ -434,10 +434,18 @@ PipelineResult RunPedestrianPipeline(const PedestrianCase& c,
 
 cv::Mat DrawPedestrianFrame(const PedestrianFrame& frame, const FrameResult& result) {
   const people::ConfirmationRig rig = PedestrianRig();
-  cv::Mat pano = camera::UnwrapPanorama(camera::EqualizeHistogram(frame.image), rig.panorama);
+  // Brightened by a fixed gain (equalising a frame whose unrendered part is black would wash
+  // it out) and rolled by half a turn so the robot's forward direction is in the middle.
+  cv::Mat bright;
+  frame.image.convertTo(bright, -1, 2.2, 0.0);
+  const cv::Mat unrolled = camera::UnwrapPanorama(bright, rig.panorama);
+  const int half = (rig.panorama.width_px - 1) / 2;
+  cv::Mat pano;
+  cv::hconcat(unrolled.colRange(half, unrolled.cols), unrolled.colRange(0, half), pano);
   for (size_t i = 0; i < result.candidates.size(); ++i) {
     const auto& cr = result.candidates[i];
-    const cv::Rect2d& b = cr.confirmation.box.panorama;
+    cv::Rect2d b = cr.confirmation.box.panorama;
+    b.x = std::fmod(b.x + (rig.panorama.width_px - half), rig.panorama.width_px - 1.0);
     if (b.width <= 0.0) continue;
     const bool is_target = result.target && *result.target == i;
     const cv::Scalar colour = is_target ? cv::Scalar(0, 255, 255)
