@@ -108,7 +108,7 @@ void IncrementalLocalizerOptions::Validate() const {
   if (!(odometry_sigma_per_degree >= 0.0)) {
     Fail("odometry_sigma_per_degree", odometry_sigma_per_degree, ">= 0");
   }
-  if (map_rebuild_keyframes < 1) Fail("map_rebuild_keyframes", map_rebuild_keyframes, ">= 1");
+  if (map_rebuild_keyframes < 0) Fail("map_rebuild_keyframes", map_rebuild_keyframes, ">= 0");
   if (max_source_points < 0) Fail("max_source_points", max_source_points, ">= 0");
 }
 
@@ -142,7 +142,7 @@ std::vector<std::uint64_t> IncrementalLocalizer::ChooseKeyframes(
 
 bool IncrementalLocalizer::UpdateReference(const core::Pose2& prediction) {
   std::vector<std::uint64_t> ids = ChooseKeyframes(prediction);
-  if (reference_.prepared) {
+  if (reference_.prepared && options_.map_rebuild_keyframes > 0) {
     std::vector<std::uint64_t> missing;
     std::set_difference(ids.begin(), ids.end(), reference_.keyframe_ids.begin(),
                         reference_.keyframe_ids.end(), std::back_inserter(missing));

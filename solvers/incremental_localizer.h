@@ -70,8 +70,9 @@ struct IncrementalLocalizerOptions {
   int local_map_keyframes = 15;
   // Map mode: the reference (its merged points, distance field and overlap kd-tree) is rebuilt
   // when this many of the keyframes nearest to the prediction are not in it (1 = whenever the
-  // nearest set changes); until then scans match against the prepared reference, moved into
-  // their prediction's frame. Building the field of ~15 keyframes is most of a scan's time.
+  // nearest set changes; 0 = for every scan, in its prediction's frame); until then scans match
+  // against the prepared reference, moved into their prediction's frame. Building the fields of
+  // ~15 keyframes is most of a scan's time.
   int map_rebuild_keyframes = 1;
   // Map mode: keyframes remembered (the newest; 0 = all, a growing map). On intel, the growing
   // map halves the relation error of the recent-keyframes map (10 kept).

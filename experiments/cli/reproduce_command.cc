@@ -14,6 +14,7 @@ void AddReproduceCommand(CLI::App& app) {
     std::string out = "results";
     std::string data_dir;
     bool quick = false;
+    bool full = false;
     std::uint64_t seed = 1;
     bool list = false;
   };
@@ -25,6 +26,8 @@ void AddReproduceCommand(CLI::App& app) {
   command->add_option("--only", args->only, "comma-separated experiment ids (default: all)");
   command->add_option("--out", args->out, "output directory")->capture_default_str();
   command->add_flag("--quick", args->quick, "fewer trials (smoke test); same tables");
+  command->add_flag("--full", args->full,
+                    "also the heavier variants (real-relations: every solver on every log)");
   command->add_option("--seed", args->seed, "base seed of every trial")->capture_default_str();
   command->add_flag("--list", args->list, "list the experiment ids and titles, run nothing");
   AddDataDirOption(command, &args->data_dir);
@@ -41,6 +44,7 @@ void AddReproduceCommand(CLI::App& app) {
     options.out_dir = args->out;
     options.data_dir = args->data_dir;
     options.quick = args->quick;
+    options.full = args->full;
     options.seed = args->seed;
     options.command_line = CommandLine();
     options.on_start = [progress, label](size_t i, size_t n, const tables::Experiment& e) {

@@ -18,6 +18,7 @@ struct RunContext {
   std::string out_dir;     // where figures go; the runner writes the tables
   std::string data_dir;    // real public data (../shared/data); may be absent
   bool quick = false;      // fewer trials, for smoke tests
+  bool full = false;       // the heavier variants (e.g. every solver on every real log)
   std::uint64_t seed = 1;  // base seed; trials derive theirs with core::DeriveSeed(seed, id, i)
   // Reports progress of long work (fraction in [0, 1]); never null inside a run.
   std::function<void(double fraction)> progress = [](double) {};
@@ -40,6 +41,7 @@ struct ReproduceOptions {
   std::string out_dir = "results";
   std::string data_dir;
   bool quick = false;
+  bool full = false;
   std::uint64_t seed = 1;
   std::string command_line;  // recorded in manifest.json
   // Called before each experiment starts (index, count, experiment) and with its progress.

@@ -27,6 +27,7 @@ const std::vector<Experiment>& Registry() {
       RealIntrinsics(),
       RealBasinIntel(),
       RealBasinAces(),
+      RealRelations(),
       RealPeopleTracking(),
       ThesisAppearanceExamples(),
       Table511(),

@@ -27,6 +27,7 @@ Experiment RealOmniCentre();
 Experiment RealIntrinsics();
 Experiment RealBasinIntel();
 Experiment RealBasinAces();
+Experiment RealRelations();
 Experiment RealPeopleTracking();
 Experiment ThesisAppearanceExamples();
 Experiment Table511();

@@ -100,6 +100,7 @@ nlohmann::json Manifest(const std::vector<io::ResultTable>& results,
                               std::to_string(NLOHMANN_JSON_VERSION_PATCH)}}},
       {"command_line", options.command_line},
       {"quick", options.quick},
+      {"full", options.full},
       {"seeds", {options.seed}},
       {"data_dir", options.data_dir},
       {"experiments", experiments},
@@ -186,6 +187,7 @@ std::vector<io::ResultTable> Reproduce(const std::vector<const Experiment*>& exp
       RunContext context{.out_dir = staging.string(),
                          .data_dir = options.data_dir,
                          .quick = options.quick,
+                         .full = options.full,
                          .seed = options.seed,
                          .progress = options.on_progress};
       core::Stopwatch watch;

@@ -1,0 +1,244 @@
+// real-relations: incremental localisation (no loop closure) on the three public benchmark logs
+// of ../shared/data, scored with the relations of Kümmerle et al. 2009 ("On measuring the
+// accuracy of SLAM algorithms"): the raw odometry, omnilrf's incremental trajectories, and the
+// logs' own corrected poses as a check of the metric (intel: 0.068 ± 0.077 m in the data's
+// README); the published rows (scan matching, RBPF, graph mapping, Cartographer) are the typed-in
+// side table, labelled as published.
+//
+// Default set: the fastest good solver (ceres) on each log — on intel and aces with the default
+// localiser, on fr079 (0.5° beams, dense corridors) with the dense-log settings below — plus an
+// occupancy map of each trajectory. `omnilrf reproduce --full`: every solver family on every
+// log, with the default settings and (fr079) the dense-log settings.
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "experiments/io/plot.h"
+#include "experiments/io/relations.h"
+#include "experiments/tables/localization_common.h"
+#include "experiments/tables/real_data.h"
+#include "experiments/tables/registry_entries.h"
+
+namespace omnilrf::experiments::tables {
+namespace {
+
+struct RelationLog {
+  std::string name;
+  std::string log_file;        // under data_dir
+  std::string relations_file;  // under data_dir
+  double offset_seconds;       // the data README's offsets
+  bool dense;                  // 0.5° beams: the dense-log settings apply
+};
+
+const std::vector<RelationLog>& Logs() {
+  static const std::vector<RelationLog> logs = {
+      {"intel", "carmen/intel-corrected.log.gz", "relations/intel.relations", 976052857.33753,
+       false},
+      {"aces", "carmen/aces-corrected.log.gz", "relations/aces.relations", 70.14, false},
+      {"fr079", "carmen/freiburg-079-corrected.log.gz", "relations/fr079.relations", 1211.38, true},
+  };
+  return logs;
+}
+
+// fr079's scans are 0.5° apart and its corridors are seen at grazing incidence: readings more
+// than 0.2 m from both scan neighbours are dropped (they pin a match to the reference's pose,
+// see IncrementalLocalizerOptions::max_point_spacing_meters), and the map's fields are rebuilt
+// only when 3 of the 15 nearest keyframes are new. Measured on fr079 with ceres: 0.639 m at
+// 29× real time with the defaults, 0.058 m at ~50× with these; intel's 1° scans, 0.55 m
+// apart, lose too many points to the spacing filter (0.68 m), so intel and aces keep the
+// defaults.
+constexpr const char* kDenseLogSettings = "max_point_spacing=0.2,map_rebuild_keyframes=3";
+
+const std::vector<std::string>& EverySolver() {
+  static const std::vector<std::string> solvers = {
+      "icp-point", "icp-line", "pso", "ceres", "nlopt:LN_BOBYQA", "pso+icp-line", "pso+ceres"};
+  return solvers;
+}
+
+struct Run {
+  std::string solver;
+  std::string settings;  // localiser options ("" = defaults)
+};
+
+std::vector<Run> RunsFor(const RelationLog& log, const RunContext& context) {
+  std::vector<Run> runs;
+  if (context.full) {
+    for (const std::string& s : EverySolver()) runs.push_back({s, ""});
+    if (log.dense) {
+      for (const std::string& s : EverySolver()) runs.push_back({s, kDenseLogSettings});
+    }
+  } else {
+    runs.push_back({"ceres", log.dense ? kDenseLogSettings : ""});
+  }
+  return runs;
+}
+
+std::vector<io::Cell> ErrorRow(const std::string& log, const std::string& method,
+                               const std::string& settings, const metrics::RelationErrors& e,
+                               size_t total, io::Cell seconds_per_scan, io::Cell real_time) {
+  return {log,
+          method,
+          settings.empty() ? std::string("-") : settings,
+          e.translation_mean_meters,
+          e.translation_std_meters,
+          e.rotation_mean_degrees,
+          e.rotation_std_degrees,
+          static_cast<std::int64_t>(e.count),
+          static_cast<std::int64_t>(total),
+          seconds_per_scan,
+          real_time};
+}
+
+io::Table PublishedTable() {
+  io::Table t;
+  t.columns = {"method (published)", "intel mean (m)", "intel SD (m)", "aces mean (m)",
+               "aces SD (m)",        "fr079 mean (m)", "fr079 SD (m)"};
+  t.AddRow({std::string("scan matching only (Kümmerle et al. 2009)"), 0.220, 0.296, 0.173, 0.614,
+            0.258, 0.427});
+  t.AddRow({std::string("RBPF / GMapping (Kümmerle et al. 2009)"), 0.070, 0.083, 0.060, 0.049,
+            0.061, 0.044});
+  t.AddRow({std::string("graph mapping (Kümmerle et al. 2009)"), 0.031, 0.026, 0.044, 0.044, 0.056,
+            0.042});
+  t.AddRow({std::string("Cartographer (Hess et al. 2016)"), 0.0229, 0.0239, 0.0375, 0.0426, 0.0452,
+            0.0354});
+  return t;
+}
+
+io::ResultTable RunRealRelations(const RunContext& context) {
+  std::vector<const RelationLog*> present;
+  for (const RelationLog& log : Logs()) {
+    if (context.quick && log.dense) continue;  // fr079's 4791 scans: not a smoke test
+    if (RealDataPresent(context, log.log_file) && RealDataPresent(context, log.relations_file)) {
+      present.push_back(&log);
+    }
+  }
+  if (present.empty()) return RealDataNotFound(context, Logs().front().log_file);
+
+  io::ResultTable result;
+  result.table.columns = {"log",
+                          "method",
+                          "localiser settings",
+                          "translation mean (m)",
+                          "translation SD (m)",
+                          "rotation mean (deg)",
+                          "rotation SD (deg)",
+                          "relations used",
+                          "relations",
+                          "time per scan (ms)",
+                          "real time factor (x)"};
+  result.timing_columns = {"time per scan (ms)", "real time factor (x)"};
+  std::vector<std::string> missing;
+  for (const RelationLog& log : Logs()) {
+    if (!(context.quick && log.dense) &&
+        std::find(present.begin(), present.end(), &log) == present.end()) {
+      missing.push_back(log.name);
+    }
+  }
+
+  size_t total_runs = 0, done = 0;
+  for (const RelationLog* log : present) total_runs += RunsFor(*log, context).size() + 1;
+  nlohmann::json runs_config = nlohmann::json::array();
+  for (const RelationLog* log : present) {
+    const std::filesystem::path data(context.data_dir);
+    const io::CarmenLog carmen = io::ReadCarmenLog((data / log->log_file).string());
+    const std::vector<io::Relation> relations =
+        io::ReadRelations((data / log->relations_file).string());
+    const double span_seconds = carmen.scans.back().scan.time - carmen.scans.front().scan.time;
+
+    std::vector<io::TrajectoryPose> odometry, corrected;
+    for (const io::CarmenLaserRecord& r : carmen.scans) {
+      odometry.push_back({r.scan.time, r.odometry_pose});
+      corrected.push_back({r.scan.time, r.reported_pose});
+    }
+    const io::Cell none = std::monostate{};
+    result.table.AddRow(
+        ErrorRow(log->name, "raw odometry", "",
+                 LogRelationErrors(carmen, odometry, relations, log->offset_seconds),
+                 relations.size(), none, none));
+    result.table.AddRow(
+        ErrorRow(log->name, "the log's corrected poses (GMapping; a check of the metric)", "",
+                 LogRelationErrors(carmen, corrected, relations, log->offset_seconds),
+                 relations.size(), none, none));
+    context.progress(static_cast<double>(++done) / static_cast<double>(total_runs));
+
+    bool mapped = false;
+    for (const Run& run : RunsFor(*log, context)) {
+      const LocalizationRun localized =
+          LocalizeLog(carmen, run.solver, "", ParseLocalizerOptions(run.settings));
+      const double seconds = localized.wall_time_seconds;
+      result.table.AddRow(
+          ErrorRow(log->name, "omnilrf " + run.solver, run.settings,
+                   LogRelationErrors(carmen, localized.trajectory, relations, log->offset_seconds),
+                   relations.size(), 1000.0 * seconds / static_cast<double>(carmen.scans.size()),
+                   seconds > 0.0 ? span_seconds / seconds : 0.0));
+      runs_config.push_back(
+          {{"log", log->name}, {"solver", run.solver}, {"settings", run.settings}});
+      // The map of the first (the default set's) trajectory of each log.
+      if (!mapped) {
+        std::vector<sensors::LaserScan> scans;
+        std::vector<core::Pose2> poses;
+        for (size_t k = 0; k < carmen.scans.size(); ++k) {
+          scans.push_back(carmen.scans[k].scan);
+          poses.push_back(localized.trajectory[k].pose);
+        }
+        const std::string figure = "real-relations-" + log->name + "-map.png";
+        io::WritePng((std::filesystem::path(context.out_dir) / figure).string(),
+                     ToMat(GridOfScans(scans, poses).ToImage()));
+        result.figures.push_back(figure);
+        result.figure_captions.push_back("Occupancy grid of " + log->name + " from omnilrf " +
+                                         run.solver +
+                                         "'s incremental trajectory (no loop "
+                                         "closure; white free, black occupied, gray unknown)");
+        mapped = true;
+      }
+      context.progress(static_cast<double>(++done) / static_cast<double>(total_runs));
+    }
+  }
+  result.thesis = PublishedTable();
+  result.thesis_source =
+      "published, not the thesis: Kümmerle et al. 2009 (Auton. Robots 27(4)) and Hess et al. 2016 "
+      "(ICRA), as listed in ../shared/data/README.md";
+  result.config = {{"logs", nlohmann::json::array()},
+                   {"runs", runs_config},
+                   {"full", context.full},
+                   {"dense_log_settings", kDenseLogSettings}};
+  for (const RelationLog* log : present) {
+    result.config["logs"].push_back(
+        {{"name", log->name}, {"file", log->log_file}, {"offset_seconds", log->offset_seconds}});
+  }
+  result.notes = {
+      "Relation error of Kümmerle et al. 2009 as in ../shared/data/README.md: for each relation "
+      "(t1, t2, Δ) the error of (T(t1)⁻¹ T(t2)) ⊖ Δ, mean and population SD of |translation| and "
+      "|yaw|; T(t) is the pose of the nearest scan moved along the raw odometry to t. Relations "
+      "more than 1 s outside the trajectory are left out (one of aces'). Offsets: intel exact, "
+      "aces and fr079 fitted (README), so those two are slightly optimistic. The intel "
+      "corrected poses score 0.064 ± 0.074 m here against the README's 0.068 ± 0.077 m (the "
+      "raw odometry is re-chained across the log's anchor lines; tests/io/io_real_data_test.cc).",
+      "omnilrf rows: the incremental localiser (scan-to-map over the 15 nearest keyframes of a "
+      "growing keyframe map, odometry increment as the initial guess, no loop closure), from "
+      "the first scan's odometry pose, with the default solver options. The published 'scan "
+      "matching only' row is the comparable one; RBPF, graph mapping and Cartographer close "
+      "loops.",
+      "Time per scan and the real-time factor (log duration / wall time of the localiser, one "
+      "thread) are timings, not reproducible numbers.",
+      "Default set: ceres on each log (fr079 with the dense-log settings of the config; "
+      "--quick leaves fr079 out). `omnilrf reproduce --full` runs every solver "
+      "family on every log."};
+  if (!missing.empty()) {
+    std::string names;
+    for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
+    result.notes.push_back("Data not found for: " + names + ".");
+  }
+  return result;
+}
+
+}  // namespace
+
+Experiment RealRelations() {
+  return {"real-relations",
+          "Incremental localisation on intel, aces and fr079: Kümmerle et al. 2009 relation errors",
+          RunRealRelations};
+}
+
+}  // namespace omnilrf::experiments::tables
