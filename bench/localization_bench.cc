@@ -1,0 +1,81 @@
+// The whole localise-and-map pipeline on the fr079 log of ../shared/data (4791 scans of 0.5°
+// beams, 1061 s of data): CARMEN scans → incremental localiser (ceres, scan-to-map over the 15
+// nearest keyframes) → occupancy grid of the trajectory, on one thread. Reported as scans per
+// second and as the ratio to real time (log duration / CPU time of one pass). Two variants in
+// the same run: the localiser's defaults with the map's fields rebuilt for every scan (the
+// baseline, map_rebuild_keyframes=0) and the dense-log settings of the real-relations experiment
+// (fields rebuilt when 3 of the nearest keyframes are new, grazing samples dropped).
+// Skips with a message when the data is absent ($OMNILRF_DATA, else ../shared/data beside the
+// project root). The log is read once, outside the timing.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiments/io/carmen_log.h"
+#include "experiments/tables/localization_common.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using omnilrf::experiments::io::CarmenLog;
+
+fs::path DataDir() {
+  if (const char* env = std::getenv("OMNILRF_DATA"); env && *env) return env;
+  return (fs::path(OMNILRF_SOURCE_DIR) / ".." / "shared" / "data").lexically_normal();
+}
+
+const std::optional<CarmenLog>& Fr079() {
+  static const std::optional<CarmenLog> log = []() -> std::optional<CarmenLog> {
+    const fs::path path = DataDir() / "carmen" / "freiburg-079-corrected.log.gz";
+    if (!fs::exists(path)) return std::nullopt;
+    return omnilrf::experiments::io::ReadCarmenLog(path.string());
+  }();
+  return log;
+}
+
+void RunPipeline(benchmark::State& state, const std::string& localizer_options) {
+  const std::optional<CarmenLog>& log = Fr079();
+  if (!log) {
+    state.SkipWithError(("fr079 not found under " + DataDir().string()).c_str());
+    return;
+  }
+  namespace tables = omnilrf::experiments::tables;
+  const auto options = tables::ParseLocalizerOptions(localizer_options);
+  std::vector<omnilrf::sensors::LaserScan> scans;
+  for (const auto& record : log->scans) scans.push_back(record.scan);
+  for (auto _ : state) {
+    const tables::LocalizationRun run = tables::LocalizeLog(*log, "ceres", "", options);
+    std::vector<omnilrf::core::Pose2> poses;
+    poses.reserve(run.trajectory.size());
+    for (const auto& p : run.trajectory) poses.push_back(p.pose);
+    auto image = tables::GridOfScans(scans, poses).ToImage();
+    benchmark::DoNotOptimize(image);
+  }
+  const double scans_per_pass = static_cast<double>(log->scans.size());
+  const double log_seconds = log->scans.back().scan.time - log->scans.front().scan.time;
+  // Rates divide by the CPU time of the timed passes (one thread).
+  state.counters["scans_per_second"] = benchmark::Counter(
+      scans_per_pass * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["real_time_ratio"] = benchmark::Counter(
+      log_seconds * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// Baseline: every scan rebuilds the fields of its map (the pipeline before prepared references).
+void BM_Fr079LocalizeAndMapRebuildEveryScan(benchmark::State& state) {
+  RunPipeline(state, "map_rebuild_keyframes=0");
+}
+BENCHMARK(BM_Fr079LocalizeAndMapRebuildEveryScan)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The dense-log settings of real-relations (experiments/tables/real_relations.cc).
+void BM_Fr079LocalizeAndMapDenseLogSettings(benchmark::State& state) {
+  RunPipeline(state, "max_point_spacing=0.2,map_rebuild_keyframes=3");
+}
+BENCHMARK(BM_Fr079LocalizeAndMapDenseLogSettings)->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
