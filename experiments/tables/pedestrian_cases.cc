@@ -262,9 +262,9 @@ std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
       const double range = (w.position - V(robot.x(), robot.y())).norm();
       w.visible = w.present && w.beams >= 3 && range <= 8.0;
     }
-    camera::OmniRenderOptions render{.time_seconds = t,
-                                     .seed = core::DeriveSeed(c.seed, "pedestrian-image",
-                                                              static_cast<std::uint64_t>(k))};
+    camera::OmniRenderOptions render{
+        .time_seconds = t,
+        .seed = core::DeriveSeed(c.seed, "pedestrian-image", static_cast<std::uint64_t>(k))};
     render.walker_clothing = clothing;
     if (!options.full_images) {
       cv::Mat mask = cv::Mat::zeros(rig.camera.height_px, rig.camera.width_px, CV_8UC1);
@@ -277,24 +277,25 @@ std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
         for (int s = 0; s <= steps; ++s) {
           const double a = core::DegreesToRadians(box.azimuth_start_degrees +
                                                   box.azimuth_span_degrees * s / steps);
-          polygon.emplace_back(
-              cv::Point(static_cast<int>(rig.camera.center_px.x() + (box.radius_top_px + 8) * std::cos(a)),
-                        static_cast<int>(rig.camera.center_px.y() + (box.radius_top_px + 8) * std::sin(a))));
+          polygon.emplace_back(cv::Point(
+              static_cast<int>(rig.camera.center_px.x() + (box.radius_top_px + 8) * std::cos(a)),
+              static_cast<int>(rig.camera.center_px.y() + (box.radius_top_px + 8) * std::sin(a))));
         }
         for (int s = steps; s >= 0; --s) {
           const double a = core::DegreesToRadians(box.azimuth_start_degrees +
                                                   box.azimuth_span_degrees * s / steps);
           const double r = std::max(0.0, box.radius_bottom_px - 8);
-          polygon.emplace_back(cv::Point(static_cast<int>(rig.camera.center_px.x() + r * std::cos(a)),
-                                         static_cast<int>(rig.camera.center_px.y() + r * std::sin(a))));
+          polygon.emplace_back(
+              cv::Point(static_cast<int>(rig.camera.center_px.x() + r * std::cos(a)),
+                        static_cast<int>(rig.camera.center_px.y() + r * std::sin(a))));
         }
         cv::fillConvexPoly(mask, polygon, cv::Scalar(255));
         cv::polylines(mask, polygon, true, cv::Scalar(255), 17);
       }
       render.render_mask = mask;
     }
-    f.image = camera::RenderOmniImage(scene, snapshot, rig.camera,
-                                      camera::OmniRig{.pose = robot}, render);
+    f.image = camera::RenderOmniImage(scene, snapshot, rig.camera, camera::OmniRig{.pose = robot},
+                                      render);
     frames.push_back(std::move(f));
   }
   return frames;
@@ -354,8 +355,9 @@ PipelineResult RunPedestrianPipeline(const PedestrianCase& c,
       if (options.image_confirmation || options.colour_tracker) {
         cr.confirmation = confirmer.Confirm(frame.image, cand);
       }
-      cr.detected = options.image_confirmation ? cr.confirmation.confirmed
-                                               : cand.range_meters <= options.laser.max_range_meters;
+      cr.detected = options.image_confirmation
+                        ? cr.confirmation.confirmed
+                        : cand.range_meters <= options.laser.max_range_meters;
       if (cr.detected) {
         people::TargetObservation o{.position = cr.world};
         if (!cr.confirmation.crop.empty() && cr.confirmation.body_region.area() > 0) {
@@ -373,8 +375,8 @@ PipelineResult RunPedestrianPipeline(const PedestrianCase& c,
       // The user points at the target: the detection on it in the first frame it is detected.
       const auto& truth = frame.walkers[c.target];
       for (size_t i = 0; i < observations.size(); ++i) {
-        if (truth.present && (observations[i].position - truth.position).norm() <=
-                                 options.match_radius_meters) {
+        if (truth.present &&
+            (observations[i].position - truth.position).norm() <= options.match_radius_meters) {
           tracker.Initialise(frame.time_seconds, observations, i);
           decision.observation = i;
           decision.estimate = observations[i].position;
@@ -448,12 +450,13 @@ cv::Mat DrawPedestrianFrame(const PedestrianFrame& frame, const FrameResult& res
     b.x = std::fmod(b.x + (rig.panorama.width_px - half), rig.panorama.width_px - 1.0);
     if (b.width <= 0.0) continue;
     const bool is_target = result.target && *result.target == i;
-    const cv::Scalar colour = is_target ? cv::Scalar(0, 255, 255)
+    const cv::Scalar colour = is_target     ? cv::Scalar(0, 255, 255)
                               : cr.detected ? cv::Scalar(0, 220, 0)
                                             : cv::Scalar(0, 0, 230);
     for (double shift : {0.0, -static_cast<double>(rig.panorama.width_px - 1)}) {
-      cv::rectangle(pano, cv::Rect(cv::Point(static_cast<int>(b.x + shift), static_cast<int>(b.y)),
-                                   cv::Size(static_cast<int>(b.width), static_cast<int>(b.height))),
+      cv::rectangle(pano,
+                    cv::Rect(cv::Point(static_cast<int>(b.x + shift), static_cast<int>(b.y)),
+                             cv::Size(static_cast<int>(b.width), static_cast<int>(b.height))),
                     colour, is_target ? 3 : 1);
     }
   }

@@ -129,18 +129,18 @@ struct Counts {
 
 struct FrameResult {
   std::vector<CandidateResult> candidates;
-  int missed_walkers = 0;          // visible walkers without any candidate (FN of detection)
-  std::optional<size_t> target;    // index into candidates labelled as the target
+  int missed_walkers = 0;        // visible walkers without any candidate (FN of detection)
+  std::optional<size_t> target;  // index into candidates labelled as the target
   std::optional<Eigen::Vector2d> target_estimate;
-  bool target_visible = false;     // truth
-  bool target_correct = false;     // labelled the true target
-  Counts detection, tracking;      // this frame's contribution
+  bool target_visible = false;  // truth
+  bool target_correct = false;  // labelled the true target
+  Counts detection, tracking;   // this frame's contribution
 };
 
 struct PipelineResult {
   std::vector<FrameResult> frames;
   Counts detection, tracking;
-  int tracked_frames = 0;  // frames after the initialisation frame
+  int tracked_frames = 0;          // frames after the initialisation frame
   double seconds_per_frame = 0.0;  // detection + confirmation + tracking (rendering excluded)
 };
 

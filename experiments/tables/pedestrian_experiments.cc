@@ -116,8 +116,7 @@ std::vector<size_t> TrueFrames(const CaseRun& run, size_t count) {
 io::ResultTable CountsTable(const RunContext& context, const std::vector<std::string>& cases,
                             bool tracking, std::vector<CaseRun>* runs_out = nullptr) {
   io::ResultTable r;
-  r.table.columns = {"case", "frames", "TP", "TN", "FP", "FN", "ACC (%)",
-                     "time per frame (ms)"};
+  r.table.columns = {"case", "frames", "TP", "TN", "FP", "FN", "ACC (%)", "time per frame (ms)"};
   r.timing_columns = {"time per frame (ms)"};
   std::vector<CaseRun> runs;
   for (size_t i = 0; i < cases.size(); ++i) {
@@ -148,9 +147,10 @@ io::ResultTable RunTable511(const RunContext& context) {
     }
   }
   r.figures = {WriteStrips(context, "table-5.11-fig-5.37.png", run, {busiest})};
-  r.figure_captions = {"Like Fig. 5.37: the panorama (equalised) of the Case I frame with the "
-                       "most laser candidates; green = confirmed by the head and skin tests, red "
-                       "= rejected, yellow = the tracked target (only the boxes are rendered)"};
+  r.figure_captions = {
+      "Like Fig. 5.37: the panorama (equalised) of the Case I frame with the "
+      "most laser candidates; green = confirmed by the head and skin tests, red "
+      "= rejected, yellow = the tracked target (only the boxes are rendered)"};
   return r;
 }
 
@@ -200,6 +200,9 @@ io::ResultTable RunAblation(const RunContext& context) {
   o.tracker.fuse_laser_tracks = true;
   rows.push_back({"laser only (candidates + Kalman track)", o});
   o.image_confirmation = true;
+  o.confirmation = people::ImageConfirmationOptions::Thesis();
+  rows.push_back({"+ head test, thesis skin ranges on raw pixels", o});
+  o.confirmation = {};
   rows.push_back({"+ head and skin test", o});
   o.colour_tracker = true;
   o.tracker.fuse_laser_tracks = false;
@@ -208,23 +211,27 @@ io::ResultTable RunAblation(const RunContext& context) {
   rows.push_back({"+ Kalman fusion (default)", o});
 
   io::ResultTable r;
-  r.table.columns = {"case", "pipeline", "detection ACC (%)", "tracking ACC (%)",
+  r.table.columns = {"case",        "pipeline",   "detection ACC (%)", "tracking ACC (%)",
                      "tracking FP", "tracking FN"};
   const auto names = PedestrianCaseNames();
   size_t done = 0;
   for (const auto& name : names) {
     for (const auto& row : rows) {
       const CaseRun run = RunCase(name, row.options);
-      r.table.AddRow({CaseLabel(name), std::string(row.name),
-                      100.0 * run.result.detection.Accuracy(),
-                      100.0 * run.result.tracking.Accuracy(), run.result.tracking.fp,
-                      run.result.tracking.fn});
-      context.progress(static_cast<double>(++done) / static_cast<double>(names.size() * rows.size()));
+      r.table.AddRow(
+          {CaseLabel(name), std::string(row.name), 100.0 * run.result.detection.Accuracy(),
+           100.0 * run.result.tracking.Accuracy(), run.result.tracking.fp, run.result.tracking.fn});
+      context.progress(static_cast<double>(++done) /
+                       static_cast<double>(names.size() * rows.size()));
     }
     r.seeds.push_back(PedestrianCaseByName(name).seed);
   }
   r.config = PipelineConfig();
   r.notes = {kSimulationNote, kCountingNote,
+             "The thesis' skin ranges (Cb 111-170, Cr 115-195, Eq. 4.17-4.18) contain the "
+             "neutral point Cb = Cr = 128, so on the raw (darkened) pixels walls, pillars and "
+             "the floor pass as skin; the default normalises each pixel's brightness and uses "
+             "Cb 77-127, Cr 145-173 with a surround test (people/image_confirmation.h).",
              "laser only: every laser candidate is a detection and the target is its laser "
              "track (re-taken by the nearest detection when lost); + head and skin test: the "
              "image confirmation filters the candidates; + colour tracker: the thesis' database "
@@ -237,7 +244,8 @@ io::ResultTable RunAblation(const RunContext& context) {
 }  // namespace
 
 Experiment Table511() {
-  return {"table-5.11", "Pedestrian detection ACC with a newcomer near the target (Case I, simulated)",
+  return {"table-5.11",
+          "Pedestrian detection ACC with a newcomer near the target (Case I, simulated)",
           RunTable511};
 }
 Experiment Table512() {
@@ -254,9 +262,10 @@ Experiment Table514() {
           RunTable514};
 }
 Experiment PedestrianAblation() {
-  return {"pedestrian-ablation",
-          "Pedestrian pipeline ablation: laser only, + head test, + colour tracker, + Kalman fusion",
-          RunAblation};
+  return {
+      "pedestrian-ablation",
+      "Pedestrian pipeline ablation: laser only, + head test, + colour tracker, + Kalman fusion",
+      RunAblation};
 }
 
 }  // namespace omnilrf::experiments::tables

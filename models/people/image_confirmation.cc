@@ -36,8 +36,7 @@ std::optional<Polar> ImagePolar(const ConfirmationRig& rig, double range, double
   const camera::OmniRig omni{.viewpoint_height_meters = rig.viewpoint_height_meters,
                              .rotation_offset_degrees = rig.rotation_offset_degrees};
   const auto pixel = omni.ProjectWorldPoint(
-      rig.camera,
-      Eigen::Vector3d(range * std::cos(bearing), range * std::sin(bearing), height));
+      rig.camera, Eigen::Vector3d(range * std::cos(bearing), range * std::sin(bearing), height));
   if (!pixel) return std::nullopt;
   const Eigen::Vector2d d = *pixel - rig.camera.center_px;
   return Polar{d.norm(), core::RadiansToDegrees(std::atan2(d.y(), d.x()))};
@@ -126,8 +125,8 @@ void ImageConfirmationOptions::Validate() const {
   core::RequireOption(head_diameter_max_meters > head_diameter_min_meters, kOwner,
                       "head_diameter_max_meters", head_diameter_max_meters,
                       "> head_diameter_min_meters");
-  core::RequireOption(head_body_ratio_min > 0.0, kOwner, "head_body_ratio_min",
-                      head_body_ratio_min, "> 0");
+  core::RequireOption(head_body_ratio_min > 0.0, kOwner, "head_body_ratio_min", head_body_ratio_min,
+                      "> 0");
   core::RequireOption(head_body_ratio_max > head_body_ratio_min, kOwner, "head_body_ratio_max",
                       head_body_ratio_max, "> head_body_ratio_min");
   core::RequireOption(min_skin_fraction >= 0.0 && min_skin_fraction <= 1.0, kOwner,
@@ -141,8 +140,7 @@ void ImageConfirmationOptions::Validate() const {
                       canny_high_threshold, "> 0");
   core::RequireOption(accumulator_threshold > 0.0, kOwner, "accumulator_threshold",
                       accumulator_threshold, "> 0");
-  core::RequireOption(max_range_meters > 0.0, kOwner, "max_range_meters", max_range_meters,
-                      "> 0");
+  core::RequireOption(max_range_meters > 0.0, kOwner, "max_range_meters", max_range_meters, "> 0");
   skin.Validate();
 }
 
@@ -150,17 +148,24 @@ ImageConfirmationOptions ImageConfirmationOptions::Thesis() {
   ImageConfirmationOptions o;
   o.skin = SkinOptions{};
   o.normalise_brightness = false;
+  o.max_surround_skin_fraction = 1.0;  // no surround test
   return o;
 }
 
 const char* ConfirmationReasonName(ConfirmationReason reason) {
   switch (reason) {
-    case ConfirmationReason::kConfirmed: return "confirmed";
-    case ConfirmationReason::kOutOfRange: return "beyond the range gate";
-    case ConfirmationReason::kOutsideImage: return "box outside the mirror image";
-    case ConfirmationReason::kNoHead: return "no head-sized circle";
-    case ConfirmationReason::kHeadBodyRatio: return "head/body ratio outside range";
-    case ConfirmationReason::kNoSkin: return "too little skin in the head circle";
+    case ConfirmationReason::kConfirmed:
+      return "confirmed";
+    case ConfirmationReason::kOutOfRange:
+      return "beyond the range gate";
+    case ConfirmationReason::kOutsideImage:
+      return "box outside the mirror image";
+    case ConfirmationReason::kNoHead:
+      return "no head-sized circle";
+    case ConfirmationReason::kHeadBodyRatio:
+      return "head/body ratio outside range";
+    case ConfirmationReason::kNoSkin:
+      return "too little skin in the head circle";
   }
   return "unknown";
 }
@@ -169,7 +174,8 @@ bool PanoramaBox::Contains(const Eigen::Vector2d& pixel, const Eigen::Vector2d& 
   const Eigen::Vector2d d = pixel - center_px;
   const double r = d.norm();
   if (r < radius_bottom_px || r > radius_top_px) return false;
-  const double a = Wrap360(core::RadiansToDegrees(std::atan2(d.y(), d.x())) - azimuth_start_degrees);
+  const double a =
+      Wrap360(core::RadiansToDegrees(std::atan2(d.y(), d.x())) - azimuth_start_degrees);
   return a <= azimuth_span_degrees;
 }
 
@@ -203,19 +209,19 @@ PanoramaBox ImageConfirmer::Box(const PersonCandidate& candidate) const {
   box.radius_top_px = top ? top->radius_px : rig_.camera.rim_radius_px;
   const auto& pano = rig_.panorama;
   const double cols_per_degree = (pano.width_px - 1) / 360.0;
-  const double rows_per_px =
-      (pano.height_px - 1) / (pano.max_radius_px - pano.min_radius_px);
-  box.panorama = cv::Rect2d(Wrap360(box.azimuth_start_degrees - pano.start_azimuth_degrees) *
-                                cols_per_degree,
-                            (pano.max_radius_px - box.radius_top_px) * rows_per_px,
-                            span * cols_per_degree,
-                            (box.radius_top_px - box.radius_bottom_px) * rows_per_px);
+  const double rows_per_px = (pano.height_px - 1) / (pano.max_radius_px - pano.min_radius_px);
+  box.panorama =
+      cv::Rect2d(Wrap360(box.azimuth_start_degrees - pano.start_azimuth_degrees) * cols_per_degree,
+                 (pano.max_radius_px - box.radius_top_px) * rows_per_px, span * cols_per_degree,
+                 (box.radius_top_px - box.radius_bottom_px) * rows_per_px);
   return box;
 }
 
-Confirmation ImageConfirmer::Confirm(const cv::Mat& omni_bgr, const PersonCandidate& candidate) const {
+Confirmation ImageConfirmer::Confirm(const cv::Mat& omni_bgr,
+                                     const PersonCandidate& candidate) const {
   const auto& cam = rig_.camera;
-  if (omni_bgr.cols != cam.width_px || omni_bgr.rows != cam.height_px || omni_bgr.type() != CV_8UC3) {
+  if (omni_bgr.cols != cam.width_px || omni_bgr.rows != cam.height_px ||
+      omni_bgr.type() != CV_8UC3) {
     throw core::InvalidInput("ImageConfirmer: image is " + std::to_string(omni_bgr.cols) + "x" +
                              std::to_string(omni_bgr.rows) + " with " +
                              std::to_string(omni_bgr.channels()) + " channel(s); expected " +
@@ -239,15 +245,17 @@ Confirmation ImageConfirmer::Confirm(const cv::Mat& omni_bgr, const PersonCandid
   }
   const camera::PanoramaOptions local = LocalPanorama(rig_, out.box, head_polar->radius_px);
   const int columns = std::max(
-      2, static_cast<int>(std::ceil(out.box.azimuth_span_degrees * (local.width_px - 1) / 360.0)) + 1);
-  out.crop = camera::UnwrapPanoramaRegion(omni_bgr, local, cv::Rect(0, 0, columns, local.height_px));
+      2,
+      static_cast<int>(std::ceil(out.box.azimuth_span_degrees * (local.width_px - 1) / 360.0)) + 1);
+  out.crop =
+      camera::UnwrapPanoramaRegion(omni_bgr, local, cv::Rect(0, 0, columns, local.height_px));
   out.pixels_per_meter = head_polar->radius_px / distance;
   const auto row_of_height = [&](double h) {
     const auto p = ImagePolar(rig_, distance, bearing, h);
     return p ? local.max_radius_px - p->radius_px : 0.0;
   };
-  const int margin_cols = static_cast<int>(std::lround(
-      (options_.box_margin_meters + 0.05) * out.pixels_per_meter));
+  const int margin_cols =
+      static_cast<int>(std::lround((options_.box_margin_meters + 0.05) * out.pixels_per_meter));
   const int body_top = static_cast<int>(std::lround(row_of_height(1.35)));
   const int body_bottom = static_cast<int>(std::lround(row_of_height(0.2)));
   out.body_region = cv::Rect(margin_cols, body_top, std::max(1, columns - 2 * margin_cols),
@@ -261,16 +269,18 @@ Confirmation ImageConfirmer::Confirm(const cv::Mat& omni_bgr, const PersonCandid
   cv::Mat gray;
   cv::cvtColor(camera::EqualizeHistogram(out.crop), gray, cv::COLOR_BGR2GRAY);
   // Only columns where a head over the cluster's centre can lie.
-  const int half_band = static_cast<int>(std::ceil(
-      (options_.head_max_offset_meters + 0.5 * options_.head_diameter_max_meters) *
-      out.pixels_per_meter)) + 2;
+  const int half_band = static_cast<int>(std::ceil((options_.head_max_offset_meters +
+                                                    0.5 * options_.head_diameter_max_meters) *
+                                                   out.pixels_per_meter)) +
+                        2;
   const int band_left = std::max(0, static_cast<int>(0.5 * (columns - 1)) - half_band);
   const int band_right = std::min(gray.cols, static_cast<int>(0.5 * (columns - 1)) + half_band + 1);
   const cv::Mat zone = gray(cv::Rect(band_left, 0, band_right - band_left, zone_bottom));
   cv::Mat blurred;
   cv::GaussianBlur(zone, blurred, cv::Size(3, 3), 0.8);
   const int min_r = std::max(
-      2, static_cast<int>(std::floor(0.5 * options_.head_diameter_min_meters * out.pixels_per_meter)));
+      2,
+      static_cast<int>(std::floor(0.5 * options_.head_diameter_min_meters * out.pixels_per_meter)));
   const int max_r = std::max(
       min_r + 1,
       static_cast<int>(std::ceil(0.5 * options_.head_diameter_max_meters * out.pixels_per_meter)));
@@ -300,8 +310,7 @@ Confirmation ImageConfirmer::Confirm(const cv::Mat& omni_bgr, const PersonCandid
       skin = SkinFractionInRing(skin_mask, head, 0.0, 0.85);
       surround = SkinFractionInRing(skin_mask, head, 1.3, 1.8);
       reason = ConfirmationReason::kNoSkin;
-      if (skin >= options_.min_skin_fraction &&
-          surround <= options_.max_surround_skin_fraction) {
+      if (skin >= options_.min_skin_fraction && surround <= options_.max_surround_skin_fraction) {
         stage = 3;
         reason = ConfirmationReason::kConfirmed;
       }

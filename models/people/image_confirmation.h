@@ -57,12 +57,12 @@
 namespace omnilrf::people {
 
 struct ImageConfirmationOptions {
-  double box_margin_meters = 0.08;          // widens the laser bearing edges (arms, coat)
-  double max_person_height_meters = 2.0;    // the box's upper line before the head is found
-  double head_zone_min_meters = 1.30;       // the head is searched above this height
-  double head_diameter_min_meters = 0.15;   // adult head breadth (thesis "radius" 15–20 cm)
-  double head_diameter_max_meters = 0.24;   // 0.20 m + pixel quantisation at 8 m
-  double head_body_ratio_min = 4.0;         // thesis §4.3.3
+  double box_margin_meters = 0.08;         // widens the laser bearing edges (arms, coat)
+  double max_person_height_meters = 2.0;   // the box's upper line before the head is found
+  double head_zone_min_meters = 1.30;      // the head is searched above this height
+  double head_diameter_min_meters = 0.15;  // adult head breadth (thesis "radius" 15–20 cm)
+  double head_diameter_max_meters = 0.24;  // 0.20 m + pixel quantisation at 8 m
+  double head_body_ratio_min = 4.0;        // thesis §4.3.3
   double head_body_ratio_max = 9.0;
   double min_skin_fraction = 0.25;          // of the pixels inside the head circle
   double max_surround_skin_fraction = 0.3;  // of a ring 1.3–1.8 radii around it: a head is skin
@@ -70,22 +70,22 @@ struct ImageConfirmationOptions {
   double head_max_offset_meters = 0.15;     // the head sits over the laser cluster's centre
   bool normalise_brightness = true;         // see the header comment
   SkinOptions skin{.cb_min = 77.0, .cb_max = 127.0, .cr_min = 145.0, .cr_max = 173.0};
-  double canny_high_threshold = 60.0;       // HoughCircles param1 on the equalised crop
-  double accumulator_threshold = 5.0;       // HoughCircles param2 (votes)
-  double max_range_meters = 8.0;            // beyond, the head is a few pixels (the thesis' 8 m)
+  double canny_high_threshold = 60.0;  // HoughCircles param1 on the equalised crop
+  double accumulator_threshold = 5.0;  // HoughCircles param2 (votes)
+  double max_range_meters = 8.0;       // beyond, the head is a few pixels (the thesis' 8 m)
 
   // Throws core::InvalidOptions naming the field.
   void Validate() const;
-  // The thesis' own settings: its skin ranges on the raw pixels.
+  // The thesis' own settings: its skin ranges on the raw pixels, no surround test.
   static ImageConfirmationOptions Thesis();
 };
 
 // The calibrated rig the boxes come from.
 struct ConfirmationRig {
-  camera::HyperbolicCamera camera;          // e.g. calibration::LowerLineModel::Camera()
-  double viewpoint_height_meters = 1.8;     // thesis: camera at 180 cm
-  double rotation_offset_degrees = 4.75;    // LRF azimuth − camera azimuth (Table 5.6)
-  camera::PanoramaOptions panorama;         // the frame panorama boxes are reported in
+  camera::HyperbolicCamera camera;        // e.g. calibration::LowerLineModel::Camera()
+  double viewpoint_height_meters = 1.8;   // thesis: camera at 180 cm
+  double rotation_offset_degrees = 4.75;  // LRF azimuth − camera azimuth (Table 5.6)
+  camera::PanoramaOptions panorama;       // the frame panorama boxes are reported in
 };
 
 // A box in the omnidirectional image's polar coordinates and in the frame panorama.
@@ -107,7 +107,14 @@ struct HeadCircle {
   double top_height_meters = 0.0;
 };
 
-enum class ConfirmationReason { kConfirmed, kOutOfRange, kOutsideImage, kNoHead, kHeadBodyRatio, kNoSkin };
+enum class ConfirmationReason {
+  kConfirmed,
+  kOutOfRange,
+  kOutsideImage,
+  kNoHead,
+  kHeadBodyRatio,
+  kNoSkin
+};
 const char* ConfirmationReasonName(ConfirmationReason reason);
 
 struct Confirmation {
@@ -117,9 +124,9 @@ struct Confirmation {
   std::optional<HeadCircle> head;  // the best circle of the right size, if any
   double head_body_ratio = 0.0;
   double skin_fraction = 0.0;
-  cv::Mat crop;                    // the candidate's local panorama (BGR)
-  cv::Rect body_region;            // shirt and trousers in `crop` (for the appearance)
-  double pixels_per_meter = 0.0;   // horizontal scale of `crop` at the candidate
+  cv::Mat crop;                   // the candidate's local panorama (BGR)
+  cv::Rect body_region;           // shirt and trousers in `crop` (for the appearance)
+  double pixels_per_meter = 0.0;  // horizontal scale of `crop` at the candidate
 };
 
 class ImageConfirmer {

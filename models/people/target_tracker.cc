@@ -99,9 +99,9 @@ std::optional<size_t> TargetTracker::Reacquire(double time_seconds,
                                                std::span<const TargetObservation> observations,
                                                double* similarity) const {
   const double unseen = std::max(0.0, time_seconds - last_seen_seconds_);
-  const double gate = std::min(options_.reacquire_max_gate_meters,
-                               options_.reacquire_gate_meters +
-                                   options_.reacquire_speed_meters_per_second * unseen);
+  const double gate = std::min(
+      options_.reacquire_max_gate_meters,
+      options_.reacquire_gate_meters + options_.reacquire_speed_meters_per_second * unseen);
   std::optional<size_t> best;
   double best_score = -std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < observations.size(); ++i) {

@@ -34,14 +34,14 @@ namespace omnilrf::people {
 
 struct TargetTrackerOptions {
   bool fuse_laser_tracks = true;
-  TargetOptions appearance;          // thresholds and spatial gate of §4.4.4
+  TargetOptions appearance;  // thresholds and spatial gate of §4.4.4
   PeopleTrackerOptions laser{.confirm_hits = 1, .confirm_motion_meters = 0.0, .max_misses = 12};
-  double keep_min_similarity = 0.55;  // mean coefficient for the tracked detection to stay the
-                                      // target (below: the track swapped people)
+  double keep_min_similarity = 0.55;    // mean coefficient for the tracked detection to stay the
+                                        // target (below: the track swapped people)
   double update_min_similarity = 0.75;  // the database takes a view only this much alike (a
                                         // partly hidden target would drift it)
-  double reacquire_gate_meters = 1.0;               // around the last estimate, at once
-  double reacquire_speed_meters_per_second = 1.2;   // the gate's growth while unseen
+  double reacquire_gate_meters = 1.0;   // around the last estimate, at once
+  double reacquire_speed_meters_per_second = 1.2;  // the gate's growth while unseen
   double reacquire_max_gate_meters = 6.0;
 
   // Throws core::InvalidOptions naming the field.
@@ -54,10 +54,10 @@ struct TargetObservation {
 };
 
 struct TargetDecision {
-  std::optional<size_t> observation;  // the detection labelled as the target, if any
+  std::optional<size_t> observation;        // the detection labelled as the target, if any
   std::optional<Eigen::Vector2d> estimate;  // the target's position (predicted when hidden)
-  bool hidden = false;                // the target's track was predicted through a miss
-  double similarity = 0.0;            // mean coefficient of the labelled detection
+  bool hidden = false;                      // the target's track was predicted through a miss
+  double similarity = 0.0;                  // mean coefficient of the labelled detection
 };
 
 class TargetTracker {

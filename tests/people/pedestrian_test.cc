@@ -27,15 +27,15 @@ TEST(ImageConfirmer, BoxContainsTheRenderedWalkersPixels) {
   const core::Pose2 robot(0.0, -0.5, 0.3);
   // A walker 3 m away at 20° left of the robot's heading.
   const double range = 3.0, bearing = 0.35;
-  const Eigen::Vector2d centre = robot.TransformPoint(
-      Eigen::Vector2d(range * std::cos(bearing), range * std::sin(bearing)));
+  const Eigen::Vector2d centre =
+      robot.TransformPoint(Eigen::Vector2d(range * std::cos(bearing), range * std::sin(bearing)));
   const std::vector<world::Walker> walkers = {
       world::Walker{.waypoints_meters = {centre, centre + Eigen::Vector2d(1e-4, 0.0)}}};
   camera::OmniRenderOptions options{.noise_stddev = 0.0};
-  const cv::Mat with = camera::RenderOmniImage(scene, walkers, rig.camera,
-                                               camera::OmniRig{.pose = robot}, options);
-  const cv::Mat without = camera::RenderOmniImage(scene, {}, rig.camera,
-                                                  camera::OmniRig{.pose = robot}, options);
+  const cv::Mat with =
+      camera::RenderOmniImage(scene, walkers, rig.camera, camera::OmniRig{.pose = robot}, options);
+  const cv::Mat without =
+      camera::RenderOmniImage(scene, {}, rig.camera, camera::OmniRig{.pose = robot}, options);
   people::PersonCandidate candidate;
   const double half = std::asin(0.2 / range);
   candidate.range_meters = range - 0.2;
@@ -131,7 +131,8 @@ TEST(PedestrianBadInput, UnknownScenarioListsTheKnownOnes) {
     EXPECT_NE(std::string(e.what()).find("case-2-1"), std::string::npos) << e.what();
   }
   const auto scratch = testing::ScratchDir("pedestrian_bad_scenario");
-  const auto run = testing::RunOmnilrf("track --scenario case-3 --out '" + (scratch / "out").string() + "'", scratch);
+  const auto run = testing::RunOmnilrf(
+      "track --scenario case-3 --out '" + (scratch / "out").string() + "'", scratch);
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.err.find("known: case-1"), std::string::npos) << run.err;
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
