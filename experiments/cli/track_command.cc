@@ -28,8 +28,9 @@ namespace omnilrf::experiments::cli {
 namespace {
 
 // --scenario NAME --out DIR: frames.json, scenario.json, summary.json, contact-sheet.png.
-void TrackScenario(const std::string& name, const std::string& out_dir, bool full_images) {
-  const tables::PedestrianCase c = tables::PedestrianCaseByName(name);
+void TrackScenario(const std::string& name, const std::string& out_dir, bool full_images,
+                   std::uint64_t seed) {
+  const tables::PedestrianCase c = tables::PedestrianCaseByName(name, seed);
   if (out_dir.empty()) throw core::InvalidOptions("--scenario needs --out DIR");
   std::filesystem::create_directories(out_dir);
   const auto frames = tables::SimulatePedestrianCase(c, {.full_images = full_images});
@@ -140,6 +141,7 @@ void AddTrackCommand(CLI::App& app) {
     std::string scenario;
     std::string out;
     bool full_images = false;
+    std::uint64_t seed = 1;
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = app.add_subcommand(
@@ -165,6 +167,11 @@ void AddTrackCommand(CLI::App& app) {
                       "contact-sheet.png here");
   command->add_flag("--full-images", args->full_images,
                     "with --scenario: ray-trace whole images (slow) instead of the boxes only");
+  command
+      ->add_option("--seed", args->seed,
+                   "with --scenario: base seed mixed into the case's (1 = the case's own, as in "
+                   "omnilrf reproduce)")
+      ->capture_default_str();
   command->add_option(
       "--truth", args->truth,
       "labelled people, one per line: t_sec frame_id track_id x y (laser frame, m)");
@@ -214,7 +221,7 @@ void AddTrackCommand(CLI::App& app) {
   command->callback([args] {
     if (!args->scenario.empty()) {
       if (!args->scans.empty()) throw core::InvalidOptions("give --scans or --scenario, not both");
-      TrackScenario(args->scenario, args->out, args->full_images);
+      TrackScenario(args->scenario, args->out, args->full_images, args->seed);
       return;
     }
     if (args->scans.empty()) throw core::InvalidOptions("track needs --scans FILE or --scenario NAME");

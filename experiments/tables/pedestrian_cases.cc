@@ -6,6 +6,7 @@
 #include <mutex>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "models/camera/image_ops.h"
 #include "models/core/angles.h"
@@ -169,11 +170,15 @@ std::vector<std::string> PedestrianCaseNames() {
   return {"case-1", "case-2-1", "case-2-2", "case-2-1-alike"};
 }
 
-PedestrianCase PedestrianCaseByName(const std::string& name) {
-  if (name == "case-1") return CaseOne();
-  if (name == "case-2-1") return CaseTwoOne(false);
-  if (name == "case-2-2") return CaseTwoTwo();
-  if (name == "case-2-1-alike") return CaseTwoOne(true);
+PedestrianCase PedestrianCaseByName(const std::string& name, std::uint64_t seed) {
+  const auto seeded = [seed](PedestrianCase c) {
+    if (seed != 1) c.seed = core::DeriveSeed(c.seed, "run-seed", seed);
+    return c;
+  };
+  if (name == "case-1") return seeded(CaseOne());
+  if (name == "case-2-1") return seeded(CaseTwoOne(false));
+  if (name == "case-2-2") return seeded(CaseTwoTwo());
+  if (name == "case-2-1-alike") return seeded(CaseTwoOne(true));
   std::string known;
   for (const auto& n : PedestrianCaseNames()) known += (known.empty() ? "" : ", ") + n;
   throw core::InvalidInput("unknown scenario '" + name + "'; known: " + known);
@@ -301,13 +306,17 @@ std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
   return frames;
 }
 
-const std::vector<PedestrianFrame>& CachedPedestrianFrames(const std::string& name) {
+const std::vector<PedestrianFrame>& CachedPedestrianFrames(const std::string& name,
+                                                           std::uint64_t seed, int max_frames) {
   static std::mutex mutex;
-  static std::map<std::string, std::vector<PedestrianFrame>> cache;
+  static std::map<std::tuple<std::string, std::uint64_t, int>, std::vector<PedestrianFrame>> cache;
   std::lock_guard<std::mutex> lock(mutex);
-  auto it = cache.find(name);
+  const auto key = std::make_tuple(name, seed, max_frames);
+  auto it = cache.find(key);
   if (it == cache.end()) {
-    it = cache.emplace(name, SimulatePedestrianCase(PedestrianCaseByName(name))).first;
+    PedestrianCase c = PedestrianCaseByName(name, seed);
+    if (max_frames > 0) c.frames = std::min(c.frames, max_frames);
+    it = cache.emplace(key, SimulatePedestrianCase(c)).first;
   }
   return it->second;
 }

@@ -72,7 +72,8 @@ struct PedestrianCase {
 // The built-in cases, in report order.
 std::vector<std::string> PedestrianCaseNames();
 // Throws core::InvalidInput "unknown scenario 'X'; known: a, b, ..." for an unknown name.
-PedestrianCase PedestrianCaseByName(const std::string& name);
+// `seed` (a run's base seed, 1 by default) is mixed into the case's own seed.
+PedestrianCase PedestrianCaseByName(const std::string& name, std::uint64_t seed = 1);
 nlohmann::json PedestrianCaseToJson(const PedestrianCase& c);
 
 struct WalkerTruth {
@@ -100,8 +101,11 @@ people::ConfirmationRig PedestrianRig();
 // Deterministic for a case (its seed).
 std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
                                                     const SimulationOptions& options = {});
-// The frames of a built-in case, simulated once per process (a cache shared by the tables).
-const std::vector<PedestrianFrame>& CachedPedestrianFrames(const std::string& name);
+// The frames of a built-in case (PedestrianCaseByName(name, seed), cut to `max_frames` when
+// > 0), simulated once per process (a cache shared by the tables).
+const std::vector<PedestrianFrame>& CachedPedestrianFrames(const std::string& name,
+                                                           std::uint64_t seed = 1,
+                                                           int max_frames = 0);
 
 // Which parts of the pipeline run (the ablation's rows).
 struct PedestrianPipelineOptions {

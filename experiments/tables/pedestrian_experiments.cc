@@ -61,11 +61,33 @@ struct CaseRun {
   PipelineResult result;
 };
 
-CaseRun RunCase(const std::string& name, const PedestrianPipelineOptions& options = {},
-                bool keep_crops = false) {
-  CaseRun run{.c = PedestrianCaseByName(name), .frames = &CachedPedestrianFrames(name)};
+// Quick runs (smoke tests) take the first frames of each case.
+constexpr int kQuickFrames = 30;
+
+CaseRun RunCase(const RunContext& context, const std::string& name,
+                const PedestrianPipelineOptions& options = {}, bool keep_crops = false) {
+  const int max_frames = context.quick ? kQuickFrames : 0;
+  CaseRun run{.c = PedestrianCaseByName(name, context.seed),
+              .frames = &CachedPedestrianFrames(name, context.seed, max_frames)};
+  run.c.frames = static_cast<int>(run.frames->size());
   run.result = RunPedestrianPipeline(run.c, *run.frames, options, keep_crops);
   return run;
+}
+
+// Mean diameter of the confirmed detections' head circles (the renderer's heads: 0.20 m).
+io::Cell MeanHeadDiameter(const PipelineResult& result) {
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& f : result.frames) {
+    for (const auto& cr : f.candidates) {
+      if (cr.detected && cr.confirmation.head) {
+        sum += cr.confirmation.head->diameter_meters;
+        ++n;
+      }
+    }
+  }
+  if (n == 0) return std::monostate{};
+  return sum / n;
 }
 
 nlohmann::json PipelineConfig() {
@@ -116,14 +138,23 @@ std::vector<size_t> TrueFrames(const CaseRun& run, size_t count) {
 io::ResultTable CountsTable(const RunContext& context, const std::vector<std::string>& cases,
                             bool tracking, std::vector<CaseRun>* runs_out = nullptr) {
   io::ResultTable r;
-  r.table.columns = {"case", "frames", "TP", "TN", "FP", "FN", "ACC (%)", "time per frame (ms)"};
+  r.table.columns = {"case",
+                     "frames",
+                     "TP",
+                     "TN",
+                     "FP",
+                     "FN",
+                     "ACC (%)",
+                     "mean head diameter (m)",
+                     "time per frame (ms)"};
   r.timing_columns = {"time per frame (ms)"};
   std::vector<CaseRun> runs;
   for (size_t i = 0; i < cases.size(); ++i) {
-    runs.push_back(RunCase(cases[i]));
+    runs.push_back(RunCase(context, cases[i]));
     const Counts& n = tracking ? runs.back().result.tracking : runs.back().result.detection;
     r.table.AddRow({CaseLabel(cases[i]), std::int64_t{runs.back().c.frames}, n.tp, n.tn, n.fp, n.fn,
-                    100.0 * n.Accuracy(), 1e3 * runs.back().result.seconds_per_frame});
+                    100.0 * n.Accuracy(), MeanHeadDiameter(runs.back().result),
+                    1e3 * runs.back().result.seconds_per_frame});
     r.seeds.push_back(runs.back().c.seed);
     context.progress(static_cast<double>(i + 1) / static_cast<double>(cases.size()));
   }
@@ -211,20 +242,21 @@ io::ResultTable RunAblation(const RunContext& context) {
   rows.push_back({"+ Kalman fusion (default)", o});
 
   io::ResultTable r;
-  r.table.columns = {"case",        "pipeline",   "detection ACC (%)", "tracking ACC (%)",
-                     "tracking FP", "tracking FN"};
+  r.table.columns = {"case",        "pipeline",    "detection ACC (%)",     "tracking ACC (%)",
+                     "tracking FP", "tracking FN", "mean head diameter (m)"};
   const auto names = PedestrianCaseNames();
   size_t done = 0;
   for (const auto& name : names) {
     for (const auto& row : rows) {
-      const CaseRun run = RunCase(name, row.options);
-      r.table.AddRow(
-          {CaseLabel(name), std::string(row.name), 100.0 * run.result.detection.Accuracy(),
-           100.0 * run.result.tracking.Accuracy(), run.result.tracking.fp, run.result.tracking.fn});
+      const CaseRun run = RunCase(context, name, row.options);
+      r.table.AddRow({CaseLabel(name), std::string(row.name),
+                      100.0 * run.result.detection.Accuracy(),
+                      100.0 * run.result.tracking.Accuracy(), run.result.tracking.fp,
+                      run.result.tracking.fn, MeanHeadDiameter(run.result)});
       context.progress(static_cast<double>(++done) /
                        static_cast<double>(names.size() * rows.size()));
     }
-    r.seeds.push_back(PedestrianCaseByName(name).seed);
+    r.seeds.push_back(PedestrianCaseByName(name, context.seed).seed);
   }
   r.config = PipelineConfig();
   r.notes = {kSimulationNote, kCountingNote,
