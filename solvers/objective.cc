@@ -1,6 +1,7 @@
 #include "solvers/objective.h"
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <limits>
 
@@ -838,10 +839,18 @@ void Objective::SetSource(std::span<const Eigen::Vector2d> source) {
   source_x_.assign(padded, 0.0f);
   source_y_.assign(padded, 0.0f);
   source_weight_.assign(padded, 0.0f);
-  for (size_t i = 0; i < source_.size(); ++i) {
-    source_x_[i] = static_cast<float>(source_[i].x());
-    source_y_[i] = static_cast<float>(source_[i].y());
-    source_weight_[i] = 1.0f;
+  // The kernels' arrays hold the points farthest first: a far point moves most with θ, so its
+  // term is on average the largest, and EvaluateBatchBelow's partial sums reach their bound
+  // sooner (every sum adds the same terms in this one order, so all evaluation paths agree).
+  std::vector<size_t> order(source_.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return source_[a].squaredNorm() > source_[b].squaredNorm();
+  });
+  for (size_t k = 0; k < order.size(); ++k) {
+    source_x_[k] = static_cast<float>(source_[order[k]].x());
+    source_y_[k] = static_cast<float>(source_[order[k]].y());
+    source_weight_[k] = 1.0f;
   }
 }
 
