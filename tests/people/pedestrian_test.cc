@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "experiments/tables/pedestrian_cases.h"
+#include "models/camera/image_ops.h"
 #include "models/camera/omni_renderer.h"
 #include "models/core/error.h"
 #include "models/people/image_confirmation.h"
@@ -56,6 +57,34 @@ TEST(ImageConfirmer, BoxContainsTheRenderedWalkersPixels) {
   EXPECT_GE(inside, 0.97 * walker_pixels) << inside << " of " << walker_pixels;
   // And the box is not much larger than the walker (a 0.6 m × 2 m frame at most).
   EXPECT_LT(box.azimuth_span_degrees, 2.0 * 180.0 / M_PI * std::atan(0.3 / (range - 0.2)) + 1.0);
+}
+
+TEST(OmniRenderer, MaskedRenderTracesOnlyTheMaskWithTheFullImagesValues) {
+  const world::Scene scene = world::LoadScene("corridor-5f");
+  const camera::HyperbolicCamera mirror;
+  const camera::OmniRig rig{.pose = core::Pose2(1.0, -0.5, 0.0)};
+  camera::OmniRenderOptions options{.seed = 3};
+  const cv::Mat full = camera::RenderOmniImage(scene, {}, mirror, rig, options);
+  options.render_mask = cv::Mat::zeros(mirror.height_px, mirror.width_px, CV_8UC1);
+  const cv::Rect region(600, 300, 80, 60);
+  options.render_mask(region).setTo(255);
+  const cv::Mat masked = camera::RenderOmniImage(scene, {}, mirror, rig, options);
+  EXPECT_EQ(cv::norm(full(region), masked(region), cv::NORM_INF), 0.0);
+  cv::Mat outside = masked.clone();
+  outside(region).setTo(cv::Scalar::all(0));
+  EXPECT_EQ(cv::countNonZero(outside.reshape(1)), 0);
+  options.render_mask = cv::Mat::zeros(10, 10, CV_8UC1);
+  EXPECT_THROW(camera::RenderOmniImage(scene, {}, mirror, rig, options), core::InvalidOptions);
+}
+
+TEST(Panorama, RegionIsTheSameCropOfTheFullUnwrap) {
+  cv::Mat image(768, 1024, CV_8UC3);
+  cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(255));
+  const camera::PanoramaOptions options;
+  const cv::Mat full = camera::UnwrapPanorama(image, options);
+  const cv::Rect region(100, 40, 57, 90);
+  const cv::Mat part = camera::UnwrapPanoramaRegion(image, options, region);
+  EXPECT_EQ(cv::norm(full(region), part, cv::NORM_INF), 0.0);
 }
 
 TEST(ImageConfirmer, AcceptsRenderedWalkersAndRejectsPillarsAndThePlant) {
