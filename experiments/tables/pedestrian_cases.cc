@@ -462,6 +462,13 @@ cv::Mat DrawPedestrianFrame(const PedestrianFrame& frame, const FrameResult& res
     const cv::Scalar colour = is_target     ? cv::Scalar(0, 255, 255)
                               : cr.detected ? cv::Scalar(0, 220, 0)
                                             : cv::Scalar(0, 0, 230);
+    if (const auto& head = cr.confirmation.head; head && cr.detected) {
+      const double x = std::fmod(head->panorama_column + (rig.panorama.width_px - half),
+                                 rig.panorama.width_px - 1.0);
+      cv::circle(pano, cv::Point(static_cast<int>(x), static_cast<int>(head->panorama_row)),
+                 std::max(2, static_cast<int>(std::lround(head->panorama_radius_px))),
+                 cv::Scalar(255, 200, 0), 1);
+    }
     for (double shift : {0.0, -static_cast<double>(rig.panorama.width_px - 1)}) {
       cv::rectangle(pano,
                     cv::Rect(cv::Point(static_cast<int>(b.x + shift), static_cast<int>(b.y)),

@@ -296,6 +296,16 @@ Confirmation ImageConfirmer::Confirm(const cv::Mat& omni_bgr,
   for (const cv::Vec3f& c : circles) {
     HeadCircle head{.column = c[0] + static_cast<float>(band_left), .row = c[1], .radius_px = c[2]};
     head.diameter_meters = 2.0 * head.radius_px / out.pixels_per_meter;
+    {
+      const auto& pano = rig_.panorama;
+      const double azimuth = camera::PanoramaColumnAzimuthDegrees(head.column, local);
+      const double radius = camera::PanoramaRowRadiusPx(head.row, local);
+      const double cols_per_degree = (pano.width_px - 1) / 360.0;
+      head.panorama_column = Wrap360(azimuth - pano.start_azimuth_degrees) * cols_per_degree;
+      head.panorama_row = (pano.max_radius_px - radius) * (pano.height_px - 1) /
+                          (pano.max_radius_px - pano.min_radius_px);
+      head.panorama_radius_px = head.radius_px * (pano.width_px - 1.0) / (local.width_px - 1.0);
+    }
     head.top_height_meters =
         HeightAtRadius(rig_, local.max_radius_px - (head.row - head.radius_px), distance);
     const double ratio = head.top_height_meters / head.diameter_meters;

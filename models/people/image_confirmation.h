@@ -105,6 +105,9 @@ struct HeadCircle {
   double column = 0.0, row = 0.0, radius_px = 0.0;  // in the candidate's crop
   double diameter_meters = 0.0;
   double top_height_meters = 0.0;
+  // The same circle in the frame panorama (ConfirmationRig::panorama): centre column (may exceed
+  // its width, as PanoramaBox::panorama), row, and radius in panorama columns.
+  double panorama_column = 0.0, panorama_row = 0.0, panorama_radius_px = 0.0;
 };
 
 enum class ConfirmationReason {
