@@ -1,4 +1,4 @@
-// `omnilrf calibrate center|mirror|intrinsics|distance-pixel|rotation`: calibrate a new LRF +
+// `omnilrf calibrate center|mirror|intrinsics|unified|distance-pixel|rotation`: calibrate a new LRF +
 // omnidirectional-camera rig (thesis §4.2, §5.2.2, §5.5.1). Each subcommand prints its result
 // with its uncertainty, writes it as JSON (--json OUT), merges it into a rig file (--rig FILE, one
 // JSON object with one key per calibration step) and, where there is an image, writes an overlay
@@ -22,9 +22,11 @@
 #include "calibration/rim_detector.h"
 #include "calibration/rotation_offset.h"
 #include "calibration/thesis_centre_search.h"
+#include "calibration/unified_model.h"
 #include "experiments/cli/command.h"
 #include "experiments/io/atomic_file.h"
 #include "experiments/io/carmen_log.h"
+#include "experiments/io/corners_csv.h"
 #include "experiments/io/pairs_csv.h"
 #include "experiments/io/plot.h"
 #include "experiments/io/result_table.h"
@@ -46,6 +48,19 @@ void WriteOutputs(const std::string& json_path, const std::string& rig_path, nlo
     rig[key] = value;
     io::WriteFileAtomically(rig_path, rig.dump(2) + "\n");
   }
+}
+
+// "AxB" (or "AXB") as two positive integers; throws core::InvalidOptions naming `what` and the
+// expected form.
+std::pair<int, int> ParseTimes(const std::string& text, const std::string& what,
+                               const std::string& expected) {
+  int a = 0, b = 0;
+  char x = 0;
+  std::istringstream in(text);
+  if (!(in >> a >> x >> b) || (x != 'x' && x != 'X') || !in.eof() || a <= 0 || b <= 0) {
+    throw core::InvalidOptions(what + " \"" + text + "\"; expected " + expected);
+  }
+  return {a, b};
 }
 
 nlohmann::json CircleJson(const calibration::CircleFitResult& fit) {
@@ -191,13 +206,8 @@ void AddIntrinsicsCommand(CLI::App& calibrate) {
   command->add_option("--overlay", args->overlay, "write the first view with its corners (PNG)");
   command->callback([args] {
     calibration::IntrinsicsOptions options;
-    int cols = 0, rows = 0;
-    char x = 0;
-    std::istringstream board(args->board);
-    if (!(board >> cols >> x >> rows) || (x != 'x' && x != 'X') || !board.eof()) {
-      throw core::InvalidOptions("calibrate intrinsics: --board \"" + args->board +
-                                 "\"; expected COLSxROWS inner corners, e.g. 9x6");
-    }
+    const auto [cols, rows] = ParseTimes(args->board, "calibrate intrinsics: --board",
+                                         "COLSxROWS inner corners, e.g. 9x6");
     options.board.columns = cols;
     options.board.rows = rows;
     options.board.square_size_mm = args->square_mm;
@@ -253,6 +263,63 @@ void AddIntrinsicsCommand(CLI::App& calibrate) {
         {"views", r.views}};
     if (!args->overlay.empty()) io::WritePng(args->overlay, overlay);
     WriteOutputs(args->json, args->rig, std::move(rig), "intrinsics", result);
+  });
+}
+
+void AddUnifiedCommand(CLI::App& calibrate) {
+  struct Args {
+    std::string corners;
+    std::string image_size;
+    std::string json;
+    std::string rig;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* command = calibrate.add_subcommand(
+      "unified",
+      "Unified (Mei) omnidirectional model from checkerboard corners by cv::omnidir: K, xi, "
+      "distortion, RMS and the views OpenCV kept (a target-based cross-check of the centre)");
+  command
+      ->add_option("--corners", args->corners,
+                   "corner table (CSV with a header: image, u0_opencv, v0_opencv, X_*, Y_*, Z*; "
+                   "the format of ../shared/data/omni)")
+      ->required();
+  command->add_option("--image-size", args->image_size, "image size WIDTHxHEIGHT (px)")
+      ->required();
+  command->add_option("--json", args->json,
+                      "write {\"fc\": [fx, fy], \"cc\": [cx, cy], \"xi\": x, \"kc\": [k1, k2, "
+                      "p1, p2], \"rms_px\": e, \"views_used\": [...]}");
+  command->add_option("--rig", args->rig, "merge the result into this rig file (key \"unified\")");
+  command->callback([args] {
+    const auto [width, height] =
+        ParseTimes(args->image_size, "calibrate unified: --image-size", "WIDTHxHEIGHT, e.g. 1024x768");
+    nlohmann::json rig = io::ReadRigFile(args->rig);
+    std::vector<calibration::UnifiedView> views;
+    for (const io::CornerView& c : io::ReadCornersCsv(args->corners)) {
+      calibration::UnifiedView v{.name = c.image};
+      for (size_t k = 0; k < c.u_px.size(); ++k) {
+        v.object.emplace_back(static_cast<float>(c.board_x[k]), static_cast<float>(c.board_y[k]),
+                              static_cast<float>(c.board_z[k]));
+        v.image_px.emplace_back(static_cast<float>(c.u_px[k]), static_cast<float>(c.v_px[k]));
+      }
+      views.push_back(std::move(v));
+    }
+    const calibration::UnifiedModelResult r =
+        calibration::CalibrateUnifiedModel(views, {width, height});
+    std::cout << "views " << r.used_views.size() << " of " << r.given_views << " kept by OpenCV\n"
+              << "fc = [" << FormatFixed(r.fx_px, 2) << ", " << FormatFixed(r.fy_px, 2)
+              << "] px, cc = [" << FormatFixed(r.cx_px, 2) << ", " << FormatFixed(r.cy_px, 2)
+              << "] px, xi = " << FormatFixed(r.xi, 4) << "\nreprojection RMS "
+              << FormatFixed(r.rms_px, 4) << " px\n";
+    const nlohmann::json result = {{"fc", {r.fx_px, r.fy_px}},
+                                   {"cc", {r.cx_px, r.cy_px}},
+                                   {"skew", r.skew},
+                                   {"xi", r.xi},
+                                   {"kc", r.distortion},
+                                   {"rms_px", r.rms_px},
+                                   {"image_size", {width, height}},
+                                   {"views_given", r.given_views},
+                                   {"views_used", r.used_views}};
+    WriteOutputs(args->json, args->rig, std::move(rig), "unified", result);
   });
 }
 
@@ -465,6 +532,7 @@ void AddCalibrateCommand(CLI::App& app) {
   AddCenterCommand(*calibrate);
   AddMirrorCommand(*calibrate);
   AddIntrinsicsCommand(*calibrate);
+  AddUnifiedCommand(*calibrate);
   AddDistancePixelCommand(*calibrate);
   AddRotationCommand(*calibrate);
 }

@@ -24,6 +24,7 @@ const std::vector<Experiment>& Registry() {
       Table59(),
       Fig516(),
       RealOmniCentre(),
+      RealOmnidir(),
       RealIntrinsics(),
       RealBasinIntel(),
       RealBasinAces(),

@@ -24,6 +24,7 @@ Experiment Fig517();
 Experiment Table59();
 Experiment Fig516();
 Experiment RealOmniCentre();
+Experiment RealOmnidir();
 Experiment RealIntrinsics();
 Experiment RealBasinIntel();
 Experiment RealBasinAces();
