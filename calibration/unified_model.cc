@@ -1,5 +1,6 @@
 #include "calibration/unified_model.h"
 
+#include <algorithm>
 #include <opencv2/ccalib/omnidir.hpp>
 #include <opencv2/core/utility.hpp>
 
@@ -7,9 +8,23 @@
 
 namespace omnilrf::calibration {
 
+UnifiedView MakeUnifiedView(std::string name, std::span<const double> board_x,
+                            std::span<const double> board_y, std::span<const double> board_z,
+                            std::span<const double> u_px, std::span<const double> v_px) {
+  UnifiedView v{.name = std::move(name)};
+  for (size_t k = 0; k < std::min({board_x.size(), board_y.size(), board_z.size()}); ++k) {
+    v.object.emplace_back(static_cast<float>(board_x[k]), static_cast<float>(board_y[k]),
+                          static_cast<float>(board_z[k]));
+  }
+  for (size_t k = 0; k < std::min(u_px.size(), v_px.size()); ++k) {
+    v.image_px.emplace_back(static_cast<float>(u_px[k]), static_cast<float>(v_px[k]));
+  }
+  return v;
+}
+
 void UnifiedModelOptions::Validate() const {
-  core::RequireOption(max_iterations >= 1, "UnifiedModelOptions", "max_iterations",
-                      max_iterations, ">= 1");
+  core::RequireOption(max_iterations >= 1, "UnifiedModelOptions", "max_iterations", max_iterations,
+                      ">= 1");
   core::RequireOption(epsilon > 0.0, "UnifiedModelOptions", "epsilon", epsilon, "> 0");
   core::RequireOption(min_views >= 1, "UnifiedModelOptions", "min_views", min_views, ">= 1");
 }
@@ -56,8 +71,8 @@ UnifiedModelResult CalibrateUnifiedModel(const std::vector<UnifiedView>& views,
     throw core::DataError("unified model", 0,
                           "cv::omnidir::calibrate failed (OpenCV 4.6 drops every view whose "
                           "initial error is >= 100 px; " +
-                              std::to_string(views.size()) + " views given): " + e.err +
-                              " in " + e.func);
+                              std::to_string(views.size()) + " views given): " + e.err + " in " +
+                              e.func);
   }
   for (int k = 0; k < static_cast<int>(used.total()); ++k) {
     r.used_views.push_back(views.at(static_cast<size_t>(used.at<int>(k))).name);

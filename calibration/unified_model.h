@@ -12,6 +12,7 @@
 
 #include <array>
 #include <opencv2/core.hpp>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,12 @@ struct UnifiedView {
   std::vector<cv::Point3f> object;    // board coordinates (any unit, Z = 0)
   std::vector<cv::Point2f> image_px;  // 0-based pixels, same order
 };
+
+// A view from parallel arrays of board points (x, y, z) and their pixels (u, v), e.g. the
+// columns of a corner table (experiments/io/corners_csv.h). Sizes are checked by the calibration.
+UnifiedView MakeUnifiedView(std::string name, std::span<const double> board_x,
+                            std::span<const double> board_y, std::span<const double> board_z,
+                            std::span<const double> u_px, std::span<const double> v_px);
 
 struct UnifiedModelOptions {
   // OpenCV's termination: iterations and relative change.
@@ -38,7 +45,7 @@ struct UnifiedModelOptions {
 struct UnifiedModelResult {
   cv::Size image_size;
   double fx_px = 0.0, fy_px = 0.0, cx_px = 0.0, cy_px = 0.0, skew = 0.0;
-  double xi = 0.0;                    // the mirror parameter (1 for a parabola, < 1 hyperbola)
+  double xi = 0.0;                     // the mirror parameter (1 for a parabola, < 1 hyperbola)
   std::array<double, 4> distortion{};  // k1, k2, p1, p2
   double rms_px = 0.0;
   std::vector<std::string> used_views;  // the views OpenCV kept, in input order

@@ -1,5 +1,5 @@
-// `omnilrf calibrate center|mirror|intrinsics|unified|distance-pixel|rotation`: calibrate a new LRF +
-// omnidirectional-camera rig (thesis §4.2, §5.2.2, §5.5.1). Each subcommand prints its result
+// `omnilrf calibrate center|mirror|intrinsics|unified|distance-pixel|rotation`: calibrate a new LRF
+// + omnidirectional-camera rig (thesis §4.2, §5.2.2, §5.5.1). Each subcommand prints its result
 // with its uncertainty, writes it as JSON (--json OUT), merges it into a rig file (--rig FILE, one
 // JSON object with one key per calibration step) and, where there is an image, writes an overlay
 // PNG for a person to check. Every output is written atomically and only after the whole
@@ -283,25 +283,19 @@ void AddUnifiedCommand(CLI::App& calibrate) {
                    "corner table (CSV with a header: image, u0_opencv, v0_opencv, X_*, Y_*, Z*; "
                    "the format of ../shared/data/omni)")
       ->required();
-  command->add_option("--image-size", args->image_size, "image size WIDTHxHEIGHT (px)")
-      ->required();
+  command->add_option("--image-size", args->image_size, "image size WIDTHxHEIGHT (px)")->required();
   command->add_option("--json", args->json,
                       "write {\"fc\": [fx, fy], \"cc\": [cx, cy], \"xi\": x, \"kc\": [k1, k2, "
                       "p1, p2], \"rms_px\": e, \"views_used\": [...]}");
   command->add_option("--rig", args->rig, "merge the result into this rig file (key \"unified\")");
   command->callback([args] {
-    const auto [width, height] =
-        ParseTimes(args->image_size, "calibrate unified: --image-size", "WIDTHxHEIGHT, e.g. 1024x768");
+    const auto [width, height] = ParseTimes(args->image_size, "calibrate unified: --image-size",
+                                            "WIDTHxHEIGHT, e.g. 1024x768");
     nlohmann::json rig = io::ReadRigFile(args->rig);
     std::vector<calibration::UnifiedView> views;
     for (const io::CornerView& c : io::ReadCornersCsv(args->corners)) {
-      calibration::UnifiedView v{.name = c.image};
-      for (size_t k = 0; k < c.u_px.size(); ++k) {
-        v.object.emplace_back(static_cast<float>(c.board_x[k]), static_cast<float>(c.board_y[k]),
-                              static_cast<float>(c.board_z[k]));
-        v.image_px.emplace_back(static_cast<float>(c.u_px[k]), static_cast<float>(c.v_px[k]));
-      }
-      views.push_back(std::move(v));
+      views.push_back(
+          calibration::MakeUnifiedView(c.image, c.board_x, c.board_y, c.board_z, c.u_px, c.v_px));
     }
     const calibration::UnifiedModelResult r =
         calibration::CalibrateUnifiedModel(views, {width, height});

@@ -14,7 +14,7 @@ class LineReader;
 
 struct CornerView {
   std::string image;
-  std::vector<double> u_px, v_px;      // 0-based pixels
+  std::vector<double> u_px, v_px;                 // 0-based pixels
   std::vector<double> board_x, board_y, board_z;  // board units of the file
 };
 

@@ -407,8 +407,7 @@ io::ResultTable RunTable55Sim(const RunContext& context) {
   const calibration::PolynomialFit fit_all = calibration::FitPolynomial(range, radius);
   // The true curve: the image radius of a point at the LRF's height, `d` from the mirror axis.
   const auto true_radius = [&](double d) {
-    return c.truth
-        .RadiusAtElevationPx(std::atan2(lrf_height - c.rig.viewpoint_height_meters, d))
+    return c.truth.RadiusAtElevationPx(std::atan2(lrf_height - c.rig.viewpoint_height_meters, d))
         .value_or(std::nan(""));
   };
   const auto worst_against_truth = [&](const calibration::PolynomialFit& f) {

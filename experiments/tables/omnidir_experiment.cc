@@ -19,20 +19,29 @@ namespace fs = std::filesystem;
 
 struct CornerSet {
   const char* name;
-  const char* folder;        // under data_dir
-  const char* corners;       // file in folder
-  const char* images;        // image sub-folder of folder ("" = folder itself)
+  const char* folder;   // under data_dir
+  const char* corners;  // file in folder
+  const char* images;   // image sub-folder of folder ("" = folder itself)
   cv::Size size;
   Eigen::Vector2d reference_pp;  // README: cv::omnidir on the same corners
   double reference_rms_px;
 };
 
 io::ResultTable RunRealOmnidir(const RunContext& context) {
-  const std::vector<CornerSet> sets = {
-      {"ocamcalib-vmr", "omni/ocamcalib-vmr", "VMRImage_corners.csv", "", {1024, 768},
-       {515.6, 385.3}, 0.333},
-      {"mei-gsoc2015", "omni/mei-gsoc2015", "opencv_detected_corners_9x6.csv", "omnidir_images",
-       {1280, 960}, {629.9, 431.9}, 0.363}};
+  const std::vector<CornerSet> sets = {{"ocamcalib-vmr",
+                                        "omni/ocamcalib-vmr",
+                                        "VMRImage_corners.csv",
+                                        "",
+                                        {1024, 768},
+                                        {515.6, 385.3},
+                                        0.333},
+                                       {"mei-gsoc2015",
+                                        "omni/mei-gsoc2015",
+                                        "opencv_detected_corners_9x6.csv",
+                                        "omnidir_images",
+                                        {1280, 960},
+                                        {629.9, 431.9},
+                                        0.363}};
   if (!RealDataPresent(context, sets[0].folder)) return RealDataNotFound(context, sets[0].folder);
   io::ResultTable r;
   r.table.columns = {"set",
@@ -54,13 +63,8 @@ io::ResultTable RunRealOmnidir(const RunContext& context) {
     if (!fs::exists(folder / s.corners)) continue;
     std::vector<calibration::UnifiedView> views;
     for (const io::CornerView& c : io::ReadCornersCsv((folder / s.corners).string())) {
-      calibration::UnifiedView v{.name = c.image};
-      for (size_t k = 0; k < c.u_px.size(); ++k) {
-        v.object.emplace_back(static_cast<float>(c.board_x[k]), static_cast<float>(c.board_y[k]),
-                              static_cast<float>(c.board_z[k]));
-        v.image_px.emplace_back(static_cast<float>(c.u_px[k]), static_cast<float>(c.v_px[k]));
-      }
-      views.push_back(std::move(v));
+      views.push_back(
+          calibration::MakeUnifiedView(c.image, c.board_x, c.board_y, c.board_z, c.u_px, c.v_px));
     }
     const calibration::UnifiedModelResult u = calibration::CalibrateUnifiedModel(views, s.size);
     // The rim on the same images (the views OpenCV used).
@@ -68,20 +72,19 @@ io::ResultTable RunRealOmnidir(const RunContext& context) {
     for (const std::string& image : u.used_views) {
       calibration::RimDetectorOptions rim_options;
       rim_options.robust.seed = context.seed;
-      rim += calibration::DetectRim(
-                 camera::LoadColorImage((folder / s.images / image).string()), rim_options)
+      rim += calibration::DetectRim(camera::LoadColorImage((folder / s.images / image).string()),
+                                    rim_options)
                  .fit.circle.center_px;
     }
     rim /= static_cast<double>(u.used_views.size());
     const Eigen::Vector2d pp(u.cx_px, u.cy_px);
-    r.table.AddRow({std::string(s.name), static_cast<double>(u.given_views),
-                    static_cast<double>(u.used_views.size()), u.fx_px, u.fy_px, u.cx_px, u.cy_px,
-                    u.xi, u.rms_px,
-                    io::FormatFixed(s.reference_pp.x(), 1) + ", " +
-                        io::FormatFixed(s.reference_pp.y(), 1),
-                    s.reference_rms_px,
-                    io::FormatFixed(rim.x(), 2) + ", " + io::FormatFixed(rim.y(), 2),
-                    (pp - rim).norm()});
+    r.table.AddRow(
+        {std::string(s.name), static_cast<double>(u.given_views),
+         static_cast<double>(u.used_views.size()), u.fx_px, u.fy_px, u.cx_px, u.cy_px, u.xi,
+         u.rms_px,
+         io::FormatFixed(s.reference_pp.x(), 1) + ", " + io::FormatFixed(s.reference_pp.y(), 1),
+         s.reference_rms_px, io::FormatFixed(rim.x(), 2) + ", " + io::FormatFixed(rim.y(), 2),
+         (pp - rim).norm()});
     context.progress(static_cast<double>(++done) / static_cast<double>(sets.size()));
   }
   r.notes = {
