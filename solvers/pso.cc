@@ -28,6 +28,56 @@ bool FromString(std::string_view text, PsoTopology* topology) {
 
 std::string KnownValues(PsoTopology) { return "global, ring"; }
 
+namespace {
+
+// The swarm's random numbers: a SplitMix64 stream from the seed. (A std::mt19937_64, which
+// core::Rng holds, costs more to seed and draw from than a small swarm's whole update.)
+class SwarmStream {
+ public:
+  explicit SwarmStream(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t Next() { return core::SplitMix64(state_); }
+  // Uniform in [low, high), 53 random bits.
+  double Uniform(double low, double high) {
+    return low + (high - low) * (static_cast<double>(Next() >> 11) * 0x1.0p-53);
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+// One dimension's share of Eq. 3.3 and 3.4.
+struct DimensionStep {
+  double chi, omega, cognitive, social, v_max, lower, upper, time_step;
+};
+
+// Eq. 3.3 and 3.4 in one dimension over the whole swarm, branch-free (which particles leave the
+// window is unpredictable); r1, r2 are the two 32-bit halves of draws[i]. The guide is the
+// global best (kGlobal) or pbest[guide[i]]. Returns the largest move.
+template <bool kGlobal>
+double MoveDimension(const DimensionStep& s, size_t n, const std::uint64_t* __restrict draws,
+                     const size_t* __restrict guide, const double* __restrict pbest,
+                     double global_best, double* __restrict x, double* __restrict v) {
+  double move = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const double r1 = static_cast<double>(static_cast<std::uint32_t>(draws[i] >> 32)) * 0x1.0p-32;
+    const double r2 = static_cast<double>(static_cast<std::uint32_t>(draws[i])) * 0x1.0p-32;
+    const double guide_d = kGlobal ? global_best : pbest[guide[i]];
+    double velocity = s.chi * (s.omega * v[i] + s.cognitive * r1 * (pbest[i] - x[i]) +
+                               s.social * r2 * (guide_d - x[i]));
+    velocity = std::min(std::max(velocity, -s.v_max), s.v_max);
+    const double next = x[i] + velocity * s.time_step;
+    // Leaving the window: back onto its border, that velocity component zeroed.
+    const bool outside = (next < s.lower) | (next > s.upper);  // no short circuit: no branch
+    const double kept = std::min(std::max(next, s.lower), s.upper);
+    move = std::max(move, std::abs(kept - x[i]));
+    v[i] = outside ? 0.0 : velocity;
+    x[i] = kept;
+  }
+  return move;
+}
+
+}  // namespace
+
 void PsoOptions::Validate() const {
   using internal::Require;
   constexpr std::string_view kOwner = "PsoOptions";
@@ -84,7 +134,7 @@ SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double
   options.Validate();
   constexpr int kDims = 3;
   const size_t n = static_cast<size_t>(options.swarm_size);
-  core::Rng rng(options.seed);
+  SwarmStream rng(options.seed);
   std::array<double, kDims> width{}, v_max{};
   for (int d = 0; d < kDims; ++d) {
     width[d] = upper[d] - lower[d];
@@ -146,33 +196,25 @@ SwarmResult MinimizeWithSwarm(const PsoOptions& options, const std::array<double
         options.constriction
             ? 1.0
             : options.inertia + (options.final_inertia - options.inertia) * progress;
-    // Eq. 3.3 and 3.4 per dimension over the whole swarm, branch-free so that the loop
-    // vectorises; r1, r2 are the two 32-bit halves of one 64-bit draw.
+    // Eq. 3.3 and 3.4 per dimension over the whole swarm.
     double largest_move = 0.0;
-    const bool global = options.topology == PsoTopology::kGlobal;
     for (int d = 0; d < kDims; ++d) {
-      for (size_t i = 0; i < n; ++i) draws[i] = rng.NextU64();
-      double* __restrict xd = x[d].data();
-      double* __restrict vd = v[d].data();
-      const double* __restrict pd = pbest[d].data();
-      const double gbest = pd[global_best];
-      const double lo = lower[d], hi = upper[d], vm = v_max[d];
-      double move = 0.0;
-      for (size_t i = 0; i < n; ++i) {
-        const double r1 = static_cast<double>(draws[i] >> 32) * 0x1.0p-32;
-        const double r2 = static_cast<double>(draws[i] & 0xFFFFFFFFu) * 0x1.0p-32;
-        const double guide_d = global ? gbest : pd[guide[i]];
-        double velocity = chi * (omega * vd[i] + options.cognitive * r1 * (pd[i] - xd[i]) +
-                                 options.social * r2 * (guide_d - xd[i]));
-        velocity = std::clamp(velocity, -vm, vm);
-        const double next = xd[i] + velocity * options.time_step;
-        // Leaving the window: back onto its border, that velocity component zeroed.
-        const bool outside = next < lo || next > hi;
-        const double kept = std::clamp(next, lo, hi);
-        move = std::max(move, std::abs(kept - xd[i]));
-        vd[i] = outside ? 0.0 : velocity;
-        xd[i] = kept;
-      }
+      for (size_t i = 0; i < n; ++i) draws[i] = rng.Next();
+      const DimensionStep step{.chi = chi,
+                               .omega = omega,
+                               .cognitive = options.cognitive,
+                               .social = options.social,
+                               .v_max = v_max[d],
+                               .lower = lower[d],
+                               .upper = upper[d],
+                               .time_step = options.time_step};
+      const double gbest = pbest[d][global_best];
+      const double move =
+          options.topology == PsoTopology::kGlobal
+              ? MoveDimension<true>(step, n, draws.data(), guide.data(), pbest[d].data(), gbest,
+                                    x[d].data(), v[d].data())
+              : MoveDimension<false>(step, n, draws.data(), guide.data(), pbest[d].data(), gbest,
+                                     x[d].data(), v[d].data());
       if (width[d] > 0.0) largest_move = std::max(largest_move, move / width[d]);
     }
     evaluate(x[0], x[1], x[2], pbest_cost, cost);

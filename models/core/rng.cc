@@ -4,13 +4,6 @@
 
 namespace omnilrf::core {
 
-std::uint64_t SplitMix64(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
 std::uint64_t DeriveSeed(std::uint64_t base_seed, std::string_view key, std::uint64_t index) {
   // FNV-1a over the key, then mixed with the base seed and the index.
   std::uint64_t hash = 0xCBF29CE484222325ULL;

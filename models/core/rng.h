@@ -13,7 +13,14 @@
 namespace omnilrf::core {
 
 // SplitMix64 step (Steele et al. 2014): advances `state` and returns a well-mixed 64-bit value.
-std::uint64_t SplitMix64(std::uint64_t& state);
+// Inline: the swarm draws its per-iteration random numbers from it (a few cycles per draw, where
+// std::mt19937_64 takes about 7 ns).
+inline std::uint64_t SplitMix64(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
 
 // A seed for the trial (`key`, `index`) under `base_seed`; distinct keys/indices give
 // statistically independent streams.
