@@ -13,6 +13,8 @@ omnilrf_add_bench(bench_solvers SOURCES solvers_bench.cc DEPS omnilrf::solvers)
 omnilrf_add_bench(bench_pedestrians SOURCES pedestrian_bench.cc DEPS omnilrf::tables)
 omnilrf_add_bench(bench_localization SOURCES localization_bench.cc DEPS omnilrf::tables)
 target_compile_definitions(bench_localization PRIVATE OMNILRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+omnilrf_add_bench(bench_real_pairs SOURCES real_pairs_bench.cc DEPS omnilrf::metrics)
+target_compile_definitions(bench_real_pairs PRIVATE OMNILRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # pagmo2 (Debian libpagmo-dev) is optional: without it the omnilrf-vs-pagmo pso benchmark is
 # left out and everything else builds as before.

@@ -1,9 +1,9 @@
 #include "solvers/objective.h"
 
 #include <algorithm>
-#include <numeric>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "models/core/error.h"
 #include "solvers/option_schema.h"
@@ -121,8 +121,9 @@ void PortableKernel(const KernelInput& in, const PoseTerms* poses, size_t count,
 }
 
 #ifdef OMNILRF_X86_KERNELS
-// PortableKernel with AVX2 + FMA (8 points per step) and AVX-512F (16 points per step). A
-// bilinear lookup is one 64-bit gather element; the 16-bit nodes are de-interleaved by shuffles.
+// PortableKernel with AVX2 + FMA (8 points per step) and AVX-512F + BW (16 points per step). A
+// bilinear lookup is one 64-bit gather element; the 16-bit nodes are de-interleaved by shuffles
+// (AVX2) or word permutes (AVX-512).
 // Gathers are the bound, so poses are evaluated in tiles of kTile that share the point loads
 // (each pose still sums its points in the same order as alone, so a pose's cost does not depend
 // on its batch). Compiled for these targets whatever -march says, and run only on CPUs that
@@ -327,7 +328,8 @@ OMNILRF_AVX512 Avx512Cells Avx512NodeCells(const Avx512Lookup& l, const KernelIn
                       _mm512_slli_epi32(Avx512Quanta(node, in.width + 1, valid, in), 16));
   const __m512i first = _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
   const __m512i second = _mm512_add_epi32(first, _mm512_set1_epi32(8));
-  return {_mm512_permutex2var_epi32(low, first, high), _mm512_permutex2var_epi32(low, second, high)};
+  return {_mm512_permutex2var_epi32(low, first, high),
+          _mm512_permutex2var_epi32(low, second, high)};
 }
 
 // Node `node` (0–3) of the 16 points' words as floats 2^23 + q, exactly: one word permute puts
@@ -367,8 +369,8 @@ OMNILRF_AVX512 __m512 Avx512Interpolate(const Avx512Lookup& l, const Avx512Cells
 // last step, the only one that holds padding (weight 0); the others skip the weights (a weight
 // of 1 changes no bit).
 template <bool kNearest, int kPoses, bool kPacked, bool kWeighted>
-OMNILRF_AVX512 void Avx512Step(const KernelInput& in, const Avx512Grid& grid,
-                               const Avx512Pose* p, size_t i, __m512* sum) {
+OMNILRF_AVX512 void Avx512Step(const KernelInput& in, const Avx512Grid& grid, const Avx512Pose* p,
+                               size_t i, __m512* sum) {
   const auto* cells = reinterpret_cast<const long long*>(in.cells);
   const __m512 x = _mm512_loadu_ps(in.px + i);
   const __m512 y = _mm512_loadu_ps(in.py + i);
@@ -467,8 +469,9 @@ OMNILRF_AVX512 void Avx512Tiles(const KernelInput& in, const PoseTerms* poses, s
 
 template <bool kNearest>
 __attribute__((target("avx512f,avx512bw,avx2,fma"))) void Avx512Kernel(const KernelInput& in,
-                                                              const PoseTerms* poses, size_t count,
-                                                              float* sums, const float* bounds) {
+                                                                       const PoseTerms* poses,
+                                                                       size_t count, float* sums,
+                                                                       const float* bounds) {
   in.cells ? Avx512Tiles<kNearest, true>(in, poses, count, sums, bounds)
            : Avx512Tiles<kNearest, false>(in, poses, count, sums, bounds);
 }
@@ -532,8 +535,7 @@ bool DetectKernel(BatchKernel kernel) {
     case BatchKernel::kAvx512:
       __builtin_cpu_init();
       return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-             __builtin_cpu_supports("avx2") &&
-             __builtin_cpu_supports("fma");
+             __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 #endif
     default:
       return false;

@@ -22,8 +22,8 @@
 // the field: per cell its four bilinear nodes as 16-bit fractions of τ in one 8-byte word, with
 // an all-τ border so off-field points need no test, source points as single-precision
 // structure of arrays, poses in tiles that share the point loads. The kernel is chosen once at
-// run time (AVX-512F, AVX2 + FMA, or the portable reference); on the 2-core AMD EPYC of the
-// issue it reaches 1.1–1.4 × 10⁹ beam evaluations per second on one core (bench/).
+// run time (AVX-512F + BW, AVX2 + FMA, or the portable reference); on the 2-core AMD EPYC of the
+// issue it reaches 1.2–2.2 × 10⁹ beam evaluations per second on one core (bench/).
 //
 // Threading: Evaluate* are const and touch only the counter (a plain integer) and the field's
 // caches (built on first use); one Objective, or one field, must not be evaluated from two
@@ -99,7 +99,7 @@ struct ObjectiveOptions {
 };
 
 // The batch kernels behind Objective::EvaluateBatch: the portable reference, and on x86-64
-// AVX2 + FMA and AVX-512F versions of it (compiled in whatever -march says; the widest the CPU
+// AVX2 + FMA and AVX-512F + BW versions of it (compiled in whatever -march says; the widest the CPU
 // runs is chosen once, at first use).
 enum class BatchKernel { kPortable, kAvx2, kAvx512 };
 const char* ToString(BatchKernel kernel);

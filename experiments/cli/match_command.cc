@@ -36,11 +36,7 @@ void RunBasinCommand(const std::string& log_path, int stride, std::vector<std::s
   io::CarmenReadOptions read_options;
   if (max_range_meters > 0.0) read_options.max_range_meters = max_range_meters;
   const io::CarmenLog log = io::ReadCarmenLog(log_path, read_options);
-  std::vector<metrics::PosedScan> scans;
-  scans.reserve(log.scans.size());
-  for (const io::CarmenLaserRecord& record : log.scans) {
-    scans.push_back({record.scan, record.reported_pose});
-  }
+  const std::vector<metrics::PosedScan> scans = metrics::PosedScansOf(log);
   metrics::BasinProtocol protocol;
   protocol.stride = stride;
   protocol.seed = seed;

@@ -6,16 +6,16 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 
 #include "experiments/cli/command.h"
 #include "experiments/io/atomic_file.h"
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/line_reader.h"
-#include "experiments/io/plot.h"
 #include "experiments/io/people_scans.h"
+#include "experiments/io/plot.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/metrics/basin_json.h"
 #include "experiments/metrics/people_tracking.h"
@@ -41,20 +41,20 @@ void TrackScenario(const std::string& name, const std::string& out_dir, bool ful
     const auto& fr = r.frames[k];
     nlohmann::json detections = nlohmann::json::array();
     for (const auto& cr : fr.candidates) {
-      nlohmann::json d = {{"x_m", cr.world.x()},
-                          {"y_m", cr.world.y()},
-                          {"range_m", cr.candidate.range_meters},
-                          {"bearing_min_rad", cr.candidate.bearing_min_radians},
-                          {"bearing_max_rad", cr.candidate.bearing_max_radians},
-                          {"confirmed", cr.detected},
-                          {"reason", people::ConfirmationReasonName(cr.confirmation.reason)},
-                          {"truth_walker", cr.walker},
-                          {"box_panorama_px",
-                           {cr.confirmation.box.panorama.x, cr.confirmation.box.panorama.y,
-                            cr.confirmation.box.panorama.width,
-                            cr.confirmation.box.panorama.height}},
-                          {"skin_fraction", cr.confirmation.skin_fraction},
-                          {"head_body_ratio", cr.confirmation.head_body_ratio}};
+      nlohmann::json d = {
+          {"x_m", cr.world.x()},
+          {"y_m", cr.world.y()},
+          {"range_m", cr.candidate.range_meters},
+          {"bearing_min_rad", cr.candidate.bearing_min_radians},
+          {"bearing_max_rad", cr.candidate.bearing_max_radians},
+          {"confirmed", cr.detected},
+          {"reason", people::ConfirmationReasonName(cr.confirmation.reason)},
+          {"truth_walker", cr.walker},
+          {"box_panorama_px",
+           {cr.confirmation.box.panorama.x, cr.confirmation.box.panorama.y,
+            cr.confirmation.box.panorama.width, cr.confirmation.box.panorama.height}},
+          {"skin_fraction", cr.confirmation.skin_fraction},
+          {"head_body_ratio", cr.confirmation.head_body_ratio}};
       if (cr.confirmation.head) d["head_diameter_m"] = cr.confirmation.head->diameter_meters;
       detections.push_back(d);
     }
@@ -82,15 +82,23 @@ void TrackScenario(const std::string& name, const std::string& out_dir, bool ful
   }
   const std::filesystem::path dir(out_dir);
   io::WriteFileAtomically((dir / "frames.json").string(), out.dump(1) + "\n");
-  io::WriteFileAtomically((dir / "scenario.json").string(), tables::PedestrianCaseToJson(c).dump(2) + "\n");
-  const nlohmann::json summary = {
-      {"scenario", c.name},
-      {"frames", frames.size()},
-      {"detection", {{"tp", r.detection.tp}, {"tn", r.detection.tn}, {"fp", r.detection.fp},
-                     {"fn", r.detection.fn}, {"acc", r.detection.Accuracy()}}},
-      {"tracking", {{"tp", r.tracking.tp}, {"tn", r.tracking.tn}, {"fp", r.tracking.fp},
-                    {"fn", r.tracking.fn}, {"acc", r.tracking.Accuracy()}}},
-      {"ms_per_frame", 1e3 * r.seconds_per_frame}};
+  io::WriteFileAtomically((dir / "scenario.json").string(),
+                          tables::PedestrianCaseToJson(c).dump(2) + "\n");
+  const nlohmann::json summary = {{"scenario", c.name},
+                                  {"frames", frames.size()},
+                                  {"detection",
+                                   {{"tp", r.detection.tp},
+                                    {"tn", r.detection.tn},
+                                    {"fp", r.detection.fp},
+                                    {"fn", r.detection.fn},
+                                    {"acc", r.detection.Accuracy()}}},
+                                  {"tracking",
+                                   {{"tp", r.tracking.tp},
+                                    {"tn", r.tracking.tn},
+                                    {"fp", r.tracking.fp},
+                                    {"fn", r.tracking.fn},
+                                    {"acc", r.tracking.Accuracy()}}},
+                                  {"ms_per_frame", 1e3 * r.seconds_per_frame}};
   io::WriteFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
   // Contact sheet: every 8th frame's panorama strip (robot's forward half), 2 columns.
   std::vector<cv::Mat> strips;
@@ -149,19 +157,17 @@ void AddTrackCommand(CLI::App& app) {
       "Detect and track people in laser scans (break-point segmentation, leg clusters, "
       "scan-matched ego-motion, constant-velocity Kalman tracks); with --truth, score them with "
       "CLEAR-MOT (0.75 m match radius, labels matched to scans by equal time)");
-  command
-      ->add_option("--scans", args->scans,
-                   "scan file, one scan per line: t_sec frame_id angle_min angle_increment "
-                   "range_min range_max n r1..rn (plain or .gz; ../shared/data/people)");
-  command->add_option("--scenario", args->scenario,
-                      "a simulated target-following case instead of --scans: " +
-                          [] {
-                            std::string known;
-                            for (const auto& n : tables::PedestrianCaseNames()) {
-                              known += (known.empty() ? "" : ", ") + n;
-                            }
-                            return known;
-                          }());
+  command->add_option("--scans", args->scans,
+                      "scan file, one scan per line: t_sec frame_id angle_min angle_increment "
+                      "range_min range_max n r1..rn (plain or .gz; ../shared/data/people)");
+  command->add_option(
+      "--scenario", args->scenario, "a simulated target-following case instead of --scans: " + [] {
+        std::string known;
+        for (const auto& n : tables::PedestrianCaseNames()) {
+          known += (known.empty() ? "" : ", ") + n;
+        }
+        return known;
+      }());
   command->add_option("--out", args->out,
                       "with --scenario: write frames.json, scenario.json, summary.json and "
                       "contact-sheet.png here");
@@ -224,7 +230,8 @@ void AddTrackCommand(CLI::App& app) {
       TrackScenario(args->scenario, args->out, args->full_images, args->seed);
       return;
     }
-    if (args->scans.empty()) throw core::InvalidOptions("track needs --scans FILE or --scenario NAME");
+    if (args->scans.empty())
+      throw core::InvalidOptions("track needs --scans FILE or --scenario NAME");
     if (!args->json.empty() && args->truth.empty()) {
       throw core::InvalidOptions("--json needs --truth (the summary is a CLEAR-MOT score)");
     }

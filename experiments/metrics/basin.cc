@@ -32,6 +32,15 @@ void BasinProtocol::Validate() const {
   }
 }
 
+std::vector<PosedScan> PosedScansOf(const io::CarmenLog& log) {
+  std::vector<PosedScan> scans;
+  scans.reserve(log.scans.size());
+  for (const io::CarmenLaserRecord& record : log.scans) {
+    scans.push_back({record.scan, record.reported_pose});
+  }
+  return scans;
+}
+
 std::vector<BasinPair> MakeBasinPairs(const std::vector<PosedScan>& scans,
                                       const BasinProtocol& protocol) {
   protocol.Validate();
@@ -68,6 +77,13 @@ const BasinCell* BasinSolverResult::Cell(double t_m, double r_deg) const {
   return nullptr;
 }
 
+bool BasinSuccess(const core::Pose2& estimate, const core::Pose2& truth,
+                  const BasinProtocol& protocol) {
+  return estimate.TranslationDistance(truth) <= protocol.success_translation_meters &&
+         core::RadiansToDegrees(estimate.RotationDistance(truth)) <=
+             protocol.success_rotation_degrees;
+}
+
 namespace {
 
 // What one (pair, cell) trial gave; stored by trial index so that any thread may run it.
@@ -96,8 +112,7 @@ TrialOutcome RunTrial(solvers::ScanMatcher& matcher, const std::vector<BasinPair
     outcome.time_ms = stopwatch.ElapsedSeconds() * 1e3;
     outcome.error_m = match.pose.TranslationDistance(pair.truth);
     outcome.error_deg = core::RadiansToDegrees(match.pose.RotationDistance(pair.truth));
-    outcome.success = outcome.error_m <= protocol.success_translation_meters &&
-                      outcome.error_deg <= protocol.success_rotation_degrees;
+    outcome.success = BasinSuccess(match.pose, pair.truth, protocol);
   } catch (const core::Error& e) {
     // e.g. a scan with fewer than two valid beams: a failed trial, not a failed run.
     outcome.time_ms = stopwatch.ElapsedSeconds() * 1e3;

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/io/carmen_log.h"
 #include "models/core/pose2.h"
 #include "models/sensors/laser_scan.h"
 #include "solvers/scan_matcher.h"
@@ -49,6 +50,9 @@ struct PosedScan {
   core::Pose2 truth_pose;
 };
 
+// The log's scans with their reported poses as truth (the *-corrected logs' SLAM poses).
+std::vector<PosedScan> PosedScansOf(const io::CarmenLog& log);
+
 struct BasinPair {
   int index = 0;  // i of the pair (i, i+1)
   const sensors::LaserScan* reference = nullptr;
@@ -63,6 +67,10 @@ std::vector<BasinPair> MakeBasinPairs(const std::vector<PosedScan>& scans,
 // The initial guess of (pair number `pair`, cell (t_index, r_index)).
 core::Pose2 BasinInitialGuess(const core::Pose2& truth, const BasinProtocol& protocol, size_t pair,
                               size_t t_index, size_t r_index);
+
+// The protocol's success test of a match ending at `estimate` (0.10 m and 2° by default).
+bool BasinSuccess(const core::Pose2& estimate, const core::Pose2& truth,
+                  const BasinProtocol& protocol);
 
 struct BasinCell {
   double t_m = 0.0;

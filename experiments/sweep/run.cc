@@ -41,11 +41,7 @@ const std::vector<metrics::PosedScan>& LogCache::Get(const std::string& path) {
   if (path != path_) {
     scans_.clear();
     path_.clear();
-    const io::CarmenLog log = io::ReadCarmenLog(path);
-    scans_.reserve(log.scans.size());
-    for (const io::CarmenLaserRecord& record : log.scans) {
-      scans_.push_back({record.scan, record.reported_pose});
-    }
+    scans_ = metrics::PosedScansOf(io::ReadCarmenLog(path));
     path_ = path;
   }
   return scans_;

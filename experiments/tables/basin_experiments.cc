@@ -118,11 +118,7 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
   if (!RealDataPresent(context, log.file)) return RealDataNotFound(context, log.file);
 
   const io::CarmenLog carmen = io::ReadCarmenLog(path.string());
-  std::vector<metrics::PosedScan> scans;
-  scans.reserve(carmen.scans.size());
-  for (const io::CarmenLaserRecord& record : carmen.scans) {
-    scans.push_back({record.scan, record.reported_pose});
-  }
+  const std::vector<metrics::PosedScan> scans = metrics::PosedScansOf(carmen);
   metrics::BasinProtocol protocol;
   protocol.stride = log.stride;
   protocol.seed = context.seed;

@@ -11,8 +11,8 @@
 
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/relations.h"
-#include "experiments/metrics/relations.h"
 #include "experiments/io/trajectory.h"
+#include "experiments/metrics/relations.h"
 #include "models/maps/occupancy_grid.h"
 #include "models/world/scenario.h"
 #include "solvers/incremental_localizer.h"

@@ -61,8 +61,8 @@ io::ResultTable RunRealPeopleTracking(const RunContext& context) {
   rows.push_back({"default, ego-motion by scan matching only", o});
 
   io::ResultTable r;
-  r.table.columns = {"pipeline",        "MOTA",   "MOTP (m)", "identity switches",
-                     "false positives", "misses", "matches",  "MOTA whole scan",
+  r.table.columns = {"pipeline",           "MOTA",   "MOTP (m)", "identity switches",
+                     "false positives",    "misses", "matches",  "MOTA whole scan",
                      "time per frame (ms)"};
   r.timing_columns = {"time per frame (ms)"};
   for (size_t k = 0; k < rows.size(); ++k) {

@@ -126,8 +126,7 @@ cv::Mat UnwrapPanoramaRegion(const cv::Mat& image, const PanoramaOptions& option
   cv::Mat map_x(region.height, region.width, CV_32F);
   cv::Mat map_y(region.height, region.width, CV_32F);
   for (int j = 0; j < region.width; ++j) {
-    const double phi =
-        core::DegreesToRadians(PanoramaColumnAzimuthDegrees(region.x + j, options));
+    const double phi = core::DegreesToRadians(PanoramaColumnAzimuthDegrees(region.x + j, options));
     const double c = std::cos(phi), s = std::sin(phi);
     for (int i = 0; i < region.height; ++i) {
       const double r = PanoramaRowRadiusPx(region.y + i, options);

@@ -262,8 +262,9 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
   const int n = options.supersample;
   const double rim2 = camera.rim_radius_px * camera.rim_radius_px;
   const bool masked = !options.render_mask.empty();
-  if (masked && (options.render_mask.type() != CV_8UC1 || options.render_mask.rows != camera.height_px ||
-                 options.render_mask.cols != camera.width_px)) {
+  if (masked &&
+      (options.render_mask.type() != CV_8UC1 || options.render_mask.rows != camera.height_px ||
+       options.render_mask.cols != camera.width_px)) {
     throw core::InvalidOptions("OmniRenderOptions::render_mask must be 8-bit, " +
                                std::to_string(camera.width_px) + "x" +
                                std::to_string(camera.height_px));

@@ -130,7 +130,8 @@ TEST(PeopleTracking, KeepsAPersonWhoStandsStillAndDropsAPost) {
   auto scored = frames;
   for (auto& f : scored) f.tracks.push_back({99, {-2.0, 0.5}});
   const auto score = experiments::metrics::ScorePeople(scans, scored, labels, "people.txt");
-  EXPECT_NEAR(score.annotated_bearing_max_radians, std::atan2(0.8, 2.0) + 5.0 * std::numbers::pi / 180.0, 1e-9);
+  EXPECT_NEAR(score.annotated_bearing_max_radians,
+              std::atan2(0.8, 2.0) + 5.0 * std::numbers::pi / 180.0, 1e-9);
   EXPECT_EQ(score.mot.false_positives, 0);
   EXPECT_EQ(score.mot_whole_scan.false_positives, static_cast<int>(scans.size()));
   EXPECT_EQ(score.mot.matches + score.mot.misses, static_cast<int>(scans.size()));

@@ -1,0 +1,126 @@
+// Every registered solver on the same real scan pairs: the convergence-basin protocol's intel
+// pairs (stride 3, ../shared/data/README.md) — the first kPairs of them — started at the
+// protocol's initial guesses of one cell, (0.3 m, 10°) where local methods are expected to work
+// or (1.0 m, 30°) where only global ones do. A benchmark iteration matches every pair once, each
+// from the plain scans (so it includes preparing the reference: field, kd-tree, as the basin's
+// time per pair does). Reported per solver: ms_per_pair (wall time, one thread) and
+// success_rate (within 0.10 m and 2° of the truth). Skips with a message when the data is absent
+// ($OMNILRF_DATA, else ../shared/data beside the project root); the log is read once, outside
+// the timing. `omnilrf match basin` gives the whole 36-cell picture; this is the quick,
+// repeatable timing of the same work.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "experiments/io/carmen_log.h"
+#include "experiments/metrics/basin.h"
+#include "models/core/rng.h"
+#include "solvers/registry.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace metrics = omnilrf::experiments::metrics;
+
+constexpr int kPairs = 40;
+
+fs::path DataDir() {
+  if (const char* env = std::getenv("OMNILRF_DATA"); env && *env) return env;
+  return (fs::path(OMNILRF_SOURCE_DIR) / ".." / "shared" / "data").lexically_normal();
+}
+
+struct RealPairs {
+  metrics::BasinProtocol protocol;
+  std::vector<metrics::PosedScan> scans;
+  std::vector<metrics::BasinPair> pairs;  // point into `scans`
+};
+
+const std::optional<RealPairs>& IntelPairs() {
+  static const std::optional<RealPairs> pairs = []() -> std::optional<RealPairs> {
+    const fs::path path = DataDir() / "carmen" / "intel-corrected.log.gz";
+    if (!fs::exists(path)) return std::nullopt;
+    std::optional<RealPairs> p(std::in_place);
+    p->protocol.stride = 3;
+    p->protocol.max_pairs = kPairs;
+    p->scans = metrics::PosedScansOf(omnilrf::experiments::io::ReadCarmenLog(path.string()));
+    p->pairs = metrics::MakeBasinPairs(p->scans, p->protocol);
+    return p;
+  }();
+  return pairs;
+}
+
+// Index of `value` in `grid` (the protocol's cell axes).
+size_t IndexOf(const std::vector<double>& grid, double value) {
+  for (size_t k = 0; k < grid.size(); ++k) {
+    if (std::abs(grid[k] - value) < 1e-9) return k;
+  }
+  return grid.size();
+}
+
+void BM_RealPairs(benchmark::State& state, const std::string& name, double t_m, double r_deg) {
+  const std::optional<RealPairs>& real = IntelPairs();
+  if (!real) {
+    state.SkipWithError(("intel-corrected.log.gz not found under " + DataDir().string()).c_str());
+    return;
+  }
+  const metrics::BasinProtocol& protocol = real->protocol;
+  const size_t t_index = IndexOf(protocol.translations_meters, t_m);
+  const size_t r_index = IndexOf(protocol.rotations_degrees, r_deg);
+  const size_t cells = protocol.translations_meters.size() * protocol.rotations_degrees.size();
+  std::vector<omnilrf::core::Pose2> guesses;
+  std::vector<std::uint64_t> trials;
+  for (size_t k = 0; k < real->pairs.size(); ++k) {
+    guesses.push_back(
+        metrics::BasinInitialGuess(real->pairs[k].truth, protocol, k, t_index, r_index));
+    trials.push_back(k * cells + t_index * protocol.rotations_degrees.size() + r_index);
+  }
+  std::unique_ptr<omnilrf::solvers::ScanMatcher> matcher =
+      omnilrf::solvers::CreateScanMatcher(name);
+  int successes = 0;
+  double total_ms = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    successes = 0;
+    for (size_t k = 0; k < real->pairs.size(); ++k) {
+      const metrics::BasinPair& pair = real->pairs[k];
+      // Re-seeded as the basin's trial (pair k, this cell) is.
+      matcher->set_seed(omnilrf::core::DeriveSeed(protocol.seed, "basin-solver", trials[k]));
+      const omnilrf::solvers::MatchResult r =
+          matcher->Match(*pair.reference, *pair.source, guesses[k]);
+      successes += metrics::BasinSuccess(r.pose, pair.truth, protocol);
+    }
+    total_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  }
+  const double pairs = static_cast<double>(real->pairs.size());
+  state.counters["ms_per_pair"] =
+      benchmark::Counter(total_ms / pairs, benchmark::Counter::kAvgIterations);
+  state.counters["success_rate"] = successes / pairs;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (const std::string& name : omnilrf::solvers::RegisteredSolverNames()) {
+    for (const auto& [t_m, r_deg, label] :
+         {std::tuple{0.3, 10.0, "0.3m_10deg"}, std::tuple{1.0, 30.0, "1m_30deg"}}) {
+      benchmark::RegisterBenchmark(("BM_RealPairs/" + name + "/" + label).c_str(), BM_RealPairs,
+                                   name, t_m, r_deg)
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
