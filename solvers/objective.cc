@@ -454,6 +454,10 @@ OMNILRF_AVX512 void Avx512Tile(const KernelInput& in, const PoseTerms* poses, fl
 template <bool kNearest, bool kPacked>
 OMNILRF_AVX512 void Avx512Tiles(const KernelInput& in, const PoseTerms* poses, size_t count,
                                 float* sums, const float* bounds) {
+  if (in.n == 0) {  // not reached (an Objective has a source point); the tiles assume n >= 16
+    std::fill_n(sums, count, 0.0f);
+    return;
+  }
   if (bounds) {
     for (size_t k = 0; k < count; ++k) {
       Avx512Tile<kNearest, 1, kPacked, true>(in, poses + k, sums + k, bounds[k]);
