@@ -3,7 +3,7 @@
 //
 // N particles search (x, y, θ) in a window around the initial guess. Per iteration t, for each
 // particle i and dimension d, with r1, r2 ~ U[0, 1) drawn per dimension (Eq. 3.3; the two 32-bit
-// halves of one core::Rng draw):
+// halves of one 64-bit draw of a SplitMix64 stream seeded by `seed`):
 //
 //     v ← ω v + c1 r1 (pbest_i − x) + c2 r2 (gbest − x),   |v_d| ≤ v_max,d
 //     x ← x + v Δt                                          (Eq. 3.4)
@@ -19,7 +19,7 @@
 // `still_tolerance` (a fraction of the window) for `still_iterations` iterations, the thesis'
 // "until the particles stay the same positions" (Fig. 3.3b) — or a budget ends. The whole swarm
 // is stored as structure-of-arrays and evaluated with one Objective::EvaluateBatch call per
-// iteration. Deterministic for a fixed seed (core::Rng). One instance is not thread-safe.
+// iteration. Deterministic for a fixed seed. One instance is not thread-safe.
 #pragma once
 
 #include <array>
