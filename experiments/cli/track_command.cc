@@ -84,20 +84,14 @@ void TrackScenario(const std::string& name, const std::string& out_dir, bool ful
   io::WriteFileAtomically((dir / "frames.json").string(), out.dump(1) + "\n");
   io::WriteFileAtomically((dir / "scenario.json").string(),
                           tables::PedestrianCaseToJson(c).dump(2) + "\n");
+  const auto counts = [](const tables::Counts& k) {
+    return nlohmann::json{
+        {"tp", k.tp}, {"tn", k.tn}, {"fp", k.fp}, {"fn", k.fn}, {"acc", k.Accuracy()}};
+  };
   const nlohmann::json summary = {{"scenario", c.name},
                                   {"frames", frames.size()},
-                                  {"detection",
-                                   {{"tp", r.detection.tp},
-                                    {"tn", r.detection.tn},
-                                    {"fp", r.detection.fp},
-                                    {"fn", r.detection.fn},
-                                    {"acc", r.detection.Accuracy()}}},
-                                  {"tracking",
-                                   {{"tp", r.tracking.tp},
-                                    {"tn", r.tracking.tn},
-                                    {"fp", r.tracking.fp},
-                                    {"fn", r.tracking.fn},
-                                    {"acc", r.tracking.Accuracy()}}},
+                                  {"detection", counts(r.detection)},
+                                  {"tracking", counts(r.tracking)},
                                   {"ms_per_frame", 1e3 * r.seconds_per_frame}};
   io::WriteFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
   // Contact sheet: every 8th frame's panorama strip (robot's forward half), 2 columns.
