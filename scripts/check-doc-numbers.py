@@ -109,6 +109,10 @@ def main(argv):
     files = [pathlib.Path(a) for a in argv[1:]] or [root / "README.md"] + sorted(
         (root / "docs").glob("*.md"))
     status = self_test()
+    readme = root / "README.md"
+    if readme.exists() and not offending(readme.read_text(encoding="utf-8") + "Error 0.069 m.\n"):
+        print("check-doc-numbers: a typed '0.069 m' appended to README.md was not caught")
+        status = 1
     for path in files:
         for number, line, match in offending(path.read_text(encoding="utf-8")):
             status = 1
