@@ -12,7 +12,8 @@ Cheap parts, always written (they need only the binary):
 Expensive parts, written only when their input is given (otherwise left as committed):
   docs/results.md      from DIR/REPORT.md and DIR/manifest.json of `omnilrf reproduce --out DIR`
   docs/performance.md  the block between GENERATED markers, from Google Benchmark JSON files
-                       (`bench_X --benchmark_out=DIR/bench_X.json --benchmark_out_format=json`)
+                       (`bench_X --benchmark_out=DIR/bench_X.json --benchmark_out_format=json`;
+                       an optional DIR/run.txt saying how they were run is shown verbatim)
 
 A file that is generated as a whole starts with a comment saying so. A file that is only partly
 generated keeps its hand-written prose; only the text between
@@ -256,6 +257,10 @@ def bench_tables(bench_dir):
     if not files:
         sys.exit("gen-docs: no *.json in " + str(bench_dir))
     md = ""
+    notes = bench_dir / "run.txt"
+    if notes.exists():
+        md += "How this run was made (`run.txt` beside the JSON files):\n\n"
+        md += "```text\n" + notes.read_text(encoding="utf-8").strip("\n") + "\n```\n\n"
     for f in files:
         data = json.loads(f.read_text(encoding="utf-8"))
         ctx = data.get("context", {})
@@ -266,10 +271,7 @@ def bench_tables(bench_dir):
                " CPUs at " + str(ctx.get("mhz_per_cpu", "?")) + " MHz" +
                (" (" + caches + ")" if caches else "") + ", load average " +
                " / ".join(fmt(x) for x in ctx.get("load_avg", [])) + ", library build " +
-               str(ctx.get("library_build_type", "?")) + ", `" +
-               " ".join([pathlib.Path(str(ctx.get("executable", f.stem))).name] +
-                        ctx.get("args", [])[1:] if isinstance(ctx.get("args"), list) else
-                        [pathlib.Path(str(ctx.get("executable", f.stem))).name]) + "`.\n\n")
+               str(ctx.get("library_build_type", "?")) + ".\n\n")
         rows = [b for b in data.get("benchmarks", [])]
         counters = []
         for b in rows:
