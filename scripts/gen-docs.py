@@ -125,8 +125,12 @@ def parse_solvers(text):
     return solvers, "\n".join(tail).strip()
 
 
+def html_text(text):
+    return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+
+
 def md_cell(text):
-    return text.replace("|", "\\|")
+    return html_text(text).replace("|", "\\|")
 
 
 def solver_table(binary):
@@ -135,7 +139,7 @@ def solver_table(binary):
     for name, description, _ in solvers:
         md += "| `" + name + "` | " + md_cell(description) + " |\n"
     if tail:
-        md += "\n" + tail + "\n"
+        md += "\n" + "\n\n".join(html_text(line) for line in tail.splitlines()) + "\n"
     return md
 
 
