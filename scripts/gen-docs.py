@@ -231,11 +231,15 @@ def gen_results(results_dir):
         for status, ids in sorted(statuses.items()):
             md += "| status " + md_cell(status) + " | " + str(len(ids)) + " experiments |\n"
         md += "\n"
+        if manifest.get("quick"):
+            md += ("This was a `--quick` run (fewer trials, same tables): its numbers are noisier "
+                   "than a default run's. Regenerate this page from a default run with the "
+                   "command in its first line.\n\n")
     body = report.split("\n", 1)[1] if report.startswith("# ") else report
     body = re.sub(r"^(#+) ", lambda m: "#" + m.group(1) + " ", body, flags=re.M)
 
     def figure(match):
-        return "Figure `results/" + match.group(2) + "`: " + match.group(1)
+        return "Figure `" + match.group(2) + "` (in the run's folder): " + match.group(1)
 
     body = re.sub(r"!\[([^\]]*)\]\(([^)]+)\)\n\n\*[^\n]*\*", figure, body)
     md += body.strip("\n") + "\n"
