@@ -278,26 +278,31 @@ def bench_tables(bench_dir):
         md += ("Run " + str(ctx.get("date", "?")) + " on " + str(ctx.get("num_cpus", "?")) +
                " CPUs at " + str(ctx.get("mhz_per_cpu", "?")) + " MHz" +
                (" (" + caches + ")" if caches else "") + ", load average " +
-               " / ".join(fmt(x) for x in ctx.get("load_avg", [])) + ", library build " +
+               " / ".join(fmt(x) for x in ctx.get("load_avg", [])) +
+               ", Google Benchmark library build " +
                str(ctx.get("library_build_type", "?")) + ".\n\n")
-        rows = [b for b in data.get("benchmarks", [])]
-        counters = []
-        for b in rows:
-            for k in b:
-                if k not in STANDARD_KEYS and k not in counters:
-                    counters.append(k)
-        md += "| benchmark | real time | CPU time | " + " | ".join(counters) + " |\n"
-        md += "| --- | --- | --- |" + " --- |" * len(counters) + "\n"
-        for b in rows:
-            if b.get("error_occurred"):
-                cells = ["skipped: " + md_cell(str(b.get("error_message", "")))] + \
-                    [""] * (len(counters) + 1)
-            else:
-                unit = b.get("time_unit", "ns")
-                cells = [fmt(b.get("real_time")) + " " + unit, fmt(b.get("cpu_time")) + " " + unit]
-                cells += [fmt(b[k]) if k in b else "" for k in counters]
-            md += "| `" + md_cell(b.get("name", "?")) + "` | " + " | ".join(cells) + " |\n"
-        md += "\n"
+        families = {}
+        for b in data.get("benchmarks", []):
+            families.setdefault(str(b.get("name", "?")).split("/")[0], []).append(b)
+        for rows in families.values():
+            counters = []
+            for b in rows:
+                for k in b:
+                    if k not in STANDARD_KEYS and k not in counters:
+                        counters.append(k)
+            md += "| benchmark | real time | CPU time |" + "".join(" " + k + " |" for k in counters)
+            md += "\n| --- | --- | --- |" + " --- |" * len(counters) + "\n"
+            for b in rows:
+                if b.get("error_occurred"):
+                    cells = ["skipped: " + md_cell(str(b.get("error_message", "")))] + \
+                        [""] * (len(counters) + 1)
+                else:
+                    unit = b.get("time_unit", "ns")
+                    cells = [fmt(b.get("real_time")) + " " + unit,
+                             fmt(b.get("cpu_time")) + " " + unit]
+                    cells += [fmt(b[k]) if k in b else "" for k in counters]
+                md += "| `" + md_cell(str(b.get("name", "?"))) + "` | " + " | ".join(cells) + " |\n"
+            md += "\n"
     return md.rstrip("\n") + "\n"
 
 
