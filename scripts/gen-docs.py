@@ -133,11 +133,17 @@ def md_cell(text):
     return html_text(text).replace("|", "\\|")
 
 
-def solver_table(binary):
+def solver_anchor(name):
+    return "solver-" + re.sub(r"[^a-z0-9-]+", "-", name.lower()).strip("-")
+
+
+def solver_table(binary, page):
+    """The solver table, each name linking to its options in `page` (docs/solvers.md)."""
     solvers, tail = parse_solvers(run(binary, "solvers"))
     md = "| name | what |\n| --- | --- |\n"
     for name, description, _ in solvers:
-        md += "| `" + name + "` | " + md_cell(description) + " |\n"
+        md += ("| [`" + name + "`](" + page + "#" + solver_anchor(name) + ") | " +
+               md_cell(description) + " |\n")
     if tail:
         md += "\n" + "\n\n".join(html_text(line) for line in tail.splitlines()) + "\n"
     return md
@@ -148,8 +154,7 @@ def solver_reference(binary):
     md = ""
     for name, _, _ in solvers:
         text = run(binary, "solvers", name)
-        anchor = re.sub(r"[^a-z0-9-]+", "-", name.lower()).strip("-")
-        md += '<a id="solver-' + anchor + '"></a>\n### `' + name + "`\n\n"
+        md += '<a id="' + solver_anchor(name) + '"></a>\n### `' + name + "`\n\n"
         md += "```text\n$ omnilrf solvers " + name + "\n" + text + "```\n\n"
     return md.rstrip("\n") + "\n"
 
@@ -322,14 +327,15 @@ def main():
         sys.exit("gen-docs: " + binary + " is not an executable (build the omnilrf target)")
 
     write(out / "cli.md", gen_cli(binary))
-    replace_blocks(out / "solvers.md", {"solver-table": solver_table(binary),
+    replace_blocks(out / "solvers.md", {"solver-table": solver_table(binary, ""),
                                         "solver-reference": solver_reference(binary)},
                    CHEAP_COMMAND)
     replace_blocks(out / "experiments.md", {"experiment-list": experiment_table(binary)},
                    CHEAP_COMMAND)
     readme = pathlib.Path(args.readme) if args.readme else out.resolve().parent / "README.md"
     if readme.exists() and "BEGIN GENERATED solver-table" in readme.read_text(encoding="utf-8"):
-        replace_blocks(readme, {"solver-table": solver_table(binary)}, CHEAP_COMMAND)
+        replace_blocks(readme, {"solver-table": solver_table(binary, "docs/solvers.md")},
+                       CHEAP_COMMAND)
     if args.results:
         write(out / "results.md", gen_results(pathlib.Path(args.results)))
     if args.bench_json:
