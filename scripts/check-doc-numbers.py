@@ -50,14 +50,15 @@ def offending(text):
     found, generated, thesis, fence = [], False, False, None
     for number, line in enumerate(lines, 1):
         stripped = line.strip()
-        if GENERATED_BEGIN.search(line):
+        markers = INLINE_CODE.sub(" ", line)  # a marker quoted in `code` is not a marker
+        if GENERATED_BEGIN.search(markers):
             generated = True
-        if GENERATED_END.search(line):
+        if GENERATED_END.search(markers):
             generated = False
             continue
-        if THESIS_BEGIN in line:
+        if THESIS_BEGIN in markers:
             thesis = True
-        if THESIS_END in line:
+        if THESIS_END in markers:
             thesis = False
             continue
         fence_match = re.match(r"(```+|~~~+)", stripped)
@@ -67,7 +68,7 @@ def offending(text):
             elif stripped.startswith(fence):
                 fence = None
             continue
-        if generated or thesis or fence is not None or line.rstrip().endswith(THESIS_LINE):
+        if generated or thesis or fence is not None or markers.rstrip().endswith(THESIS_LINE):
             continue
         scrubbed = LINK_TARGET.sub(" ", INLINE_CODE.sub(" ", line))
         scrubbed = REFERENCE.sub(" ", scrubbed)
@@ -97,6 +98,9 @@ def self_test():
         errors.append("generated block was checked")
     if not offending(block + "typed 0.069 m\n"):
         errors.append("line after a generated block was not checked")
+    quoted = "Markers: `<!-- BEGIN thesis-values -->` and\nthen 0.069 m typed\n"
+    if not offending(quoted):
+        errors.append("a marker quoted in inline code opened a region")
     for e in errors:
         print("check-doc-numbers self-test: wrong verdict: " + e)
     return 1 if errors else 0
