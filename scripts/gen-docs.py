@@ -54,6 +54,8 @@ def run(binary, *args):
 def normalise(text):
     # The --data-dir default is an absolute path into whichever tree the binary was built from.
     text = re.sub(r"(?<![\w.])/[^\s\]\"']*/shared/data", "../shared/data", text)
+    # `sweep --threads` names this machine's core count ("every core, 2 here").
+    text = re.sub(r"\b\d+ here\b", "N here", text)
     return "\n".join(line.rstrip() for line in text.splitlines()) + "\n"
 
 
