@@ -4,7 +4,8 @@
 
 #include <cmath>
 
-#include "solvers/option_schema.h"
+#include "models/core/option_schema.h"
+#include "solvers/registry.h"
 
 namespace omnilrf::solvers {
 namespace {
@@ -109,18 +110,7 @@ bool FromString(std::string_view text, RobustLoss* loss) {
 
 std::string KnownValues(RobustLoss) { return "none, huber, cauchy"; }
 
-void CeresOptions::Validate() const {
-  using internal::Require;
-  constexpr std::string_view kOwner = "CeresOptions";
-  Require(max_iterations >= 1, kOwner, "max_iterations", max_iterations, ">= 1");
-  Require(loss_scale_meters > 0.0, kOwner, "loss_scale_meters", loss_scale_meters, "> 0");
-  Require(function_tolerance >= 0.0, kOwner, "function_tolerance", function_tolerance, ">= 0");
-  Require(parameter_tolerance >= 0.0, kOwner, "parameter_tolerance", parameter_tolerance, ">= 0");
-  Require(coarse_truncation_meters >= 0.0, kOwner, "coarse_truncation_meters",
-          coarse_truncation_meters, ">= 0");
-  Require(coarse_resolution_meters > 0.0, kOwner, "coarse_resolution_meters",
-          coarse_resolution_meters, "> 0");
-}
+void CeresOptions::Validate() const { core::CheckRules(*this, "ceres"); }
 
 CeresScanMatcher::CeresScanMatcher(const CeresOptions& options) : options_(options) {
   options_.Validate();
@@ -148,9 +138,13 @@ SearchOutcome CeresScanMatcher::DoMatch(const MatchProblem& problem, const core:
   return total;
 }
 
-std::unique_ptr<ScanMatcher> MakeCeresMatcher(core::OptionMap* options, const std::string& prefix,
-                                              const CeresOptions& defaults) {
-  return std::make_unique<CeresScanMatcher>(ReadOptions(options, defaults, prefix));
+SolverEntry CeresSolver() {
+  return SolverEntryFor<CeresScanMatcher, CeresOptions>(
+      "ceres", "Ceres least squares on the distance field, robust loss (local)",
+      [](SolverRole role) {
+        return role == SolverRole::kLaterStage ? CeresOptions::Refinement()
+                                               : CeresOptions::Default();
+      });
 }
 
 }  // namespace omnilrf::solvers

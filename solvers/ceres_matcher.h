@@ -34,13 +34,18 @@ struct CeresOptions {
 
   template <typename Visitor>
   void Visit(Visitor& v) {
-    v("max_iterations", max_iterations, "iterations", "Ceres iterations per stage");
+    v("max_iterations", max_iterations, "iterations", "Ceres iterations per stage",
+      core::AtLeast(1));
     v("loss", loss, "", "none | huber | cauchy");
-    v("loss_scale", loss_scale_meters, "m", "robust loss scale");
-    v("function_tolerance", function_tolerance, "", "relative cost change to stop");
-    v("parameter_tolerance", parameter_tolerance, "", "relative step to stop");
-    v("coarse_truncation", coarse_truncation_meters, "m", "coarse stage truncation (0: none)");
-    v("coarse_resolution", coarse_resolution_meters, "m", "coarse stage cell size");
+    v({"loss_scale_m", "loss_scale"}, loss_scale_meters, "m", "robust loss scale",
+      core::GreaterThan(0.0));
+    v("function_tolerance", function_tolerance, "", "relative cost change to stop",
+      core::AtLeast(0.0));
+    v("parameter_tolerance", parameter_tolerance, "", "relative step to stop", core::AtLeast(0.0));
+    v({"coarse_truncation_m", "coarse_truncation"}, coarse_truncation_meters, "m",
+      "coarse stage truncation (0: none)", core::AtLeast(0.0));
+    v({"coarse_resolution_m", "coarse_resolution"}, coarse_resolution_meters, "m",
+      "coarse stage cell size", core::GreaterThan(0.0));
   }
   void Validate() const;
   static CeresOptions Default() { return {}; }
@@ -62,9 +67,5 @@ class CeresScanMatcher : public ScanMatcher {
  private:
   CeresOptions options_;
 };
-
-std::unique_ptr<ScanMatcher> MakeCeresMatcher(
-    core::OptionMap* options, const std::string& prefix,
-    const CeresOptions& defaults = CeresOptions::Default());
 
 }  // namespace omnilrf::solvers

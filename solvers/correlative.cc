@@ -6,24 +6,29 @@
 #include <vector>
 
 #include "models/core/angles.h"
-#include "solvers/option_schema.h"
+#include "models/core/option_schema.h"
+#include "solvers/registry.h"
 
 namespace omnilrf::solvers {
 
 void CorrelativeOptions::Validate() const {
-  using internal::Require;
-  constexpr std::string_view kOwner = "CorrelativeOptions";
-  Require(window_xy_meters >= 0.0, kOwner, "window_xy_meters", window_xy_meters, ">= 0");
-  Require(window_theta_degrees >= 0.0 && window_theta_degrees <= 180.0, kOwner,
-          "window_theta_degrees", window_theta_degrees, "in [0, 180]");
-  Require(resolution_meters > 0.0, kOwner, "resolution_meters", resolution_meters, "> 0");
-  Require(truncation_meters >= resolution_meters, kOwner, "truncation_meters", truncation_meters,
-          ">= resolution_meters");
-  Require(angular_step_degrees > 0.0, kOwner, "angular_step_degrees", angular_step_degrees, "> 0");
-  Require(window_xy_meters / resolution_meters <= 200.0, kOwner, "window_xy_meters",
-          window_xy_meters, "<= 200 * resolution_meters");
-  Require(max_points >= 0, kOwner, "max_points", max_points, ">= 0");
-  Require(candidates >= 1, kOwner, "candidates", candidates, ">= 1");
+  core::CheckRules(*this, "correlative");
+  // The lattice needs its own field: the shared one would make the step 0 or the lattice huge.
+  if (!(field.resolution_meters > 0.0)) {
+    throw core::InvalidOptions("correlative: field_resolution_m = " +
+                               core::internal::FormatOptionValue(field.resolution_meters) +
+                               " m; must be > 0 (the lattice step)");
+  }
+  if (field.truncation_meters < field.resolution_meters) {
+    throw core::InvalidOptions("correlative: field_truncation_m = " +
+                               core::internal::FormatOptionValue(field.truncation_meters) +
+                               " m; must be >= field_resolution_m");
+  }
+  if (window.xy_meters / field.resolution_meters > 200.0) {
+    throw core::InvalidOptions(
+        "correlative: window_xy_m = " + core::internal::FormatOptionValue(window.xy_meters) +
+        " m; must be <= 200 * field_resolution_m");
+  }
   refine.Validate();
 }
 
@@ -35,18 +40,19 @@ CorrelativeScanMatcher::CorrelativeScanMatcher(const CorrelativeOptions& options
 SearchOutcome CorrelativeScanMatcher::DoMatch(const MatchProblem& problem,
                                               const core::Pose2& start) {
   ObjectiveOptions coarse = problem.objective().options();
-  coarse.resolution_meters = options_.resolution_meters;
-  coarse.truncation_meters = options_.truncation_meters;
+  coarse.resolution_meters = options_.field.resolution_meters;
+  coarse.truncation_meters = options_.field.truncation_meters;
   coarse.interpolation = Interpolation::kNearest;
-  const std::vector<Eigen::Vector2d> points = Subsample(problem.source(), options_.max_points);
+  const std::vector<Eigen::Vector2d> points =
+      Subsample(problem.source(), options_.field.max_points);
   const Objective lattice = problem.MakeObjective(coarse, points);
   // The field may have been coarsened to fit max_cells: step by its actual cell.
   const double step_xy = lattice.field().resolution_meters();
-  const int half = static_cast<int>(std::ceil(options_.window_xy_meters / step_xy));
+  const int half = static_cast<int>(std::ceil(problem.window().xy_meters / step_xy));
   const int side = 2 * half + 1;
   const double step_theta = core::DegreesToRadians(options_.angular_step_degrees);
   const int half_theta = static_cast<int>(
-      std::ceil(core::DegreesToRadians(options_.window_theta_degrees) / step_theta));
+      std::ceil(core::DegreesToRadians(problem.window().theta_degrees) / step_theta));
 
   const size_t per_heading = static_cast<size_t>(side) * side;
   std::vector<double> costs(per_heading * static_cast<size_t>(2 * half_theta + 1));
@@ -105,10 +111,9 @@ SearchOutcome CorrelativeScanMatcher::DoMatch(const MatchProblem& problem,
   return best;
 }
 
-std::unique_ptr<ScanMatcher> MakeCorrelativeMatcher(core::OptionMap* options,
-                                                    const std::string& prefix) {
-  return std::make_unique<CorrelativeScanMatcher>(
-      ReadOptions(options, CorrelativeOptions::Default(), prefix));
+SolverEntry CorrelativeSolver() {
+  return SolverEntryFor<CorrelativeScanMatcher, CorrelativeOptions>(
+      "correlative", "exhaustive lattice on a coarse field + field refinement (global)");
 }
 
 }  // namespace omnilrf::solvers

@@ -23,32 +23,29 @@
 namespace omnilrf::solvers {
 
 struct CorrelativeOptions {
-  double window_xy_meters = 1.2;       // half-width; covers the 1.0 m basin cells with margin
-  double window_theta_degrees = 50.0;  // half-width; covers the 45° cells with margin
-  // Translation step = coarse cell. 10 cm keeps the true pose within 5 cm of a lattice node.
-  double resolution_meters = 0.1;
-  // Coarse-field truncation: wide enough that a lattice pose 5 cm / 1° off still scores well.
-  double truncation_meters = 0.5;
+  // The lattice's box around the guess (a MatchProblem's own window replaces it).
+  SearchWindow window;
+  // The coarse field (cell = translation step; 10 cm keeps the true pose within 5 cm of a
+  // lattice node; truncation wide enough that a lattice pose 5 cm / 1° off still scores well)
+  // and the source points scored on the lattice (evenly strided).
+  SearchField field = {.resolution_meters = 0.1, .truncation_meters = 0.5, .max_points = 90};
   // Heading step: at 1.5° a point 4 m away moves 10 cm, one cell.
   double angular_step_degrees = 1.5;
-  int max_points = 90;  // source points scored in stage 1 (evenly strided)
-  int candidates = 4;   // lattice poses refined in stage 2
+  int candidates = 4;  // lattice poses refined in stage 2
   // Refinement on the fine field only: the lattice pose is already within a cell.
   FieldLmOptions refine = FieldLmOptions::FineOnly();
 
   template <typename Visitor>
   void Visit(Visitor& v) {
-    v("window_xy", window_xy_meters, "m", "half-width of the x/y search window");
-    v("window_theta", window_theta_degrees, "deg", "half-width of the heading window");
-    v("resolution", resolution_meters, "m", "lattice translation step = coarse cell");
-    v("truncation", truncation_meters, "m", "coarse field truncation");
-    v("angular_step", angular_step_degrees, "deg", "lattice heading step");
-    v("max_points", max_points, "points", "source points scored on the lattice");
-    v("candidates", candidates, "poses", "lattice poses refined");
-    v("refine.middle_truncation", refine.middle_truncation_meters, "m",
-      "refinement middle stage truncation (0: skip)");
+    window.Visit(v);
+    field.Visit(v);
+    v({"angular_step_deg", "angular_step"}, angular_step_degrees, "deg", "lattice heading step",
+      core::GreaterThan(0.0));
+    v("candidates", candidates, "poses", "lattice poses refined", core::AtLeast(1));
+    v({"refine.middle_truncation_m", "refine.middle_truncation"}, refine.middle_truncation_meters,
+      "m", "refinement middle stage truncation (0: skip)", core::AtLeast(0.0));
     v("refine.max_iterations_per_stage", refine.max_iterations_per_stage, "iterations",
-      "refinement iterations per stage");
+      "refinement iterations per stage", core::AtLeast(1));
   }
   void Validate() const;
   static CorrelativeOptions Default() { return {}; }
@@ -60,6 +57,7 @@ class CorrelativeScanMatcher : public ScanMatcher {
       const CorrelativeOptions& options = CorrelativeOptions::Default());
   std::string name() const override { return "correlative"; }
   SolverBudget budget() const override { return {}; }
+  std::optional<SearchWindow> default_window() const override { return options_.window; }
 
  protected:
   SearchOutcome DoMatch(const MatchProblem& problem, const core::Pose2& start) override;
@@ -67,8 +65,5 @@ class CorrelativeScanMatcher : public ScanMatcher {
  private:
   CorrelativeOptions options_;
 };
-
-std::unique_ptr<ScanMatcher> MakeCorrelativeMatcher(core::OptionMap* options,
-                                                    const std::string& prefix);
 
 }  // namespace omnilrf::solvers

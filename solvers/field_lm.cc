@@ -3,7 +3,8 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 
-#include "solvers/option_schema.h"
+#include "models/core/option_schema.h"
+#include "solvers/registry.h"
 
 namespace omnilrf::solvers {
 namespace {
@@ -19,26 +20,7 @@ double HuberCost(const Eigen::VectorXd& r, double k) {
 
 }  // namespace
 
-void FieldLmOptions::Validate() const {
-  using internal::Require;
-  constexpr std::string_view kOwner = "FieldLmOptions";
-  Require(max_iterations_per_stage >= 1, kOwner, "max_iterations_per_stage",
-          max_iterations_per_stage, ">= 1");
-  Require(coarse_truncation_meters >= 0.0, kOwner, "coarse_truncation_meters",
-          coarse_truncation_meters, ">= 0");
-  Require(coarse_resolution_meters > 0.0, kOwner, "coarse_resolution_meters",
-          coarse_resolution_meters, "> 0");
-  Require(middle_truncation_meters >= 0.0, kOwner, "middle_truncation_meters",
-          middle_truncation_meters, ">= 0");
-  Require(middle_resolution_meters > 0.0, kOwner, "middle_resolution_meters",
-          middle_resolution_meters, "> 0");
-  Require(huber_fraction > 0.0, kOwner, "huber_fraction", huber_fraction, "> 0");
-  Require(initial_damping > 0.0, kOwner, "initial_damping", initial_damping, "> 0");
-  Require(translation_tolerance_meters >= 0.0, kOwner, "translation_tolerance_meters",
-          translation_tolerance_meters, ">= 0");
-  Require(rotation_tolerance_radians >= 0.0, kOwner, "rotation_tolerance_radians",
-          rotation_tolerance_radians, ">= 0");
-}
+void FieldLmOptions::Validate() const { core::CheckRules(*this, "field-lm"); }
 
 SearchOutcome RefineOnObjective(const Objective& objective, const core::Pose2& start,
                                 const FieldLmOptions& options) {
@@ -148,9 +130,13 @@ SearchOutcome FieldLmScanMatcher::DoMatch(const MatchProblem& problem, const cor
   return RefineOnField(problem, start, options_, problem.source());
 }
 
-std::unique_ptr<ScanMatcher> MakeFieldLmMatcher(core::OptionMap* options, const std::string& prefix,
-                                                const FieldLmOptions& defaults) {
-  return std::make_unique<FieldLmScanMatcher>(ReadOptions(options, defaults, prefix));
+SolverEntry FieldLmSolver() {
+  return SolverEntryFor<FieldLmScanMatcher, FieldLmOptions>(
+      "field-lm", "Levenberg-Marquardt on the distance field, coarse to fine (local)",
+      [](SolverRole role) {
+        return role == SolverRole::kLaterStage ? FieldLmOptions::FineOnly()
+                                               : FieldLmOptions::Default();
+      });
 }
 
 }  // namespace omnilrf::solvers

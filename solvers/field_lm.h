@@ -36,15 +36,24 @@ struct FieldLmOptions {
 
   template <typename Visitor>
   void Visit(Visitor& v) {
-    v("max_iterations_per_stage", max_iterations_per_stage, "iterations", "per field stage");
-    v("coarse_truncation", coarse_truncation_meters, "m", "first stage truncation (0: skip)");
-    v("coarse_resolution", coarse_resolution_meters, "m", "first stage cell size");
-    v("middle_truncation", middle_truncation_meters, "m", "second stage truncation (0: skip)");
-    v("middle_resolution", middle_resolution_meters, "m", "second stage cell size");
-    v("huber_fraction", huber_fraction, "", "Huber threshold / stage truncation");
-    v("initial_damping", initial_damping, "", "Marquardt lambda at the start");
-    v("translation_tolerance", translation_tolerance_meters, "m", "stage ends: step below");
-    v("rotation_tolerance", rotation_tolerance_radians, "rad", "stage ends: step below");
+    v("max_iterations_per_stage", max_iterations_per_stage, "iterations", "per field stage",
+      core::AtLeast(1));
+    v({"coarse_truncation_m", "coarse_truncation"}, coarse_truncation_meters, "m",
+      "first stage truncation (0: skip)", core::AtLeast(0.0));
+    v({"coarse_resolution_m", "coarse_resolution"}, coarse_resolution_meters, "m",
+      "first stage cell size", core::GreaterThan(0.0));
+    v({"middle_truncation_m", "middle_truncation"}, middle_truncation_meters, "m",
+      "second stage truncation (0: skip)", core::AtLeast(0.0));
+    v({"middle_resolution_m", "middle_resolution"}, middle_resolution_meters, "m",
+      "second stage cell size", core::GreaterThan(0.0));
+    v("huber_fraction", huber_fraction, "", "Huber threshold / stage truncation",
+      core::GreaterThan(0.0));
+    v("initial_damping", initial_damping, "", "Marquardt lambda at the start",
+      core::GreaterThan(0.0));
+    v({"translation_tolerance_m", "translation_tolerance"}, translation_tolerance_meters, "m",
+      "stage ends: step below", core::AtLeast(0.0));
+    v({"rotation_tolerance_rad", "rotation_tolerance"}, rotation_tolerance_radians, "rad",
+      "stage ends: step below", core::AtLeast(0.0));
   }
   void Validate() const;
   static FieldLmOptions Default() { return {}; }
@@ -73,9 +82,5 @@ class FieldLmScanMatcher : public ScanMatcher {
  private:
   FieldLmOptions options_;
 };
-
-std::unique_ptr<ScanMatcher> MakeFieldLmMatcher(
-    core::OptionMap* options, const std::string& prefix,
-    const FieldLmOptions& defaults = FieldLmOptions::Default());
 
 }  // namespace omnilrf::solvers

@@ -8,26 +8,11 @@
 #include <vector>
 
 #include "solvers/kd_tree.h"
-#include "solvers/option_schema.h"
+#include "solvers/registry.h"
 
 namespace omnilrf::solvers {
 
-void IcpLineOptions::Validate() const {
-  using internal::Require;
-  constexpr std::string_view kOwner = "IcpLineOptions";
-  Require(max_iterations >= 1, kOwner, "max_iterations", max_iterations, ">= 1");
-  Require(max_correspondence_distance_meters > 0.0, kOwner, "max_correspondence_distance_meters",
-          max_correspondence_distance_meters, "> 0");
-  Require(max_segment_length_meters > 0.0, kOwner, "max_segment_length_meters",
-          max_segment_length_meters, "> 0");
-  Require(trim_fraction > 0.0 && trim_fraction <= 1.0, kOwner, "trim_fraction", trim_fraction,
-          "in (0, 1]");
-  Require(min_correspondences >= 3, kOwner, "min_correspondences", min_correspondences, ">= 3");
-  Require(translation_tolerance_meters >= 0.0, kOwner, "translation_tolerance_meters",
-          translation_tolerance_meters, ">= 0");
-  Require(rotation_tolerance_radians >= 0.0, kOwner, "rotation_tolerance_radians",
-          rotation_tolerance_radians, ">= 0");
-}
+void IcpLineOptions::Validate() const { core::CheckRules(*this, "icp-line"); }
 
 bool SolvePointToLineStep(const Eigen::Matrix4d& m, const Eigen::Vector4d& g,
                           const Eigen::Vector2d& t_prior, double t_regulariser, core::Pose2* pose) {
@@ -87,33 +72,29 @@ IcpLineScanMatcher::IcpLineScanMatcher(const IcpLineOptions& options) : options_
   options_.Validate();
 }
 
-SearchOutcome IcpLineScanMatcher::DoMatch(const MatchProblem& problem, const core::Pose2& start) {
-  const std::span<const Eigen::Vector2d> reference = problem.reference();
-  const std::span<const Eigen::Vector2d> source = problem.source();
-  const KdTree2 tree(reference);
-  const double gate2 =
-      options_.max_correspondence_distance_meters * options_.max_correspondence_distance_meters;
-  const double segment2 = options_.max_segment_length_meters * options_.max_segment_length_meters;
+namespace {
+
+// Point-to-line pairs (the nearest reference point and the closer scan neighbour forming a line
+// with it) and the exact constrained step of SolvePointToLineStep.
+struct PointToLine {
   struct Pair {
     double squared_error;
-    Eigen::Vector4d a;
+    Eigen::Vector4d a;  // residual = n·(R p + t − q_j) = aᵀ (tx, ty, c, s) − b
     double b;
   };
-  std::vector<Pair> pairs;
-  pairs.reserve(source.size());
-  SearchOutcome outcome;
-  outcome.pose = start;
-  outcome.termination = TerminationReason::kMaxIterations;
-  const int last = static_cast<int>(reference.size()) - 1;
-  for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
-    outcome.iterations = iteration + 1;
-    pairs.clear();
-    for (const Eigen::Vector2d& p : source) {
-      const Eigen::Vector2d q = outcome.pose.TransformPoint(p);
+  const MatchProblem& problem;
+  const KdTree2& tree;
+  double gate2;
+  double segment2;
+
+  void Collect(const core::Pose2& pose, std::vector<Pair>* pairs) const {
+    const std::span<const Eigen::Vector2d> reference = problem.reference();
+    const int last = static_cast<int>(reference.size()) - 1;
+    for (const Eigen::Vector2d& p : problem.source()) {
+      const Eigen::Vector2d q = pose.TransformPoint(p);
       const KdTree2::Neighbour nn = tree.Nearest(q, gate2);
       if (nn.index < 0) continue;
       const int j = nn.index;
-      // The closer scan neighbour that forms a line with j.
       int other = -1;
       double other_d2 = std::numeric_limits<double>::infinity();
       for (int k : {j - 1, j + 1}) {
@@ -129,54 +110,39 @@ SearchOutcome IcpLineScanMatcher::DoMatch(const MatchProblem& problem, const cor
       const Eigen::Vector2d direction = (reference[other] - reference[j]).normalized();
       const Eigen::Vector2d n(-direction.y(), direction.x());
       const double error = n.dot(q - reference[j]);
-      // residual = n·(R p + t − q_j) = aᵀ (tx, ty, c, s) − b
-      Pair pair;
-      pair.squared_error = error * error;
-      pair.a = Eigen::Vector4d(n.x(), n.y(), n.x() * p.x() + n.y() * p.y(),
-                               n.y() * p.x() - n.x() * p.y());
-      pair.b = n.dot(reference[j]);
-      pairs.push_back(pair);
-    }
-    const size_t keep =
-        static_cast<size_t>(std::ceil(options_.trim_fraction * static_cast<double>(pairs.size())));
-    if (keep < static_cast<size_t>(options_.min_correspondences)) {
-      outcome.termination = TerminationReason::kNoCorrespondences;
-      outcome.message = std::to_string(pairs.size()) + " point-to-line pairs within the gate";
-      return outcome;
-    }
-    std::nth_element(
-        pairs.begin(), pairs.begin() + (keep - 1), pairs.end(),
-        [](const Pair& x, const Pair& y) { return x.squared_error < y.squared_error; });
-    Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
-    Eigen::Vector4d g = Eigen::Vector4d::Zero();
-    for (size_t k = 0; k < keep; ++k) {
-      m.noalias() += pairs[k].a * pairs[k].a.transpose();
-      g += pairs[k].b * pairs[k].a;
-    }
-    core::Pose2 next;
-    const double regulariser = 1e-6 * (m(0, 0) + m(1, 1)) + 1e-12;
-    if (!SolvePointToLineStep(m, g, outcome.pose.translation(), regulariser, &next)) {
-      outcome.termination = TerminationReason::kNumericalFailure;
-      outcome.message = "singular point-to-line system";
-      return outcome;
-    }
-    const bool small_step =
-        next.TranslationDistance(outcome.pose) < options_.translation_tolerance_meters &&
-        next.RotationDistance(outcome.pose) < options_.rotation_tolerance_radians;
-    outcome.pose = next;
-    if (small_step) {
-      outcome.converged = true;
-      outcome.termination = TerminationReason::kConverged;
-      break;
+      pairs->push_back({error * error,
+                        Eigen::Vector4d(n.x(), n.y(), n.x() * p.x() + n.y() * p.y(),
+                                        n.y() * p.x() - n.x() * p.y()),
+                        n.dot(reference[j])});
     }
   }
-  return outcome;
+
+  bool Solve(std::span<const Pair> kept, const core::Pose2& pose, core::Pose2* next) const {
+    Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d g = Eigen::Vector4d::Zero();
+    for (const Pair& pair : kept) {
+      m.noalias() += pair.a * pair.a.transpose();
+      g += pair.b * pair.a;
+    }
+    const double regulariser = 1e-6 * (m(0, 0) + m(1, 1)) + 1e-12;
+    return SolvePointToLineStep(m, g, pose.translation(), regulariser, next);
+  }
+
+  static const char* PairsName() { return "point-to-line pairs"; }
+};
+
+}  // namespace
+
+SearchOutcome IcpLineScanMatcher::DoMatch(const MatchProblem& problem, const core::Pose2& start) {
+  const double gate = options_.loop.max_correspondence_distance_meters;
+  const double segment = options_.max_segment_length_meters;
+  PointToLine kind{problem, problem.Tree(), gate * gate, segment * segment};
+  return RunIcpLoop(problem, start, options_.loop, kind);
 }
 
-std::unique_ptr<ScanMatcher> MakeIcpLineMatcher(core::OptionMap* options,
-                                                const std::string& prefix) {
-  return std::make_unique<IcpLineScanMatcher>(
-      ReadOptions(options, IcpLineOptions::Default(), prefix));
+SolverEntry IcpLineSolver() {
+  return SolverEntryFor<IcpLineScanMatcher, IcpLineOptions>(
+      "icp-line", "point-to-line ICP, Censi's PLICP closed-form step (local)");
 }
 
 }  // namespace omnilrf::solvers

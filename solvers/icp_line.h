@@ -13,32 +13,23 @@
 #include <string>
 
 #include "models/core/option_map.h"
+#include "solvers/icp_loop.h"
 #include "solvers/scan_matcher.h"
 
 namespace omnilrf::solvers {
 
 struct IcpLineOptions {
-  int max_iterations = 40;  // PLICP converges quadratically near the solution: 5–15 are typical
-  // Gate on the distance to the nearest reference point (see IcpPointOptions).
-  double max_correspondence_distance_meters = 1.0;
+  // PLICP converges quadratically near the solution: 5–15 iterations are typical; the pairs are
+  // ranked by their point-to-line error.
+  IcpLoopOptions loop = {.max_iterations = 40, .trim_fraction = 0.85};
   // Neighbouring reference points farther apart than this do not form a line (a depth jump).
   double max_segment_length_meters = 0.5;
-  double trim_fraction = 0.85;  // fraction of pairs kept, smallest point-to-line error first
-  int min_correspondences = 6;
-  double translation_tolerance_meters = 1e-4;
-  double rotation_tolerance_radians = 1e-4;
 
   template <typename Visitor>
   void Visit(Visitor& v) {
-    v("max_iterations", max_iterations, "iterations", "iteration budget");
-    v("max_correspondence_distance", max_correspondence_distance_meters, "m",
-      "gate on the nearest reference point");
-    v("max_segment_length", max_segment_length_meters, "m",
-      "neighbours farther apart do not form a line");
-    v("trim_fraction", trim_fraction, "", "fraction of the best pairs kept");
-    v("min_correspondences", min_correspondences, "pairs", "fewer pairs end the search");
-    v("translation_tolerance", translation_tolerance_meters, "m", "convergence: step below");
-    v("rotation_tolerance", rotation_tolerance_radians, "rad", "convergence: step below");
+    loop.Visit(v, 3);
+    v({"max_segment_length_m", "max_segment_length"}, max_segment_length_meters, "m",
+      "neighbours farther apart do not form a line", core::GreaterThan(0.0));
   }
   void Validate() const;
   static IcpLineOptions Default() { return {}; }
@@ -48,7 +39,7 @@ class IcpLineScanMatcher : public ScanMatcher {
  public:
   explicit IcpLineScanMatcher(const IcpLineOptions& options = IcpLineOptions::Default());
   std::string name() const override { return "icp-line"; }
-  SolverBudget budget() const override { return {.max_iterations = options_.max_iterations}; }
+  SolverBudget budget() const override { return options_.loop.Budget(); }
 
  protected:
   SearchOutcome DoMatch(const MatchProblem& problem, const core::Pose2& start) override;
@@ -56,9 +47,6 @@ class IcpLineScanMatcher : public ScanMatcher {
  private:
   IcpLineOptions options_;
 };
-
-std::unique_ptr<ScanMatcher> MakeIcpLineMatcher(core::OptionMap* options,
-                                                const std::string& prefix);
 
 // The exact minimiser of Σ (a_iᵀ x − b_i)² over x = (tx, ty, c, s) with c² + s² = 1, given
 // M = Σ a aᵀ and g = Σ b a; t is regularised towards `t_prior` with weight `t_regulariser`

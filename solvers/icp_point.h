@@ -11,32 +11,18 @@
 #include <string>
 
 #include "models/core/option_map.h"
+#include "solvers/icp_loop.h"
 #include "solvers/scan_matcher.h"
 
 namespace omnilrf::solvers {
 
 struct IcpPointOptions {
-  int max_iterations = 50;  // iterations; ICP from 0.3 m / 10° needs 10–30
-  // Pairs farther apart than this are not correspondences: wide enough for the 0.3–0.5 m
-  // initial errors a local method can hope to fix, narrow enough to reject most wrong pairs.
-  double max_correspondence_distance_meters = 1.0;
-  // Fraction of the pairs kept (closest first); 0.9 drops unmatched structure and dynamic
-  // objects without starving the fit (Chetverikov's trimmed ICP).
-  double trim_fraction = 0.9;
-  int min_correspondences = 6;  // below this the fit is not trusted
-  // Stop when one iteration moves less than both tolerances.
-  double translation_tolerance_meters = 1e-4;
-  double rotation_tolerance_radians = 1e-4;
+  // 50 iterations (ICP from 0.3 m / 10° needs 10–30); trim 0.9, Chetverikov's trimmed ICP.
+  IcpLoopOptions loop;
 
   template <typename Visitor>
   void Visit(Visitor& v) {
-    v("max_iterations", max_iterations, "iterations", "iteration budget");
-    v("max_correspondence_distance", max_correspondence_distance_meters, "m",
-      "gate on point pairs");
-    v("trim_fraction", trim_fraction, "", "fraction of the closest pairs kept");
-    v("min_correspondences", min_correspondences, "pairs", "fewer pairs end the search");
-    v("translation_tolerance", translation_tolerance_meters, "m", "convergence: step below");
-    v("rotation_tolerance", rotation_tolerance_radians, "rad", "convergence: step below");
+    loop.Visit(v, 2);
   }
   void Validate() const;
   static IcpPointOptions Default() { return {}; }
@@ -46,7 +32,7 @@ class IcpPointScanMatcher : public ScanMatcher {
  public:
   explicit IcpPointScanMatcher(const IcpPointOptions& options = IcpPointOptions::Default());
   std::string name() const override { return "icp-point"; }
-  SolverBudget budget() const override { return {.max_iterations = options_.max_iterations}; }
+  SolverBudget budget() const override { return options_.loop.Budget(); }
 
  protected:
   SearchOutcome DoMatch(const MatchProblem& problem, const core::Pose2& start) override;
@@ -54,8 +40,5 @@ class IcpPointScanMatcher : public ScanMatcher {
  private:
   IcpPointOptions options_;
 };
-
-std::unique_ptr<ScanMatcher> MakeIcpPointMatcher(core::OptionMap* options,
-                                                 const std::string& prefix);
 
 }  // namespace omnilrf::solvers

@@ -16,12 +16,6 @@
 namespace omnilrf::solvers {
 namespace {
 
-[[noreturn]] void Fail(const char* field, double value, const char* rule) {
-  std::ostringstream message;
-  message << "IncrementalLocalizerOptions::" << field << " = " << value << "; must be " << rule;
-  throw core::InvalidOptions(message.str());
-}
-
 std::vector<Eigen::Vector2d> ScanPoints(const sensors::LaserScan& scan,
                                         const std::vector<bool>& skip, double max_range,
                                         double max_spacing) {
@@ -71,46 +65,7 @@ LocalizerMode LocalizerModeFromString(std::string_view name) {
                              "'; known: " + KnownValues(mode));
 }
 
-void IncrementalLocalizerOptions::Validate() const {
-  if (!(keyframe_distance_meters >= 0.0) || !std::isfinite(keyframe_distance_meters)) {
-    Fail("keyframe_distance_meters", keyframe_distance_meters, "finite and >= 0");
-  }
-  if (!(keyframe_angle_degrees >= 0.0) || !std::isfinite(keyframe_angle_degrees)) {
-    Fail("keyframe_angle_degrees", keyframe_angle_degrees, "finite and >= 0");
-  }
-  if (local_map_keyframes < 1) Fail("local_map_keyframes", local_map_keyframes, ">= 1");
-  if (kept_keyframes < 0) Fail("kept_keyframes", kept_keyframes, ">= 0");
-  if (!(max_cost_fraction > 0.0 && max_cost_fraction <= 1.0)) {
-    Fail("max_cost_fraction", max_cost_fraction, "in (0, 1]");
-  }
-  if (!(max_correction_meters > 0.0)) Fail("max_correction_meters", max_correction_meters, "> 0");
-  if (!(max_correction_per_meter >= 0.0)) {
-    Fail("max_correction_per_meter", max_correction_per_meter, ">= 0");
-  }
-  if (!(max_correction_degrees > 0.0)) {
-    Fail("max_correction_degrees", max_correction_degrees, "> 0");
-  }
-  if (!(degenerate_condition >= 0.0 && degenerate_condition <= 1.0)) {
-    Fail("degenerate_condition", degenerate_condition, "in [0, 1]");
-  }
-  if (!(overlap_trim_meters >= 0.0)) Fail("overlap_trim_meters", overlap_trim_meters, ">= 0");
-  if (!(max_range_meters >= 0.0)) Fail("max_range_meters", max_range_meters, ">= 0");
-  if (!(max_point_spacing_meters >= 0.0)) {
-    Fail("max_point_spacing_meters", max_point_spacing_meters, ">= 0");
-  }
-  if (!(odometry_sigma_per_meter >= 0.0)) {
-    Fail("odometry_sigma_per_meter", odometry_sigma_per_meter, ">= 0");
-  }
-  if (!(odometry_sigma_meters > 0.0)) Fail("odometry_sigma_meters", odometry_sigma_meters, "> 0");
-  if (!(odometry_sigma_degrees > 0.0)) {
-    Fail("odometry_sigma_degrees", odometry_sigma_degrees, "> 0");
-  }
-  if (!(odometry_sigma_per_degree >= 0.0)) {
-    Fail("odometry_sigma_per_degree", odometry_sigma_per_degree, ">= 0");
-  }
-  if (map_rebuild_keyframes < 0) Fail("map_rebuild_keyframes", map_rebuild_keyframes, ">= 0");
-  if (max_source_points < 0) Fail("max_source_points", max_source_points, ">= 0");
-}
+void IncrementalLocalizerOptions::Validate() const { core::CheckRules(*this, "localizer"); }
 
 IncrementalLocalizer::IncrementalLocalizer(std::unique_ptr<ScanMatcher> matcher,
                                            const IncrementalLocalizerOptions& options,

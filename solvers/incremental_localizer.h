@@ -130,36 +130,46 @@ struct IncrementalLocalizerOptions {
   template <typename Visitor>
   void Visit(Visitor& v) {
     v("mode", mode, "", "scan: scan-to-keyframe | map: scan-to-map");
-    v("keyframe_distance", keyframe_distance_meters, "m", "new keyframe after this travel");
-    v("keyframe_angle", keyframe_angle_degrees, "deg", "new keyframe after this turn");
+    v({"keyframe_distance_m", "keyframe_distance"}, keyframe_distance_meters, "m",
+      "new keyframe after this travel", core::AtLeast(0.0));
+    v({"keyframe_angle_deg", "keyframe_angle"}, keyframe_angle_degrees, "deg",
+      "new keyframe after this turn", core::AtLeast(0.0));
     v("local_map_keyframes", local_map_keyframes, "keyframes",
-      "map mode: keyframes nearest to the prediction in the reference");
+      "map mode: keyframes nearest to the prediction in the reference", core::AtLeast(1));
     v("map_rebuild_keyframes", map_rebuild_keyframes, "keyframes",
-      "map mode: rebuild the reference when this many nearest keyframes are new");
-    v("kept_keyframes", kept_keyframes, "keyframes", "map mode: keyframes kept (0 = all)");
-    v("max_cost_fraction", max_cost_fraction, "", "reject matches costing more than this tau^2");
-    v("max_correction", max_correction_meters, "m", "reject larger corrections of odometry");
-    v("max_correction_per_meter", max_correction_per_meter, "m/m",
-      "... plus this per metre of odometry");
-    v("max_correction_angle", max_correction_degrees, "deg",
-      "reject larger corrections of odometry");
+      "map mode: rebuild the reference when this many nearest keyframes are new", core::AtLeast(0));
+    v("kept_keyframes", kept_keyframes, "keyframes", "map mode: keyframes kept (0 = all)",
+      core::AtLeast(0));
+    v("max_cost_fraction", max_cost_fraction, "", "reject matches costing more than this tau^2",
+      core::InHalfOpenRange(0.0, 1.0));
+    v({"max_correction_m", "max_correction"}, max_correction_meters, "m",
+      "reject larger corrections of odometry", core::GreaterThan(0.0));
+    v({"max_correction_m_per_m", "max_correction_per_meter"}, max_correction_per_meter, "m/m",
+      "... plus this per metre of odometry", core::AtLeast(0.0));
+    v({"max_correction_deg", "max_correction_angle"}, max_correction_degrees, "deg",
+      "reject larger corrections of odometry", core::GreaterThan(0.0));
     v("project_degenerate", project_degenerate, "", "keep odometry along a degenerate direction");
-    v("degenerate_condition", degenerate_condition, "", "degenerate below this condition");
-    v("odometry_sigma_per_meter", odometry_sigma_per_meter, "m/m",
-      "fuse with odometry: its translation sigma per metre (0 = no fusion)");
-    v("odometry_sigma", odometry_sigma_meters, "m", "fusion: odometry translation sigma floor");
-    v("odometry_sigma_angle", odometry_sigma_degrees, "deg",
-      "fusion: odometry heading sigma floor");
-    v("odometry_sigma_per_degree", odometry_sigma_per_degree, "deg/deg",
-      "fusion: odometry heading sigma per degree turned");
-    v("overlap_trim", overlap_trim_meters, "m", "drop source points this far from the reference");
-    v("max_range", max_range_meters, "m", "ignore farther readings (0 = none)");
-    v("max_point_spacing", max_point_spacing_meters, "m",
-      "ignore readings this far from both scan neighbours (0 = none)");
-    v("max_source_points", max_source_points, "points", "source points per match (0 = all)");
+    v("degenerate_condition", degenerate_condition, "", "degenerate below this condition",
+      core::InRange(0.0, 1.0));
+    v({"odometry_sigma_m_per_m", "odometry_sigma_per_meter"}, odometry_sigma_per_meter, "m/m",
+      "fuse with odometry: its translation sigma per metre (0 = no fusion)", core::AtLeast(0.0));
+    v({"odometry_sigma_m", "odometry_sigma"}, odometry_sigma_meters, "m",
+      "fusion: odometry translation sigma floor", core::GreaterThan(0.0));
+    v({"odometry_sigma_deg", "odometry_sigma_angle"}, odometry_sigma_degrees, "deg",
+      "fusion: odometry heading sigma floor", core::GreaterThan(0.0));
+    v({"odometry_sigma_deg_per_deg", "odometry_sigma_per_degree"}, odometry_sigma_per_degree,
+      "deg/deg", "fusion: odometry heading sigma per degree turned", core::AtLeast(0.0));
+    v({"overlap_trim_m", "overlap_trim"}, overlap_trim_meters, "m",
+      "drop source points this far from the reference", core::AtLeast(0.0));
+    v({"max_range_m", "max_range"}, max_range_meters, "m", "ignore farther readings (0 = none)",
+      core::AtLeast(0.0));
+    v({"max_point_spacing_m", "max_point_spacing"}, max_point_spacing_meters, "m",
+      "ignore readings this far from both scan neighbours (0 = none)", core::AtLeast(0.0));
+    v("max_source_points", max_source_points, "points", "source points per match (0 = all)",
+      core::AtLeast(0));
     v("seed", seed, "", "base seed of stochastic solvers");
   }
-  // Throws core::InvalidOptions("IncrementalLocalizerOptions::<field> = <value>; must be ...").
+  // Throws core::InvalidOptions naming the key, value, unit and rule.
   void Validate() const;
 };
 

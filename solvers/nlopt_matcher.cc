@@ -9,7 +9,8 @@
 #include <stdexcept>
 
 #include "models/core/angles.h"
-#include "solvers/option_schema.h"
+#include "models/core/option_schema.h"
+#include "solvers/registry.h"
 
 namespace omnilrf::solvers {
 namespace {
@@ -69,32 +70,21 @@ std::vector<std::string> NloptAlgorithmNames() {
 }
 
 void NloptOptions::Validate() const {
-  using internal::Require;
-  constexpr std::string_view kOwner = "NloptOptions";
   nlopt::algorithm parsed;
   if (!ParseAlgorithm(algorithm, &parsed)) {
-    throw core::InvalidOptions("NloptOptions::algorithm = " + algorithm +
+    throw core::InvalidOptions("nlopt: algorithm = " + algorithm +
                                "; must be an NLopt algorithm: " + JoinedNames());
   }
   if (!ParseAlgorithm(local_algorithm, &parsed)) {
-    throw core::InvalidOptions("NloptOptions::local_algorithm = " + local_algorithm +
+    throw core::InvalidOptions("nlopt:" + algorithm + ": local_algorithm = " + local_algorithm +
                                "; must be an NLopt algorithm: " + JoinedNames());
   }
-  Require(max_evaluations >= 1, kOwner, "max_evaluations", max_evaluations, ">= 1");
-  Require(polish_evaluations >= 0 && polish_evaluations < max_evaluations, kOwner,
-          "polish_evaluations", polish_evaluations, "in [0, max_evaluations)");
-  Require(local_max_evaluations >= 1, kOwner, "local_max_evaluations", local_max_evaluations,
-          ">= 1");
-  Require(window_xy_meters > 0.0, kOwner, "window_xy_meters", window_xy_meters, "> 0");
-  Require(window_theta_degrees > 0.0 && window_theta_degrees <= 180.0, kOwner,
-          "window_theta_degrees", window_theta_degrees, "in (0, 180]");
-  Require(xtol_abs >= 0.0, kOwner, "xtol_abs", xtol_abs, ">= 0");
-  Require(population >= 0, kOwner, "population", population, ">= 0");
-  Require(field_resolution_meters >= 0.0, kOwner, "field_resolution_meters",
-          field_resolution_meters, ">= 0");
-  Require(field_truncation_meters >= 0.0, kOwner, "field_truncation_meters",
-          field_truncation_meters, ">= 0");
-  Require(max_points >= 0, kOwner, "max_points", max_points, ">= 0");
+  core::CheckRules(*this, "nlopt:" + algorithm);
+  if (polish_evaluations >= max_evaluations) {
+    throw core::InvalidOptions(
+        "nlopt:" + algorithm + ": polish_evaluations = " + std::to_string(polish_evaluations) +
+        " evaluations; must be < max_evaluations (" + std::to_string(max_evaluations) + ")");
+  }
 }
 
 NloptScanMatcher::NloptScanMatcher(const NloptOptions& options) : options_(options) {
@@ -102,16 +92,10 @@ NloptScanMatcher::NloptScanMatcher(const NloptOptions& options) : options_(optio
 }
 
 SearchOutcome NloptScanMatcher::DoMatch(const MatchProblem& problem, const core::Pose2& start) {
-  ObjectiveOptions field_options = problem.objective().options();
-  if (options_.field_resolution_meters > 0.0) {
-    field_options.resolution_meters = options_.field_resolution_meters;
-  }
-  if (options_.field_truncation_meters > 0.0) {
-    field_options.truncation_meters =
-        std::max(options_.field_truncation_meters, field_options.resolution_meters);
-  }
-  const std::vector<Eigen::Vector2d> points = Subsample(problem.source(), options_.max_points);
-  const Objective objective = problem.MakeObjective(field_options, points);
+  const std::vector<Eigen::Vector2d> points =
+      Subsample(problem.source(), options_.field.max_points);
+  const Objective objective =
+      problem.MakeObjective(options_.field.FieldOptions(problem.objective().options()), points);
 
   SearchOutcome outcome;
   outcome.pose = start;
@@ -121,11 +105,10 @@ SearchOutcome NloptScanMatcher::DoMatch(const MatchProblem& problem, const core:
   const bool global = options_.algorithm.rfind("G", 0) == 0;
   const std::int64_t polish = global ? options_.polish_evaluations : 0;
   CallbackState state{&objective, options_.max_evaluations - polish};
-  const double wt = core::DegreesToRadians(options_.window_theta_degrees);
-  const std::vector<double> lower = {start.x() - options_.window_xy_meters,
-                                     start.y() - options_.window_xy_meters, start.theta() - wt};
-  const std::vector<double> upper = {start.x() + options_.window_xy_meters,
-                                     start.y() + options_.window_xy_meters, start.theta() + wt};
+  const std::array<double, 3> low = problem.window().Lower(start);
+  const std::array<double, 3> high = problem.window().Upper(start);
+  const std::vector<double> lower(low.begin(), low.end());
+  const std::vector<double> upper(high.begin(), high.end());
   try {
     nlopt::srand(options_.seed);
     nlopt::opt opt(algorithm, 3);
@@ -194,11 +177,25 @@ SearchOutcome NloptScanMatcher::DoMatch(const MatchProblem& problem, const core:
   return outcome;
 }
 
-std::unique_ptr<ScanMatcher> MakeNloptMatcher(const std::string& algorithm,
-                                              core::OptionMap* options, const std::string& prefix) {
-  NloptOptions defaults;
-  defaults.algorithm = algorithm;
-  return std::make_unique<NloptScanMatcher>(ReadOptions(options, defaults, prefix));
+SolverEntry NloptSolvers() {
+  SolverEntry entry;
+  entry.name = "nlopt:";
+  entry.description = "NLopt {variant} on the distance field";
+  entry.listed_variants = {"GN_DIRECT_L", "GN_CRS2_LM", "GN_ISRES", "GN_MLSL_LDS"};
+  auto defaults = [](std::string_view algorithm) {
+    NloptOptions options;
+    options.algorithm = std::string(algorithm);
+    return options;
+  };
+  entry.make = [defaults](std::string_view algorithm, core::OptionMap* options,
+                          const std::string& prefix, SolverRole) -> std::unique_ptr<ScanMatcher> {
+    return std::make_unique<NloptScanMatcher>(
+        core::ReadOptions(options, defaults(algorithm), prefix));
+  };
+  entry.docs = [defaults](std::string_view algorithm, const std::string& prefix, SolverRole) {
+    return core::DocumentOptions(defaults(algorithm), prefix);
+  };
+  return entry;
 }
 
 }  // namespace omnilrf::solvers

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "models/core/option_map.h"
+#include "models/core/option_schema.h"
 #include "solvers/scan_matcher.h"
 
 namespace omnilrf::solvers {
@@ -30,31 +31,28 @@ struct NloptOptions {
   // evaluations — so NLopt's advice is followed: polish the best point with `local_algorithm`
   // for this many evaluations (taken from max_evaluations). 0: the bare algorithm.
   int polish_evaluations = 150;
-  double window_xy_meters = 1.2;
-  double window_theta_degrees = 50.0;
+  // The box around the guess (a MatchProblem's own window replaces it).
+  SearchWindow window;
   double xtol_abs = 1e-5;  // per-parameter step (m / rad) below which NLopt stops
   int population = 0;      // NLopt's population (CRS, ISRES, MLSL); 0: NLopt's default
   std::uint64_t seed = 1;
-  // Search field (0: the shared one); a wide truncation smooths the landscape for global methods.
-  double field_resolution_meters = 0.0;
-  double field_truncation_meters = 0.0;
-  int max_points = 0;  // source points used (0: all)
+  // Search field and points (default: the shared field, every point); a wide truncation smooths
+  // the landscape for global methods.
+  SearchField field;
 
   template <typename Visitor>
   void Visit(Visitor& v) {
     v("local_algorithm", local_algorithm, "", "NLopt local method for MLSL/AUGLAG");
-    v("max_evaluations", max_evaluations, "evaluations", "NLopt maxeval");
-    v("local_max_evaluations", local_max_evaluations, "evaluations", "per local search");
+    v("max_evaluations", max_evaluations, "evaluations", "NLopt maxeval", core::AtLeast(1));
+    v("local_max_evaluations", local_max_evaluations, "evaluations", "per local search",
+      core::AtLeast(1));
     v("polish_evaluations", polish_evaluations, "evaluations",
-      "local polish after a global algorithm (0: none)");
-    v("window_xy", window_xy_meters, "m", "half-width of the x/y box");
-    v("window_theta", window_theta_degrees, "deg", "half-width of the heading box");
-    v("xtol_abs", xtol_abs, "m|rad", "NLopt xtol_abs per parameter");
-    v("population", population, "points", "NLopt population (0: default)");
+      "local polish after a global algorithm (0: none)", core::AtLeast(0));
+    window.Visit(v);
+    v("xtol_abs", xtol_abs, "m|rad", "NLopt xtol_abs per parameter", core::AtLeast(0.0));
+    v("population", population, "points", "NLopt population (0: default)", core::AtLeast(0));
     v("seed", seed, "", "nlopt::srand seed");
-    v("field_resolution", field_resolution_meters, "m", "search field cell (0: shared)");
-    v("field_truncation", field_truncation_meters, "m", "search field truncation (0: shared)");
-    v("max_points", max_points, "points", "source points used (0: all)");
+    field.Visit(v);
   }
   void Validate() const;
   static NloptOptions Default() { return {}; }
@@ -66,6 +64,7 @@ class NloptScanMatcher : public ScanMatcher {
   std::string name() const override { return "nlopt:" + options_.algorithm; }
   SolverBudget budget() const override { return {.max_evaluations = options_.max_evaluations}; }
   void set_seed(std::uint64_t seed) override { options_.seed = seed; }
+  std::optional<SearchWindow> default_window() const override { return options_.window; }
 
  protected:
   SearchOutcome DoMatch(const MatchProblem& problem, const core::Pose2& start) override;
@@ -74,10 +73,6 @@ class NloptScanMatcher : public ScanMatcher {
   NloptOptions options_;
 };
 
-// `algorithm` is the part after "nlopt:". Throws InvalidOptions listing NLopt's names when
-// unknown.
-std::unique_ptr<ScanMatcher> MakeNloptMatcher(const std::string& algorithm,
-                                              core::OptionMap* options, const std::string& prefix);
 // Every algorithm name NLopt knows (without the NLOPT_ prefix).
 std::vector<std::string> NloptAlgorithmNames();
 

@@ -7,7 +7,7 @@
 
 #include "models/core/angles.h"
 #include "models/core/error.h"
-#include "solvers/option_schema.h"
+#include "solvers/registry.h"
 
 namespace omnilrf::solvers {
 
@@ -79,38 +79,22 @@ double MoveDimension(const DimensionStep& s, size_t n, const std::uint64_t* __re
 }  // namespace
 
 void PsoOptions::Validate() const {
-  using internal::Require;
-  constexpr std::string_view kOwner = "PsoOptions";
-  Require(swarm_size >= 2, kOwner, "swarm_size", swarm_size, ">= 2");
-  Require(max_iterations >= 1, kOwner, "max_iterations", max_iterations, ">= 1");
-  Require(max_evaluations == 0 || max_evaluations >= swarm_size, kOwner, "max_evaluations",
-          max_evaluations, "0 or >= swarm_size");
-  Require(std::isfinite(inertia) && inertia >= 0.0 && inertia < 1.5, kOwner, "inertia", inertia,
-          "in [0, 1.5)");
-  Require(std::isfinite(final_inertia) && final_inertia >= 0.0 && final_inertia < 1.5, kOwner,
-          "final_inertia", final_inertia, "in [0, 1.5)");
-  Require(std::isfinite(cognitive) && cognitive >= 0.0, kOwner, "cognitive", cognitive, ">= 0");
-  Require(std::isfinite(social) && social >= 0.0, kOwner, "social", social, ">= 0");
-  if (constriction) {
-    Require(cognitive + social > 4.0, kOwner, "cognitive + social", cognitive + social,
-            "> 4 with constriction");
+  core::CheckRules(*this, "pso");
+  if (max_evaluations != 0 && max_evaluations < swarm_size) {
+    throw core::InvalidOptions("pso: max_evaluations = " + std::to_string(max_evaluations) +
+                               " evaluations; must be 0 or >= swarm_size (" +
+                               std::to_string(swarm_size) + ")");
   }
-  Require(ring_neighbours >= 1 && ring_neighbours < swarm_size, kOwner, "ring_neighbours",
-          ring_neighbours, "in [1, swarm_size)");
-  Require(window_xy_meters >= 0.0 && std::isfinite(window_xy_meters), kOwner, "window_xy_meters",
-          window_xy_meters, ">= 0");
-  Require(window_theta_degrees >= 0.0 && window_theta_degrees <= 180.0, kOwner,
-          "window_theta_degrees", window_theta_degrees, "in [0, 180]");
-  Require(max_velocity_fraction > 0.0 && max_velocity_fraction <= 1.0, kOwner,
-          "max_velocity_fraction", max_velocity_fraction, "in (0, 1]");
-  Require(time_step > 0.0 && std::isfinite(time_step), kOwner, "time_step", time_step, "> 0");
-  Require(still_tolerance >= 0.0, kOwner, "still_tolerance", still_tolerance, ">= 0");
-  Require(still_iterations >= 1, kOwner, "still_iterations", still_iterations, ">= 1");
-  Require(field_resolution_meters >= 0.0, kOwner, "field_resolution_meters",
-          field_resolution_meters, ">= 0");
-  Require(field_truncation_meters >= 0.0, kOwner, "field_truncation_meters",
-          field_truncation_meters, ">= 0");
-  Require(max_points >= 0, kOwner, "max_points", max_points, ">= 0");
+  if (constriction && !(cognitive + social > 4.0)) {
+    throw core::InvalidOptions(
+        "pso: cognitive + social = " + core::internal::FormatOptionValue(cognitive + social) +
+        "; must be > 4 with constriction");
+  }
+  if (ring_neighbours >= swarm_size) {
+    throw core::InvalidOptions("pso: ring_neighbours = " + std::to_string(ring_neighbours) +
+                               " particles; must be < swarm_size (" + std::to_string(swarm_size) +
+                               ")");
+  }
 }
 
 std::int64_t PsoOptions::EvaluationBudget() const {
@@ -249,24 +233,12 @@ SolverBudget PsoScanMatcher::budget() const {
 }
 
 SearchOutcome PsoScanMatcher::DoMatch(const MatchProblem& problem, const core::Pose2& start) {
-  ObjectiveOptions field_options = scoring_options();
-  if (options_.field_resolution_meters > 0.0) {
-    field_options.resolution_meters = options_.field_resolution_meters;
-  }
-  if (options_.field_truncation_meters > 0.0) {
-    field_options.truncation_meters =
-        std::max(options_.field_truncation_meters, field_options.resolution_meters);
-  }
-  const std::vector<Eigen::Vector2d> points = Subsample(problem.source(), options_.max_points);
-  const Objective objective = problem.MakeObjective(field_options, points);
-
-  const double window_theta = core::DegreesToRadians(options_.window_theta_degrees);
-  const std::array<double, 3> lower = {start.x() - options_.window_xy_meters,
-                                       start.y() - options_.window_xy_meters,
-                                       start.theta() - window_theta};
-  const std::array<double, 3> upper = {start.x() + options_.window_xy_meters,
-                                       start.y() + options_.window_xy_meters,
-                                       start.theta() + window_theta};
+  const std::vector<Eigen::Vector2d> points =
+      Subsample(problem.source(), options_.field.max_points);
+  const Objective objective =
+      problem.MakeObjective(options_.field.FieldOptions(scoring_options()), points);
+  const std::array<double, 3> lower = problem.window().Lower(start);
+  const std::array<double, 3> upper = problem.window().Upper(start);
   const SwarmResult swarm =
       MinimizeWithSwarm(options_, lower, upper, {start.x(), start.y(), start.theta()},
                         [&objective](std::span<const double> x, std::span<const double> y,
@@ -282,9 +254,13 @@ SearchOutcome PsoScanMatcher::DoMatch(const MatchProblem& problem, const core::P
   return outcome;
 }
 
-std::unique_ptr<ScanMatcher> MakePsoMatcher(core::OptionMap* options, const std::string& prefix,
-                                            const PsoOptions& defaults) {
-  return std::make_unique<PsoScanMatcher>(ReadOptions(options, defaults, prefix));
+SolverEntry PsoSolver() {
+  SolverEntry entry = SolverEntryFor<PsoScanMatcher, PsoOptions>(
+      "pso", "particle swarm, thesis Eq. 3.1-3.4 (global, stochastic)", [](SolverRole role) {
+        return role == SolverRole::kFirstStage ? PsoOptions::Global() : PsoOptions::Thesis();
+      });
+  entry.listed_hybrids = {"pso+icp-line", "pso+ceres", "pso+field-lm"};
+  return entry;
 }
 
 }  // namespace omnilrf::solvers

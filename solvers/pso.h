@@ -61,9 +61,8 @@ struct PsoOptions {
   bool constriction = false;
   PsoTopology topology = PsoTopology::kGlobal;
   int ring_neighbours = 1;  // ring: neighbours on each side
-  // Half-widths of the search window around the initial guess.
-  double window_xy_meters = 1.2;       // covers the 1.0 m basin cells with a margin
-  double window_theta_degrees = 50.0;  // covers the 45° cells with a margin
+  // The search window around the initial guess (a MatchProblem's own window replaces it).
+  SearchWindow window;
   // v_max,d as a fraction of the window's full width in dimension d (thesis: "threshold v_max").
   double max_velocity_fraction = 0.2;
   double time_step = 1.0;  // Δt of Eq. 3.4 (iterations)
@@ -74,36 +73,35 @@ struct PsoOptions {
   // One particle starts exactly at the initial guess (so a good guess is never lost).
   bool seed_initial_guess = true;
   std::uint64_t seed = 1;
-  // The swarm's own field: 0 uses the shared objective's field; otherwise a field with this cell
-  // size (m) and truncation (m), typically coarse and wide (ObjectiveOptions::Coarse()).
-  double field_resolution_meters = 0.0;
-  double field_truncation_meters = 0.0;
-  // Evaluate the swarm on at most this many source points (evenly strided; 0 = all).
-  int max_points = 0;
+  // The swarm's own field and source points (default: the shared field, every point).
+  SearchField field;
 
   template <typename Visitor>
   void Visit(Visitor& v) {
-    v("swarm_size", swarm_size, "particles", "N of Eq. 3.1");
-    v("max_iterations", max_iterations, "iterations", "iteration budget");
-    v("max_evaluations", max_evaluations, "evaluations", "0: swarm_size*(max_iterations+1)");
-    v("inertia", inertia, "", "omega of Eq. 3.3 (start of schedule)");
-    v("final_inertia", final_inertia, "", "omega at the last iteration (= inertia: constant)");
-    v("cognitive", cognitive, "", "c1 of Eq. 3.3");
-    v("social", social, "", "c2 of Eq. 3.3");
+    v("swarm_size", swarm_size, "particles", "N of Eq. 3.1", core::AtLeast(2));
+    v("max_iterations", max_iterations, "iterations", "iteration budget", core::AtLeast(1));
+    v("max_evaluations", max_evaluations, "evaluations", "0: swarm_size*(max_iterations+1)",
+      core::AtLeast(0));
+    v("inertia", inertia, "", "omega of Eq. 3.3 (start of schedule)", core::InRange(0.0, 1.5));
+    v("final_inertia", final_inertia, "", "omega at the last iteration (= inertia: constant)",
+      core::InRange(0.0, 1.5));
+    v("cognitive", cognitive, "", "c1 of Eq. 3.3", core::AtLeast(0.0));
+    v("social", social, "", "c2 of Eq. 3.3", core::AtLeast(0.0));
     v("constriction", constriction, "", "Clerc-Kennedy constriction instead of inertia");
     v("topology", topology, "", "global | ring");
-    v("ring_neighbours", ring_neighbours, "particles", "ring: neighbours on each side");
-    v("window_xy", window_xy_meters, "m", "half-width of the x/y search window");
-    v("window_theta", window_theta_degrees, "deg", "half-width of the heading window");
-    v("max_velocity_fraction", max_velocity_fraction, "", "v_max as a fraction of the window");
-    v("time_step", time_step, "iterations", "delta t of Eq. 3.4");
-    v("still_tolerance", still_tolerance, "", "swarm still: moves below this window fraction");
-    v("still_iterations", still_iterations, "iterations", "... for this many iterations");
+    v("ring_neighbours", ring_neighbours, "particles", "ring: neighbours on each side",
+      core::AtLeast(1));
+    window.Visit(v);
+    v("max_velocity_fraction", max_velocity_fraction, "", "v_max as a fraction of the window",
+      core::InHalfOpenRange(0.0, 1.0));
+    v("time_step", time_step, "iterations", "delta t of Eq. 3.4", core::GreaterThan(0.0));
+    v("still_tolerance", still_tolerance, "", "swarm still: moves below this window fraction",
+      core::AtLeast(0.0));
+    v("still_iterations", still_iterations, "iterations", "... for this many iterations",
+      core::AtLeast(1));
     v("seed_initial_guess", seed_initial_guess, "", "one particle starts at the guess");
     v("seed", seed, "", "random seed");
-    v("field_resolution", field_resolution_meters, "m", "swarm field cell size (0: shared)");
-    v("field_truncation", field_truncation_meters, "m", "swarm field truncation (0: shared)");
-    v("max_points", max_points, "points", "source points the swarm uses (0: all)");
+    field.Visit(v);
   }
   void Validate() const;
   std::int64_t EvaluationBudget() const;
@@ -115,9 +113,7 @@ struct PsoOptions {
   static PsoOptions Global() {
     return {.swarm_size = 40,
             .max_iterations = 40,
-            .field_resolution_meters = 0.1,
-            .field_truncation_meters = 0.6,
-            .max_points = 90};
+            .field = {.resolution_meters = 0.1, .truncation_meters = 0.6, .max_points = 90}};
   }
 };
 
@@ -154,6 +150,7 @@ class PsoScanMatcher : public ScanMatcher {
   std::string name() const override { return "pso"; }
   SolverBudget budget() const override;
   void set_seed(std::uint64_t seed) override { options_.seed = seed; }
+  std::optional<SearchWindow> default_window() const override { return options_.window; }
   const PsoOptions& options() const { return options_; }
 
  protected:
@@ -162,9 +159,5 @@ class PsoScanMatcher : public ScanMatcher {
  private:
   PsoOptions options_;
 };
-
-// Registry hook: reads PsoOptions (keys prefixed by `prefix`) from `options` over `defaults`.
-std::unique_ptr<ScanMatcher> MakePsoMatcher(core::OptionMap* options, const std::string& prefix,
-                                            const PsoOptions& defaults = PsoOptions::Thesis());
 
 }  // namespace omnilrf::solvers

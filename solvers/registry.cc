@@ -1,100 +1,61 @@
 #include "solvers/registry.h"
 
-#include <functional>
+#include <mutex>
 
 #include "models/core/error.h"
-#include "solvers/ceres_matcher.h"
-#include "solvers/correlative.h"
-#include "solvers/field_lm.h"
-#include "solvers/icp_line.h"
-#include "solvers/icp_point.h"
-#include "solvers/nlopt_matcher.h"
-#include "solvers/pso.h"
 #include "solvers/sequence.h"
 
 namespace omnilrf::solvers {
+
+// Each solver file defines its entry function; solvers.def lists them.
+#define OMNILRF_SOLVER(entry_function) SolverEntry entry_function();
+#include "solvers/solvers.def"
+#undef OMNILRF_SOLVER
+
 namespace {
 
-// Where a base solver runs: alone, as the first stage of a hybrid (a global method then uses its
-// global-stage preset), or as a later stage (a local method then refines on the fine field only).
-enum class Role { kAlone, kFirstStage, kLaterStage };
-
-struct Entry {
-  std::string name;
-  std::string description;
-  std::function<std::unique_ptr<ScanMatcher>(core::OptionMap*, const std::string& prefix, Role)>
-      make;
-  std::function<std::vector<OptionDoc>(const std::string& prefix, Role)> docs;
+struct Table {
+  std::mutex mutex;
+  std::vector<SolverEntry> entries;
 };
 
-PsoOptions PsoPreset(Role role) {
-  return role == Role::kFirstStage ? PsoOptions::Global() : PsoOptions::Thesis();
-}
-FieldLmOptions FieldLmPreset(Role role) {
-  return role == Role::kLaterStage ? FieldLmOptions::FineOnly() : FieldLmOptions::Default();
-}
-CeresOptions CeresPreset(Role role) {
-  return role == Role::kLaterStage ? CeresOptions::Refinement() : CeresOptions::Default();
-}
-
-const std::vector<Entry>& BaseSolvers() {
-  static const std::vector<Entry> entries = {
-      {"pso", "particle swarm, thesis Eq. 3.1-3.4 (global, stochastic)",
-       [](core::OptionMap* o, const std::string& p, Role r) {
-         return MakePsoMatcher(o, p, PsoPreset(r));
-       },
-       [](const std::string& p, Role r) { return DocumentOptions(PsoPreset(r), p); }},
-      {"icp-point", "point-to-point ICP, Besl-McKay with kd-tree and trimming (local)",
-       [](core::OptionMap* o, const std::string& p, Role) { return MakeIcpPointMatcher(o, p); },
-       [](const std::string& p, Role) { return DocumentOptions(IcpPointOptions::Default(), p); }},
-      {"icp-line", "point-to-line ICP, Censi's PLICP closed-form step (local)",
-       [](core::OptionMap* o, const std::string& p, Role) { return MakeIcpLineMatcher(o, p); },
-       [](const std::string& p, Role) { return DocumentOptions(IcpLineOptions::Default(), p); }},
-      {"field-lm", "Levenberg-Marquardt on the distance field, coarse to fine (local)",
-       [](core::OptionMap* o, const std::string& p, Role r) {
-         return MakeFieldLmMatcher(o, p, FieldLmPreset(r));
-       },
-       [](const std::string& p, Role r) { return DocumentOptions(FieldLmPreset(r), p); }},
-      {"ceres", "Ceres least squares on the distance field, robust loss (local)",
-       [](core::OptionMap* o, const std::string& p, Role r) {
-         return MakeCeresMatcher(o, p, CeresPreset(r));
-       },
-       [](const std::string& p, Role r) { return DocumentOptions(CeresPreset(r), p); }},
-      {"correlative", "exhaustive lattice on a coarse field + field refinement (global)",
-       [](core::OptionMap* o, const std::string& p, Role) { return MakeCorrelativeMatcher(o, p); },
-       [](const std::string& p, Role) {
-         return DocumentOptions(CorrelativeOptions::Default(), p);
-       }},
-  };
-  return entries;
+Table& Solvers() {
+  static Table* table = [] {
+    auto* t = new Table;
+#define OMNILRF_SOLVER(entry_function) t->entries.push_back(entry_function());
+#include "solvers/solvers.def"
+#undef OMNILRF_SOLVER
+    return t;
+  }();
+  return *table;
 }
 
-constexpr std::string_view kNloptPrefix = "nlopt:";
-
-// The listed names (base solvers, exercised NLopt algorithms, hybrids).
-const std::vector<std::string>& ListedNames() {
-  static const std::vector<std::string> names = {
-      "pso",
-      "icp-point",
-      "icp-line",
-      "field-lm",
-      "ceres",
-      "correlative",
-      "nlopt:GN_DIRECT_L",
-      "nlopt:GN_CRS2_LM",
-      "nlopt:GN_ISRES",
-      "nlopt:GN_MLSL_LDS",
-      "pso+icp-line",
-      "pso+ceres",
-      "pso+field-lm",
-  };
-  return names;
+// A copy of the table (registration may add entries while another thread reads).
+std::vector<SolverEntry> Entries() {
+  Table& table = Solvers();
+  const std::lock_guard<std::mutex> lock(table.mutex);
+  return table.entries;
 }
 
-std::string KnownNames() {
+bool IsFamily(const SolverEntry& entry) { return !entry.name.empty() && entry.name.back() == ':'; }
+
+std::string KnownNames(const std::vector<SolverEntry>& entries) {
   std::string joined;
-  for (const Entry& entry : BaseSolvers()) joined += entry.name + ", ";
-  return joined + "nlopt:<ALGORITHM>, and hybrids a+b (e.g. pso+icp-line)";
+  for (const SolverEntry& entry : entries) {
+    joined += (joined.empty() ? "" : ", ") + entry.name + (IsFamily(entry) ? "<VARIANT>" : "");
+  }
+  return joined + ", and hybrids a+b (e.g. pso+icp-line)";
+}
+
+// The entry serving base name `name` and the variant part ("" unless a family).
+std::pair<SolverEntry, std::string> Find(const std::string& name) {
+  const std::vector<SolverEntry> entries = Entries();
+  for (const SolverEntry& entry : entries) {
+    if (IsFamily(entry) ? name.rfind(entry.name, 0) == 0 : entry.name == name) {
+      return {entry, IsFamily(entry) ? name.substr(entry.name.size()) : std::string()};
+    }
+  }
+  throw core::InvalidOptions("unknown solver '" + name + "'; known: " + KnownNames(entries));
 }
 
 std::vector<std::string> SplitStages(std::string_view name) {
@@ -110,56 +71,64 @@ std::vector<std::string> SplitStages(std::string_view name) {
   return stages;
 }
 
-std::unique_ptr<ScanMatcher> MakeBase(const std::string& name, core::OptionMap* options,
-                                      const std::string& prefix, Role role) {
-  if (name.rfind(kNloptPrefix, 0) == 0) {
-    return MakeNloptMatcher(name.substr(kNloptPrefix.size()), options, prefix);
-  }
-  for (const Entry& entry : BaseSolvers()) {
-    if (entry.name == name) return entry.make(options, prefix, role);
-  }
-  throw core::InvalidOptions("unknown solver '" + name + "'; known: " + KnownNames());
+SolverRole RoleOf(size_t stage, size_t stages) {
+  if (stages == 1) return SolverRole::kAlone;
+  return stage == 0 ? SolverRole::kFirstStage : SolverRole::kLaterStage;
 }
 
-std::vector<OptionDoc> BaseDocs(const std::string& name, const std::string& prefix, Role role) {
-  if (name.rfind(kNloptPrefix, 0) == 0) {
-    NloptOptions defaults;
-    defaults.algorithm = name.substr(kNloptPrefix.size());
-    return DocumentOptions(defaults, prefix);
-  }
-  for (const Entry& entry : BaseSolvers()) {
-    if (entry.name == name) return entry.docs(prefix, role);
-  }
-  throw core::InvalidOptions("unknown solver '" + name + "'; known: " + KnownNames());
-}
-
-std::string BaseDescription(const std::string& name) {
-  if (name.rfind(kNloptPrefix, 0) == 0) {
-    return "NLopt " + name.substr(kNloptPrefix.size()) + " on the distance field";
-  }
-  for (const Entry& entry : BaseSolvers()) {
-    if (entry.name == name) return entry.description;
-  }
-  return "?";
+std::string Describe(const SolverEntry& entry, const std::string& variant) {
+  std::string text = entry.description;
+  const size_t at = text.find("{variant}");
+  if (at != std::string::npos) text.replace(at, 9, variant);
+  return text;
 }
 
 }  // namespace
 
-std::vector<std::string> RegisteredSolverNames() { return ListedNames(); }
+void RegisterSolver(SolverEntry entry) {
+  Table& table = Solvers();
+  const std::lock_guard<std::mutex> lock(table.mutex);
+  for (const SolverEntry& existing : table.entries) {
+    if (existing.name == entry.name) {
+      throw core::InvalidOptions("solver '" + entry.name + "' is registered twice");
+    }
+  }
+  if (entry.name.empty() || entry.name.find('+') != std::string::npos || !entry.make ||
+      !entry.docs) {
+    throw core::InvalidOptions("solver entry '" + entry.name +
+                               "' needs a name without '+', a make and a docs function");
+  }
+  table.entries.push_back(std::move(entry));
+}
+
+std::vector<std::string> RegisteredSolverNames() {
+  std::vector<std::string> names, hybrids;
+  for (const SolverEntry& entry : Entries()) {
+    if (IsFamily(entry)) {
+      for (const std::string& variant : entry.listed_variants)
+        names.push_back(entry.name + variant);
+    } else {
+      names.push_back(entry.name);
+    }
+    hybrids.insert(hybrids.end(), entry.listed_hybrids.begin(), entry.listed_hybrids.end());
+  }
+  names.insert(names.end(), hybrids.begin(), hybrids.end());
+  return names;
+}
 
 SolverInfo DescribeSolver(std::string_view name) {
   const std::vector<std::string> stages = SplitStages(name);
   SolverInfo info;
   info.name = std::string(name);
-  if (stages.size() == 1) {
-    info.description = BaseDescription(stages[0]);
-    info.options = BaseDocs(stages[0], "", Role::kAlone);
-    return info;
-  }
   for (size_t k = 0; k < stages.size(); ++k) {
-    info.description += (k ? ", then " : "hybrid: ") + stages[k];
-    std::vector<OptionDoc> docs =
-        BaseDocs(stages[k], stages[k] + ".", k == 0 ? Role::kFirstStage : Role::kLaterStage);
+    const auto [entry, variant] = Find(stages[k]);
+    const std::string prefix = stages.size() == 1 ? "" : stages[k] + ".";
+    if (stages.size() == 1) {
+      info.description = Describe(entry, variant);
+    } else {
+      info.description += (k ? ", then " : "hybrid: ") + stages[k];
+    }
+    std::vector<core::OptionDoc> docs = entry.docs(variant, prefix, RoleOf(k, stages.size()));
     info.options.insert(info.options.end(), docs.begin(), docs.end());
   }
   return info;
@@ -167,26 +136,24 @@ SolverInfo DescribeSolver(std::string_view name) {
 
 std::vector<SolverInfo> DescribeSolvers() {
   std::vector<SolverInfo> infos;
-  for (const std::string& name : ListedNames()) infos.push_back(DescribeSolver(name));
+  for (const std::string& name : RegisteredSolverNames()) infos.push_back(DescribeSolver(name));
   return infos;
 }
 
 std::unique_ptr<ScanMatcher> CreateScanMatcher(std::string_view name, core::OptionMap* options) {
   const std::vector<std::string> stages = SplitStages(name);
-  std::unique_ptr<ScanMatcher> matcher;
-  if (stages.size() == 1) {
-    matcher = MakeBase(stages[0], options, "", Role::kAlone);
-  } else {
-    std::vector<std::unique_ptr<ScanMatcher>> made;
-    for (size_t k = 0; k < stages.size(); ++k) {
-      if (stages[k].empty()) {
-        throw core::InvalidOptions("solver name '" + std::string(name) + "' has an empty stage");
-      }
-      made.push_back(MakeBase(stages[k], options, stages[k] + ".",
-                              k == 0 ? Role::kFirstStage : Role::kLaterStage));
+  std::vector<std::unique_ptr<ScanMatcher>> made;
+  for (size_t k = 0; k < stages.size(); ++k) {
+    if (stages[k].empty()) {
+      throw core::InvalidOptions("solver name '" + std::string(name) + "' has an empty stage");
     }
-    matcher = std::make_unique<SequenceScanMatcher>(std::move(made));
+    const auto [entry, variant] = Find(stages[k]);
+    made.push_back(entry.make(variant, options, stages.size() == 1 ? "" : stages[k] + ".",
+                              RoleOf(k, stages.size())));
   }
+  std::unique_ptr<ScanMatcher> matcher =
+      made.size() == 1 ? std::move(made.front())
+                       : std::make_unique<SequenceScanMatcher>(std::move(made));
   options->RejectUnknown();
   return matcher;
 }

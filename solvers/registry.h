@@ -4,37 +4,92 @@
 //   auto hybrid = CreateScanMatcher("pso+icp-line", "pso.max_iterations=30");
 //
 // Names: every base solver ("pso", "icp-point", "icp-line", "field-lm", "ceres", "correlative"),
-// "nlopt:<ALGORITHM>" for any NLopt algorithm by its NLopt name (e.g. nlopt:GN_DIRECT_L), and
-// hybrids "a+b[+c]" that run the stages in order, each from the previous stage's pose, with
-// options prefixed by the stage's name. An unknown name, key or value throws
+// a family's variants "nlopt:<ALGORITHM>" (any NLopt algorithm by its NLopt name, e.g.
+// nlopt:GN_DIRECT_L), and hybrids "a+b[+c]" that run the stages in order, each from the previous
+// stage's pose, with options prefixed by the stage's name. An unknown name, key or value throws
 // core::InvalidOptions listing the known ones.
 //
-// Adding a solver: one file (options struct with Visit/Validate, a ScanMatcher subclass, a Make*
-// function) plus one line in registry.cc; the conformance suite, `omnilrf solvers` and the basin
-// then cover it.
+// Adding a solver: one file — an options struct with Visit (keys, units, rules), a ScanMatcher
+// subclass, and `SolverEntry MySolver() { return SolverEntryFor<MyMatcher, MyOptions>(...); }` —
+// plus one line `OMNILRF_SOLVER(MySolver)` in solvers/solvers.def. `omnilrf solvers`, the
+// conformance suite and the basin then cover it. Code outside the library (a test, a plugin
+// linked into a program) registers the same entry with OMNILRF_REGISTER_SOLVER(MySolver) in its
+// own file instead.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "models/core/option_map.h"
-#include "solvers/option_schema.h"
+#include "models/core/option_schema.h"
 #include "solvers/scan_matcher.h"
 
 namespace omnilrf::solvers {
 
+// Where a base solver runs: alone, as the first stage of a hybrid (a global method then uses its
+// global-stage preset), or as a later stage (a local method then refines on the fine field only).
+enum class SolverRole { kAlone, kFirstStage, kLaterStage };
+
+// One registry line: how to make and document a solver (or a family of them).
+struct SolverEntry {
+  // "pso"; a family's name ends with ':' ("nlopt:") and takes any variant after it.
+  std::string name;
+  // One line; a family's may contain "{variant}", replaced by the variant.
+  std::string description;
+  // A family: the variants listed (and so tested by the conformance suite and the basin).
+  std::vector<std::string> listed_variants;
+  // Hybrids headed by this solver that the registry lists (e.g. "pso+icp-line").
+  std::vector<std::string> listed_hybrids;
+  std::function<std::unique_ptr<ScanMatcher>(std::string_view variant, core::OptionMap* options,
+                                             const std::string& prefix, SolverRole role)>
+      make;
+  std::function<std::vector<core::OptionDoc>(std::string_view variant, const std::string& prefix,
+                                             SolverRole role)>
+      docs;
+};
+
+// The entry of a solver whose matcher is constructed from its options struct; `preset` gives the
+// defaults for each role (e.g. PsoOptions::Global() as a hybrid's first stage).
+template <typename Matcher, typename Options>
+SolverEntry SolverEntryFor(
+    std::string name, std::string description,
+    std::function<Options(SolverRole)> preset = [](SolverRole) { return Options{}; }) {
+  SolverEntry entry;
+  entry.name = std::move(name);
+  entry.description = std::move(description);
+  entry.make = [preset](std::string_view, core::OptionMap* options, const std::string& prefix,
+                        SolverRole role) -> std::unique_ptr<ScanMatcher> {
+    return std::make_unique<Matcher>(core::ReadOptions(options, preset(role), prefix));
+  };
+  entry.docs = [preset](std::string_view, const std::string& prefix, SolverRole role) {
+    return core::DocumentOptions(preset(role), prefix);
+  };
+  return entry;
+}
+
+// Adds an entry at run time (or from a static SolverRegistration). Throws InvalidOptions when
+// the name is taken.
+void RegisterSolver(SolverEntry entry);
+struct SolverRegistration {
+  explicit SolverRegistration(SolverEntry (*make_entry)()) { RegisterSolver(make_entry()); }
+};
+#define OMNILRF_REGISTER_SOLVER(entry_function)       \
+  static const ::omnilrf::solvers::SolverRegistration \
+      omnilrf_solver_registration_##entry_function(&entry_function)
+
 struct SolverInfo {
   std::string name;
   std::string description;
-  std::vector<OptionDoc> options;
+  std::vector<core::OptionDoc> options;
 };
 
-// The names the registry lists: every base solver, the NLopt algorithms exercised by the tests,
-// and the hybrids. These are what "every registered solver" means (conformance, basin).
+// The names the registry lists: every base solver, the listed variants of each family, and the
+// listed hybrids. These are what "every registered solver" means (conformance, basin).
 std::vector<std::string> RegisteredSolverNames();
-// Name, description and options (key, default, unit, why) of each registered name.
+// Name, description and options (key, default, unit, rule, why) of each registered name.
 std::vector<SolverInfo> DescribeSolvers();
 SolverInfo DescribeSolver(std::string_view name);
 

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "models/core/angles.h"
 #include "models/core/error.h"
+#include "solvers/kd_tree.h"
 
 namespace omnilrf::solvers {
 namespace {
@@ -69,17 +71,19 @@ std::string MatchResult::BriefReport() const {
 
 MatchProblem::MatchProblem(std::span<const Eigen::Vector2d> reference,
                            std::span<const Eigen::Vector2d> source,
-                           const core::Pose2& initial_guess, const ObjectiveOptions& options)
-    : reference_(reference), source_(source), initial_guess_(initial_guess) {
+                           const core::Pose2& initial_guess, const ObjectiveOptions& options,
+                           const SearchWindow& window)
+    : reference_(reference), source_(source), initial_guess_(initial_guess), window_(window) {
   objective_ = std::make_unique<Objective>(&Field(options), source, options, &counter_);
 }
 
 MatchProblem::MatchProblem(const PreparedReference& reference,
                            std::span<const Eigen::Vector2d> source,
-                           const core::Pose2& initial_guess)
+                           const core::Pose2& initial_guess, const SearchWindow& window)
     : reference_(reference.points()),
       source_(source),
       initial_guess_(initial_guess),
+      window_(window),
       prepared_(&reference) {
   objective_ =
       std::make_unique<Objective>(&reference.field(), source, reference.options(), &counter_);
@@ -90,6 +94,51 @@ PreparedReference::PreparedReference(std::span<const Eigen::Vector2d> reference,
     : points_(FinitePoints(reference, "reference")), options_(options) {
   options_.Validate();
   fields_.emplace_back(options_, std::make_unique<DistanceField>(points_, options_));
+}
+
+PreparedReference::PreparedReference(PreparedReference&&) noexcept = default;
+PreparedReference& PreparedReference::operator=(PreparedReference&&) noexcept = default;
+PreparedReference::~PreparedReference() = default;
+MatchProblem::~MatchProblem() = default;
+
+const KdTree2& PreparedReference::Tree() const {
+  if (!tree_) tree_ = std::make_unique<KdTree2>(points_);
+  return *tree_;
+}
+
+const KdTree2& MatchProblem::Tree() const {
+  if (prepared_ != nullptr) return prepared_->Tree();
+  if (!tree_) tree_ = std::make_unique<KdTree2>(reference_);
+  return *tree_;
+}
+
+void MatchProblem::CountCorrespondencePass() const {
+  counter_.pose_evaluations += 1;
+  counter_.point_evaluations += static_cast<std::int64_t>(source_.size());
+}
+
+std::array<double, 3> SearchWindow::Lower(const core::Pose2& centre) const {
+  return {centre.x() - xy_meters, centre.y() - xy_meters,
+          centre.theta() - core::DegreesToRadians(theta_degrees)};
+}
+
+std::array<double, 3> SearchWindow::Upper(const core::Pose2& centre) const {
+  return {centre.x() + xy_meters, centre.y() + xy_meters,
+          centre.theta() + core::DegreesToRadians(theta_degrees)};
+}
+
+ObjectiveOptions SearchField::FieldOptions(const ObjectiveOptions& shared) const {
+  ObjectiveOptions options = shared;
+  if (resolution_meters > 0.0) options.resolution_meters = resolution_meters;
+  if (truncation_meters > 0.0) {
+    options.truncation_meters = std::max(truncation_meters, options.resolution_meters);
+  }
+  return options;
+}
+
+SearchWindow ScanMatcher::EffectiveWindow() const {
+  if (search_window_) return *search_window_;
+  return default_window().value_or(SearchWindow{});
 }
 
 const DistanceField& PreparedReference::Field(const ObjectiveOptions& options) const {
@@ -128,7 +177,8 @@ MatchResult ScanMatcher::Match(std::span<const Eigen::Vector2d> reference,
   RequireFiniteGuess(initial_guess);
   const std::vector<Eigen::Vector2d> reference_points = FinitePoints(reference, "reference");
   const std::vector<Eigen::Vector2d> source_points = FinitePoints(source, "source");
-  const MatchProblem problem(reference_points, source_points, initial_guess, scoring_options_);
+  const MatchProblem problem(reference_points, source_points, initial_guess, scoring_options_,
+                             EffectiveWindow());
   return Run(problem, source_points, initial_guess, stopwatch);
 }
 
@@ -143,7 +193,7 @@ MatchResult ScanMatcher::Match(const PreparedReference& reference,
   }
   RequireFiniteGuess(initial_guess);
   const std::vector<Eigen::Vector2d> source_points = FinitePoints(source, "source");
-  const MatchProblem problem(reference, source_points, initial_guess);
+  const MatchProblem problem(reference, source_points, initial_guess, EffectiveWindow());
   return Run(problem, source_points, initial_guess, stopwatch);
 }
 

@@ -26,8 +26,11 @@
 #include "models/core/timer.h"
 #include "models/sensors/laser_scan.h"
 #include "solvers/objective.h"
+#include "solvers/search_window.h"
 
 namespace omnilrf::solvers {
+
+class KdTree2;
 
 enum class TerminationReason {
   kConverged,          // the solver's own convergence test held (step / improvement tolerance)
@@ -95,27 +98,40 @@ class PreparedReference {
   const DistanceField& field() const { return *fields_.front().second; }
   // The field of the points with `options`, built on first use.
   const DistanceField& Field(const ObjectiveOptions& options) const;
+  // A kd-tree over points() (correspondence search), built on first use.
+  const KdTree2& Tree() const;
+
+  PreparedReference(PreparedReference&&) noexcept;
+  PreparedReference& operator=(PreparedReference&&) noexcept;
+  ~PreparedReference();
 
  private:
   std::vector<Eigen::Vector2d> points_;
   ObjectiveOptions options_;
   mutable std::vector<std::pair<ObjectiveOptions, std::unique_ptr<DistanceField>>> fields_;
+  mutable std::unique_ptr<KdTree2> tree_;
 };
 
-// What a solver's search sees: the validated points, the initial guess and the shared objective.
-// Further objectives (a coarse field, a subsampled source) made here count into the same total.
+// What a solver's search sees: the validated points, the initial guess, the search window and
+// the shared objective. Further objectives (a coarse field, a subsampled source) made here count
+// into the same total, and so does every correspondence pass of a solver that pairs points
+// without the objective (CountCorrespondencePass), so `evaluations` means the same for all.
 class MatchProblem {
  public:
   MatchProblem(std::span<const Eigen::Vector2d> reference, std::span<const Eigen::Vector2d> source,
-               const core::Pose2& initial_guess, const ObjectiveOptions& options);
-  // On a prepared reference, whose fields serve every Field() request (it must outlive the
+               const core::Pose2& initial_guess, const ObjectiveOptions& options,
+               const SearchWindow& window = {});
+  // On a prepared reference, whose fields and kd-tree serve every request (it must outlive the
   // problem).
   MatchProblem(const PreparedReference& reference, std::span<const Eigen::Vector2d> source,
-               const core::Pose2& initial_guess);
+               const core::Pose2& initial_guess, const SearchWindow& window = {});
+  ~MatchProblem();
 
   std::span<const Eigen::Vector2d> reference() const { return reference_; }
   std::span<const Eigen::Vector2d> source() const { return source_; }
   const core::Pose2& initial_guess() const { return initial_guess_; }
+  // The box a global search explores around its start.
+  const SearchWindow& window() const { return window_; }
   // The shared objective (counted).
   const Objective& objective() const { return *objective_; }
   // A new objective on the same reference with other field options, counted in the same total.
@@ -123,6 +139,11 @@ class MatchProblem {
   const DistanceField& Field(const ObjectiveOptions& options) const;
   Objective MakeObjective(const ObjectiveOptions& options,
                           std::span<const Eigen::Vector2d> source) const;
+  // A kd-tree over reference() (the prepared reference's when there is one), built on first use.
+  const KdTree2& Tree() const;
+  // One pass pairing every source point with the reference (an ICP iteration): one pose
+  // evaluation of source().size() points.
+  void CountCorrespondencePass() const;
   EvaluationCounter& counter() const { return counter_; }
   const core::Stopwatch& stopwatch() const { return stopwatch_; }
 
@@ -130,10 +151,12 @@ class MatchProblem {
   std::span<const Eigen::Vector2d> reference_;
   std::span<const Eigen::Vector2d> source_;
   core::Pose2 initial_guess_;
+  SearchWindow window_;
   core::Stopwatch stopwatch_;
   mutable EvaluationCounter counter_;
   std::unique_ptr<Objective> objective_;
   mutable std::vector<std::pair<ObjectiveOptions, std::unique_ptr<DistanceField>>> fields_;
+  mutable std::unique_ptr<KdTree2> tree_;
   const PreparedReference* prepared_ = nullptr;
 };
 
@@ -176,6 +199,14 @@ class ScanMatcher {
   // deterministic ones ignore it.
   virtual void set_seed(std::uint64_t /*seed*/) {}
 
+  // The window a global search explores: the one set here (a localiser sizing it by the
+  // odometry's uncertainty), else the solver's own default_window(), else SearchWindow{}.
+  // Local solvers ignore it.
+  void set_search_window(std::optional<SearchWindow> window) { search_window_ = window; }
+  const std::optional<SearchWindow>& search_window() const { return search_window_; }
+  // The window the solver's options declare (global solvers), if any.
+  virtual std::optional<SearchWindow> default_window() const { return std::nullopt; }
+
   // The field the shared objective uses (the same defaults for every solver).
   const ObjectiveOptions& scoring_options() const { return scoring_options_; }
   void set_scoring_options(const ObjectiveOptions& options) {
@@ -191,7 +222,11 @@ class ScanMatcher {
   MatchResult Run(const MatchProblem& problem, std::span<const Eigen::Vector2d> source_points,
                   const core::Pose2& initial_guess, const core::Stopwatch& stopwatch);
 
+  // The window Match hands to the problem (see set_search_window).
+  SearchWindow EffectiveWindow() const;
+
   ObjectiveOptions scoring_options_;
+  std::optional<SearchWindow> search_window_;
 };
 
 // Evenly strided subset of at most `max_points` points, in order (all when max_points <= 0).

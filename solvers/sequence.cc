@@ -36,6 +36,13 @@ void SequenceScanMatcher::set_seed(std::uint64_t seed) {
     stages_[k]->set_seed(core::DeriveSeed(seed, "stage", k));
 }
 
+std::optional<SearchWindow> SequenceScanMatcher::default_window() const {
+  for (const auto& stage : stages_) {
+    if (std::optional<SearchWindow> window = stage->default_window()) return window;
+  }
+  return std::nullopt;
+}
+
 SearchOutcome SequenceScanMatcher::DoMatch(const MatchProblem& problem, const core::Pose2& start) {
   SearchOutcome total;
   total.pose = start;

@@ -19,6 +19,8 @@ class SequenceScanMatcher : public ScanMatcher {
   std::string name() const override;
   SolverBudget budget() const override;
   void set_seed(std::uint64_t seed) override;
+  // The first stage's window that has one (the global stage of a hybrid).
+  std::optional<SearchWindow> default_window() const override;
 
  protected:
   SearchOutcome DoMatch(const MatchProblem& problem, const core::Pose2& start) override;

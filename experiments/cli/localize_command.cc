@@ -7,6 +7,7 @@
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/tables/localization_common.h"
+#include "models/core/option_schema.h"
 #include "solvers/incremental_localizer.h"
 
 namespace omnilrf::experiments::cli {
@@ -34,8 +35,10 @@ void AddLocalizeCommand(CLI::App& app) {
       ->check(CLI::IsMember({"scan", "map"}))
       ->capture_default_str();
   command->add_option("--localizer-options", args->localizer_options,
-                      "key=value,... for the localiser (keyframe_distance, local_map_keyframes, "
-                      "kept_keyframes, max_cost_fraction, overlap_trim, ...; see README)");
+                      "key=value,... for the localiser (listed below)");
+  command->footer(
+      "Localiser options (key=default unit (rule): what it does):\n" +
+      core::FormatOptionDocs(core::DocumentOptions(solvers::IncrementalLocalizerOptions{})));
   command->add_option("--out", args->out, "trajectory file to write")->required();
   command
       ->add_option("--max-range", args->max_range_meters,

@@ -6,6 +6,7 @@
 
 #include "experiments/cli/command.h"
 #include "models/core/error.h"
+#include "models/core/option_schema.h"
 #include "omnilrf/build_info.h"
 
 namespace {
@@ -33,6 +34,10 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     cli::CommandLine() += (i ? " " : "") + std::string(i ? argv[i] : "omnilrf");
   }
+  // A former option name still works; say once what it is called now.
+  omnilrf::core::SetOptionNoticeHandler([](const std::string& notice) {
+    std::fprintf(stderr, "omnilrf: note: %s\n", notice.c_str());
+  });
   app.require_subcommand(1);
   app.fallthrough(false);
   cli::AddReproduceCommand(app);

@@ -54,8 +54,8 @@ void RunBasinCommand(const std::string& log_path, int stride, std::vector<std::s
               scans.size(), pairs.size(), stride,
               protocol.translations_meters.size() * protocol.rotations_degrees.size(),
               static_cast<unsigned long long>(seed));
-  std::printf("%-22s %8s %10s %10s %10s %10s\n", "solver", "grid", "(1m,30)", "(0.3m,10)",
-              "median_ms", "mean_ms");
+  std::printf("%-22s %8s %10s %10s %10s %10s %12s\n", "solver", "grid", "(1m,30)", "(0.3m,10)",
+              "median_ms", "mean_ms", "evaluations");
   std::fflush(stdout);
   nlohmann::json solvers_json = nlohmann::json::array();
   Progress progress(ShowProgress());
@@ -68,9 +68,9 @@ void RunBasinCommand(const std::string& log_path, int stride, std::vector<std::s
     progress.Finish();
     const metrics::BasinCell* far = result.Cell(1.0, 30.0);
     const metrics::BasinCell* near = result.Cell(0.3, 10.0);
-    std::printf("%-22s %8.3f %10.3f %10.3f %10.3f %10.3f\n", result.name.c_str(),
+    std::printf("%-22s %8.3f %10.3f %10.3f %10.3f %10.3f %12.1f\n", result.name.c_str(),
                 result.grid_average, far ? far->success_rate : NAN, near ? near->success_rate : NAN,
-                result.median_ms_per_pair, result.mean_ms_per_pair);
+                result.median_ms_per_pair, result.mean_ms_per_pair, result.mean_evaluations);
     if (result.errors > 0) {
       std::printf("  %d matches failed with an error, first: %s\n", result.errors,
                   result.first_error.c_str());

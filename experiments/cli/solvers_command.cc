@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "experiments/cli/command.h"
+#include "models/core/option_schema.h"
 #include "solvers/registry.h"
 
 namespace omnilrf::experiments::cli {
@@ -24,17 +25,14 @@ void AddSolversCommand(CLI::App& app) {
     }
     for (const solvers::SolverInfo& info : infos) {
       std::printf("%s — %s\n", info.name.c_str(), info.description.c_str());
-      for (const solvers::OptionDoc& doc : info.options) {
-        const std::string value = doc.default_value + (doc.unit.empty() ? "" : " " + doc.unit);
-        std::printf("    %-32s %-18s %s\n", doc.key.c_str(), value.c_str(),
-                    doc.description.c_str());
-      }
+      std::fputs(core::FormatOptionDocs(info.options, "    ").c_str(), stdout);
     }
     if (name->empty()) {
       std::printf(
           "\nAlso: nlopt:<ALGORITHM> for any NLopt algorithm name, and hybrids a+b[+c] "
           "whose options are prefixed by the stage name (e.g. pso.swarm_size=20).\n"
-          "Options are given as key=value,key=value.\n");
+          "Options are given as key=value,key=value; each line reads key=default unit (rule): "
+          "what it does.\n");
     }
   });
 }

@@ -164,7 +164,7 @@ void AddSweepCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "sweep",
       "Run a grid of independent, seeded convergence-basin tasks (logs x solver options x seeds), "
-      "whole or in slices for GNU parallel or a Slurm job array (README, \"Sweeps\"). Each task "
+      "whole or in slices for GNU parallel or a Slurm job array (docs/sweeps.md). Each task "
       "writes OUT/tasks/<id>.json atomically; an unsplit run then writes the merged tables "
       "(as `omnilrf merge OUT`).");
   command->add_option("--spec", args->spec_file,

@@ -92,6 +92,7 @@ struct TrialOutcome {
   double error_m = 0.0;
   double error_deg = 0.0;
   double time_ms = 0.0;
+  std::int64_t evaluations = 0;
   bool threw = false;
   std::string error;
 };
@@ -110,6 +111,7 @@ TrialOutcome RunTrial(solvers::ScanMatcher& matcher, const std::vector<BasinPair
   try {
     const solvers::MatchResult match = matcher.Match(*pair.reference, *pair.source, guess);
     outcome.time_ms = stopwatch.ElapsedSeconds() * 1e3;
+    outcome.evaluations = match.evaluations;
     outcome.error_m = match.pose.TranslationDistance(pair.truth);
     outcome.error_deg = core::RadiansToDegrees(match.pose.RotationDistance(pair.truth));
     outcome.success = BasinSuccess(match.pose, pair.truth, protocol);
@@ -135,12 +137,14 @@ BasinSolverResult Combine(const std::string& name, const std::vector<BasinPair>&
   std::vector<double> sum_error_m(nt * nr, 0.0), sum_error_deg(nt * nr, 0.0);
   std::vector<double> times_ms;
   times_ms.reserve(outcomes.size());
+  double sum_evaluations = 0.0;
   for (size_t trial = 0; trial < outcomes.size(); ++trial) {
     const TrialOutcome& o = outcomes[trial];
     const size_t cell = trial % (nt * nr);
     BasinCell& c = result.cells[cell];
     ++c.trials;
     times_ms.push_back(o.time_ms);
+    sum_evaluations += static_cast<double>(o.evaluations);
     if (o.threw) {
       if (result.errors++ == 0) result.first_error = o.error;
     } else if (o.success) {
@@ -163,6 +167,9 @@ BasinSolverResult Combine(const std::string& name, const std::vector<BasinPair>&
     }
   }
   result.grid_average = sum_rates / static_cast<double>(nt * nr);
+  if (!outcomes.empty()) {
+    result.mean_evaluations = sum_evaluations / static_cast<double>(outcomes.size());
+  }
   if (!times_ms.empty()) {
     double sum = 0.0;
     for (double t : times_ms) sum += t;

@@ -88,6 +88,9 @@ struct BasinSolverResult {
   double grid_average = 0.0;  // mean of the cells' success rates
   double median_ms_per_pair = 0.0;
   double mean_ms_per_pair = 0.0;
+  // Pose evaluations per match (MatchResult::evaluations; an ICP pairing pass counts as one),
+  // over every trial, failed ones included.
+  double mean_evaluations = 0.0;
   std::vector<BasinCell> cells;  // t-major: cells[t_index * rotations + r_index]
   // Matches that threw (counted as failures; the first message kept).
   int errors = 0;

@@ -27,6 +27,7 @@ nlohmann::json BasinResultToJson(const BasinSolverResult& result, const std::str
           {"grid_average", result.grid_average},
           {"median_ms_per_pair", result.median_ms_per_pair},
           {"mean_ms_per_pair", result.mean_ms_per_pair},
+          {"mean_evaluations", result.mean_evaluations},
           {"errors", result.errors},
           {"cells", cells}};
 }
@@ -47,6 +48,8 @@ BasinSolverResult BasinResultFromJson(const nlohmann::json& json, const std::str
     r.grid_average = json.at("grid_average").get<double>();
     r.median_ms_per_pair = json.at("median_ms_per_pair").get<double>();
     r.mean_ms_per_pair = json.at("mean_ms_per_pair").get<double>();
+    // Absent in files written before evaluations were reported.
+    r.mean_evaluations = json.value("mean_evaluations", 0.0);
     r.errors = json.at("errors").get<int>();
     for (const nlohmann::json& c : json.at("cells")) {
       BasinCell cell;

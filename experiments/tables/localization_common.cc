@@ -4,7 +4,7 @@
 
 #include "models/core/error.h"
 #include "models/core/timer.h"
-#include "solvers/option_schema.h"
+#include "models/core/option_schema.h"
 #include "solvers/registry.h"
 
 namespace omnilrf::experiments::tables {
@@ -18,10 +18,7 @@ constexpr double kSpanToleranceSeconds = 1.0;
 
 solvers::IncrementalLocalizerOptions ParseLocalizerOptions(
     const std::string& text, const solvers::IncrementalLocalizerOptions& defaults) {
-  core::OptionMap map = core::OptionMap::Parse(text, "the localizer");
-  const solvers::IncrementalLocalizerOptions options = solvers::ReadOptions(&map, defaults);
-  map.RejectUnknown();
-  return options;
+  return core::ParseOptions(text, defaults, "the localizer");
 }
 
 LocalizationRun LocalizeLog(const io::CarmenLog& log, const std::string& solver,

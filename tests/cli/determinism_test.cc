@@ -68,8 +68,25 @@ void Reproduce(const std::string& args, const fs::path& out, const fs::path& scr
   ASSERT_EQ(run.exit_code, 0) << run.err;
 }
 
+// Under AddressSanitizer the point is every experiment's code once, not its repetition: the
+// sanitizer run (.ci/run) does one pass, the plain build checks the bytes.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kUnderSanitizer = true;
+#else
+constexpr bool kUnderSanitizer = false;
+#endif
+
 TEST(Determinism, EveryExperimentTwiceWithTheSameSeedGivesTheSameBytes) {
   const fs::path dir = ScratchDir("determinism_same_seed");
+  if (kUnderSanitizer) {
+    Reproduce("--quick --seed 7", dir / "a", dir);
+    const auto a = Snapshot(dir / "a");
+    for (const auto& e : omnilrf::experiments::tables::Registry()) {
+      ASSERT_TRUE(a.count(e.id + ".json")) << e.id;
+      EXPECT_NO_THROW(nlohmann::json::parse(a.at(e.id + ".json"))) << e.id;
+    }
+    GTEST_SKIP() << "one pass under the sanitizer; the byte comparison runs in the plain build";
+  }
   Reproduce("--quick --seed 7", dir / "a", dir);
   Reproduce("--quick --seed 7", dir / "b", dir);
   Reproduce("--quick --seed 8", dir / "c", dir);

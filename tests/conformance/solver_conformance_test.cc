@@ -1,5 +1,6 @@
 // What every registered scan matcher promises, checked on analytic scenes (tests/solvers/
-// synthetic_scans.h). A new solver is covered here by adding one registry line.
+// synthetic_scans.h). A new solver is covered here by its one registry line; toy_solver_test.cc
+// proves it with a solver defined in one file of this test program.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -58,7 +59,8 @@ TEST_P(SolverConformance, RespectsItsBudgetAndCountsEvaluations) {
   if (budget.max_evaluations > 0) {
     EXPECT_LE(r.evaluations, budget.max_evaluations);
   }
-  EXPECT_GE(r.evaluations, 0);
+  // Every search evaluates poses, through the objective or by pairing points (ICP).
+  EXPECT_GT(r.evaluations, 0) << r.BriefReport();
   EXPECT_FALSE(std::string(ToString(r.termination)).empty());
 }
 

@@ -132,7 +132,7 @@ TEST(IncrementalLocalizerOptions, ReadFromKeyValueTextOverDefaultsAndRejectUnkno
   EXPECT_THAT([] { experiments::tables::ParseLocalizerOptions("keyframes=3"); },
               ::testing::ThrowsMessage<core::InvalidOptions>(HasSubstr("keyframes")));
   EXPECT_THAT([] { experiments::tables::ParseLocalizerOptions("mode=grid"); },
-              ::testing::ThrowsMessage<core::InvalidOptions>(HasSubstr("known: scan, map")));
+              ::testing::ThrowsMessage<core::InvalidOptions>(HasSubstr("must be one of scan, map")));
   EXPECT_THROW(experiments::tables::ParseLocalizerOptions("kept_keyframes=-1"),
                core::InvalidOptions);
 }
@@ -140,10 +140,10 @@ TEST(IncrementalLocalizerOptions, ReadFromKeyValueTextOverDefaultsAndRejectUnkno
 TEST(IncrementalLocalizerOptions, ValidateNamesFieldAndRule) {
   EXPECT_THAT([] { solvers::IncrementalLocalizerOptions{.local_map_keyframes = 0}.Validate(); },
               ::testing::ThrowsMessage<core::InvalidOptions>(
-                  HasSubstr("IncrementalLocalizerOptions::local_map_keyframes = 0; must be >= 1")));
+                  HasSubstr("localizer: local_map_keyframes = 0 keyframes; must be >= 1")));
   EXPECT_THAT([] { solvers::IncrementalLocalizerOptions{.degenerate_condition = 2}.Validate(); },
               ::testing::ThrowsMessage<core::InvalidOptions>(HasSubstr(
-                  "IncrementalLocalizerOptions::degenerate_condition = 2; must be in [0, 1]")));
+                  "localizer: degenerate_condition = 2; must be in [0, 1]")));
   EXPECT_THROW(solvers::LocalizerModeFromString("grid"), core::InvalidOptions);
 }
 

@@ -80,7 +80,7 @@ TEST(ObjectiveOptions, ValidateNamesFieldValueAndRule) {
     ObjectiveOptions{.resolution_meters = 0.0}.Validate();
     FAIL();
   } catch (const core::InvalidOptions& e) {
-    EXPECT_STREQ(e.what(), "ObjectiveOptions::resolution_meters = 0; must be > 0");
+    EXPECT_STREQ(e.what(), "objective: resolution_m = 0 m; must be > 0");
   }
 }
 

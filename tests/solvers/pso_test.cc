@@ -18,7 +18,7 @@ TEST(PsoOptions, ValidateNamesFieldValueAndRule) {
     PsoOptions{.swarm_size = 0}.Validate();
     FAIL();
   } catch (const core::InvalidOptions& e) {
-    EXPECT_STREQ(e.what(), "PsoOptions::swarm_size = 0; must be >= 2");
+    EXPECT_STREQ(e.what(), "pso: swarm_size = 0 particles; must be >= 2");
   }
   EXPECT_THROW((PsoOptions{.constriction = true}.Validate()), core::InvalidOptions);
   EXPECT_NO_THROW((PsoOptions{.cognitive = 2.05, .social = 2.05, .constriction = true}.Validate()));
@@ -94,8 +94,7 @@ TEST(PsoScanMatcher, BestIsNoWorseThanAGridSearchOnATinyWindow) {
   const core::Pose2 guess(0.1, -0.03, 0.03);
   const PsoOptions options{.swarm_size = 20,
                            .max_iterations = 80,
-                           .window_xy_meters = 0.05,
-                           .window_theta_degrees = 2.0};
+                           .window = {.xy_meters = 0.05, .theta_degrees = 2.0}};
   PsoScanMatcher pso(options);
   const MatchResult result = pso.Match(pair.reference, pair.source, guess);
   const Objective objective(pair.reference, pair.source);

@@ -1,0 +1,100 @@
+// The batch kernels behind Objective (internal to solvers/; objective.h is the public face):
+// what they read, the packed cell words, and one entry per instruction set. The portable kernel
+// is the reference; the AVX2 + FMA (batch_kernels_avx2.cc) and AVX-512F + BW
+// (batch_kernels_avx512.cc) kernels compute the same expression, bit for bit the same costs
+// (tests/solvers/objective_test.cc). Each vector file is compiled for its target whatever
+// -march says (function attributes), and runs only on CPUs that have it (CpuHas).
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+
+#include "solvers/objective.h"
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define OMNILRF_X86_KERNELS 1
+#endif
+
+namespace omnilrf::solvers::internal {
+
+constexpr size_t kLanes = 16;  // the widest kernel's step
+// Packed node values are 16-bit fractions of τ: 0 … kQuantum ↔ 0 … τ (τ / 65535 ≈ 2.3 µm at the
+// default 0.15 m, far below the field's own accuracy).
+constexpr float kQuantum = 65535.0f;
+
+// What the batch kernels read: the source as padded structure of arrays and the packed field
+// (DistanceField::PackedCells), in packed-grid coordinates: u = 1 + (x − origin.x) / resolution.
+struct KernelInput {
+  const float* px;
+  const float* py;
+  const float* pw;  // 1 for a point, 0 for padding
+  size_t n;         // a multiple of kLanes
+  // The packed field (DistanceField::PackedCells), or null: then the kernels build the same
+  // words on the fly from the node values (bit for bit the same costs, slower per pose, but no
+  // packing, which costs as much as a few hundred poses on a large field).
+  const std::uint64_t* cells;
+  const float* values;  // the field's nodes, row-major, width × height
+  int width;
+  int height;
+  float to_quanta;  // DistanceField::ToQuanta()
+  int stride;       // packed cells per row (width + 1)
+  float u_max;      // coordinates are clamped to [0, u_max] × [0, v_max], the τ border included
+  float v_max;
+};
+
+// See Objective::EvaluateBatch.
+constexpr std::int64_t kPackAfterPoses = 24;
+// EvaluateBatchBelow compares a pose's partial sum with its bound every this many points.
+constexpr size_t kBoundCheckPoints = 64;
+
+constexpr std::uint64_t kFarCell = 0xFFFFFFFFFFFFFFFFull;  // four nodes at τ
+
+// A node value in quanta, truncated: one product, so no compiler can fuse it differently in
+// PackedCells and in the kernels' on-the-fly path, which agree bit for bit. `to_quanta` is
+// (kQuantum + 0.5) / τ, so τ itself is kQuantum and every node is within one quantum.
+inline std::uint32_t Quantise(float value, float to_quanta) {
+  return static_cast<std::uint32_t>(std::min(value * to_quanta, kQuantum));
+}
+
+// Packed cell (c, r), from the packed field or built from the nodes.
+inline std::uint64_t CellAt(const KernelInput& in, int c, int r) {
+  if (in.cells) return in.cells[r * in.stride + c];
+  if (c < 1 || r < 1 || c + 1 > in.width || r + 1 > in.height) return kFarCell;
+  const float* node = in.values + (r - 1) * in.width + (c - 1);
+  return static_cast<std::uint64_t>(Quantise(node[0], in.to_quanta)) |
+         static_cast<std::uint64_t>(Quantise(node[1], in.to_quanta)) << 16 |
+         static_cast<std::uint64_t>(Quantise(node[in.width], in.to_quanta)) << 32 |
+         static_cast<std::uint64_t>(Quantise(node[in.width + 1], in.to_quanta)) << 48;
+}
+
+// One pose in packed-grid units: (u, v) = (a x − b y + tu, b x + a y + tv).
+struct PoseTerms {
+  float a, b, tu, tv;
+};
+
+#ifdef OMNILRF_X86_KERNELS
+// Gathers are the bound, so poses are evaluated in tiles of kTile that share the point loads
+// (each pose still sums its points in the same order as alone, so a pose's cost does not depend
+// on its batch).
+constexpr int kTile = 4;  // 4 poses' terms and sums fit the 16 ymm registers of AVX2
+// At most this many changed cells are loaded one by one instead of gathered.
+constexpr int kFewLanes = 3;
+#endif
+
+// Sums of the `count` poses into `sums`, Σ w_i q_i² in quanta²; with `bounds`, a pose whose
+// partial sum reaches its bound stops there (see Objective::EvaluateBatchBelow).
+void PortableSums(bool nearest, const KernelInput& in, const PoseTerms* poses, size_t count,
+                  float* sums, const float* bounds);
+void Avx2Sums(bool nearest, const KernelInput& in, const PoseTerms* poses, size_t count,
+              float* sums, const float* bounds);
+void Avx512Sums(bool nearest, const KernelInput& in, const PoseTerms* poses, size_t count,
+                float* sums, const float* bounds);
+
+// Whether this CPU runs `kernel`, detected once.
+bool CpuHas(BatchKernel kernel);
+// The sums with `kernel` (which the CPU must have).
+void RunKernel(BatchKernel kernel, bool nearest, const KernelInput& in, const PoseTerms* poses,
+               size_t count, float* sums, const float* bounds = nullptr);
+
+}  // namespace omnilrf::solvers::internal

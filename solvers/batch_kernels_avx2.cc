@@ -1,0 +1,155 @@
+// The AVX2 + FMA batch kernel: PortableKernel 8 points per step; a bilinear lookup is one 64-bit
+// gather element and the 16-bit nodes are de-interleaved by shuffles. Compiled for AVX2 + FMA by
+// function attributes whatever -march says; run only where CpuHas(kAvx2).
+#include "solvers/batch_kernels.h"
+
+#ifdef OMNILRF_X86_KERNELS
+#include <immintrin.h>
+#endif
+
+namespace omnilrf::solvers::internal {
+
+#ifdef OMNILRF_X86_KERNELS
+namespace {
+
+#define OMNILRF_AVX2 __attribute__((target("avx2,fma"), always_inline)) inline
+struct Avx2Pose {
+  __m256 a, b, tu, tv;
+};
+// Distance in quanta of the points (x, y) at one pose.
+// Quantise(node value at node + offset) for the valid lanes, kQuantum for the others.
+OMNILRF_AVX2 __m256i Avx2Quanta(__m256i node, int offset, __m256i valid, const KernelInput& in) {
+  const __m256 value = _mm256_mask_i32gather_ps(_mm256_setzero_ps(), in.values,
+                                                _mm256_add_epi32(node, _mm256_set1_epi32(offset)),
+                                                _mm256_castsi256_ps(valid), 4);
+  const __m256i q = _mm256_cvttps_epi32(
+      _mm256_min_ps(_mm256_mul_ps(value, _mm256_set1_ps(in.to_quanta)), _mm256_set1_ps(kQuantum)));
+  return _mm256_blendv_epi8(_mm256_set1_epi32(0xFFFF), q, valid);
+}
+
+// CellAt for 8 points without a packed field: the same words, in gather order.
+OMNILRF_AVX2 void Avx2NodeWords(__m256i c, __m256i r, const KernelInput& in, __m256i* g0,
+                                __m256i* g1) {
+  const __m256i none = _mm256_set1_epi32(-1);
+  const __m256i i = _mm256_add_epi32(c, none), j = _mm256_add_epi32(r, none);  // field cell
+  const __m256i valid =
+      _mm256_and_si256(_mm256_and_si256(_mm256_cmpgt_epi32(i, none),
+                                        _mm256_cmpgt_epi32(_mm256_set1_epi32(in.width - 1), i)),
+                       _mm256_and_si256(_mm256_cmpgt_epi32(j, none),
+                                        _mm256_cmpgt_epi32(_mm256_set1_epi32(in.height - 1), j)));
+  const __m256i node = _mm256_add_epi32(_mm256_mullo_epi32(j, _mm256_set1_epi32(in.width)), i);
+  const __m256i lo = _mm256_or_si256(Avx2Quanta(node, 0, valid, in),
+                                     _mm256_slli_epi32(Avx2Quanta(node, 1, valid, in), 16));
+  const __m256i hi =
+      _mm256_or_si256(Avx2Quanta(node, in.width, valid, in),
+                      _mm256_slli_epi32(Avx2Quanta(node, in.width + 1, valid, in), 16));
+  *g0 = _mm256_unpacklo_epi32(lo, hi);  // points 0 1 4 5
+  *g1 = _mm256_unpackhi_epi32(lo, hi);  // points 2 3 6 7
+}
+
+template <bool kNearest>
+OMNILRF_AVX2 __m256 Avx2Distance(__m256 x, __m256 y, const Avx2Pose& p, const KernelInput& in) {
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 u = _mm256_fmadd_ps(p.a, x, _mm256_fnmadd_ps(p.b, y, p.tu));
+  const __m256 v = _mm256_fmadd_ps(p.b, x, _mm256_fmadd_ps(p.a, y, p.tv));
+  // max(u, 0) returns 0 for NaN, as the portable comparison does.
+  const __m256 uc = _mm256_min_ps(_mm256_max_ps(u, zero), _mm256_set1_ps(in.u_max));
+  const __m256 vc = _mm256_min_ps(_mm256_max_ps(v, zero), _mm256_set1_ps(in.v_max));
+  const __m256i iu = _mm256_cvttps_epi32(uc);
+  const __m256i iv = _mm256_cvttps_epi32(vc);
+  // Gathering points (0 1 4 5) and (2 3 6 7) makes the shuffles return the points in order.
+  const __m256i index = _mm256_permutevar8x32_epi32(
+      _mm256_add_epi32(_mm256_mullo_epi32(iv, _mm256_set1_epi32(in.stride)), iu),
+      _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7));
+  __m256i g0, g1;
+  if (in.cells) {
+    const auto* cells = reinterpret_cast<const long long*>(in.cells);
+    g0 = _mm256_i32gather_epi64(cells, _mm256_castsi256_si128(index), 8);
+    g1 = _mm256_i32gather_epi64(cells, _mm256_extracti128_si256(index, 1), 8);
+  } else {
+    Avx2NodeWords(iu, iv, in, &g0, &g1);
+  }
+  // 32-bit halves: low = (i, j) | (i+1, j) << 16, high = (i, j+1) | (i+1, j+1) << 16.
+  const __m256i low16 = _mm256_set1_epi32(0xFFFF);
+  const __m256 lo0 = _mm256_cvtepi32_ps(_mm256_and_si256(g0, low16));
+  const __m256 lo1 = _mm256_cvtepi32_ps(_mm256_and_si256(g1, low16));
+  const __m256 q00 = _mm256_shuffle_ps(lo0, lo1, _MM_SHUFFLE(2, 0, 2, 0));
+  if constexpr (kNearest) return q00;
+  const __m256 hi0 = _mm256_cvtepi32_ps(_mm256_srli_epi32(g0, 16));
+  const __m256 hi1 = _mm256_cvtepi32_ps(_mm256_srli_epi32(g1, 16));
+  const __m256 q01 = _mm256_shuffle_ps(lo0, lo1, _MM_SHUFFLE(3, 1, 3, 1));
+  const __m256 q10 = _mm256_shuffle_ps(hi0, hi1, _MM_SHUFFLE(2, 0, 2, 0));
+  const __m256 q11 = _mm256_shuffle_ps(hi0, hi1, _MM_SHUFFLE(3, 1, 3, 1));
+  const __m256 fu = _mm256_sub_ps(uc, _mm256_cvtepi32_ps(iu));
+  const __m256 fv = _mm256_sub_ps(vc, _mm256_cvtepi32_ps(iv));
+  const __m256 d0 = _mm256_fmadd_ps(fu, _mm256_sub_ps(q10, q00), q00);
+  const __m256 d1 = _mm256_fmadd_ps(fu, _mm256_sub_ps(q11, q01), q01);
+  return _mm256_fmadd_ps(fv, _mm256_sub_ps(d1, d0), d0);
+}
+
+OMNILRF_AVX2 float Avx2Sum(__m256 lanes) {
+  const __m128 half = _mm_add_ps(_mm256_castps256_ps128(lanes), _mm256_extractf128_ps(lanes, 1));
+  const __m128 pair = _mm_add_ps(half, _mm_movehl_ps(half, half));
+  return _mm_cvtss_f32(_mm_add_ss(pair, _mm_shuffle_ps(pair, pair, 1)));
+}
+
+// A tile of poses over all points; with kBounded (one pose) it stops once the pose's partial sum
+// reaches `bound`: every term is >= 0 and rounding is monotone, so the full sum would too.
+template <bool kNearest, int kPoses, bool kBounded = false>
+OMNILRF_AVX2 void Avx2Tile(const KernelInput& in, const PoseTerms* poses, float* sums,
+                           float bound = 0.0f) {
+  static_assert(!kBounded || kPoses == 1);
+  Avx2Pose p[kPoses];
+  __m256 sum[kPoses];
+  for (int t = 0; t < kPoses; ++t) {
+    p[t] = {_mm256_set1_ps(poses[t].a), _mm256_set1_ps(poses[t].b), _mm256_set1_ps(poses[t].tu),
+            _mm256_set1_ps(poses[t].tv)};
+    sum[t] = _mm256_setzero_ps();
+  }
+  for (size_t i = 0; i < in.n; i += 8) {
+    if constexpr (kBounded) {
+      if (i % kBoundCheckPoints == 0 && i > 0 && Avx2Sum(sum[0]) >= bound) break;
+    }
+    const __m256 x = _mm256_loadu_ps(in.px + i);
+    const __m256 y = _mm256_loadu_ps(in.py + i);
+    const __m256 w = _mm256_loadu_ps(in.pw + i);
+    for (int t = 0; t < kPoses; ++t) {
+      const __m256 d = Avx2Distance<kNearest>(x, y, p[t], in);
+      sum[t] = _mm256_fmadd_ps(_mm256_mul_ps(w, d), d, sum[t]);
+    }
+  }
+  for (int t = 0; t < kPoses; ++t) sums[t] = Avx2Sum(sum[t]);
+}
+
+template <bool kNearest>
+__attribute__((target("avx2,fma"))) void Avx2Kernel(const KernelInput& in, const PoseTerms* poses,
+                                                    size_t count, float* sums,
+                                                    const float* bounds) {
+  if (bounds) {
+    for (size_t k = 0; k < count; ++k) {
+      Avx2Tile<kNearest, 1, true>(in, poses + k, sums + k, bounds[k]);
+    }
+    return;
+  }
+  size_t k = 0;
+  for (; k + kTile <= count; k += kTile) Avx2Tile<kNearest, kTile>(in, poses + k, sums + k);
+  for (; k < count; ++k) Avx2Tile<kNearest, 1>(in, poses + k, sums + k);
+}
+
+#undef OMNILRF_AVX2
+
+}  // namespace
+
+void Avx2Sums(bool nearest, const KernelInput& in, const PoseTerms* poses, size_t count,
+              float* sums, const float* bounds) {
+  nearest ? Avx2Kernel<true>(in, poses, count, sums, bounds)
+          : Avx2Kernel<false>(in, poses, count, sums, bounds);
+}
+#else
+void Avx2Sums(bool nearest, const KernelInput& in, const PoseTerms* poses, size_t count,
+              float* sums, const float* bounds) {
+  PortableSums(nearest, in, poses, count, sums, bounds);
+}
+#endif
+
+}  // namespace omnilrf::solvers::internal

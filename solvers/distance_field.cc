@@ -1,0 +1,301 @@
+#include "solvers/distance_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "models/core/error.h"
+#include "models/core/option_schema.h"
+#include "solvers/batch_kernels.h"
+
+namespace omnilrf::solvers {
+namespace {
+
+using internal::kFarCell;
+using internal::kQuantum;
+using internal::Quantise;
+
+// Catmull–Rom weights for fractional offset t in [0, 1) and their derivatives.
+void CubicWeights(double t, double w[4], double dw[4]) {
+  const double t2 = t * t, t3 = t2 * t;
+  w[0] = 0.5 * (-t3 + 2.0 * t2 - t);
+  w[1] = 0.5 * (3.0 * t3 - 5.0 * t2 + 2.0);
+  w[2] = 0.5 * (-3.0 * t3 + 4.0 * t2 + t);
+  w[3] = 0.5 * (t3 - t2);
+  dw[0] = 0.5 * (-3.0 * t2 + 4.0 * t - 1.0);
+  dw[1] = 0.5 * (9.0 * t2 - 10.0 * t);
+  dw[2] = 0.5 * (-9.0 * t2 + 8.0 * t + 1.0);
+  dw[3] = 0.5 * (3.0 * t2 - 2.0 * t);
+}
+
+}  // namespace
+
+const char* ToString(Interpolation interpolation) {
+  switch (interpolation) {
+    case Interpolation::kNearest:
+      return "nearest";
+    case Interpolation::kBilinear:
+      return "bilinear";
+    case Interpolation::kBicubic:
+      return "bicubic";
+  }
+  return "?";
+}
+
+bool FromString(std::string_view text, Interpolation* interpolation) {
+  for (Interpolation candidate :
+       {Interpolation::kNearest, Interpolation::kBilinear, Interpolation::kBicubic}) {
+    if (text == ToString(candidate)) {
+      *interpolation = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string KnownValues(Interpolation) { return "nearest, bilinear, bicubic"; }
+
+void ObjectiveOptions::Validate() const {
+  core::CheckRules(*this, "objective");
+  if (truncation_meters < resolution_meters) {
+    throw core::InvalidOptions(
+        "objective: truncation_m = " + core::internal::FormatOptionValue(truncation_meters) +
+        " m; must be >= resolution_m (" + core::internal::FormatOptionValue(resolution_meters) +
+        " m)");
+  }
+}
+
+DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
+                             const ObjectiveOptions& options)
+    : truncation_(options.truncation_meters) {
+  options.Validate();
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(reference.size());
+  const double max_range2 = options.max_range_meters * options.max_range_meters;
+  for (const Eigen::Vector2d& p : reference) {
+    if (std::isfinite(p.x()) && std::isfinite(p.y()) && p.squaredNorm() <= max_range2) {
+      points.push_back(p);
+    }
+  }
+  if (points.empty()) {
+    throw core::InvalidInput("DistanceField: no finite reference point within max_range");
+  }
+  Eigen::Vector2d low = points.front(), high = points.front();
+  for (const Eigen::Vector2d& p : points) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  resolution_ = options.resolution_meters;
+  auto size_for = [&](double resolution, int* w, int* h) {
+    const double margin = truncation_ + 2.0 * resolution;
+    *w = static_cast<int>(std::ceil((high.x() - low.x() + 2.0 * margin) / resolution)) + 1;
+    *h = static_cast<int>(std::ceil((high.y() - low.y() + 2.0 * margin) / resolution)) + 1;
+  };
+  size_for(resolution_, &width_, &height_);
+  while (static_cast<double>(width_) * height_ > options.max_cells) {
+    resolution_ *= std::sqrt(static_cast<double>(width_) * height_ / options.max_cells) * 1.01;
+    size_for(resolution_, &width_, &height_);
+  }
+  const double margin = truncation_ + 2.0 * resolution_;
+  origin_x_ = low.x() - margin;
+  origin_y_ = low.y() - margin;
+
+  const float tau2 = static_cast<float>(truncation_ * truncation_);
+  values_.assign(static_cast<size_t>(width_) * height_, tau2);
+  const double inv_res = 1.0 / resolution_;
+  const double gap2 = options.max_segment_gap_meters * options.max_segment_gap_meters;
+
+  // Squared distance to segment a–b (a point when a == b) for the nodes within τ of it: per row,
+  // only the x-interval the capsule can reach (a long diagonal wall would otherwise sweep its
+  // whole bounding box).
+  auto rasterise = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const double tau = truncation_;
+    const int j0 = std::max(
+        0, static_cast<int>(std::floor((std::min(a.y(), b.y()) - tau - origin_y_) * inv_res)));
+    const int j1 =
+        std::min(height_ - 1,
+                 static_cast<int>(std::ceil((std::max(a.y(), b.y()) + tau - origin_y_) * inv_res)));
+    const float ax = static_cast<float>(a.x() - origin_x_),
+                ay = static_cast<float>(a.y() - origin_y_);
+    const float ex = static_cast<float>(b.x() - a.x()), ey = static_cast<float>(b.y() - a.y());
+    const float e2 = ex * ex + ey * ey;
+    const float inv_e2 = e2 > 0.0f ? 1.0f / e2 : 0.0f;
+    const float res = static_cast<float>(resolution_);
+    const double dy_seg = b.y() - a.y();
+    for (int j = j0; j <= j1; ++j) {
+      const double y = origin_y_ + j * resolution_;
+      // Parameter range of the segment within τ of this row, then its x-range ± τ.
+      double s0 = 0.0, s1 = 1.0;
+      if (std::abs(dy_seg) > 1e-12) {
+        s0 = (y - tau - a.y()) / dy_seg;
+        s1 = (y + tau - a.y()) / dy_seg;
+        if (s0 > s1) std::swap(s0, s1);
+        s0 = std::max(s0, 0.0);
+        s1 = std::min(s1, 1.0);
+        if (s0 > s1) continue;
+      }
+      const double xa = a.x() + s0 * (b.x() - a.x()), xb = a.x() + s1 * (b.x() - a.x());
+      const int i0 =
+          std::max(0, static_cast<int>(std::floor((std::min(xa, xb) - tau - origin_x_) * inv_res)));
+      const int i1 = std::min(
+          width_ - 1, static_cast<int>(std::ceil((std::max(xa, xb) + tau - origin_x_) * inv_res)));
+      float* row = values_.data() + static_cast<size_t>(j) * width_;
+      const float qy = static_cast<float>(j) * res - ay;
+      for (int i = i0; i <= i1; ++i) {
+        const float qx = static_cast<float>(i) * res - ax;
+        const float t = std::clamp((qx * ex + qy * ey) * inv_e2, 0.0f, 1.0f);
+        const float dx = qx - t * ex, dy = qy - t * ey;
+        row[i] = std::min(row[i], dx * dx + dy * dy);
+      }
+    }
+  };
+  // Runs of consecutive points closer than the gap, simplified greedily into segments that stay
+  // within `simplify_tolerance_meters` of every point they replace: indoor walls become a few long
+  // segments, and each node is computed a few times instead of once per beam.
+  const size_t n = points.size();
+  const double tolerance2 = options.simplify_tolerance_meters * options.simplify_tolerance_meters;
+  auto within = [&](size_t first, size_t last) {
+    const Eigen::Vector2d e = points[last] - points[first];
+    const double e2 = e.squaredNorm();
+    for (size_t k = first + 1; k < last; ++k) {
+      const Eigen::Vector2d q = points[k] - points[first];
+      const double t = e2 > 0.0 ? std::clamp(q.dot(e) / e2, 0.0, 1.0) : 0.0;
+      if ((q - t * e).squaredNorm() > tolerance2) return false;
+    }
+    return true;
+  };
+  size_t k = 0;
+  while (k < n) {
+    if (k + 1 >= n || (points[k + 1] - points[k]).squaredNorm() > gap2) {
+      rasterise(points[k], points[k]);  // an isolated point
+      ++k;
+      continue;
+    }
+    size_t end = k + 1;
+    while (end + 1 < n && (points[end + 1] - points[end]).squaredNorm() <= gap2 &&
+           within(k, end + 1)) {
+      ++end;
+    }
+    rasterise(points[k], points[end]);
+    k = end;  // the next run starts at this run's end point
+    if (k + 1 >= n || (points[k + 1] - points[k]).squaredNorm() > gap2) ++k;
+  }
+  for (float& value : values_) value = std::sqrt(value);
+}
+
+DistanceField DistanceField::FromValues(int width, int height, double resolution_meters,
+                                        const Eigen::Vector2d& origin, double truncation_meters,
+                                        std::vector<float> values) {
+  if (width < 2 || height < 2 || values.size() != static_cast<size_t>(width) * height ||
+      !(resolution_meters > 0.0) || !(truncation_meters > 0.0)) {
+    throw core::InvalidInput(
+        "DistanceField::FromValues: need width, height >= 2, width*height "
+        "values, positive resolution and truncation");
+  }
+  DistanceField field;
+  field.width_ = width;
+  field.height_ = height;
+  field.resolution_ = resolution_meters;
+  field.truncation_ = truncation_meters;
+  field.origin_x_ = origin.x();
+  field.origin_y_ = origin.y();
+  const float tau = static_cast<float>(truncation_meters);
+  for (float& value : values) value = std::clamp(value, 0.0f, tau);
+  field.values_ = std::move(values);
+  return field;
+}
+
+const std::vector<float>& DistanceField::PaddedSquaredValues(int pad) const {
+  if (pad != padded_pad_) {
+    const int pw = width_ + 2 * pad;
+    const float tau2 = static_cast<float>(truncation_ * truncation_);
+    padded_squared_.assign(static_cast<size_t>(pw) * (height_ + 2 * pad), tau2);
+    for (int j = 0; j < height_; ++j) {
+      const float* row = values_.data() + static_cast<size_t>(j) * width_;
+      float* out = padded_squared_.data() + static_cast<size_t>(j + pad) * pw + pad;
+      for (int i = 0; i < width_; ++i) out[i] = row[i] * row[i];
+    }
+    padded_pad_ = pad;
+  }
+  return padded_squared_;
+}
+
+std::int64_t DistanceField::CountPosesForPacking(size_t poses) const {
+  poses_evaluated_ += static_cast<std::int64_t>(poses);
+  return poses_evaluated_;
+}
+
+float DistanceField::ToQuanta() const {
+  return (kQuantum + 0.5f) / static_cast<float>(truncation_);
+}
+
+const std::vector<std::uint64_t>& DistanceField::PackedCells() const {
+  if (packed_cells_.empty()) {
+    const float to_quanta = ToQuanta();
+    // Packed cell (c, r) is field cell (c − 1, r − 1); the border (c or r = 0, c = width,
+    // r = height) is all τ, and so are the field's last column and row, which have no cell.
+    const int stride = width_ + 1;
+    packed_cells_.resize(static_cast<size_t>(stride) * (height_ + 1));
+    std::fill_n(packed_cells_.begin(), stride, kFarCell);
+    std::vector<std::uint64_t> row(static_cast<size_t>(width_)), next(row.size());
+    for (int i = 0; i < width_; ++i) next[i] = Quantise(values_[i], to_quanta);
+    for (int j = 0; j + 1 < height_; ++j) {
+      std::swap(row, next);
+      const float* source = values_.data() + static_cast<size_t>(j + 1) * width_;
+      for (int i = 0; i < width_; ++i) next[i] = Quantise(source[i], to_quanta);
+      std::uint64_t* out = packed_cells_.data() + static_cast<size_t>(j + 1) * stride;
+      out[0] = kFarCell;
+      for (int i = 0; i + 1 < width_; ++i) {
+        out[i + 1] = row[i] | row[i + 1] << 16 | next[i] << 32 | next[i + 1] << 48;
+      }
+      out[width_] = kFarCell;
+    }
+    std::fill_n(packed_cells_.end() - stride, stride, kFarCell);
+  }
+  return packed_cells_;
+}
+
+double DistanceField::Interpolate(double x, double y, Interpolation interpolation, double* d_dx,
+                                  double* d_dy) const {
+  const double u = (x - origin_x_) / resolution_;
+  const double v = (y - origin_y_) / resolution_;
+  if (d_dx) *d_dx = 0.0;
+  if (d_dy) *d_dy = 0.0;
+  if (!(u >= 0.0 && v >= 0.0 && u < width_ - 1 && v < height_ - 1)) return truncation_;
+  const int i = static_cast<int>(u);
+  const int j = static_cast<int>(v);
+  const double fu = u - i, fv = v - j;
+  if (interpolation == Interpolation::kNearest) {
+    return At(fu < 0.5 ? i : i + 1, fv < 0.5 ? j : j + 1);
+  }
+  if (interpolation == Interpolation::kBicubic && i >= 1 && j >= 1 && i + 2 < width_ &&
+      j + 2 < height_) {
+    double wu[4], dwu[4], wv[4], dwv[4];
+    CubicWeights(fu, wu, dwu);
+    CubicWeights(fv, wv, dwv);
+    double value = 0.0, du = 0.0, dv = 0.0;
+    for (int b = 0; b < 4; ++b) {
+      double row = 0.0, drow = 0.0;
+      for (int a = 0; a < 4; ++a) {
+        const double node = At(i - 1 + a, j - 1 + b);
+        row += wu[a] * node;
+        drow += dwu[a] * node;
+      }
+      value += wv[b] * row;
+      du += wv[b] * drow;
+      dv += dwv[b] * row;
+    }
+    // Catmull–Rom overshoots near the surface and the truncation; clamped values are flat.
+    const bool clamped = value < 0.0 || value > truncation_;
+    if (d_dx) *d_dx = clamped ? 0.0 : du / resolution_;
+    if (d_dy) *d_dy = clamped ? 0.0 : dv / resolution_;
+    return std::clamp(value, 0.0, truncation_);
+  }
+  const double d00 = At(i, j), d10 = At(i + 1, j), d01 = At(i, j + 1), d11 = At(i + 1, j + 1);
+  if (d_dx) *d_dx = ((1.0 - fv) * (d10 - d00) + fv * (d11 - d01)) / resolution_;
+  if (d_dy) *d_dy = ((1.0 - fu) * (d01 - d00) + fu * (d11 - d10)) / resolution_;
+  return (1.0 - fv) * ((1.0 - fu) * d00 + fu * d10) + fv * ((1.0 - fu) * d01 + fu * d11);
+}
+
+}  // namespace omnilrf::solvers
