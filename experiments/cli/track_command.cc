@@ -21,6 +21,7 @@
 #include "experiments/metrics/people_tracking.h"
 #include "experiments/tables/pedestrian_cases.h"
 #include "models/core/error.h"
+#include "models/core/option_schema.h"
 #include "models/core/timer.h"
 #include "models/people/image_confirmation.h"
 
@@ -144,6 +145,8 @@ void AddTrackCommand(CLI::App& app) {
     std::string out;
     bool full_images = false;
     std::uint64_t seed = 1;
+    std::string detector_options;
+    std::string tracker_options;
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = app.add_subcommand(
@@ -211,6 +214,16 @@ void AddTrackCommand(CLI::App& app) {
                    "static-map cue: occupied cells within this distance (m) reject a candidate")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  command->add_option("--detector-options", args->detector_options,
+                      "key=value,... for the laser person detector, over the flags above "
+                      "(listed below)");
+  command->add_option("--tracker-options", args->tracker_options,
+                      "key=value,... for the Kalman tracker (listed below)");
+  command->footer(
+      "Detector options (--scans defaults; key=default unit (rule): what it does):\n" +
+      core::FormatOptionDocs(core::DocumentOptions(people::LegHeightOptions())) +
+      "Tracker options:\n" +
+      core::FormatOptionDocs(core::DocumentOptions(metrics::PeopleTrackingOptions{}.tracker)));
   command->add_flag("--no-ego-motion", args->no_ego_motion,
                     "track in the laser frame (the robot stands still)");
   command
@@ -264,6 +277,9 @@ void AddTrackCommand(CLI::App& app) {
     if (args->chest_height) options.detection = people::LaserPeopleOptions{};
     options.detection.clearance_meters = args->clearance_meters;
     options.detection.max_range_meters = args->max_range_meters;
+    options.detection =
+        core::ParseOptions(args->detector_options, options.detection, "the detector");
+    options.tracker = core::ParseOptions(args->tracker_options, options.tracker, "the tracker");
     core::Stopwatch watch;
     const std::vector<metrics::PeopleFrame> frames = metrics::TrackPeople(scans, options);
     const double ms_per_frame = 1e3 * watch.ElapsedSeconds() / static_cast<double>(scans.size());

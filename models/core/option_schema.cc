@@ -31,6 +31,8 @@ bool OptionRule::Holds(double value) const {
       return value >= low && value <= high;
     case Kind::kHalfOpenRange:
       return value > low && value <= high;
+    case Kind::kOpenRange:
+      return value > low && value < high;
   }
   return true;
 }
@@ -48,6 +50,8 @@ std::string OptionRule::ToString() const {
       return "in [" + FormatOptionValue(low) + ", " + FormatOptionValue(high) + "]";
     case Kind::kHalfOpenRange:
       return "in (" + FormatOptionValue(low) + ", " + FormatOptionValue(high) + "]";
+    case Kind::kOpenRange:
+      return "in (" + FormatOptionValue(low) + ", " + FormatOptionValue(high) + ")";
   }
   return "";
 }

@@ -41,13 +41,13 @@ struct OptionKey {
 
 // The rule one numeric option obeys.
 struct OptionRule {
-  enum class Kind { kAny, kAtLeast, kGreaterThan, kClosedRange, kHalfOpenRange };
+  enum class Kind { kAny, kAtLeast, kGreaterThan, kClosedRange, kHalfOpenRange, kOpenRange };
   Kind kind = Kind::kAny;
   double low = 0.0;
   double high = 0.0;
 
   bool Holds(double value) const;
-  // ">= 2", "> 0", "in [0, 1]", "in (0, 1]"; empty for kAny.
+  // ">= 2", "> 0", "in [0, 1]", "in (0, 1]", "in (0, 90)"; empty for kAny.
   std::string ToString() const;
 };
 inline OptionRule AtLeast(double low) { return {OptionRule::Kind::kAtLeast, low, 0.0}; }
@@ -59,6 +59,10 @@ inline OptionRule InRange(double low, double high) {
 // low < value <= high.
 inline OptionRule InHalfOpenRange(double low, double high) {
   return {OptionRule::Kind::kHalfOpenRange, low, high};
+}
+// low < value < high.
+inline OptionRule InOpenRange(double low, double high) {
+  return {OptionRule::Kind::kOpenRange, low, high};
 }
 
 struct OptionDoc {

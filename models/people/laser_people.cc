@@ -10,10 +10,6 @@
 namespace omnilrf::people {
 namespace {
 
-void Require(bool ok, const char* field, double value, const char* rule) {
-  core::RequireOption(ok, "LaserPeopleOptions", field, value, rule);
-}
-
 LaserCluster MakeCluster(const sensors::LaserScan& scan, int first, int last) {
   LaserCluster c;
   c.first_beam = first;
@@ -60,20 +56,17 @@ bool InFreeSpace(const sensors::LaserScan& scan, const PersonCandidate& p, doubl
 }  // namespace
 
 void LaserPeopleOptions::Validate() const {
-  Require(std::isfinite(c0_meters) && c0_meters >= 0.0, "c0_meters", c0_meters, ">= 0");
-  Require(std::isfinite(c1) && c1 >= 0.0, "c1", c1, ">= 0");
-  Require(beta_degrees > 0.0 && beta_degrees < 90.0, "beta_degrees", beta_degrees, "in (0, 90)");
-  Require(max_range_meters > 0.0, "max_range_meters", max_range_meters, "> 0");
-  Require(min_points >= 1, "min_points", min_points, ">= 1");
-  Require(min_leg_width_meters >= 0.0, "min_leg_width_meters", min_leg_width_meters, ">= 0");
-  Require(max_leg_width_meters > min_leg_width_meters, "max_leg_width_meters", max_leg_width_meters,
-          "> min_leg_width_meters");
-  Require(max_person_width_meters >= max_leg_width_meters, "max_person_width_meters",
-          max_person_width_meters, ">= max_leg_width_meters");
-  Require(std::isfinite(clearance_meters) && clearance_meters >= 0.0, "clearance_meters",
-          clearance_meters, ">= 0");
-  Require(max_leg_pair_distance_meters > 0.0, "max_leg_pair_distance_meters",
-          max_leg_pair_distance_meters, "> 0");
+  core::CheckRules(*this, "detector");
+  if (!(max_leg_width_meters > min_leg_width_meters)) {
+    throw core::InvalidOptions(
+        "detector: max_leg_width_m = " + core::internal::FormatOptionValue(max_leg_width_meters) +
+        " m; must be > min_leg_width_m");
+  }
+  if (!(max_person_width_meters >= max_leg_width_meters)) {
+    throw core::InvalidOptions("detector: max_person_width_m = " +
+                               core::internal::FormatOptionValue(max_person_width_meters) +
+                               " m; must be >= max_leg_width_m");
+  }
 }
 
 LaserPeopleOptions LegHeightOptions() {

@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "models/core/option_schema.h"
 #include "models/sensors/laser_scan.h"
 
 namespace omnilrf::people {
@@ -45,7 +46,25 @@ struct LaserPeopleOptions {
   // furniture pieces next to other structure. 0 turns the test off.
   double clearance_meters = 0.0;
 
-  // Throws core::InvalidOptions naming the field.
+  template <typename Visitor>
+  void Visit(Visitor& v) {
+    v("c0_m", c0_meters, "m", "C0 of Eq. 4.4: range noise margin", core::AtLeast(0.0));
+    v("c1", c1, "", "C1 of Eq. 4.4", core::AtLeast(0.0));
+    v("beta_deg", beta_degrees, "deg", "steepest incidence still called one surface",
+      core::InOpenRange(0.0, 90.0));
+    v("max_range_m", max_range_meters, "m", "the thesis' distance factor", core::GreaterThan(0.0));
+    v("min_points", min_points, "points", "a cluster needs this many points", core::AtLeast(1));
+    v("min_leg_width_m", min_leg_width_meters, "m", "narrowest leg", core::AtLeast(0.0));
+    v("max_leg_width_m", max_leg_width_meters, "m", "widest leg", core::GreaterThan(0.0));
+    v("max_leg_pair_distance_m", max_leg_pair_distance_meters, "m",
+      "two legs farther apart are two people", core::GreaterThan(0.0));
+    v("max_person_width_m", max_person_width_meters, "m", "widest one-cluster person",
+      core::GreaterThan(0.0));
+    v("wide_clusters", wide_clusters, "", "a cluster wider than a leg may be a person (torso)");
+    v("clearance_m", clearance_meters, "m", "free space around a person (0: no test)",
+      core::AtLeast(0.0));
+  }
+  // Throws core::InvalidOptions naming the key, value, unit and rule.
   void Validate() const;
 };
 

@@ -9,27 +9,7 @@
 #include "models/core/error.h"
 
 namespace omnilrf::people {
-namespace {
-
-void Require(bool ok, const char* field, double value, const char* rule) {
-  core::RequireOption(ok, "PeopleTrackerOptions", field, value, rule);
-}
-
-}  // namespace
-
-void PeopleTrackerOptions::Validate() const {
-  Require(gate_meters > 0.0, "gate_meters", gate_meters, "> 0");
-  Require(acceleration_sigma > 0.0, "acceleration_sigma", acceleration_sigma, "> 0");
-  Require(measurement_sigma_meters > 0.0, "measurement_sigma_meters", measurement_sigma_meters,
-          "> 0");
-  Require(max_speed_meters_per_second > 0.0, "max_speed_meters_per_second",
-          max_speed_meters_per_second, "> 0");
-  Require(confirm_hits >= 1, "confirm_hits", confirm_hits, ">= 1");
-  Require(confirm_motion_meters >= 0.0, "confirm_motion_meters", confirm_motion_meters, ">= 0");
-  Require(max_misses >= 0, "max_misses", max_misses, ">= 0");
-  Require(max_tentative_misses >= 0, "max_tentative_misses", max_tentative_misses, ">= 0");
-  Require(report_misses >= 0, "report_misses", report_misses, ">= 0");
-}
+void PeopleTrackerOptions::Validate() const { core::CheckRules(*this, "tracker"); }
 
 PeopleTracker::PeopleTracker(const PeopleTrackerOptions& options) : options_(options) {
   options_.Validate();

@@ -14,6 +14,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "models/core/option_schema.h"
+
 namespace omnilrf::people {
 
 struct PeopleTrackerOptions {
@@ -28,7 +30,27 @@ struct PeopleTrackerOptions {
   int max_tentative_misses = 2;
   int report_misses = 1;
 
-  // Throws core::InvalidOptions naming the field.
+  template <typename Visitor>
+  void Visit(Visitor& v) {
+    v("gate_m", gate_meters, "m", "a candidate farther from a track's prediction is not its",
+      core::GreaterThan(0.0));
+    v("acceleration_sigma_m_per_s2", acceleration_sigma, "m/s^2",
+      "constant-velocity model's process noise", core::GreaterThan(0.0));
+    v("measurement_sigma_m", measurement_sigma_meters, "m", "candidate position noise",
+      core::GreaterThan(0.0));
+    v("max_speed_m_per_s", max_speed_meters_per_second, "m/s", "velocities are clamped to this",
+      core::GreaterThan(0.0));
+    v("confirm_hits", confirm_hits, "scans", "hits before a track is confirmed", core::AtLeast(1));
+    v("confirm_motion_m", confirm_motion_meters, "m", "travel before a track is confirmed",
+      core::AtLeast(0.0));
+    v("max_misses", max_misses, "scans", "a confirmed track ends after this many misses",
+      core::AtLeast(0));
+    v("max_tentative_misses", max_tentative_misses, "scans",
+      "a tentative track ends after this many misses", core::AtLeast(0));
+    v("report_misses", report_misses, "scans", "a coasting track is reported this long",
+      core::AtLeast(0));
+  }
+  // Throws core::InvalidOptions naming the key, value, unit and rule.
   void Validate() const;
 };
 
