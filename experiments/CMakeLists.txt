@@ -1,4 +1,5 @@
 add_subdirectory(io)
+add_subdirectory(figures)
 add_subdirectory(metrics)
 add_subdirectory(sweep)
 add_subdirectory(tables)

@@ -24,11 +24,11 @@
 #include "calibration/thesis_centre_search.h"
 #include "calibration/unified_model.h"
 #include "experiments/cli/command.h"
+#include "experiments/figures/plot.h"
 #include "experiments/io/atomic_file.h"
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/corners_csv.h"
 #include "experiments/io/pairs_csv.h"
-#include "experiments/io/plot.h"
 #include "experiments/io/result_table.h"
 #include "experiments/io/rig_file.h"
 #include "models/camera/image_io.h"
@@ -175,7 +175,7 @@ void AddCenterCommand(CLI::App& calibrate) {
                 << " images\n";
     }
     result["feature"] = args->feature;
-    if (!args->overlay.empty()) io::WritePng(args->overlay, overlay);
+    if (!args->overlay.empty()) figures::WritePng(args->overlay, overlay);
     WriteOutputs(args->json, args->rig, std::move(rig), "centre", result);
   });
 }
@@ -261,7 +261,7 @@ void AddIntrinsicsCommand(CLI::App& calibrate) {
         {"image_size", {size.width, size.height}},
         {"board", {{"columns", cols}, {"rows", rows}, {"square_mm", args->square_mm}}},
         {"views", r.views}};
-    if (!args->overlay.empty()) io::WritePng(args->overlay, overlay);
+    if (!args->overlay.empty()) figures::WritePng(args->overlay, overlay);
     WriteOutputs(args->json, args->rig, std::move(rig), "intrinsics", result);
   });
 }
@@ -512,7 +512,7 @@ void AddMirrorCommand(CLI::App& calibrate) {
         {"px_per_mm", args->px_per_mm},
         {"image", args->image}};
     if (!args->overlay.empty())
-      io::WritePng(args->overlay, calibration::DrawMirrorOverlay(image, fit));
+      figures::WritePng(args->overlay, calibration::DrawMirrorOverlay(image, fit));
     WriteOutputs(args->json, args->rig, std::move(rig), "mirror", result);
   });
 }

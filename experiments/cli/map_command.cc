@@ -5,8 +5,8 @@
 
 #include "experiments/cli/command.h"
 #include "experiments/cli/progress.h"
+#include "experiments/figures/plot.h"
 #include "experiments/io/carmen_log.h"
-#include "experiments/io/plot.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/tables/localization_common.h"
 #include "models/core/error.h"
@@ -73,7 +73,7 @@ void AddMapCommand(CLI::App& app) {
     for (const auto& record : log.scans) scans.push_back(record.scan);
     const maps::OccupancyGrid grid =
         tables::GridOfScans(scans, poses, {.resolution_meters = args->resolution_meters});
-    io::WritePng(args->out, tables::ToMat(grid.ToImage()));
+    figures::WritePng(args->out, tables::ToMat(grid.ToImage()));
     std::cout << args->out << ": " << grid.width() << " x " << grid.height() << " cells at "
               << args->resolution_meters << " m, " << grid.CountCells(maps::CellState::kOccupied)
               << " occupied, " << grid.CountCells(maps::CellState::kFree) << " free\n";

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/cli/command.h"
+#include "experiments/figures/plot.h"
 #include "experiments/io/atomic_file.h"
-#include "experiments/io/plot.h"
 #include "models/camera/omni_renderer.h"
 #include "models/core/angles.h"
 #include "models/core/error.h"
@@ -122,10 +122,10 @@ void AddRenderCommand(CLI::App& app) {
     if (truth_path.empty()) {
       truth_path = std::filesystem::path(args->out).replace_extension(".json").string();
     }
-    io::WritePng(args->out, image);
+    figures::WritePng(args->out, image);
     if (!args->mirror_photo.empty()) {
-      io::WritePng(args->mirror_photo,
-                   camera::RenderMirrorProfile(mirror, 18.0, 25.0, {960, 520}, {480.0, 470.0}));
+      figures::WritePng(args->mirror_photo, camera::RenderMirrorProfile(
+                                                mirror, 18.0, 25.0, {960, 520}, {480.0, 470.0}));
     }
     io::WriteFileAtomically(truth_path, truth.dump(2) + "\n");
     std::cout << "wrote " << args->out << " and " << truth_path << " (rendered in " << seconds

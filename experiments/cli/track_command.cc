@@ -11,11 +11,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "experiments/cli/command.h"
+#include "experiments/figures/plot.h"
 #include "experiments/io/atomic_file.h"
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/line_reader.h"
 #include "experiments/io/people_scans.h"
-#include "experiments/io/plot.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/metrics/basin_json.h"
 #include "experiments/metrics/people_tracking.h"
@@ -113,7 +113,7 @@ void TrackScenario(const std::string& name, const std::string& out_dir, bool ful
   }
   cv::Mat sheet;
   cv::vconcat(rows, sheet);
-  io::WritePng((dir / "contact-sheet.png").string(), sheet);
+  figures::WritePng((dir / "contact-sheet.png").string(), sheet);
   std::cout << c.name << ": " << frames.size() << " frames; detection TP " << r.detection.tp
             << " TN " << r.detection.tn << " FP " << r.detection.fp << " FN " << r.detection.fn
             << " ACC " << r.detection.Accuracy() << "; tracking TP " << r.tracking.tp << " TN "

@@ -1,3 +1,3 @@
 omnilrf_add_library(io
-  PUBLIC_DEPS omnilrf::core omnilrf::sensors nlohmann_json::nlohmann_json ${OpenCV_LIBS}
+  PUBLIC_DEPS omnilrf::core omnilrf::sensors nlohmann_json::nlohmann_json
   PRIVATE_DEPS ZLIB::ZLIB)

@@ -1,1 +1,2 @@
-omnilrf_add_library(sweep PUBLIC_DEPS omnilrf::core omnilrf::io omnilrf::metrics omnilrf::solvers)
+omnilrf_add_library(sweep
+  PUBLIC_DEPS omnilrf::core omnilrf::io omnilrf::figures omnilrf::metrics omnilrf::solvers)

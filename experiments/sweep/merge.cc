@@ -312,10 +312,10 @@ SweepTables BuildSweepTables(const CollectedSweep& sweep) {
     if (!x_label.empty() && x_label != axis_key) mixed_axes = true;
     x_label = axis_key;
     const std::string label = fs::path(key.first).filename().string() + " " + key.second;
-    io::PlotSeries mean_series{.label = label + " (mean)",
-                               .style = io::PlotSeries::Style::kLineMarkers};
-    io::PlotSeries seed_series{.label = label + " (each seed)",
-                               .style = io::PlotSeries::Style::kMarkers};
+    figures::PlotSeries mean_series{.label = label + " (mean)",
+                                    .style = figures::PlotSeries::Style::kLineMarkers};
+    figures::PlotSeries seed_series{.label = label + " (each seed)",
+                                    .style = figures::PlotSeries::Style::kMarkers};
     for (size_t m = 0; m < members.size(); ++m) {
       const Group& g = groups[members[m]];
       double sum = 0.0;
@@ -334,7 +334,7 @@ SweepTables BuildSweepTables(const CollectedSweep& sweep) {
   // Room on both sides, so that the first and last configuration are not drawn on the frame.
   // and room above the data for the legend (drawn in the top right corner).
   double x_low = 1e300, x_high = -1e300, y_low = 1e300, y_high = -1e300;
-  for (const io::PlotSeries& series : out.figure.series) {
+  for (const figures::PlotSeries& series : out.figure.series) {
     for (size_t k = 0; k < series.x.size(); ++k) {
       x_low = std::min(x_low, series.x[k]);
       x_high = std::max(x_high, series.x[k]);
@@ -403,7 +403,7 @@ std::vector<std::string> WriteSweepTables(const SweepTables& tables, const std::
   io::WriteResultFiles(tables.results, out_dir);
   io::WriteResultFiles(tables.timing, out_dir);
   io::WriteFileAtomically((dir / "sweep.md").string(), tables.markdown);
-  io::WritePlotPng((dir / tables.results.figures[0]).string(), tables.figure);
+  figures::WritePlotPng((dir / tables.results.figures[0]).string(), tables.figure);
   return {"sweep.json",
           "sweep.csv",
           "sweep-trials.csv",

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/io/plot.h"
+#include "experiments/figures/plot.h"
 #include "experiments/io/result_table.h"
 #include "experiments/sweep/spec.h"
 
@@ -40,7 +40,7 @@ CollectedSweep CollectTasks(const std::vector<std::string>& dirs,
 struct SweepTables {
   io::ResultTable results;  // id "sweep": summary as table, per-task rows as trials
   io::ResultTable timing;   // id "sweep-timing"
-  io::PlotSpec figure;
+  figures::PlotSpec figure;
   std::string markdown;               // sweep.md
   std::vector<std::string> failures;  // one line per task with matches that threw
 };

@@ -12,7 +12,7 @@
 #include "calibration/polynomial_fit.h"
 #include "calibration/rim_detector.h"
 #include "calibration/rotation_offset.h"
-#include "experiments/io/plot.h"
+#include "experiments/figures/plot.h"
 #include "experiments/tables/real_data.h"
 #include "experiments/tables/registry_entries.h"
 #include "models/camera/image_io.h"
@@ -99,11 +99,12 @@ io::ResultTable RunTable55(const RunContext& context) {
       "the published curve."};
   r.config = {{"degree", 4}, {"pairs", x.size()}};
   // Fig. 5.19.
-  io::PlotSeries points{.label = "Table 5.5 pairs", .style = io::PlotSeries::Style::kMarkers};
+  figures::PlotSeries points{.label = "Table 5.5 pairs",
+                             .style = figures::PlotSeries::Style::kMarkers};
   points.x = x;
   points.y = y;
-  io::PlotSeries ours{.label = "quartic fitted here"};
-  io::PlotSeries theirs{.label = "thesis' printed quartic"};
+  figures::PlotSeries ours{.label = "quartic fitted here"};
+  figures::PlotSeries theirs{.label = "thesis' printed quartic"};
   for (double d = 2.3; d <= 10.7; d += 0.05) {
     ours.x.push_back(d);
     ours.y.push_back(fit.Evaluate(d));
@@ -111,11 +112,12 @@ io::ResultTable RunTable55(const RunContext& context) {
     theirs.y.push_back(calibration::EvaluatePolynomial(kThesisQuartic, d));
   }
   const std::string figure = "table-5.5-fig-5.19.png";
-  io::WritePlotPng((fs::path(context.out_dir) / figure).string(),
-                   io::PlotSpec{.title = "Fig. 5.19: distance to pixel, quartic least squares",
-                                .x_label = "LRF distance (m)",
-                                .y_label = "radius from the projection centre (px)",
-                                .series = {points, ours, theirs}});
+  figures::WritePlotPng(
+      (fs::path(context.out_dir) / figure).string(),
+      figures::PlotSpec{.title = "Fig. 5.19: distance to pixel, quartic least squares",
+                        .x_label = "LRF distance (m)",
+                        .y_label = "radius from the projection centre (px)",
+                        .series = {points, ours, theirs}});
   r.figures = {figure};
   r.figure_captions = {
       "Fig. 5.19 — the thesis' 20 distance/pixel pairs, the quartic fitted to "
@@ -253,8 +255,8 @@ io::ResultTable RunRealOmniCentre(const RunContext& context) {
                       rim.fit.residual_rms_px, distance, disc_u, disc_v, disc_r});
       if (first_overlay.empty()) {
         first_overlay = "real-omni-centre-" + s.name + ".png";
-        io::WritePng((fs::path(context.out_dir) / first_overlay).string(),
-                     calibration::DrawRimOverlay(image, rim));
+        figures::WritePng((fs::path(context.out_dir) / first_overlay).string(),
+                          calibration::DrawRimOverlay(image, rim));
       }
       context.progress(static_cast<double>(++done) / static_cast<double>(total));
     }

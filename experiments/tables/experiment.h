@@ -2,7 +2,7 @@
 // `fig-5.6`, ...), a title, and a run function that measures with the library's public
 // interfaces and returns a ResultTable (our numbers beside the thesis' published ones). Figures
 // are written by the run function into the output directory and named in the result.
-// A new experiment is one file plus one line in registry.cc.
+// A new experiment is one file plus one line in experiments.def (its factory, in report order).
 #pragma once
 
 #include <cstdint>

@@ -18,7 +18,7 @@
 #include "calibration/polynomial_fit.h"
 #include "calibration/rotation_offset.h"
 #include "calibration/thesis_centre_search.h"
-#include "experiments/io/plot.h"
+#include "experiments/figures/plot.h"
 #include "experiments/tables/registry_entries.h"
 #include "models/camera/image_ops.h"
 #include "models/camera/omni_renderer.h"
@@ -106,7 +106,7 @@ io::ResultTable RunTable54(const RunContext& context) {
       cv::Mat all;
       cv::hconcat(both, overlay, all);
       cv::resize(all, all, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
-      io::WritePng((fs::path(context.out_dir) / "table-5.4-fig-5.13.png").string(), all);
+      figures::WritePng((fs::path(context.out_dir) / "table-5.4-fig-5.13.png").string(), all);
     }
     context.progress(static_cast<double>(k + 1) / renders);
   }
@@ -241,8 +241,8 @@ io::ResultTable RunEq57(const RunContext& context) {
               {"subpixel", true},
               {"noise_stddev", 2.0},
               {"refine_iterations", calibration::HyperbolaFitOptions{}.refine_iterations}};
-  io::WritePng((fs::path(context.out_dir) / "eq-5.7-fig-5.32.png").string(),
-               calibration::DrawMirrorOverlay(first_photo, first));
+  figures::WritePng((fs::path(context.out_dir) / "eq-5.7-fig-5.32.png").string(),
+                    calibration::DrawMirrorOverlay(first_photo, first));
   r.figures = {"eq-5.7-fig-5.32.png"};
   r.figure_captions = {
       "Fig. 5.32 — mirror profile, sub-pixel Canny edges (green), fitted "
@@ -450,11 +450,14 @@ io::ResultTable RunTable55Sim(const RunContext& context) {
       "figure in the last column, and it should not be used outside the fitted range."};
   r.config = {{"scene", "corridor-4f"}, {"lrf_height_meters", lrf_height}, {"degree", 4}};
   r.seeds = {context.seed};
-  io::PlotSeries pairs{.label = "rendered pairs", .style = io::PlotSeries::Style::kMarkers};
+  figures::PlotSeries pairs{.label = "rendered pairs",
+                            .style = figures::PlotSeries::Style::kMarkers};
   pairs.x = x20;
   pairs.y = y20;
-  io::PlotSeries quartic{.label = "quartic (20 pairs)", .style = io::PlotSeries::Style::kLine};
-  io::PlotSeries truth_curve{.label = "true mirror curve", .style = io::PlotSeries::Style::kLine};
+  figures::PlotSeries quartic{.label = "quartic (20 pairs)",
+                              .style = figures::PlotSeries::Style::kLine};
+  figures::PlotSeries truth_curve{.label = "true mirror curve",
+                                  .style = figures::PlotSeries::Style::kLine};
   for (double d = 2.4; d <= 10.6; d += 0.05) {
     quartic.x.push_back(d);
     quartic.y.push_back(fit20.Evaluate(d));
@@ -462,11 +465,11 @@ io::ResultTable RunTable55Sim(const RunContext& context) {
     truth_curve.y.push_back(true_radius(d));
   }
   const std::string figure = "table-5.5-sim-fig-5.19.png";
-  io::WritePlotPng((fs::path(context.out_dir) / figure).string(),
-                   io::PlotSpec{.title = "Fig. 5.19 on renders: distance to pixel",
-                                .x_label = "LRF distance (m)",
-                                .y_label = "image radius (px)",
-                                .series = {pairs, quartic, truth_curve}});
+  figures::WritePlotPng((fs::path(context.out_dir) / figure).string(),
+                        figures::PlotSpec{.title = "Fig. 5.19 on renders: distance to pixel",
+                                          .x_label = "LRF distance (m)",
+                                          .y_label = "image radius (px)",
+                                          .series = {pairs, quartic, truth_curve}});
   r.figures = {figure};
   r.figure_captions = {
       "Fig. 5.19 on renders — 20 measured pairs, their quartic and the mirror's true curve"};
@@ -486,9 +489,10 @@ io::ResultTable RunTable510(const RunContext& context) {
   io::Table trials;
   trials.columns = {"height (cm)",          "beam",     "LRF range (m)", "predicted radius (px)",
                     "measured radius (px)", "error (%)"};
-  io::PlotSeries ours{.label = "ours (mean)", .style = io::PlotSeries::Style::kLineMarkers};
-  io::PlotSeries theirs{.label = "thesis Table 5.10 (mean)",
-                        .style = io::PlotSeries::Style::kLineMarkers};
+  figures::PlotSeries ours{.label = "ours (mean)",
+                           .style = figures::PlotSeries::Style::kLineMarkers};
+  figures::PlotSeries theirs{.label = "thesis Table 5.10 (mean)",
+                             .style = figures::PlotSeries::Style::kLineMarkers};
   double worst_mean = 0.0;
   const int step = context.quick ? 6 : 1;
   for (int k = 0; k < 17; k += step) {
@@ -572,12 +576,13 @@ io::ResultTable RunTable510(const RunContext& context) {
               {"heights", context.quick ? "every 6th" : "all 17"}};
   r.seeds = {context.seed};
   const std::string figure = "table-5.10-fig-5.34.png";
-  io::WritePlotPng((fs::path(context.out_dir) / figure).string(),
-                   io::PlotSpec{.title = "Fig. 5.34: lower line of the bounding box, mean error",
-                                .x_label = "height (cm)",
-                                .y_label = "mean error (%)",
-                                .series = {ours, theirs},
-                                .y_min = 0.0});
+  figures::WritePlotPng(
+      (fs::path(context.out_dir) / figure).string(),
+      figures::PlotSpec{.title = "Fig. 5.34: lower line of the bounding box, mean error",
+                        .x_label = "height (cm)",
+                        .y_label = "mean error (%)",
+                        .series = {ours, theirs},
+                        .y_min = 0.0});
   r.figures = {figure};
   r.figure_captions = {"Fig. 5.34 — mean lower-line error against height, ours and the thesis'"};
   return r;
@@ -695,7 +700,7 @@ io::ResultTable RunFig517(const RunContext& context) {
                cv::Scalar(255, 255, 255));
   small.copyTo(left(cv::Rect(0, 0, small.cols, small.rows)));
   pano_small.copyTo(left(cv::Rect(small.cols, 0, pano_small.cols, pano_small.rows)));
-  io::WritePng((fs::path(context.out_dir) / "fig-5.17-fig-5.14.png").string(), left);
+  figures::WritePng((fs::path(context.out_dir) / "fig-5.17-fig-5.14.png").string(), left);
   cv::Mat edges;
   cv::cvtColor(lines.edges, edges, cv::COLOR_GRAY2BGR);
   cv::Mat equalised = camera::EqualizeHistogram(pano);
@@ -712,7 +717,7 @@ io::ResultTable RunFig517(const RunContext& context) {
     const int x = static_cast<int>(std::lround(wrapped));
     cv::line(figure, {x, pano.rows - 12}, {x, pano.rows + 12}, cv::Scalar(0, 255, 0), 2);
   }
-  io::WritePng((fs::path(context.out_dir) / "fig-5.17-vertical-lines.png").string(), figure);
+  figures::WritePng((fs::path(context.out_dir) / "fig-5.17-vertical-lines.png").string(), figure);
   r.figures = {"fig-5.17-fig-5.14.png", "fig-5.17-vertical-lines.png"};
   r.figure_captions = {"Fig. 5.14 — rendered omnidirectional image and its 350x721 panorama",
                        "Fig. 5.17 — equalised panorama, Sobel vertical edges, detected lines "
@@ -744,8 +749,8 @@ io::ResultTable RunFig516(const RunContext& context) {
   std::vector<double> sorted = radii;
   std::sort(sorted.begin(), sorted.end());
   const double pixel_radius = sorted[sorted.size() / 2];
-  io::PlotSeries differences{.label = "azimuths", .style = io::PlotSeries::Style::kBars};
-  io::PlotSeries errors{.label = "azimuths", .style = io::PlotSeries::Style::kBars};
+  figures::PlotSeries differences{.label = "azimuths", .style = figures::PlotSeries::Style::kBars};
+  figures::PlotSeries errors{.label = "azimuths", .style = figures::PlotSeries::Style::kBars};
   constexpr double kBin = 0.1;  // px
   std::map<int, int> difference_counts, error_counts;
   double sum_abs = 0.0, max_abs = 0.0;
@@ -786,16 +791,16 @@ io::ResultTable RunFig516(const RunContext& context) {
       "Figures: fig-5.16-difference.png (Fig. 5.16a) and fig-5.16-error.png (Fig. 5.16b)."};
   r.config = {{"scene", "corridor-4f"}, {"azimuth_step_degrees", 0.5}, {"bin_px", kBin}};
   r.seeds = {seed};
-  io::WritePlotPng((fs::path(context.out_dir) / "fig-5.16-difference.png").string(),
-                   io::PlotSpec{.title = "Fig. 5.16a: Current_Radius - Pixel_Radius",
-                                .x_label = "difference of pixel (px)",
-                                .y_label = "azimuths (count)",
-                                .series = {differences}});
-  io::WritePlotPng((fs::path(context.out_dir) / "fig-5.16-error.png").string(),
-                   io::PlotSpec{.title = "Fig. 5.16b: error pixel",
-                                .x_label = "error pixel (%)",
-                                .y_label = "azimuths (count)",
-                                .series = {errors}});
+  figures::WritePlotPng((fs::path(context.out_dir) / "fig-5.16-difference.png").string(),
+                        figures::PlotSpec{.title = "Fig. 5.16a: Current_Radius - Pixel_Radius",
+                                          .x_label = "difference of pixel (px)",
+                                          .y_label = "azimuths (count)",
+                                          .series = {differences}});
+  figures::WritePlotPng((fs::path(context.out_dir) / "fig-5.16-error.png").string(),
+                        figures::PlotSpec{.title = "Fig. 5.16b: error pixel",
+                                          .x_label = "error pixel (%)",
+                                          .y_label = "azimuths (count)",
+                                          .series = {errors}});
   r.figures = {"fig-5.16-difference.png", "fig-5.16-error.png"};
   r.figure_captions = {"Fig. 5.16a — HPVCL radius minus Pixel_Radius over 720 azimuths",
                        "Fig. 5.16b — the same as a percentage of Pixel_Radius"};

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/io/plot.h"
+#include "experiments/figures/plot.h"
 #include "experiments/io/relations.h"
 #include "experiments/tables/localization_common.h"
 #include "experiments/tables/real_data.h"
@@ -183,8 +183,8 @@ io::ResultTable RunRealRelations(const RunContext& context) {
           poses.push_back(localized.trajectory[k].pose);
         }
         const std::string figure = "real-relations-" + log->name + "-map.png";
-        io::WritePng((std::filesystem::path(context.out_dir) / figure).string(),
-                     ToMat(GridOfScans(scans, poses).ToImage()));
+        figures::WritePng((std::filesystem::path(context.out_dir) / figure).string(),
+                          ToMat(GridOfScans(scans, poses).ToImage()));
         result.figures.push_back(figure);
         result.figure_captions.push_back("Occupancy grid of " + log->name + " from omnilrf " +
                                          run.solver +

@@ -1,15 +1,13 @@
-// Tables 5.7 / 5.8 (thesis §5.4): the position error (Eq. 5.5, 5.6) of the encoder and of
-// incremental scan matching with every solver family on the circle and square paths in the
-// Ming-Da 4F corridor, against the simulator's truth (the thesis used a stationary URG-04LX).
+#include "experiments/tables/localization_paths.h"
+
 #include <filesystem>
 
-#include "experiments/io/plot.h"
+#include "experiments/figures/plot.h"
 #include "experiments/tables/localization_common.h"
-#include "experiments/tables/registry_entries.h"
 #include "models/core/rng.h"
 #include "models/world/scene_io.h"
 
-namespace omnilrf::experiments::tables {
+namespace omnilrf::experiments::tables::localization_paths {
 namespace {
 
 // One of each family the issue asks for; nlopt with a local derivative-free method (BOBYQA),
@@ -46,6 +44,8 @@ solvers::IncrementalLocalizerOptions DenseScanOptions() {
   return options;
 }
 
+}  // namespace
+
 io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
                           const RunContext& context, io::Table thesis) {
   const world::Scene scene = world::LoadScene("corridor-4f");
@@ -64,7 +64,7 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
   rows.insert(rows.end(), Methods().begin(), Methods().end());
   std::vector<double> sum_mean(rows.size()), sum_sd(rows.size()), max_error(rows.size()),
       fallbacks(rows.size()), seconds(rows.size()), scans(rows.size());
-  io::PlotSpec plot{
+  figures::PlotSpec plot{
       .title = id + ": trajectories (seed 0)", .x_label = "x (m)", .y_label = "y (m)"};
   for (int s = 0; s < seeds; ++s) {
     const std::uint64_t seed = core::DeriveSeed(context.seed, id, static_cast<std::uint64_t>(s));
@@ -92,14 +92,14 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
       trials.AddRow(
           {rows[m], std::int64_t{s}, e.mean_meters, e.sd_meters, std::int64_t(run.frames.size())});
       if (s == 0) {
-        io::PlotSeries series{.label = rows[m]};
+        figures::PlotSeries series{.label = rows[m]};
         for (const auto& p : estimate) {
           series.x.push_back(p.x());
           series.y.push_back(p.y());
         }
         plot.series.push_back(std::move(series));
         if (m + 1 == rows.size()) {
-          io::PlotSeries t{.label = "truth"};
+          figures::PlotSeries t{.label = "truth"};
           for (const auto& p : truth) {
             t.x.push_back(p.x());
             t.y.push_back(p.y());
@@ -125,7 +125,7 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
   result.trials = std::move(trials);
   result.thesis = std::move(thesis);
   const std::string figure = id + "-trajectories.png";
-  io::WritePlotPng((std::filesystem::path(context.out_dir) / figure).string(), plot);
+  figures::WritePlotPng((std::filesystem::path(context.out_dir) / figure).string(), plot);
   result.figures = {figure};
   result.figure_captions = {"Odometry, every solver and the truth on the " +
                             std::string(world::ToString(path)) + " path (seed 0)"};
@@ -186,28 +186,4 @@ io::Table ThesisTable(double encoder_mean, double encoder_sd, double icp_mean, d
   return t;
 }
 
-}  // namespace
-
-Experiment Table57() {
-  return {"table-5.7", "Localisation error on the circle path (Eq. 5.5/5.6)",
-          [](const RunContext& context) {
-            io::ResultTable r =
-                PathTable("table-5.7", world::ScenarioPathKind::kCircle, context,
-                          ThesisTable(0.0788, 0.0017, 0.0288, 0.0003, 0.0553, 0.0012));
-            r.thesis_source = "thesis Table 5.7";
-            return r;
-          }};
-}
-
-Experiment Table58() {
-  return {"table-5.8", "Localisation error on the square path (Eq. 5.5/5.6)",
-          [](const RunContext& context) {
-            io::ResultTable r =
-                PathTable("table-5.8", world::ScenarioPathKind::kSquare, context,
-                          ThesisTable(0.3814, 0.0656, 0.3652, 0.0718, 0.1053, 0.0038));
-            r.thesis_source = "thesis Table 5.8";
-            return r;
-          }};
-}
-
-}  // namespace omnilrf::experiments::tables
+}  // namespace omnilrf::experiments::tables::localization_paths

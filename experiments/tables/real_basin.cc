@@ -1,9 +1,5 @@
-// Experiments real-basin-intel and real-basin-aces: the convergence basin of omnilrf's scan
-// matchers on the real GMapping-corrected CARMEN logs (issue 3; protocol in
-// ../shared/data/README.md, implemented once in experiments/metrics/basin.h). One row per solver:
-// grid average over the 36 cells of initial error, the success rate at (1 m, 30°) and
-// (0.3 m, 10°), and the median wall time per match on one thread (reference preparation
-// included). The figure shows each solver's success rate over the (t, r) grid as a heat map.
+#include "experiments/tables/real_basin.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,25 +9,16 @@
 #include <string>
 #include <vector>
 
+#include "experiments/figures/plot.h"
 #include "experiments/io/carmen_log.h"
-#include "experiments/io/plot.h"
 #include "experiments/metrics/basin.h"
 #include "experiments/tables/real_data.h"
-#include "experiments/tables/registry_entries.h"
 #include "solvers/registry.h"
 
-namespace omnilrf::experiments::tables {
+namespace omnilrf::experiments::tables::real_basin {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct BasinLog {
-  std::string id;    // experiment id
-  std::string file;  // under data_dir
-  std::string name;  // for titles
-  int stride = 1;
-  int full_pairs = 0;  // what the protocol gives on the whole log (for the notes)
-};
 
 // The default solvers: the best global + local combinations and the best local ones, short
 // enough that `omnilrf reproduce` stays quick (every registered solver: `omnilrf match basin`).
@@ -113,6 +100,8 @@ double RateAt(const metrics::BasinSolverResult& result, double t_m, double r_deg
   return c ? c->success_rate : std::nan("");
 }
 
+}  // namespace
+
 io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& context) {
   const fs::path path = fs::path(context.data_dir) / log.file;
   if (!RealDataPresent(context, log.file)) return RealDataNotFound(context, log.file);
@@ -170,8 +159,8 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
   const std::string figure = log.id + "-success-grid.png";
   const std::string title = "Convergence basin on " + log.name + ": success rate per cell (" +
                             std::to_string(pairs.size()) + " pairs)";
-  io::WritePng((fs::path(context.out_dir) / figure).string(),
-               RenderHeatMaps(results, protocol, title));
+  figures::WritePng((fs::path(context.out_dir) / figure).string(),
+                    RenderHeatMaps(results, protocol, title));
   r.figures = {figure};
   r.figure_captions = {title +
                        "; rows: initial translation error t, columns: initial rotation "
@@ -215,26 +204,4 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
   return r;
 }
 
-}  // namespace
-
-Experiment RealBasinIntel() {
-  static const BasinLog log{.id = "real-basin-intel",
-                            .file = "carmen/intel-corrected.log.gz",
-                            .name = "intel (Intel Research Lab, Seattle)",
-                            .stride = 3,
-                            .full_pairs = 303};
-  return {log.id, "Convergence basin of the scan matchers on the intel log (stride 3)",
-          [](const RunContext& context) { return RunBasinExperiment(log, context); }};
-}
-
-Experiment RealBasinAces() {
-  static const BasinLog log{.id = "real-basin-aces",
-                            .file = "carmen/aces-corrected.log.gz",
-                            .name = "aces (ACES building, Austin)",
-                            .stride = 2,
-                            .full_pairs = 220};
-  return {log.id, "Convergence basin of the scan matchers on the aces log (stride 2)",
-          [](const RunContext& context) { return RunBasinExperiment(log, context); }};
-}
-
-}  // namespace omnilrf::experiments::tables
+}  // namespace omnilrf::experiments::tables::real_basin

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace omnilrf::experiments::io {
+namespace omnilrf::experiments::figures {
 
 struct PlotSeries {
   enum class Style { kLine, kLineMarkers, kMarkers, kBars };
@@ -37,4 +37,4 @@ void WritePng(const std::string& path, const cv::Mat& image);
 // "Nice" tick positions (1, 2, 5 × 10^k steps) covering [low, high] with about `target` ticks.
 std::vector<double> NiceTicks(double low, double high, int target = 6);
 
-}  // namespace omnilrf::experiments::io
+}  // namespace omnilrf::experiments::figures

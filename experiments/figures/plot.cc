@@ -1,4 +1,4 @@
-#include "experiments/io/plot.h"
+#include "experiments/figures/plot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "experiments/io/atomic_file.h"
 #include "models/core/error.h"
 
-namespace omnilrf::experiments::io {
+namespace omnilrf::experiments::figures {
 namespace {
 
 // A colour-blind-safe palette (Okabe & Ito 2008), in BGR.
@@ -181,11 +181,12 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
 }
 
 void WritePng(const std::string& path, const cv::Mat& image) {
-  WriteFileAtomicallyWith(path, [&](const std::string& temp) { return cv::imwrite(temp, image); });
+  io::WriteFileAtomicallyWith(path,
+                              [&](const std::string& temp) { return cv::imwrite(temp, image); });
 }
 
 void WritePlotPng(const std::string& path, const PlotSpec& spec) {
   WritePng(path, RenderPlot(spec));
 }
 
-}  // namespace omnilrf::experiments::io
+}  // namespace omnilrf::experiments::figures

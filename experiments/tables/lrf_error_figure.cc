@@ -1,26 +1,20 @@
-// Figs. 5.6 and 5.9 (thesis §5.2.1): the Eq. 5.2 error of repeated readings of a flat matte
-// wall against its distance, for sample counts 100 … 650, for the LMS-100 and the URG-04LX.
+#include "experiments/tables/lrf_error_figure.h"
+
 #include <filesystem>
 
-#include "experiments/io/plot.h"
+#include "experiments/figures/plot.h"
 #include "experiments/metrics/lrf_accuracy.h"
-#include "experiments/tables/registry_entries.h"
 #include "models/core/rng.h"
 #include "models/sensors/lrf_simulator.h"
 #include "models/world/scene.h"
 #include "models/world/scene_io.h"
 
-namespace omnilrf::experiments::tables {
+namespace omnilrf::experiments::tables::lrf_error {
 namespace {
 
 constexpr double kSensorHeightMeters = 0.60;  // the thesis measured in the 60 cm plane
 
-struct ErrorSetup {
-  std::string id;
-  std::string sensor;
-  std::vector<double> distances_meters;
-  std::string title;
-};
+}  // namespace
 
 io::ResultTable ErrorAgainstDistance(const ErrorSetup& setup, const RunContext& context) {
   const std::vector<int> sample_counts =
@@ -31,10 +25,10 @@ io::ResultTable ErrorAgainstDistance(const ErrorSetup& setup, const RunContext& 
   for (int n : sample_counts)
     result.table.columns.push_back("error, " + std::to_string(n) + " samples (%)");
   result.table.columns.push_back("returned (% of 650 shots)");
-  std::vector<io::PlotSeries> series;
+  std::vector<figures::PlotSeries> series;
   for (int n : sample_counts) {
-    series.push_back(
-        {.label = std::to_string(n) + " samples", .style = io::PlotSeries::Style::kLineMarkers});
+    series.push_back({.label = std::to_string(n) + " samples",
+                      .style = figures::PlotSeries::Style::kLineMarkers});
   }
   for (size_t d = 0; d < setup.distances_meters.size(); ++d) {
     const double distance = setup.distances_meters[d];
@@ -63,12 +57,12 @@ io::ResultTable ErrorAgainstDistance(const ErrorSetup& setup, const RunContext& 
                      static_cast<double>(setup.distances_meters.size()));
   }
   const std::string figure = setup.id + "-error.png";
-  io::WritePlotPng((std::filesystem::path(context.out_dir) / figure).string(),
-                   io::PlotSpec{.title = setup.title,
-                                .x_label = "distance to a matte wall (m)",
-                                .y_label = "error, Eq. 5.2 (%)",
-                                .series = series,
-                                .y_min = 0.0});
+  figures::WritePlotPng((std::filesystem::path(context.out_dir) / figure).string(),
+                        figures::PlotSpec{.title = setup.title,
+                                          .x_label = "distance to a matte wall (m)",
+                                          .y_label = "error, Eq. 5.2 (%)",
+                                          .series = series,
+                                          .y_min = 0.0});
   result.figures = {figure};
   result.figure_captions = {setup.title + " (" + setup.sensor +
                             ", sensor at 0.60 m, beam along "
@@ -92,36 +86,4 @@ std::vector<double> Range(double from, double to, double step) {
   return values;
 }
 
-}  // namespace
-
-Experiment Fig56() {
-  return {"fig-5.6", "LMS-100: Eq. 5.2 error against distance for 100…650 samples",
-          [](const RunContext& context) {
-            io::ResultTable r = ErrorAgainstDistance({"fig-5.6", "lms100", Range(0.5, 5.0, 0.5),
-                                                      "Fig. 5.6: LMS-100 error against distance"},
-                                                     context);
-            r.notes.push_back(
-                "Thesis (Fig. 5.6, text): the maximum error is about 2 % near 4.5 m and the error "
-                "does not obviously change between 100 and 650 samples; Table 5.3 gives a mean "
-                "error of 0.81 % and a maximum of 2.33 %. The thesis publishes no table for this "
-                "figure, so no thesis column is shown.");
-            return r;
-          }};
-}
-
-Experiment Fig59() {
-  return {"fig-5.9", "URG-04LX: Eq. 5.2 error against distance for 100…650 samples",
-          [](const RunContext& context) {
-            io::ResultTable r = ErrorAgainstDistance({"fig-5.9", "urg04lx", Range(0.25, 3.75, 0.25),
-                                                      "Fig. 5.9: URG-04LX error against distance"},
-                                                     context);
-            r.notes.push_back(
-                "Thesis (Fig. 5.9, text): \"the regular is not found\", with two peaks close to "
-                "0.5 m and 2 m; Table 5.3 gives a mean error of 0.56 % and a maximum of 40.02 %, "
-                "the maximum coming from unstable readings at corners (Fig. 5.7 c/d), which a "
-                "flat wall does not have — see table-5.3 for the per-beam errors in the NCSLab.");
-            return r;
-          }};
-}
-
-}  // namespace omnilrf::experiments::tables
+}  // namespace omnilrf::experiments::tables::lrf_error

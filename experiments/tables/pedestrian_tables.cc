@@ -1,0 +1,114 @@
+#include "experiments/tables/pedestrian_tables.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include "experiments/figures/plot.h"
+
+namespace omnilrf::experiments::tables::pedestrian {
+
+std::string CaseLabel(const std::string& name) {
+  if (name == "case-1") return "Case I";
+  if (name == "case-2-1") return "Case II-1";
+  if (name == "case-2-2") return "Case II-2";
+  if (name == "case-2-1-alike") return "Case II-1, dressed alike";
+  return name;
+}
+
+CaseRun RunCase(const RunContext& context, const std::string& name,
+                const PedestrianPipelineOptions& options, bool keep_crops) {
+  const int max_frames = context.quick ? kQuickFrames : 0;
+  CaseRun run{.c = PedestrianCaseByName(name, context.seed),
+              .frames = &CachedPedestrianFrames(name, context.seed, max_frames)};
+  run.c.frames = static_cast<int>(run.frames->size());
+  run.result = RunPedestrianPipeline(run.c, *run.frames, options, keep_crops);
+  return run;
+}
+
+io::Cell MeanHeadDiameter(const PipelineResult& result) {
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& f : result.frames) {
+    for (const auto& cr : f.candidates) {
+      if (cr.detected && cr.confirmation.head) {
+        sum += cr.confirmation.head->diameter_meters;
+        ++n;
+      }
+    }
+  }
+  if (n == 0) return std::monostate{};
+  return sum / n;
+}
+
+nlohmann::json PipelineConfig() {
+  const PedestrianPipelineOptions o;
+  const auto& c = o.confirmation;
+  return {{"laser_max_range_m", o.laser.max_range_meters},
+          {"head_diameter_m", {c.head_diameter_min_meters, c.head_diameter_max_meters}},
+          {"head_body_ratio", {c.head_body_ratio_min, c.head_body_ratio_max}},
+          {"skin_cb", {c.skin.cb_min, c.skin.cb_max}},
+          {"skin_cr", {c.skin.cr_min, c.skin.cr_max}},
+          {"min_skin_fraction", c.min_skin_fraction},
+          {"bhattacharyya_thresholds_y_cb_cr_lbp", o.tracker.appearance.thresholds},
+          {"keep_min_similarity", o.tracker.keep_min_similarity},
+          {"match_radius_m", o.match_radius_meters},
+          {"image_px", {1024, 768}}};
+}
+
+std::string WriteStrips(const RunContext& context, const std::string& file, const CaseRun& run,
+                        const std::vector<size_t>& frames) {
+  std::vector<cv::Mat> strips;
+  for (size_t k : frames) {
+    if (k >= run.frames->size()) continue;
+    cv::Mat pano = DrawPedestrianFrame((*run.frames)[k], run.result.frames[k]);
+    cv::putText(pano, CaseLabel(run.c.name) + ", frame " + std::to_string(k), cv::Point(8, 22),
+                cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1);
+    strips.push_back(pano);
+  }
+  cv::Mat sheet;
+  cv::vconcat(strips, sheet);
+  figures::WritePng(context.out_dir + "/" + file, sheet);
+  return file;
+}
+
+std::vector<size_t> TrueFrames(const CaseRun& run, size_t count) {
+  std::vector<size_t> good;
+  for (size_t k = 0; k < run.result.frames.size(); ++k) {
+    if (run.result.frames[k].target_correct) good.push_back(k);
+  }
+  std::vector<size_t> out;
+  for (size_t i = 0; i < count && !good.empty(); ++i) {
+    out.push_back(good[(i * (good.size() - 1)) / std::max<size_t>(1, count - 1)]);
+  }
+  return out;
+}
+
+io::ResultTable CountsTable(const RunContext& context, const std::vector<std::string>& cases,
+                            bool tracking, std::vector<CaseRun>* runs_out) {
+  io::ResultTable r;
+  r.table.columns = {"case",
+                     "frames",
+                     "TP",
+                     "TN",
+                     "FP",
+                     "FN",
+                     "ACC (%)",
+                     "mean head diameter (m)",
+                     "time per frame (ms)"};
+  r.timing_columns = {"time per frame (ms)"};
+  std::vector<CaseRun> runs;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    runs.push_back(RunCase(context, cases[i]));
+    const Counts& n = tracking ? runs.back().result.tracking : runs.back().result.detection;
+    r.table.AddRow({CaseLabel(cases[i]), std::int64_t{runs.back().c.frames}, n.tp, n.tn, n.fp, n.fn,
+                    100.0 * n.Accuracy(), MeanHeadDiameter(runs.back().result),
+                    1e3 * runs.back().result.seconds_per_frame});
+    r.seeds.push_back(runs.back().c.seed);
+    context.progress(static_cast<double>(i + 1) / static_cast<double>(cases.size()));
+  }
+  r.config = PipelineConfig();
+  r.notes = {kSimulationNote, kCountingNote, kThesisSlipNote};
+  if (runs_out != nullptr) *runs_out = std::move(runs);
+  return r;
+}
+
+}  // namespace omnilrf::experiments::tables::pedestrian

@@ -1,0 +1,1 @@
+omnilrf_add_test(figures_test DEPS omnilrf::figures)
