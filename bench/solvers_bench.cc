@@ -14,10 +14,10 @@
 #include <string>
 
 #include "models/core/rng.h"
+#include "models/sensors/synthetic_scans.h"
 #include "solvers/objective.h"
 #include "solvers/pso.h"
 #include "solvers/registry.h"
-#include "tests/solvers/synthetic_scans.h"
 
 #ifdef OMNILRF_HAVE_PAGMO
 #include <pagmo/algorithms/pso.hpp>
@@ -55,13 +55,13 @@ SwarmResult OmnilrfPso(const Objective& objective, const PsoOptions& options,
           std::span<double> c) { objective.EvaluateBatchBelow(x, y, t, bounds, c); });
 }
 
-testing::ScanPair PairWithBeams(int beams) {
-  const testing::ScanSpec spec{.beams = beams,
-                               .angle_min = -2.0944,  // ±120°, like a URG / LMS-1xx
-                               .angle_increment = 4.18879 / (beams - 1),
-                               .noise_stddev = 0.01};
-  return testing::MakePair(testing::LRoom(), core::Pose2(0.3, 0.2, 0.1),
-                           core::Pose2(0.2, -0.1, 0.05), spec);
+sensors::synthetic::ScanPair PairWithBeams(int beams) {
+  const sensors::synthetic::ScanSpec spec{.beams = beams,
+                                          .angle_min = -2.0944,  // ±120°, like a URG / LMS-1xx
+                                          .angle_increment = 4.18879 / (beams - 1),
+                                          .noise_stddev = 0.01};
+  return sensors::synthetic::MakePair(sensors::synthetic::LRoom(), core::Pose2(0.3, 0.2, 0.1),
+                                      core::Pose2(0.2, -0.1, 0.05), spec);
 }
 
 void BM_ObjectiveOnePose(benchmark::State& state) {

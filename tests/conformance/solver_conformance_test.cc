@@ -1,13 +1,13 @@
-// What every registered scan matcher promises, checked on analytic scenes (tests/solvers/
+// What every registered scan matcher promises, checked on analytic scenes (models/sensors/
 // synthetic_scans.h). A new solver is covered here by adding one registry line.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "models/core/error.h"
+#include "models/sensors/synthetic_scans.h"
 #include "solvers/objective.h"
 #include "solvers/registry.h"
-#include "tests/solvers/synthetic_scans.h"
 
 namespace omnilrf::solvers {
 namespace {
@@ -16,8 +16,8 @@ class SolverConformance : public ::testing::TestWithParam<std::string> {
  protected:
   std::unique_ptr<ScanMatcher> Make() const { return CreateScanMatcher(GetParam()); }
   // A small offset every method (local ones included) must handle.
-  testing::ScanPair pair_ = testing::MakePair(testing::LRoom(), core::Pose2(0.4, 0.3, 0.2),
-                                              core::Pose2(0.25, -0.1, 0.06));
+  sensors::synthetic::ScanPair pair_ = sensors::synthetic::MakePair(
+      sensors::synthetic::LRoom(), core::Pose2(0.4, 0.3, 0.2), core::Pose2(0.25, -0.1, 0.06));
   core::Pose2 guess_ = core::Pose2(0.12, -0.02, 0.0);  // 0.15 m, 3.4° from the truth
 };
 
@@ -32,9 +32,9 @@ TEST_P(SolverConformance, RecoversAKnownOffsetInARoom) {
 }
 
 TEST_P(SolverConformance, RecoversAnOffsetFromANoisyScan) {
-  const auto noisy =
-      testing::MakePair(testing::LRoom(), core::Pose2(-0.5, 1.0, -0.4),
-                        core::Pose2(0.1, 0.2, -0.05), testing::ScanSpec{.noise_stddev = 0.01});
+  const auto noisy = sensors::synthetic::MakePair(
+      sensors::synthetic::LRoom(), core::Pose2(-0.5, 1.0, -0.4), core::Pose2(0.1, 0.2, -0.05),
+      sensors::synthetic::ScanSpec{.noise_stddev = 0.01});
   const MatchResult r = Make()->Match(noisy.reference, noisy.source, core::Pose2(0.0, 0.1, -0.02));
   EXPECT_LT(r.pose.TranslationDistance(noisy.truth), 0.05) << r.BriefReport();
   EXPECT_LT(r.pose.RotationDistance(noisy.truth), 0.02) << r.BriefReport();
@@ -116,8 +116,8 @@ TEST_P(SolverConformance, RejectsEmptyNanAndSinglePointInput) {
 }
 
 TEST_P(SolverConformance, FlagsAFeaturelessCorridorAsDegenerate) {
-  const auto corridor =
-      testing::MakePair(testing::Corridor(), core::Pose2(0, 0, 0), core::Pose2(0.3, 0.0, 0.0));
+  const auto corridor = sensors::synthetic::MakePair(
+      sensors::synthetic::Corridor(), core::Pose2(0, 0, 0), core::Pose2(0.3, 0.0, 0.0));
   const MatchResult r = Make()->Match(corridor.reference, corridor.source, core::Pose2());
   ASSERT_TRUE(r.degeneracy.has_value());
   EXPECT_TRUE(r.degeneracy->degenerate) << "condition " << r.degeneracy->condition;

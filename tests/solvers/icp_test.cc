@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "models/core/rng.h"
+#include "models/sensors/synthetic_scans.h"
 #include "solvers/icp_line.h"
 #include "solvers/icp_point.h"
-#include "tests/solvers/synthetic_scans.h"
 
 namespace omnilrf::solvers {
 namespace {
@@ -55,8 +55,8 @@ TEST(SolvePointToLineStep, RecoversAnExactMotionAndBeatsAThetaSweep) {
 }
 
 TEST(IcpPointScanMatcher, RecoversASmallOffsetInTheRoom) {
-  const auto pair =
-      testing::MakePair(testing::LRoom(), core::Pose2(0.3, 0.2, 0.1), core::Pose2(0.2, -0.1, 0.08));
+  const auto pair = sensors::synthetic::MakePair(
+      sensors::synthetic::LRoom(), core::Pose2(0.3, 0.2, 0.1), core::Pose2(0.2, -0.1, 0.08));
   IcpPointScanMatcher icp;
   const MatchResult r = icp.Match(pair.reference, pair.source, core::Pose2());
   // Point-to-point on 1° samples is biased by the sampling; a few centimetres is its accuracy.
@@ -65,8 +65,8 @@ TEST(IcpPointScanMatcher, RecoversASmallOffsetInTheRoom) {
 }
 
 TEST(IcpLineScanMatcher, RecoversASmallOffsetInTheRoomPrecisely) {
-  const auto pair =
-      testing::MakePair(testing::LRoom(), core::Pose2(0.3, 0.2, 0.1), core::Pose2(0.2, -0.1, 0.08));
+  const auto pair = sensors::synthetic::MakePair(
+      sensors::synthetic::LRoom(), core::Pose2(0.3, 0.2, 0.1), core::Pose2(0.2, -0.1, 0.08));
   IcpLineScanMatcher icp;
   const MatchResult r = icp.Match(pair.reference, pair.source, core::Pose2());
   EXPECT_LT(r.pose.TranslationDistance(pair.truth), 0.005) << r.BriefReport();

@@ -9,13 +9,13 @@
 
 #include "models/core/error.h"
 #include "models/core/rng.h"
-#include "tests/solvers/synthetic_scans.h"
+#include "models/sensors/synthetic_scans.h"
 
 namespace omnilrf::solvers {
 namespace {
 
-using testing::LRoom;
-using testing::MakePair;
+using sensors::synthetic::LRoom;
+using sensors::synthetic::MakePair;
 
 double DistanceToSegment(const Eigen::Vector2d& q, const Eigen::Vector2d& a,
                          const Eigen::Vector2d& b) {
@@ -86,7 +86,7 @@ TEST(ObjectiveOptions, ValidateNamesFieldValueAndRule) {
 
 class ObjectiveOnRoom : public ::testing::Test {
  protected:
-  testing::ScanPair pair_ =
+  sensors::synthetic::ScanPair pair_ =
       MakePair(LRoom(), core::Pose2(0.5, 0.3, 0.2), core::Pose2(0.3, -0.2, 0.1));
 };
 

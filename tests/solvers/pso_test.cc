@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "models/core/error.h"
+#include "models/sensors/synthetic_scans.h"
 #include "solvers/objective.h"
 #include "solvers/registry.h"
-#include "tests/solvers/synthetic_scans.h"
 
 namespace omnilrf::solvers {
 namespace {
@@ -61,8 +61,8 @@ TEST(MinimizeWithSwarm, RespectsTheEvaluationBudget) {
 
 TEST(MinimizeWithSwarm, StoppedSumsMoveTheSwarmExactlyAsFullOnes) {
   // The matcher's path: each particle's sum stops once it cannot beat the particle's best.
-  const testing::ScanPair pair =
-      testing::MakePair(testing::LRoom(), core::Pose2(0.5, 0.3, 0.2), core::Pose2(0.3, -0.2, 0.1));
+  const sensors::synthetic::ScanPair pair = sensors::synthetic::MakePair(
+      sensors::synthetic::LRoom(), core::Pose2(0.5, 0.3, 0.2), core::Pose2(0.3, -0.2, 0.1));
   const Objective objective(pair.reference, pair.source);
   const PsoOptions options{.swarm_size = 37, .max_iterations = 50, .still_tolerance = 0.0};
   const std::array<double, 3> lower = {-0.5, -0.8, -0.6}, upper = {1.0, 0.6, 0.8};
@@ -89,8 +89,8 @@ TEST(MinimizeWithSwarm, StoppedSumsMoveTheSwarmExactlyAsFullOnes) {
 
 // Oracle: on a tiny window the swarm's best is no worse than an exhaustive grid's.
 TEST(PsoScanMatcher, BestIsNoWorseThanAGridSearchOnATinyWindow) {
-  const auto pair = testing::MakePair(testing::LRoom(), core::Pose2(0.2, 0.1, 0.3),
-                                      core::Pose2(0.12, -0.05, 0.04));
+  const auto pair = sensors::synthetic::MakePair(
+      sensors::synthetic::LRoom(), core::Pose2(0.2, 0.1, 0.3), core::Pose2(0.12, -0.05, 0.04));
   const core::Pose2 guess(0.1, -0.03, 0.03);
   const PsoOptions options{.swarm_size = 20,
                            .max_iterations = 80,
@@ -116,8 +116,8 @@ TEST(PsoScanMatcher, BestIsNoWorseThanAGridSearchOnATinyWindow) {
 }
 
 TEST(PsoScanMatcher, RecoversALargeOffsetInTheRoom) {
-  const auto pair =
-      testing::MakePair(testing::LRoom(), core::Pose2(0.0, 0.0, 0.0), core::Pose2(0.1, 0.05, 0.05));
+  const auto pair = sensors::synthetic::MakePair(
+      sensors::synthetic::LRoom(), core::Pose2(0.0, 0.0, 0.0), core::Pose2(0.1, 0.05, 0.05));
   const core::Pose2 guess(0.9, -0.4, 0.05 + 0.5);  // 1 m, ~29° off
   auto matcher = CreateScanMatcher("pso+field-lm");
   const MatchResult result = matcher->Match(pair.reference, pair.source, guess);

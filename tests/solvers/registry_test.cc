@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "models/core/error.h"
+#include "models/sensors/synthetic_scans.h"
 #include "solvers/pso.h"
-#include "tests/solvers/synthetic_scans.h"
 
 namespace omnilrf::solvers {
 namespace {

@@ -1,5 +1,6 @@
-// Analytic 2D worlds for solver tests: walls as segments, scans by exact ray casting (no noise
-// unless asked). Independent of models/world so solver tests do not depend on the simulator.
+// Analytic 2D worlds for solver tests and benchmarks: walls as segments, scans by exact ray
+// casting (no noise unless asked). Independent of models/world and of the LRF simulator's
+// physics, so solver tests and benchmarks depend on neither.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,7 +13,7 @@
 #include "models/core/rng.h"
 #include "models/sensors/laser_scan.h"
 
-namespace omnilrf::solvers::testing {
+namespace omnilrf::sensors::synthetic {
 
 struct Segment {
   Eigen::Vector2d a, b;
@@ -97,4 +98,4 @@ inline ScanPair MakePair(const std::vector<Segment>& walls, const core::Pose2& r
   return pair;
 }
 
-}  // namespace omnilrf::solvers::testing
+}  // namespace omnilrf::sensors::synthetic
