@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "models/core/error.h"
+#include "models/sensors/synthetic_scans.h"
 #include "solvers/pso.h"
-#include "tests/solvers/synthetic_scans.h"
 
 namespace omnilrf::solvers {
 namespace {
@@ -131,8 +131,8 @@ TEST(Registry, TheProblemOwnsTheWindowAGlobalSearchExplores) {
   // truth (the identity) lies outside.
   auto narrow = CreateScanMatcher("pso");
   narrow->set_search_window(SearchWindow{.xy_meters = 0.01, .theta_degrees = 0.5});
-  const auto pair = testing::MakePair(testing::LRoom(), core::Pose2(0.4, 0.3, 0.2),
-                                      core::Pose2(0.25, -0.1, 0.06));
+  const auto pair = sensors::synthetic::MakePair(
+      sensors::synthetic::LRoom(), core::Pose2(0.4, 0.3, 0.2), core::Pose2(0.25, -0.1, 0.06));
   const core::Pose2 guess(0.12, -0.02, 0.0);
   const MatchResult r = narrow->Match(pair.reference, pair.source, guess);
   EXPECT_LE(std::abs(r.pose.x() - guess.x()), 0.01 + 1e-12);
