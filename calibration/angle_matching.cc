@@ -7,7 +7,7 @@
 
 #include "models/core/angles.h"
 #include "models/core/error.h"
-#include "models/people/laser_people.h"
+#include "models/sensors/segmentation.h"
 
 namespace omnilrf::calibration {
 
@@ -31,7 +31,7 @@ std::vector<double> ScanCornerDegrees(const sensors::LaserScan& scan,
                                       const ScanCornerOptions& options) {
   options.Validate();
   std::vector<double> corners;
-  const auto clusters = people::SegmentScan(scan);
+  const auto clusters = sensors::SegmentScan(scan);
   const auto point = [&](int i) {
     return Eigen::Vector2d(scan.ranges[i] * std::cos(scan.BeamAngle(i)),
                            scan.ranges[i] * std::sin(scan.BeamAngle(i)));

@@ -2,7 +2,7 @@
 // §5.2.2 III, Figs. 4.6, 5.10–5.11, Table 5.6). The thesis matched its four pairs by hand; this
 // pairs them automatically.
 //
-// LRF corners: break points (Eq. 4.4–4.5, people::SegmentScan; the edge is placed halfway between
+// LRF corners: break points (Eq. 4.4–4.5, sensors::SegmentScan; the edge is placed halfway between
 // the two beams of the jump, where it lies on average) and angular points (Jia et al. 2010: the
 // point of a segment farthest from its chord, when farther than δ, split recursively).
 // Association: every corner/line difference of one view votes for the offsets within a window

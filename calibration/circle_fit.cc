@@ -54,7 +54,7 @@ std::vector<Vector2d> Apply(const Normalisation& n, std::span<const Vector2d> po
 }
 
 Circle FromNormalised(const Normalisation& n, const Circle& c) {
-  return {.center_px = n.mean + n.scale * c.center_px, .radius_px = n.scale * c.radius_px};
+  return {.centre_px = n.mean + n.scale * c.centre_px, .radius_px = n.scale * c.radius_px};
 }
 
 Circle FromAlgebraic(const Vector4d& a) {
@@ -62,9 +62,9 @@ Circle FromAlgebraic(const Vector4d& a) {
   if (!(std::abs(a(0)) > 1e-14 * a.norm())) {
     throw core::InvalidInput("FitCircle: points are collinear (the best fit is a line)");
   }
-  const Vector2d center(-a(1) / (2.0 * a(0)), -a(2) / (2.0 * a(0)));
+  const Vector2d centre(-a(1) / (2.0 * a(0)), -a(2) / (2.0 * a(0)));
   const double disc = a(1) * a(1) + a(2) * a(2) - 4.0 * a(0) * a(3);
-  return {.center_px = center,
+  return {.centre_px = centre,
           .radius_px = std::sqrt(std::max(0.0, disc)) / (2.0 * std::abs(a(0)))};
 }
 
@@ -173,7 +173,7 @@ void Linearise(std::span<const Vector2d> p, const Vector3d& x, Eigen::VectorXd* 
 }
 
 void FillStatistics(std::span<const Vector2d> p, CircleFitResult* result) {
-  const Vector3d x(result->circle.center_px.x(), result->circle.center_px.y(),
+  const Vector3d x(result->circle.centre_px.x(), result->circle.centre_px.y(),
                    result->circle.radius_px);
   Eigen::VectorXd r;
   Eigen::MatrixXd j;
@@ -186,7 +186,7 @@ void FillStatistics(std::span<const Vector2d> p, CircleFitResult* result) {
     Eigen::FullPivLU<Matrix3d> lu(jtj);
     if (lu.isInvertible()) {
       const Matrix3d cov = sigma_sq * lu.inverse();
-      result->center_stddev_px =
+      result->centre_stddev_px =
           Vector2d(std::sqrt(std::max(0.0, cov(0, 0))), std::sqrt(std::max(0.0, cov(1, 1))));
       result->radius_stddev_px = std::sqrt(std::max(0.0, cov(2, 2)));
     }
@@ -196,7 +196,7 @@ void FillStatistics(std::span<const Vector2d> p, CircleFitResult* result) {
 // Levenberg–Marquardt on the orthogonal distances (Gander et al. 1994, §3).
 Circle GeometricFit(std::span<const Vector2d> p, const Circle& start,
                     const CircleFitOptions& options, int* iterations, bool* converged) {
-  Vector3d x(start.center_px.x(), start.center_px.y(), start.radius_px);
+  Vector3d x(start.centre_px.x(), start.centre_px.y(), start.radius_px);
   Eigen::VectorXd r;
   Eigen::MatrixXd j;
   Linearise(p, x, &r, &j);
@@ -236,7 +236,7 @@ Circle GeometricFit(std::span<const Vector2d> p, const Circle& start,
     }
   }
   if (x(2) < 0.0) x(2) = -x(2);
-  return {.center_px = x.head<2>(), .radius_px = x(2)};
+  return {.centre_px = x.head<2>(), .radius_px = x(2)};
 }
 
 }  // namespace
@@ -309,7 +309,7 @@ CircleFitResult FitCircle(std::span<const Vector2d> points, const CircleFitOptio
       break;
     }
   }
-  if (!unit.center_px.allFinite() || !std::isfinite(unit.radius_px) || unit.radius_px > 1e8) {
+  if (!unit.centre_px.allFinite() || !std::isfinite(unit.radius_px) || unit.radius_px > 1e8) {
     throw core::InvalidInput("FitCircle: points are collinear (no finite circle)");
   }
   result.circle = FromNormalised(norm, unit);
@@ -325,7 +325,7 @@ bool CircleThroughThreePoints(const Vector2d& a, const Vector2d& b, const Vector
   if (!(std::abs(det) > 1e-12 * std::sqrt(std::max(scale, 1e-300)))) return false;
   const double ab2 = ab.squaredNorm(), ac2 = ac.squaredNorm();
   const Vector2d offset((ac.y() * ab2 - ab.y() * ac2) / det, (ab.x() * ac2 - ac.x() * ab2) / det);
-  circle->center_px = a + offset;
+  circle->centre_px = a + offset;
   circle->radius_px = offset.norm();
   return true;
 }
@@ -356,7 +356,7 @@ RobustCircleFitResult FitCircleRobust(std::span<const Vector2d> points,
   auto inliers_of = [&](const Circle& c, double threshold) {
     std::vector<size_t> in;
     for (size_t i = 0; i < n; ++i) {
-      if (std::abs((points[i] - c.center_px).norm() - c.radius_px) < threshold) in.push_back(i);
+      if (std::abs((points[i] - c.centre_px).norm() - c.radius_px) < threshold) in.push_back(i);
     }
     return in;
   };
@@ -371,7 +371,7 @@ RobustCircleFitResult FitCircleRobust(std::span<const Vector2d> points,
     if (options.max_radius_px > 0.0 && c.radius_px > options.max_radius_px) continue;
     size_t count = 0;
     for (size_t m = 0; m < n; ++m) {
-      if (std::abs((points[m] - c.center_px).norm() - c.radius_px) < options.inlier_threshold_px) {
+      if (std::abs((points[m] - c.centre_px).norm() - c.radius_px) < options.inlier_threshold_px) {
         ++count;
       }
     }

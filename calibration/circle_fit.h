@@ -34,7 +34,7 @@ std::string_view ToString(CircleFitMethod method);
 CircleFitMethod CircleFitMethodFromString(std::string_view name);
 
 struct Circle {
-  Eigen::Vector2d center_px = Eigen::Vector2d::Zero();
+  Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();
   double radius_px = 0.0;
 };
 
@@ -58,7 +58,7 @@ struct CircleFitResult {
   std::vector<double> residuals_px;
   double residual_rms_px = 0.0;
   // 1σ of centre x, centre y and radius (px), from σ²(JᵀJ)⁻¹; zero for 3 points.
-  Eigen::Vector2d center_stddev_px = Eigen::Vector2d::Zero();
+  Eigen::Vector2d centre_stddev_px = Eigen::Vector2d::Zero();
   double radius_stddev_px = 0.0;
   int iterations = 0;  // geometric only; 0 for algebraic fits
   bool converged = true;

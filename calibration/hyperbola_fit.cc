@@ -162,8 +162,8 @@ HyperbolaFit HyperbolaFromConic(const std::array<double, 6>& conic) {
   if (!(Discriminant(p) > 0.0)) {
     throw core::InvalidInput("HyperbolaFromConic: not a hyperbola (B^2 - 4AC <= 0)");
   }
-  const Eigen::Vector2d center = -0.5 * m.inverse() * Eigen::Vector2d(d, e);
-  const double f0 = f + 0.5 * (d * center.x() + e * center.y());
+  const Eigen::Vector2d centre = -0.5 * m.inverse() * Eigen::Vector2d(d, e);
+  const double f0 = f + 0.5 * (d * centre.x() + e * centre.y());
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(m);
   const Eigen::Vector2d lambda = eig.eigenvalues();
   if (f0 == 0.0) throw core::InvalidInput("HyperbolaFromConic: a degenerate pair of lines");
@@ -174,7 +174,7 @@ HyperbolaFit HyperbolaFromConic(const std::array<double, 6>& conic) {
   fit.conjugate_semi_axis = std::sqrt(f0 / lambda(conjugate));
   fit.focal_distance = std::hypot(fit.transverse_semi_axis, fit.conjugate_semi_axis);
   fit.transverse_axis = eig.eigenvectors().col(transverse);
-  fit.center = center;
+  fit.centre = centre;
   for (int k = 0; k < 6; ++k) fit.conic[k] = p(k);
   return fit;
 }

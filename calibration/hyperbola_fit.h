@@ -41,7 +41,7 @@ struct HyperbolaFit {
   // A, B, C, D, E, F in the input coordinates, scaled to unit norm.
   std::array<double, 6> conic{};
   bool constrained = false;  // the unconstrained SVD fit was not a hyperbola
-  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   // Unit direction of the transverse axis (sign arbitrary).
   Eigen::Vector2d transverse_axis = Eigen::Vector2d::UnitY();
   double transverse_semi_axis = 0.0;  // the mirror's b

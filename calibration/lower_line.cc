@@ -20,7 +20,7 @@ void LowerLineModel::Validate() const {
     fail("horizon_radius_px", horizon_radius_px);
   }
   if (!(viewpoint_height_meters > 0.0)) fail("viewpoint_height_meters", viewpoint_height_meters);
-  if (!center_px.allFinite() || !std::isfinite(rotation_offset_degrees)) {
+  if (!centre_px.allFinite() || !std::isfinite(rotation_offset_degrees)) {
     throw core::InvalidOptions("LowerLineModel: centre and rotation offset must be finite");
   }
 }
@@ -29,7 +29,7 @@ camera::HyperbolicCamera LowerLineModel::Camera() const {
   camera::HyperbolicCamera camera;
   camera.a_mm = a_mm;
   camera.b_mm = b_mm;
-  camera.center_px = center_px;
+  camera.centre_px = centre_px;
   camera.focal_length_px = horizon_radius_px * 2.0 * b_mm * camera.c_mm() / (a_mm * a_mm);
   return camera;
 }
@@ -38,14 +38,14 @@ double LowerLineModel::RadiusPx(double distance_meters, double height_meters) co
   const camera::HyperbolicCamera camera = Camera();
   const auto pixel = camera.Project(
       Eigen::Vector3d(distance_meters, 0.0, height_meters - viewpoint_height_meters));
-  return pixel ? pixel->x() - camera.center_px.x() : std::numeric_limits<double>::quiet_NaN();
+  return pixel ? pixel->x() - camera.centre_px.x() : std::numeric_limits<double>::quiet_NaN();
 }
 
 Eigen::Vector2d LowerLineModel::Pixel(double range_meters, double lrf_angle_radians,
                                       double height_meters) const {
   const double azimuth = lrf_angle_radians - core::DegreesToRadians(rotation_offset_degrees);
   const double r = RadiusPx(range_meters, height_meters);
-  return center_px + r * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth));
+  return centre_px + r * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth));
 }
 
 }  // namespace omnilrf::calibration

@@ -25,7 +25,7 @@ namespace omnilrf::calibration {
 struct LowerLineModel {
   double a_mm = 8.1;
   double b_mm = 7.9;
-  Eigen::Vector2d center_px{530.0, 394.0};
+  Eigen::Vector2d centre_px{530.0, 394.0};
   double horizon_radius_px = 308.0;
   double viewpoint_height_meters = 1.8;
   // LRF azimuth − camera azimuth (Table 5.6).

@@ -121,11 +121,11 @@ cv::Mat DrawMirrorOverlay(const cv::Mat& image, const MirrorFit& fit) {
   const Eigen::Vector2d t_axis = h.transverse_axis;
   const Eigen::Vector2d c_axis(-t_axis.y(), t_axis.x());
   double side = 0.0;
-  for (const auto& p : fit.edge_points_px) side += (p - h.center).dot(t_axis);
+  for (const auto& p : fit.edge_points_px) side += (p - h.centre).dot(t_axis);
   const double sign = side >= 0.0 ? 1.0 : -1.0;
   std::vector<cv::Point> curve;
   for (double t = -2.5; t <= 2.5; t += 0.01) {
-    const Eigen::Vector2d q = h.center + sign * h.transverse_semi_axis * std::cosh(t) * t_axis +
+    const Eigen::Vector2d q = h.centre + sign * h.transverse_semi_axis * std::cosh(t) * t_axis +
                               h.conjugate_semi_axis * std::sinh(t) * c_axis;
     curve.emplace_back(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
   }

@@ -18,7 +18,7 @@ struct Candidate {
   int ray;
 };
 
-std::vector<Candidate> ProfileCandidates(const cv::Mat& gray, const Eigen::Vector2d& center,
+std::vector<Candidate> ProfileCandidates(const cv::Mat& gray, const Eigen::Vector2d& centre,
                                          double min_radius, double max_radius,
                                          const RimDetectorOptions& options) {
   std::vector<Candidate> out;
@@ -33,7 +33,7 @@ std::vector<Candidate> ProfileCandidates(const cv::Mat& gray, const Eigen::Vecto
     const Eigen::Vector2d dir(std::cos(theta), std::sin(theta));
     profile.clear();
     for (double r = min_radius; r <= max_radius; r += options.step_px) {
-      const Eigen::Vector2d p = center + r * dir;
+      const Eigen::Vector2d p = centre + r * dir;
       if (p.x() < lo_x || p.y() < lo_y || p.x() > hi_x || p.y() > hi_y) break;
       profile.push_back(static_cast<float>(camera::SampleBilinear(gray, p.x(), p.y())));
     }
@@ -77,7 +77,7 @@ std::vector<Candidate> ProfileCandidates(const cv::Mat& gray, const Eigen::Vecto
       const double denom = a - 2.0 * b + c;
       const double delta = denom < 0.0 ? std::clamp(0.5 * (a - c) / denom, -0.5, 0.5) : 0.0;
       const double r = min_radius + (j + delta) * options.step_px;
-      out.push_back({center + r * dir, strength, k});
+      out.push_back({centre + r * dir, strength, k});
     }
   }
   return out;
@@ -130,12 +130,12 @@ RimDetection DetectRim(const cv::Mat& image, const RimDetectorOptions& options) 
   const double short_side = std::min(gray.cols, gray.rows);
   double min_radius = options.min_radius_fraction * short_side;
   double max_radius = options.max_radius_fraction * short_side;
-  Eigen::Vector2d center = options.initial_center_px.value_or(
+  Eigen::Vector2d centre = options.initial_centre_px.value_or(
       Eigen::Vector2d(0.5 * (gray.cols - 1), 0.5 * (gray.rows - 1)));
   RimDetection detection;
   for (int pass = 0; pass < options.passes; ++pass) {
     const std::vector<Candidate> candidates =
-        ProfileCandidates(gray, center, min_radius, max_radius, options);
+        ProfileCandidates(gray, centre, min_radius, max_radius, options);
     detection.candidates = candidates.size();
     if (candidates.size() < 10) {
       throw core::Error("no circular edge found: " + std::to_string(candidates.size()) +
@@ -176,7 +176,7 @@ RimDetection DetectRim(const cv::Mat& image, const RimDetectorOptions& options) 
     std::vector<bool> ray_support(options.rays, false);
     const Circle& final_circle = detection.fit.circle;
     for (const auto& c : candidates) {
-      if (std::abs((c.point - final_circle.center_px).norm() - final_circle.radius_px) <
+      if (std::abs((c.point - final_circle.centre_px).norm() - final_circle.radius_px) <
           options.robust.inlier_threshold_px) {
         ray_support[c.ray] = true;
       }
@@ -188,7 +188,7 @@ RimDetection DetectRim(const cv::Mat& image, const RimDetectorOptions& options) 
                         std::to_string(detection.rays_with_rim) + " of " +
                         std::to_string(options.rays) + " radial profiles");
     }
-    center = detection.fit.circle.center_px;
+    centre = detection.fit.circle.centre_px;
     // The next pass looks only near the circle found, from its centre.
     const double radius = detection.fit.circle.radius_px;
     const double band = std::max(8.0, 0.03 * radius);
@@ -216,14 +216,14 @@ cv::Mat DrawRimOverlay(const cv::Mat& image, const RimDetection& detection) {
     cv::circle(overlay, fixed(p), 2 << kShift, cv::Scalar(0, 255, 255), 1, cv::LINE_AA, kShift);
   }
   const auto& c = detection.fit.circle;
-  cv::circle(overlay, fixed(c.center_px),
+  cv::circle(overlay, fixed(c.centre_px),
              static_cast<int>(std::lround(c.radius_px * (1 << kShift))), cv::Scalar(0, 0, 255), 1,
              cv::LINE_AA, kShift);
-  const cv::Point center = fixed(c.center_px);
+  const cv::Point centre = fixed(c.centre_px);
   const int arm = 12 << kShift;
-  cv::line(overlay, center - cv::Point(arm, 0), center + cv::Point(arm, 0), cv::Scalar(0, 0, 255),
+  cv::line(overlay, centre - cv::Point(arm, 0), centre + cv::Point(arm, 0), cv::Scalar(0, 0, 255),
            1, cv::LINE_AA, kShift);
-  cv::line(overlay, center - cv::Point(0, arm), center + cv::Point(0, arm), cv::Scalar(0, 0, 255),
+  cv::line(overlay, centre - cv::Point(0, arm), centre + cv::Point(0, arm), cv::Scalar(0, 0, 255),
            1, cv::LINE_AA, kShift);
   return overlay;
 }

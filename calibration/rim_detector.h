@@ -52,7 +52,7 @@ struct RimDetectorOptions {
   // Margin from the image border where profiles stop (px): the border itself is not an edge.
   double border_margin_px = 4.0;
   // Coarse centre; the image centre when unset.
-  std::optional<Eigen::Vector2d> initial_center_px;
+  std::optional<Eigen::Vector2d> initial_centre_px;
   // Keep only rim points whose antipodal ray (θ + 180°) also has one, and refit. A rim that is
   // slightly elliptical (a tilted mirror, a decentred lens) biases a circle fit towards the
   // better-covered side; with point-symmetric coverage the fitted centre is the curve's centre

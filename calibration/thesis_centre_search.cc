@@ -11,17 +11,17 @@ namespace omnilrf::calibration {
 namespace {
 
 // Step 1–2: the cut and the RGB threshold.
-cv::Mat GrayBoardMask(const cv::Mat& bgr, const Eigen::Vector2d& center,
+cv::Mat GrayBoardMask(const cv::Mat& bgr, const Eigen::Vector2d& centre,
                       const CentreSearchOptions& o) {
   cv::Mat mask(bgr.size(), CV_8U, cv::Scalar(0));
   const double cut2 = o.cut_radius_px * o.cut_radius_px;
-  const int v0 = std::max(0, static_cast<int>(std::floor(center.y() - o.cut_radius_px)));
-  const int v1 = std::min(bgr.rows - 1, static_cast<int>(std::ceil(center.y() + o.cut_radius_px)));
+  const int v0 = std::max(0, static_cast<int>(std::floor(centre.y() - o.cut_radius_px)));
+  const int v1 = std::min(bgr.rows - 1, static_cast<int>(std::ceil(centre.y() + o.cut_radius_px)));
   for (int v = v0; v <= v1; ++v) {
     const auto* row = bgr.ptr<cv::Vec3b>(v);
     auto* out = mask.ptr<std::uint8_t>(v);
     for (int u = 0; u < bgr.cols; ++u) {
-      const double du = u - center.x(), dv = v - center.y();
+      const double du = u - centre.x(), dv = v - centre.y();
       if (du * du + dv * dv > cut2) continue;
       const int b = row[u][0], g = row[u][1], r = row[u][2];
       const int spread = std::max({b, g, r}) - std::min({b, g, r});
@@ -35,10 +35,10 @@ cv::Mat GrayBoardMask(const cv::Mat& bgr, const Eigen::Vector2d& center,
 }
 
 // The seed: the first well-supported board pixel below the centre.
-std::optional<cv::Point> FindSeed(const cv::Mat& mask, const Eigen::Vector2d& center, int support) {
-  const int u = static_cast<int>(std::lround(center.x()));
+std::optional<cv::Point> FindSeed(const cv::Mat& mask, const Eigen::Vector2d& centre, int support) {
+  const int u = static_cast<int>(std::lround(centre.x()));
   if (u < 1 || u >= mask.cols - 1) return std::nullopt;
-  for (int v = std::max(1, static_cast<int>(std::lround(center.y()))); v < mask.rows - 1; ++v) {
+  for (int v = std::max(1, static_cast<int>(std::lround(centre.y()))); v < mask.rows - 1; ++v) {
     if (!mask.at<std::uint8_t>(v, u)) continue;
     int count = 0;
     for (int dv = -1; dv <= 1; ++dv) {
@@ -67,8 +67,8 @@ void CentreSearchOptions::Validate() const {
   if (!(max_residual_rms_px > 0.0)) {
     fail("max_residual_rms_px", max_residual_rms_px, "must be > 0");
   }
-  if (initial_center_px && !initial_center_px->allFinite()) {
-    fail("initial_center_px", initial_center_px->x(), "must be finite");
+  if (initial_centre_px && !initial_centre_px->allFinite()) {
+    fail("initial_centre_px", initial_centre_px->x(), "must be finite");
   }
   fit.Validate();
 }
@@ -79,15 +79,15 @@ CentreSearchResult SearchProjectionCentre(const cv::Mat& bgr, const CentreSearch
     throw core::InvalidInput("SearchProjectionCentre: needs a non-empty 8-bit BGR image");
   }
   CentreSearchResult result;
-  Eigen::Vector2d center = options.initial_center_px.value_or(
+  Eigen::Vector2d centre = options.initial_centre_px.value_or(
       Eigen::Vector2d(std::round((bgr.cols - 1) / 2.0), std::round((bgr.rows - 1) / 2.0)));
-  result.iterations.push_back({.center_px = center});
+  result.iterations.push_back({.centre_px = centre});
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-    const cv::Mat mask = GrayBoardMask(bgr, center, options);
-    const auto seed = FindSeed(mask, center, options.seed_support);
+    const cv::Mat mask = GrayBoardMask(bgr, centre, options);
+    const auto seed = FindSeed(mask, centre, options.seed_support);
     if (!seed) {
       throw core::Error("no gray board found below the centre guess (" +
-                        std::to_string(center.x()) + ", " + std::to_string(center.y()) + ")");
+                        std::to_string(centre.x()) + ", " + std::to_string(centre.y()) + ")");
     }
     // Step 3: region growing (4-connected) from the seed.
     cv::Mat region(mask.rows + 2, mask.cols + 2, CV_8U, cv::Scalar(0));
@@ -120,13 +120,13 @@ CentreSearchResult SearchProjectionCentre(const cv::Mat& bgr, const CentreSearch
     }
     result.region = filled;
     result.boundary = std::move(boundary);
-    const Eigen::Vector2d next = result.fit.circle.center_px;
-    result.iterations.push_back({.center_px = next,
+    const Eigen::Vector2d next = result.fit.circle.centre_px;
+    result.iterations.push_back({.centre_px = next,
                                  .radius_px = result.fit.circle.radius_px,
                                  .residual_rms_px = result.fit.residual_rms_px,
                                  .boundary_points = result.boundary.size()});
-    const double step = (next - center).norm();
-    center = next;
+    const double step = (next - centre).norm();
+    centre = next;
     if (step < options.tolerance_px) {
       result.converged = true;
       break;

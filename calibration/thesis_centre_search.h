@@ -27,7 +27,7 @@ namespace omnilrf::calibration {
 struct CentreSearchOptions {
   // The guess; the image centre ((w − 1)/2, (h − 1)/2 rounded: (512, 384) at 1024 × 768, as the
   // thesis' Table 5.4) when unset.
-  std::optional<Eigen::Vector2d> initial_center_px;
+  std::optional<Eigen::Vector2d> initial_centre_px;
   // The cut: only pixels within this radius of the current centre are considered (px).
   double cut_radius_px = 200.0;
   // RGB threshold of "gray": max − min channel ≤ this (8-bit levels) and the mean channel level
@@ -51,7 +51,7 @@ struct CentreSearchOptions {
 };
 
 struct CentreSearchIteration {
-  Eigen::Vector2d center_px = Eigen::Vector2d::Zero();
+  Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();
   double radius_px = 0.0;  // 0 for the initial guess
   double residual_rms_px = 0.0;
   size_t boundary_points = 0;

@@ -1,9 +1,12 @@
-// `omnilrf calibrate center|mirror|intrinsics|unified|distance-pixel|rotation`: calibrate a new LRF
-// + omnidirectional-camera rig (thesis §4.2, §5.2.2, §5.5.1). Each subcommand prints its result
-// with its uncertainty, writes it as JSON (--json OUT), merges it into a rig file (--rig FILE, one
-// JSON object with one key per calibration step) and, where there is an image, writes an overlay
-// PNG for a person to check. Every output is written atomically and only after the whole
-// computation succeeded, so a failure never damages an existing rig file.
+// `omnilrf calibrate centre|mirror|intrinsics|unified|distance-pixel|rotation|horizon`: calibrate
+// a new LRF + omnidirectional-camera rig (thesis §4.2, §5.2.2, §5.5.1). Each subcommand is parse →
+// call → print → write: it reads the rig file (--rig FILE, calibration/rig.h: one JSON object with
+// one key per calibration step) before any work, so a malformed rig fails first with its
+// file:line; runs the calibration; prints the result with its uncertainty; writes the step's JSON
+// (--json OUT) and merges it into the rig file and, where there is an image, writes an overlay PNG
+// for a person to check. Every output is written atomically and only after the whole computation
+// succeeded, so a failure never damages an existing rig file. `calibrate center` is kept as an
+// alias of `calibrate centre`.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,9 +19,11 @@
 
 #include "calibration/angle_matching.h"
 #include "calibration/circle_fit.h"
+#include "calibration/horizon_radius.h"
 #include "calibration/intrinsics.h"
 #include "calibration/mirror_fit.h"
 #include "calibration/polynomial_fit.h"
+#include "calibration/rig.h"
 #include "calibration/rim_detector.h"
 #include "calibration/rotation_offset.h"
 #include "calibration/thesis_centre_search.h"
@@ -30,7 +35,6 @@
 #include "experiments/io/pairs_csv.h"
 #include "experiments/io/plot.h"
 #include "experiments/io/result_table.h"
-#include "experiments/io/rig_file.h"
 #include "models/camera/image_io.h"
 #include "models/camera/image_ops.h"
 #include "models/core/error.h"
@@ -40,14 +44,31 @@ namespace {
 
 using io::FormatFixed;
 
-// Writes --json and --rig outputs; `key` names the step in the rig file.
-void WriteOutputs(const std::string& json_path, const std::string& rig_path, nlohmann::json rig,
-                  const std::string& key, const nlohmann::json& value) {
-  if (!json_path.empty()) io::WriteFileAtomically(json_path, value.dump(2) + "\n");
+// The rig file at `path`; empty when `path` is empty or does not exist yet (the first calibration
+// step creates it). Throws core::DataError(path, line, ...) for a malformed one.
+calibration::Rig ReadRig(const std::string& path) {
+  if (path.empty() || !std::filesystem::exists(path)) return {};
+  return calibration::ParseRig(path, io::ReadFile(path));
+}
+
+// Writes the step's JSON to --json and `rig` (with the step merged in) to --rig.
+void WriteOutputs(const std::string& json_path, const std::string& rig_path,
+                  const calibration::Rig& rig, const nlohmann::json& step) {
+  if (!json_path.empty()) io::WriteFileAtomically(json_path, step.dump(2) + "\n");
   if (!rig_path.empty()) {
-    rig[key] = value;
-    io::WriteFileAtomically(rig_path, rig.dump(2) + "\n");
+    io::WriteFileAtomically(rig_path, calibration::ToJson(rig).dump(2) + "\n");
   }
+}
+
+// The projection centre as --centre U V gives it, else the rig's "centre"; throws naming `command`
+// when there is neither.
+Eigen::Vector2d CentreFrom(const std::vector<double>& option, const calibration::Rig& rig,
+                           const std::string& command) {
+  if (option.size() == 2) return {option[0], option[1]};
+  if (rig.centre) return rig.centre->centre_px;
+  throw core::InvalidInput(command +
+                           " needs the projection centre (--centre U V, or a --rig file with "
+                           "\"centre\" from `calibrate centre`)");
 }
 
 // "AxB" (or "AXB") as two positive integers; throws core::InvalidOptions naming `what` and the
@@ -63,16 +84,43 @@ std::pair<int, int> ParseTimes(const std::string& text, const std::string& what,
   return {a, b};
 }
 
-nlohmann::json CircleJson(const calibration::CircleFitResult& fit) {
-  return {{"centre", {fit.circle.center_px.x(), fit.circle.center_px.y()}},
-          {"centre_stddev_px", {fit.center_stddev_px.x(), fit.center_stddev_px.y()}},
-          {"radius_px", fit.circle.radius_px},
-          {"radius_stddev_px", fit.radius_stddev_px},
-          {"residual_rms_px", fit.residual_rms_px},
-          {"points", fit.residuals_px.size()}};
+calibration::RigCentreImage CentreImage(
+    const std::string& path, const calibration::RimDetection& detection,
+    const std::vector<calibration::CentreSearchIteration>& steps) {
+  const auto& fit = detection.fit;
+  calibration::RigCentreImage image{.image = path,
+                                    .centre_px = fit.circle.centre_px,
+                                    .centre_stddev_px = fit.centre_stddev_px,
+                                    .radius_px = fit.circle.radius_px,
+                                    .radius_stddev_px = fit.radius_stddev_px,
+                                    .residual_rms_px = fit.residual_rms_px,
+                                    .points = static_cast<int>(fit.residuals_px.size())};
+  if (steps.empty()) image.rays_with_rim = detection.rays_with_rim;
+  for (const auto& step : steps) image.iterations.push_back(step.centre_px);
+  return image;
 }
 
-void AddCenterCommand(CLI::App& calibrate) {
+void PrintCentre(const calibration::RigCentre& centre) {
+  for (const calibration::RigCentreImage& c : centre.images) {
+    std::cout << c.image << ": centre (" << FormatFixed(c.centre_px.x(), 2) << " ± "
+              << FormatFixed(c.centre_stddev_px.x(), 2) << ", " << FormatFixed(c.centre_px.y(), 2)
+              << " ± " << FormatFixed(c.centre_stddev_px.y(), 2) << ") px, radius "
+              << FormatFixed(c.radius_px, 2) << " px, residual RMS "
+              << FormatFixed(c.residual_rms_px, 3) << " px, "
+              << (c.rays_with_rim ? std::to_string(*c.rays_with_rim) + " rays"
+                                  : std::to_string(c.iterations.size() - 1) + " iterations")
+              << "\n";
+  }
+  if (centre.images.size() > 1) {
+    std::cout << "mean centre (" << FormatFixed(centre.centre_px.x(), 2) << ", "
+              << FormatFixed(centre.centre_px.y(), 2) << ") px, spread ("
+              << FormatFixed(centre.spread_px.x(), 2) << ", "
+              << FormatFixed(centre.spread_px.y(), 2) << ") px over " << centre.images.size()
+              << " images\n";
+  }
+}
+
+void AddCentreCommand(CLI::App& calibrate) {
   struct Args {
     std::vector<std::string> images;
     std::string json;
@@ -82,9 +130,11 @@ void AddCenterCommand(CLI::App& calibrate) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = calibrate.add_subcommand(
-      "center",
+      "centre",
       "Projection centre of omnidirectional images from the circular mirror rim, the inner black "
-      "disc, or the thesis' gray-board search (§4.2.3): centre ± 1σ, radius, residual RMS");
+      "disc, or the thesis' gray-board search (§4.2.3): centre ± 1σ, radius, residual RMS "
+      "(alias: center)");
+  command->alias("center");
   command->add_option("--image", args->images, "omnidirectional image(s)")->required();
   command->add_option("--json", args->json,
                       "write {\"centre\": [u, v], \"radius_px\": r, \"residual_rms_px\": e, ...}");
@@ -98,13 +148,11 @@ void AddCenterCommand(CLI::App& calibrate) {
       ->capture_default_str()
       ->check(CLI::IsMember({"rim", "inner-disc", "gray-board"}));
   command->callback([args] {
-    nlohmann::json rig = io::ReadRigFile(args->rig);
+    calibration::Rig rig = ReadRig(args->rig);
     const calibration::RimDetectorOptions options =
         args->feature == "rim" ? calibration::RimDetectorOptions{}
                                : calibration::RimDetectorOptions::InnerDisc();
-    nlohmann::json per_image = nlohmann::json::array();
-    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-    double radius_sum = 0.0, rms_sq_sum = 0.0;
+    std::vector<calibration::RigCentreImage> images;
     cv::Mat overlay;
     for (const auto& path : args->images) {
       const cv::Mat image = camera::LoadColorImage(path);
@@ -126,57 +174,15 @@ void AddCenterCommand(CLI::App& calibrate) {
       } catch (const core::Error& e) {
         throw core::DataError(path, 0, e.what());
       }
-      const auto& fit = detection.fit;
-      std::cout << path << ": centre (" << FormatFixed(fit.circle.center_px.x(), 2) << " ± "
-                << FormatFixed(fit.center_stddev_px.x(), 2) << ", "
-                << FormatFixed(fit.circle.center_px.y(), 2) << " ± "
-                << FormatFixed(fit.center_stddev_px.y(), 2) << ") px, radius "
-                << FormatFixed(fit.circle.radius_px, 2) << " px, residual RMS "
-                << FormatFixed(fit.residual_rms_px, 3) << " px, "
-                << (iterations.empty() ? std::to_string(detection.rays_with_rim) + " rays"
-                                       : std::to_string(iterations.size() - 1) + " iterations")
-                << "\n";
-      nlohmann::json entry = CircleJson(fit);
-      entry["image"] = path;
-      if (iterations.empty()) {
-        entry["rays_with_rim"] = detection.rays_with_rim;
-      } else {
-        nlohmann::json steps = nlohmann::json::array();
-        for (const auto& it : iterations) steps.push_back({it.center_px.x(), it.center_px.y()});
-        entry["iterations"] = steps;
-      }
-      per_image.push_back(entry);
-      sum += fit.circle.center_px;
-      radius_sum += fit.circle.radius_px;
-      rms_sq_sum += fit.residual_rms_px * fit.residual_rms_px;
+      images.push_back(CentreImage(path, detection, iterations));
       if (overlay.empty() && !args->overlay.empty()) {
         overlay = calibration::DrawRimOverlay(image, detection);
       }
     }
-    nlohmann::json result;
-    const double n = static_cast<double>(per_image.size());
-    if (per_image.size() == 1) {
-      result = per_image.front();
-    } else {
-      const Eigen::Vector2d mean = sum / n;
-      double var_x = 0.0, var_y = 0.0;
-      for (const auto& e : per_image) {
-        var_x += std::pow(e["centre"][0].get<double>() - mean.x(), 2);
-        var_y += std::pow(e["centre"][1].get<double>() - mean.y(), 2);
-      }
-      result = {{"centre", {mean.x(), mean.y()}},
-                {"centre_spread_px", {std::sqrt(var_x / n), std::sqrt(var_y / n)}},
-                {"radius_px", radius_sum / n},
-                {"residual_rms_px", std::sqrt(rms_sq_sum / n)},
-                {"images", per_image}};
-      std::cout << "mean centre (" << FormatFixed(mean.x(), 2) << ", " << FormatFixed(mean.y(), 2)
-                << ") px, spread (" << FormatFixed(std::sqrt(var_x / n), 2) << ", "
-                << FormatFixed(std::sqrt(var_y / n), 2) << ") px over " << per_image.size()
-                << " images\n";
-    }
-    result["feature"] = args->feature;
+    rig.centre = calibration::RigCentre::Combine(args->feature, std::move(images));
+    PrintCentre(*rig.centre);
     if (!args->overlay.empty()) io::WritePng(args->overlay, overlay);
-    WriteOutputs(args->json, args->rig, std::move(rig), "centre", result);
+    WriteOutputs(args->json, args->rig, rig, calibration::ToJson(*rig.centre));
   });
 }
 
@@ -212,7 +218,7 @@ void AddIntrinsicsCommand(CLI::App& calibrate) {
     options.board.rows = rows;
     options.board.square_size_mm = args->square_mm;
     options.Validate();
-    nlohmann::json rig = io::ReadRigFile(args->rig);
+    calibration::Rig rig = ReadRig(args->rig);
     std::vector<std::vector<cv::Point2f>> corners;
     cv::Size size;
     cv::Mat overlay;
@@ -236,8 +242,9 @@ void AddIntrinsicsCommand(CLI::App& calibrate) {
       }
       corners.push_back(std::move(*found));
     }
-    const calibration::IntrinsicsResult r =
-        calibration::CalibrateIntrinsics(corners, size, options);
+    rig.intrinsics = calibration::RigIntrinsics{
+        .result = calibration::CalibrateIntrinsics(corners, size, options), .board = options.board};
+    const calibration::IntrinsicsResult& r = rig.intrinsics->result;
     std::cout << "views " << r.views << ", image " << size.width << "x" << size.height << "\n"
               << "fc = [" << FormatFixed(r.fx_px, 2) << ", " << FormatFixed(r.fy_px, 2) << "] ± ["
               << FormatFixed(r.fx_stddev_px, 2) << ", " << FormatFixed(r.fy_stddev_px, 2)
@@ -248,21 +255,8 @@ void AddIntrinsicsCommand(CLI::App& calibrate) {
               << "kc = [";
     for (int i = 0; i < 5; ++i) std::cout << (i ? ", " : "") << FormatFixed(r.distortion[i], 5);
     std::cout << "]\nreprojection RMS " << FormatFixed(r.rms_px, 4) << " px\n";
-    const nlohmann::json result = {
-        {"fc", {r.fx_px, r.fy_px}},
-        {"fc_stddev", {r.fx_stddev_px, r.fy_stddev_px}},
-        {"cc", {r.cx_px, r.cy_px}},
-        {"cc_stddev", {r.cx_stddev_px, r.cy_stddev_px}},
-        {"kc", r.distortion},
-        {"kc_stddev", r.distortion_stddev},
-        {"alpha_c", 0.0},
-        {"rms_px", r.rms_px},
-        {"per_view_rms_px", r.per_view_rms_px},
-        {"image_size", {size.width, size.height}},
-        {"board", {{"columns", cols}, {"rows", rows}, {"square_mm", args->square_mm}}},
-        {"views", r.views}};
     if (!args->overlay.empty()) io::WritePng(args->overlay, overlay);
-    WriteOutputs(args->json, args->rig, std::move(rig), "intrinsics", result);
+    WriteOutputs(args->json, args->rig, rig, calibration::ToJson(*rig.intrinsics));
   });
 }
 
@@ -291,29 +285,20 @@ void AddUnifiedCommand(CLI::App& calibrate) {
   command->callback([args] {
     const auto [width, height] = ParseTimes(args->image_size, "calibrate unified: --image-size",
                                             "WIDTHxHEIGHT, e.g. 1024x768");
-    nlohmann::json rig = io::ReadRigFile(args->rig);
+    calibration::Rig rig = ReadRig(args->rig);
     std::vector<calibration::UnifiedView> views;
     for (const io::CornerView& c : io::ReadCornersCsv(args->corners)) {
       views.push_back(
           calibration::MakeUnifiedView(c.image, c.board_x, c.board_y, c.board_z, c.u_px, c.v_px));
     }
-    const calibration::UnifiedModelResult r =
-        calibration::CalibrateUnifiedModel(views, {width, height});
+    rig.unified = calibration::CalibrateUnifiedModel(views, {width, height});
+    const calibration::UnifiedModelResult& r = *rig.unified;
     std::cout << "views " << r.used_views.size() << " of " << r.given_views << " kept by OpenCV\n"
               << "fc = [" << FormatFixed(r.fx_px, 2) << ", " << FormatFixed(r.fy_px, 2)
               << "] px, cc = [" << FormatFixed(r.cx_px, 2) << ", " << FormatFixed(r.cy_px, 2)
               << "] px, xi = " << FormatFixed(r.xi, 4) << "\nreprojection RMS "
               << FormatFixed(r.rms_px, 4) << " px\n";
-    const nlohmann::json result = {{"fc", {r.fx_px, r.fy_px}},
-                                   {"cc", {r.cx_px, r.cy_px}},
-                                   {"skew", r.skew},
-                                   {"xi", r.xi},
-                                   {"kc", r.distortion},
-                                   {"rms_px", r.rms_px},
-                                   {"image_size", {width, height}},
-                                   {"views_given", r.given_views},
-                                   {"views_used", r.used_views}};
-    WriteOutputs(args->json, args->rig, std::move(rig), "unified", result);
+    WriteOutputs(args->json, args->rig, rig, calibration::ToJson(*rig.unified));
   });
 }
 
@@ -334,7 +319,7 @@ void AddDistancePixelCommand(CLI::App& calibrate) {
   command->add_option("--json", args->json, "write the coefficients and residuals");
   command->add_option("--rig", args->rig, "merge into this rig file (key \"distance_pixel\")");
   command->callback([args] {
-    nlohmann::json rig = io::ReadRigFile(args->rig);
+    calibration::Rig rig = ReadRig(args->rig);
     const auto pairs = io::ReadPairsCsv(args->pairs);
     std::vector<double> x, y;
     for (const auto& [a, b] : pairs) {
@@ -356,13 +341,13 @@ void AddDistancePixelCommand(CLI::App& calibrate) {
     }
     std::cout << "\nresidual RMS " << FormatFixed(fit.residual_rms, 3) << " px, max "
               << FormatFixed(fit.max_abs_residual, 3) << " px over " << pairs.size() << " pairs\n";
-    const nlohmann::json result = {{"degree", args->degree},
-                                   {"coefficients_ascending", fit.coefficients},
-                                   {"coefficient_stddev", fit.coefficient_stddev},
-                                   {"residual_rms_px", fit.residual_rms},
-                                   {"max_abs_residual_px", fit.max_abs_residual},
-                                   {"pairs", pairs.size()}};
-    WriteOutputs(args->json, args->rig, std::move(rig), "distance_pixel", result);
+    rig.distance_pixel = calibration::RigDistancePixel{.degree = args->degree,
+                                                       .coefficients = fit.coefficients,
+                                                       .coefficient_stddev = fit.coefficient_stddev,
+                                                       .residual_rms_px = fit.residual_rms,
+                                                       .max_abs_residual_px = fit.max_abs_residual,
+                                                       .pairs = static_cast<int>(pairs.size())};
+    WriteOutputs(args->json, args->rig, rig, calibration::ToJson(*rig.distance_pixel));
   });
 }
 
@@ -401,26 +386,16 @@ void AddRotationCommand(CLI::App& calibrate) {
   command->add_option("--json", args->json, "write the offset and per-pair differences");
   command->add_option("--rig", args->rig, "merge into this rig file (key \"rotation\")");
   command->callback([args] {
-    nlohmann::json rig = io::ReadRigFile(args->rig);
+    calibration::Rig rig = ReadRig(args->rig);
     std::vector<calibration::AnglePair> pairs;
     if (!args->pairs.empty()) {
       for (const auto& [a, b] : io::ReadPairsCsv(args->pairs)) pairs.push_back({a, b});
     } else if (!args->scan.empty() && !args->image.empty()) {
-      Eigen::Vector2d centre;
-      if (args->centre.size() == 2) {
-        centre = {args->centre[0], args->centre[1]};
-      } else if (rig.contains("centre")) {
-        centre = {rig["centre"]["centre"][0].get<double>(),
-                  rig["centre"]["centre"][1].get<double>()};
-      } else {
-        throw core::InvalidInput(
-            "calibrate rotation: --scan needs the projection centre (--centre U V, or a --rig "
-            "file with \"centre\" from `calibrate center`)");
-      }
+      const Eigen::Vector2d centre = CentreFrom(args->centre, rig, "calibrate rotation: --scan");
       const io::CarmenLog log = io::ReadCarmenLog(args->scan);
       if (log.scans.empty()) throw core::DataError(args->scan, 0, "no laser scan in the log");
       const cv::Mat image = camera::LoadColorImage(args->image);
-      const camera::PanoramaOptions panorama{.center_px = centre,
+      const camera::PanoramaOptions panorama{.centre_px = centre,
                                              .min_radius_px = args->min_radius_px,
                                              .max_radius_px = args->max_radius_px};
       calibration::AngleFeatures features;
@@ -447,13 +422,13 @@ void AddRotationCommand(CLI::App& calibrate) {
               << FormatFixed(r.standard_error_degrees, 3)
               << " deg (circular mean ± standard error; "
               << "spread " << FormatFixed(r.stddev_degrees, 3) << " deg)\n";
-    const nlohmann::json result = {{"offset_degrees", r.offset_degrees},
-                                   {"standard_error_degrees", r.standard_error_degrees},
-                                   {"stddev_degrees", r.stddev_degrees},
-                                   {"arithmetic_mean_degrees", r.arithmetic_mean_degrees},
-                                   {"differences_degrees", r.differences_degrees},
-                                   {"pairs", pairs.size()}};
-    WriteOutputs(args->json, args->rig, std::move(rig), "rotation", result);
+    rig.rotation = calibration::RigRotation{.offset_degrees = r.offset_degrees,
+                                            .standard_error_degrees = r.standard_error_degrees,
+                                            .stddev_degrees = r.stddev_degrees,
+                                            .arithmetic_mean_degrees = r.arithmetic_mean_degrees,
+                                            .differences_degrees = r.differences_degrees,
+                                            .pairs = static_cast<int>(pairs.size())};
+    WriteOutputs(args->json, args->rig, rig, calibration::ToJson(*rig.rotation));
   });
 }
 
@@ -482,7 +457,7 @@ void AddMirrorCommand(CLI::App& calibrate) {
   command->add_option("--rig", args->rig, "merge the result into this rig file (key \"mirror\")");
   command->add_option("--overlay", args->overlay, "write the edges and the fitted curve (PNG)");
   command->callback([args] {
-    nlohmann::json rig = io::ReadRigFile(args->rig);
+    calibration::Rig rig = ReadRig(args->rig);
     const cv::Mat image = camera::LoadColorImage(args->image);
     calibration::MirrorFitOptions options{.px_per_mm = args->px_per_mm};
     if (!args->region.empty()) {
@@ -501,19 +476,98 @@ void AddMirrorCommand(CLI::App& calibrate) {
               << " mm (" << fit.edge_points_px.size() << " edge points, Sampson RMS "
               << FormatFixed(fit.hyperbola.residual_rms, 3) << " px"
               << (fit.hyperbola.constrained ? ", hyperbola constraint active" : "") << ")\n";
-    const nlohmann::json result = {
-        {"a_mm", fit.a_mm},
-        {"b_mm", fit.b_mm},
-        {"c_mm", fit.c_mm},
-        {"conic", fit.hyperbola.conic},
-        {"centre_px", {fit.hyperbola.center.x(), fit.hyperbola.center.y()}},
-        {"residual_rms_px", fit.hyperbola.residual_rms},
-        {"edge_points", fit.edge_points_px.size()},
-        {"px_per_mm", args->px_per_mm},
-        {"image", args->image}};
-    if (!args->overlay.empty())
+    rig.mirror = calibration::RigMirror{.a_mm = fit.a_mm,
+                                        .b_mm = fit.b_mm,
+                                        .c_mm = fit.c_mm,
+                                        .conic = fit.hyperbola.conic,
+                                        .centre_px = fit.hyperbola.centre,
+                                        .residual_rms_px = fit.hyperbola.residual_rms,
+                                        .edge_points = static_cast<int>(fit.edge_points_px.size()),
+                                        .px_per_mm = args->px_per_mm,
+                                        .image = args->image};
+    if (!args->overlay.empty()) {
       io::WritePng(args->overlay, calibration::DrawMirrorOverlay(image, fit));
-    WriteOutputs(args->json, args->rig, std::move(rig), "mirror", result);
+    }
+    WriteOutputs(args->json, args->rig, rig, calibration::ToJson(*rig.mirror));
+  });
+}
+
+void AddHorizonCommand(CLI::App& calibrate) {
+  struct Args {
+    std::string image;
+    std::vector<double> centre;
+    calibration::BandEdgeOptions edge;
+    int azimuths = 720;
+    std::string json;
+    std::string rig;
+    std::string overlay;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* command = calibrate.add_subcommand(
+      "horizon",
+      "HPVCL radius: the image radius of points at the mirror viewpoint's height, from a "
+      "dark-to-bright band edge at that height (the thesis' gray board, Fig. 5.15-5.16) measured "
+      "along rays about the projection centre: median (Pixel_Radius), mean and max |difference| "
+      "and the error pixel (Eq. 5.3-5.4)");
+  command->add_option("--image", args->image, "omnidirectional image with the band edge")
+      ->required();
+  command
+      ->add_option("--centre", args->centre,
+                   "projection centre U V (px; default: the rig file's \"centre\")")
+      ->expected(2);
+  command
+      ->add_option("--expected-radius", args->edge.expected_radius_px,
+                   "where to look for the edge (px)")
+      ->capture_default_str();
+  command->add_option("--window", args->edge.window_px, "search ± this about it (px)")
+      ->capture_default_str();
+  command->add_option("--azimuths", args->azimuths, "rays, evenly spaced from azimuth 0")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--json", args->json,
+                      "write {\"radius_px\": r, \"mean_abs_difference_px\": d, ...}");
+  command->add_option("--rig", args->rig, "merge the result into this rig file (key \"horizon\")");
+  command->add_option("--overlay", args->overlay,
+                      "write the image with the edge points and the median circle (PNG)");
+  command->callback([args] {
+    args->edge.Validate();
+    calibration::Rig rig = ReadRig(args->rig);
+    const Eigen::Vector2d centre = CentreFrom(args->centre, rig, "calibrate horizon");
+    const cv::Mat image = camera::LoadColorImage(args->image);
+    calibration::HorizonRadius h;
+    try {
+      h = calibration::MeasureHorizonRadius(image, centre, args->azimuths, args->edge);
+    } catch (const core::InvalidInput& e) {
+      throw core::DataError(args->image, 0, e.what());
+    }
+    rig.horizon = calibration::RigHorizon{.image = args->image,
+                                          .centre_px = centre,
+                                          .radius_px = h.radius_px,
+                                          .mean_abs_difference_px = h.mean_abs_difference_px,
+                                          .max_abs_difference_px = h.max_abs_difference_px,
+                                          .error_percent = h.error_percent,
+                                          .azimuths = h.azimuths,
+                                          .measured = static_cast<int>(h.radii_px.size())};
+    std::cout << args->image << ": HPVCL radius " << FormatFixed(h.radius_px, 3)
+              << " px (median of " << h.radii_px.size() << " of " << h.azimuths
+              << " rays), mean |difference| " << FormatFixed(h.mean_abs_difference_px, 3)
+              << " px, max " << FormatFixed(h.max_abs_difference_px, 3) << " px, error pixel "
+              << FormatFixed(h.error_percent, 4) << " %\n";
+    if (!args->overlay.empty()) {
+      cv::Mat overlay = image.clone();
+      const auto at = [&](double azimuth, double r) {
+        return cv::Point(static_cast<int>(std::lround(centre.x() + r * std::cos(azimuth))),
+                         static_cast<int>(std::lround(centre.y() + r * std::sin(azimuth))));
+      };
+      cv::circle(overlay, at(0.0, 0.0), static_cast<int>(std::lround(h.radius_px)),
+                 cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
+      for (size_t k = 0; k < h.radii_px.size(); ++k) {
+        cv::drawMarker(overlay, at(h.azimuths_radians[k], h.radii_px[k]), cv::Scalar(0, 255, 0),
+                       cv::MARKER_SQUARE, 2);
+      }
+      io::WritePng(args->overlay, overlay);
+    }
+    WriteOutputs(args->json, args->rig, rig, calibration::ToJson(*rig.horizon));
   });
 }
 
@@ -523,12 +577,13 @@ void AddCalibrateCommand(CLI::App& app) {
   CLI::App* calibrate = app.add_subcommand(
       "calibrate", "Calibrate an LRF + omnidirectional-camera rig, one step at a time");
   calibrate->require_subcommand(1);
-  AddCenterCommand(*calibrate);
+  AddCentreCommand(*calibrate);
   AddMirrorCommand(*calibrate);
   AddIntrinsicsCommand(*calibrate);
   AddUnifiedCommand(*calibrate);
   AddDistancePixelCommand(*calibrate);
   AddRotationCommand(*calibrate);
+  AddHorizonCommand(*calibrate);
 }
 
 }  // namespace omnilrf::experiments::cli

@@ -96,7 +96,7 @@ void AddRenderCommand(CLI::App& app) {
         {"scene", scene.name()},
         {"width_px", mirror.width_px},
         {"height_px", mirror.height_px},
-        {"projection_centre_px", {mirror.center_px.x(), mirror.center_px.y()}},
+        {"projection_centre_px", {mirror.centre_px.x(), mirror.centre_px.y()}},
         {"mirror",
          {{"a_mm", mirror.a_mm},
           {"b_mm", mirror.b_mm},

@@ -74,7 +74,7 @@ io::ResultTable RunRealOmnidir(const RunContext& context) {
       rim_options.robust.seed = context.seed;
       rim += calibration::DetectRim(camera::LoadColorImage((folder / s.images / image).string()),
                                     rim_options)
-                 .fit.circle.center_px;
+                 .fit.circle.centre_px;
     }
     rim /= static_cast<double>(u.used_views.size());
     const Eigen::Vector2d pp(u.cx_px, u.cy_px);

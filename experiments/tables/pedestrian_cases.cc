@@ -283,16 +283,16 @@ std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
           const double a = core::DegreesToRadians(box.azimuth_start_degrees +
                                                   box.azimuth_span_degrees * s / steps);
           polygon.emplace_back(cv::Point(
-              static_cast<int>(rig.camera.center_px.x() + (box.radius_top_px + 8) * std::cos(a)),
-              static_cast<int>(rig.camera.center_px.y() + (box.radius_top_px + 8) * std::sin(a))));
+              static_cast<int>(rig.camera.centre_px.x() + (box.radius_top_px + 8) * std::cos(a)),
+              static_cast<int>(rig.camera.centre_px.y() + (box.radius_top_px + 8) * std::sin(a))));
         }
         for (int s = steps; s >= 0; --s) {
           const double a = core::DegreesToRadians(box.azimuth_start_degrees +
                                                   box.azimuth_span_degrees * s / steps);
           const double r = std::max(0.0, box.radius_bottom_px - 8);
           polygon.emplace_back(
-              cv::Point(static_cast<int>(rig.camera.center_px.x() + r * std::cos(a)),
-                        static_cast<int>(rig.camera.center_px.y() + r * std::sin(a))));
+              cv::Point(static_cast<int>(rig.camera.centre_px.x() + r * std::cos(a)),
+                        static_cast<int>(rig.camera.centre_px.y() + r * std::sin(a))));
         }
         cv::fillConvexPoly(mask, polygon, cv::Scalar(255));
         cv::polylines(mask, polygon, true, cv::Scalar(255), 17);

@@ -19,7 +19,7 @@ void HyperbolicCamera::Validate() const {
   if (!(focal_length_px > 0.0) || !std::isfinite(focal_length_px)) {
     fail("focal_length_px", focal_length_px, "must be finite and > 0");
   }
-  if (!center_px.allFinite()) fail("center_px", center_px.x(), "must be finite");
+  if (!centre_px.allFinite()) fail("centre_px", centre_px.x(), "must be finite");
   if (width_px <= 0) fail("width_px", width_px, "must be > 0");
   if (height_px <= 0) fail("height_px", height_px, "must be > 0");
   if (!(inner_radius_px >= 0.0)) fail("inner_radius_px", inner_radius_px, "must be >= 0");
@@ -43,13 +43,13 @@ std::optional<Eigen::Vector2d> HyperbolicCamera::Project(const Eigen::Vector3d& 
   const double lambda = a_mm * a_mm / denominator;
   // M relative to F' = M_F + (0, 0, 2c).
   const double depth = 2.0 * c + lambda * v.z();
-  return Eigen::Vector2d(center_px.x() + focal_length_px * lambda * v.x() / depth,
-                         center_px.y() + focal_length_px * lambda * v.y() / depth);
+  return Eigen::Vector2d(centre_px.x() + focal_length_px * lambda * v.x() / depth,
+                         centre_px.y() + focal_length_px * lambda * v.y() / depth);
 }
 
 std::optional<Eigen::Vector3d> HyperbolicCamera::BackProject(const Eigen::Vector2d& pixel) const {
-  const double x = (pixel.x() - center_px.x()) / focal_length_px;
-  const double y = (pixel.y() - center_px.y()) / focal_length_px;
+  const double x = (pixel.x() - centre_px.x()) / focal_length_px;
+  const double y = (pixel.y() - centre_px.y()) / focal_length_px;
   const double c = c_mm();
   const double denominator = c - b_mm * std::sqrt(1.0 + x * x + y * y);
   if (!(denominator > 0.0)) return std::nullopt;
@@ -62,7 +62,7 @@ std::optional<double> HyperbolicCamera::RadiusAtElevationPx(double elevation_rad
   const auto pixel =
       Project(Eigen::Vector3d(std::cos(elevation_radians), 0.0, std::sin(elevation_radians)));
   if (!pixel) return std::nullopt;
-  return pixel->x() - center_px.x();
+  return pixel->x() - centre_px.x();
 }
 
 double HyperbolicCamera::HorizonRadiusPx() const {
@@ -70,7 +70,7 @@ double HyperbolicCamera::HorizonRadiusPx() const {
 }
 
 bool HyperbolicCamera::SeesWorld(const Eigen::Vector2d& pixel) const {
-  const double r = (pixel - center_px).norm();
+  const double r = (pixel - centre_px).norm();
   return r >= inner_radius_px && r <= rim_radius_px;
 }
 

@@ -19,7 +19,7 @@
 //  BackProject: the pinhole ray F' + s (x, y, 1), x = (u − u0)/f, y = (v − v0)/f, r² = x² + y²,
 //    meets the upper sheet at  s = a² / (c − b √(1 + r²))  (r = 0 gives the apex Z = b); it
 //    exists while r < a/b. The viewing direction is M − F.
-//  Horizon (the thesis' HPVCL, "horizontal passing through the virtual center line"): v_z = 0
+//  Horizon (the thesis' HPVCL, "horizontal passing through the virtual centre line"): v_z = 0
 //    gives λ = a²/b, M = (a²/b, c), radius f a² / (2 b c) in the image — every point at the
 //    viewpoint's height lies on this circle (thesis Pixel_Radius = 308 px, §5.2.2 II).
 //
@@ -58,7 +58,7 @@ struct HyperbolicCamera {
   // 208–272 px).
   double focal_length_px = 839.0;
   // Projection centre = principal point (px): thesis Table 5.4 (530, 394).
-  Eigen::Vector2d center_px{530.0, 394.0};
+  Eigen::Vector2d centre_px{530.0, 394.0};
   // The mirror's outer rim and the camera's own reflection (px from the centre): the annulus
   // between them shows the world (thesis Figs. 5.13, 5.14; the rim at 380 px is ~11° above the
   // horizon with the default mirror).

@@ -90,7 +90,7 @@ cv::Mat EqualizeHistogram(const cv::Mat& image) {
 }
 
 void PanoramaOptions::Validate() const {
-  if (!center_px.allFinite()) Fail("PanoramaOptions", "center_px", center_px.x(), "must be finite");
+  if (!centre_px.allFinite()) Fail("PanoramaOptions", "centre_px", centre_px.x(), "must be finite");
   if (!(min_radius_px >= 0.0))
     Fail("PanoramaOptions", "min_radius_px", min_radius_px, "must be >= 0");
   if (!(max_radius_px > min_radius_px)) {
@@ -130,8 +130,8 @@ cv::Mat UnwrapPanoramaRegion(const cv::Mat& image, const PanoramaOptions& option
     const double c = std::cos(phi), s = std::sin(phi);
     for (int i = 0; i < region.height; ++i) {
       const double r = PanoramaRowRadiusPx(region.y + i, options);
-      map_x.at<float>(i, j) = static_cast<float>(options.center_px.x() + r * c);
-      map_y.at<float>(i, j) = static_cast<float>(options.center_px.y() + r * s);
+      map_x.at<float>(i, j) = static_cast<float>(options.centre_px.x() + r * c);
+      map_y.at<float>(i, j) = static_cast<float>(options.centre_px.y() + r * s);
     }
   }
   cv::Mat out;

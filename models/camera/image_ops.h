@@ -29,7 +29,7 @@ std::vector<double> EqualizationTransfer(const cv::Mat& gray8);
 
 struct PanoramaOptions {
   // Projection centre (px); the thesis found (530, 394) (Table 5.4).
-  Eigen::Vector2d center_px{530.0, 394.0};
+  Eigen::Vector2d centre_px{530.0, 394.0};
   // Radius band unwrapped (px): the mirror's useful annulus, outside the camera's own reflection.
   double min_radius_px = 60.0;
   double max_radius_px = 410.0;

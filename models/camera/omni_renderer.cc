@@ -225,8 +225,8 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
   for (const world::Element& e : scene.elements()) colours.push_back(Colour(e.material));
   for (size_t k = 0; k < walkers.size(); ++k) {
     walkers[k].Validate();
-    const auto center = walkers[k].PositionAt(options.time_seconds);
-    if (!center) continue;
+    const auto centre = walkers[k].PositionAt(options.time_seconds);
+    if (!centre) continue;
     const auto [shirt, trousers] =
         k < options.walker_clothing.size() ? options.walker_clothing[k] : WalkerClothing(k);
     const std::string prefix = "walker-" + std::to_string(k) + "-";
@@ -240,7 +240,7 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
                                       .material = material.name,
                                       .bottom_meters = bottom,
                                       .height_meters = top - bottom,
-                                      .center_meters = *center,
+                                      .center_meters = *centre,
                                       .radius_meters = radius});
       colours.push_back(colour);
     };
@@ -284,7 +284,7 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
       for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
           const Eigen::Vector2d pixel(u + (j + 0.5) / n - 0.5, v + (i + 0.5) / n - 0.5);
-          const double r = (pixel - camera.center_px).norm();
+          const double r = (pixel - camera.centre_px).norm();
           Bgr colour;
           if (r > camera.rim_radius_px) {
             colour = {14, 14, 14};  // the mirror's black housing
@@ -328,12 +328,12 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
   return image;
 }
 
-void AddRoundFloorBoard(world::Scene* scene, const Eigen::Vector2d& center, double radius_meters) {
+void AddRoundFloorBoard(world::Scene* scene, const Eigen::Vector2d& centre, double radius_meters) {
   scene->AddElement(world::Element{.type = world::ElementType::kPillar,
                                    .name = "gray-board-round",
                                    .material = "gray",
                                    .height_meters = 0.01,
-                                   .center_meters = center,
+                                   .center_meters = centre,
                                    .radius_meters = radius_meters});
 }
 
@@ -361,7 +361,7 @@ std::vector<world::Walker> PlaceWalkers(const world::Scene& scene, const Eigen::
 }
 
 cv::Mat RenderMirrorProfile(const HyperbolicCamera& camera, double height_mm, double px_per_mm,
-                            const cv::Size& size, const Eigen::Vector2d& center_px) {
+                            const cv::Size& size, const Eigen::Vector2d& centre_px) {
   camera.Validate();
   if (!(height_mm > camera.b_mm) || !(px_per_mm > 0.0)) {
     throw core::InvalidOptions("RenderMirrorProfile: height_mm = " + std::to_string(height_mm) +
@@ -376,8 +376,8 @@ cv::Mat RenderMirrorProfile(const HyperbolicCamera& camera, double height_mm, do
       int inside = 0;
       for (int i = 0; i < kSamples; ++i) {
         for (int j = 0; j < kSamples; ++j) {
-          const double x = (u + (j + 0.5) / kSamples - 0.5 - center_px.x()) / px_per_mm;
-          const double z = (center_px.y() - (v + (i + 0.5) / kSamples - 0.5)) / px_per_mm;
+          const double x = (u + (j + 0.5) / kSamples - 0.5 - centre_px.x()) / px_per_mm;
+          const double z = (centre_px.y() - (v + (i + 0.5) / kSamples - 0.5)) / px_per_mm;
           if (z >= b && z <= height_mm && x * x <= a * a * (z * z / (b * b) - 1.0)) ++inside;
         }
       }

@@ -103,9 +103,9 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
                         const OmniRenderOptions& options = {});
 
 // The gray floor board of the projection-centre search (thesis §5.2.2 II, Figs. 5.12, 5.13): a
-// round gray board 1 cm high of `radius_meters` centred at `center` (under the rig), whose outline
+// round gray board 1 cm high of `radius_meters` centred at `centre` (under the rig), whose outline
 // images to a circle about the projection centre. Named "gray-board-round".
-void AddRoundFloorBoard(world::Scene* scene, const Eigen::Vector2d& center,
+void AddRoundFloorBoard(world::Scene* scene, const Eigen::Vector2d& centre,
                         double radius_meters = 1.1);
 
 // `count` walkers standing at seeded spots 1.5–6 m from `position` with free space around them
@@ -117,8 +117,8 @@ std::vector<world::Walker> PlaceWalkers(const world::Scene& scene, const Eigen::
 // reads): the hyperboloid's silhouette, Z from the apex b to `height_mm` above the centre, seen
 // orthographically at `px_per_mm` with the mirror axis vertical (image up = +Z), bright
 // mirror on a dark background, supersampled 4 × 4. The mirror centre (Z = 0 on the axis) is at
-// pixel `center_px`. Returns an 8-bit gray image.
+// pixel `centre_px`. Returns an 8-bit gray image.
 cv::Mat RenderMirrorProfile(const HyperbolicCamera& camera, double height_mm, double px_per_mm,
-                            const cv::Size& size, const Eigen::Vector2d& center_px);
+                            const cv::Size& size, const Eigen::Vector2d& centre_px);
 
 }  // namespace omnilrf::camera

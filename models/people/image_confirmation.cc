@@ -38,14 +38,14 @@ std::optional<Polar> ImagePolar(const ConfirmationRig& rig, double range, double
   const auto pixel = omni.ProjectWorldPoint(
       rig.camera, Eigen::Vector3d(range * std::cos(bearing), range * std::sin(bearing), height));
   if (!pixel) return std::nullopt;
-  const Eigen::Vector2d d = *pixel - rig.camera.center_px;
+  const Eigen::Vector2d d = *pixel - rig.camera.centre_px;
   return Polar{d.norm(), core::RadiansToDegrees(std::atan2(d.y(), d.x()))};
 }
 
 // Height above the floor seen at image radius `radius_px` at horizontal distance `distance`.
 double HeightAtRadius(const ConfirmationRig& rig, double radius_px, double distance) {
   const auto direction =
-      rig.camera.BackProject(rig.camera.center_px + Eigen::Vector2d(radius_px, 0.0));
+      rig.camera.BackProject(rig.camera.centre_px + Eigen::Vector2d(radius_px, 0.0));
   if (!direction) return std::numeric_limits<double>::quiet_NaN();
   const double horizontal = std::hypot(direction->x(), direction->y());
   return rig.viewpoint_height_meters + distance * direction->z() / horizontal;
@@ -55,7 +55,7 @@ double HeightAtRadius(const ConfirmationRig& rig, double radius_px, double dista
 camera::PanoramaOptions LocalPanorama(const ConfirmationRig& rig, const PanoramaBox& box,
                                       double head_radius_px) {
   camera::PanoramaOptions local;
-  local.center_px = rig.camera.center_px;
+  local.centre_px = rig.camera.centre_px;
   local.max_radius_px = std::ceil(box.radius_top_px);
   local.min_radius_px = std::max(0.0, std::floor(box.radius_bottom_px));
   local.height_px = static_cast<int>(local.max_radius_px - local.min_radius_px) + 1;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include "models/core/error.h"
@@ -14,23 +13,8 @@ void Require(bool ok, const char* field, double value, const char* rule) {
   core::RequireOption(ok, "LaserPeopleOptions", field, value, rule);
 }
 
-LaserCluster MakeCluster(const sensors::LaserScan& scan, int first, int last) {
-  LaserCluster c;
-  c.first_beam = first;
-  c.last_beam = last;
-  for (int i = first; i <= last; ++i) {
-    c.centroid += scan.Point(static_cast<size_t>(i));
-    ++c.points;
-  }
-  c.centroid /= static_cast<double>(c.points);
-  c.width_meters =
-      (scan.Point(static_cast<size_t>(last)) - scan.Point(static_cast<size_t>(first))).norm();
-  c.range_meters = c.centroid.norm();
-  return c;
-}
-
-PersonCandidate FromClusters(const sensors::LaserScan& scan, const LaserCluster& a,
-                             const LaserCluster* b, int legs) {
+PersonCandidate FromClusters(const sensors::LaserScan& scan, const sensors::LaserCluster& a,
+                             const sensors::LaserCluster* b, int legs) {
   PersonCandidate p;
   p.position = b == nullptr ? a.centroid : 0.5 * (a.centroid + b->centroid);
   p.range_meters = p.position.norm();
@@ -60,9 +44,7 @@ bool InFreeSpace(const sensors::LaserScan& scan, const PersonCandidate& p, doubl
 }  // namespace
 
 void LaserPeopleOptions::Validate() const {
-  Require(std::isfinite(c0_meters) && c0_meters >= 0.0, "c0_meters", c0_meters, ">= 0");
-  Require(std::isfinite(c1) && c1 >= 0.0, "c1", c1, ">= 0");
-  Require(beta_degrees > 0.0 && beta_degrees < 90.0, "beta_degrees", beta_degrees, "in (0, 90)");
+  segmentation.Validate();
   Require(max_range_meters > 0.0, "max_range_meters", max_range_meters, "> 0");
   Require(min_points >= 1, "min_points", min_points, ">= 1");
   Require(min_leg_width_meters >= 0.0, "min_leg_width_meters", min_leg_width_meters, ">= 0");
@@ -84,48 +66,11 @@ LaserPeopleOptions LegHeightOptions() {
   return o;
 }
 
-double BreakPointThreshold(double r_i, double r_next, double angle_increment,
-                           const LaserPeopleOptions& options) {
-  const double beta = options.beta_degrees * std::numbers::pi / 180.0;
-  const double da = std::abs(angle_increment);
-  const double denominator = std::sin(std::max(beta - da, 1e-6));
-  return options.c0_meters + options.c1 * std::min(r_i, r_next) * std::sin(da) / denominator;
-}
-
-std::vector<LaserCluster> SegmentScan(const sensors::LaserScan& scan,
-                                      const LaserPeopleOptions& options) {
-  options.Validate();
-  std::vector<LaserCluster> clusters;
-  const int n = static_cast<int>(scan.size());
-  int first = -1, previous = -1;
-  const double cos_da = std::cos(scan.angle_increment);
-  for (int i = 0; i <= n; ++i) {
-    const bool valid = i < n && scan.IsValid(static_cast<size_t>(i));
-    bool split = !valid;
-    if (valid && previous >= 0) {
-      const double a = scan.ranges[static_cast<size_t>(previous)];
-      const double b = scan.ranges[static_cast<size_t>(i)];
-      const double d = std::sqrt(std::max(0.0, a * a + b * b - 2.0 * a * b * cos_da));
-      split = previous != i - 1 || d > BreakPointThreshold(a, b, scan.angle_increment, options);
-    }
-    if (split && first >= 0) {
-      clusters.push_back(MakeCluster(scan, first, previous));
-      first = -1;
-    }
-    if (valid) {
-      if (first < 0) first = i;
-      previous = i;
-    } else {
-      previous = -1;
-    }
-  }
-  return clusters;
-}
-
 std::vector<PersonCandidate> DetectPeople(const sensors::LaserScan& scan,
                                           const LaserPeopleOptions& options) {
-  std::vector<LaserCluster> legs, wide;
-  for (const LaserCluster& c : SegmentScan(scan, options)) {
+  options.Validate();
+  std::vector<sensors::LaserCluster> legs, wide;
+  for (const sensors::LaserCluster& c : sensors::SegmentScan(scan, options.segmentation)) {
     if (c.points < options.min_points || c.range_meters > options.max_range_meters) continue;
     if (c.width_meters >= options.min_leg_width_meters &&
         c.width_meters <= options.max_leg_width_meters) {
@@ -158,7 +103,7 @@ std::vector<PersonCandidate> DetectPeople(const sensors::LaserScan& scan,
     }
     used[i] = true;
   }
-  for (const LaserCluster& c : wide) people.push_back(FromClusters(scan, c, nullptr, 0));
+  for (const sensors::LaserCluster& c : wide) people.push_back(FromClusters(scan, c, nullptr, 0));
   if (options.clearance_meters > 0.0) {
     std::erase_if(people, [&](const PersonCandidate& p) {
       return !InFreeSpace(scan, p, options.clearance_meters);

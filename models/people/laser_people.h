@@ -2,15 +2,7 @@
 // of a scan, the distance factor (a range gate) and the cluster size → person candidates with
 // their bearing edges and range. Written for any LaserScan geometry.
 //
-// Segmentation (thesis Eq. 4.4–4.5). Two consecutive valid points i, i+1 belong to different
-// clusters when their distance D = sqrt(r_i² + r_{i+1}² − 2 r_i r_{i+1} cos Δα) (the law of
-// cosines; the printed Eq. 4.4 squares r_i and r_{i+1} inside the cosine term, a slip) exceeds
-//   D_th = C0 + C1 · min(r_i, r_{i+1}) · sin Δα / sin(β − Δα),
-// the adaptive break-point threshold of Borges & Aldon (2004) that Eq. 4.5 (Rebai et al. 2009)
-// paraphrases: the largest gap two samples of one surface seen at incidence up to 90° − β can
-// have, plus C0 for range noise. The printed Eq. 4.5 divides by cot β (cos Δα/2 − sin Δα/2),
-// which for the thesis' own 0.5° beams gives no usable threshold; we take the physical form.
-// Invalid beams (no return, out of range) also break a cluster.
+// Segmentation: the break points of models/sensors/segmentation.h (thesis Eq. 4.4–4.5).
 //
 // Candidates. A leg-sized cluster (width within [min_leg_width, max_leg_width], at least
 // min_points points) is a leg; two legs closer than max_leg_pair_distance are one person at
@@ -23,15 +15,14 @@
 #include <vector>
 
 #include "models/sensors/laser_scan.h"
+#include "models/sensors/segmentation.h"
 
 namespace omnilrf::people {
 
 struct LaserPeopleOptions {
-  double c0_meters = 0.03;        // C0: range noise margin (3σ of a 1 cm sensor)
-  double c1 = 1.0;                // C1
-  double beta_degrees = 10.0;     // β: steepest incidence still called one surface
-  double max_range_meters = 8.0;  // the thesis' distance factor
-  int min_points = 3;             // the benchmark's annotation rule: ≥ 3 points
+  sensors::SegmentationOptions segmentation;  // break points C0, C1, β (Eq. 4.4–4.5)
+  double max_range_meters = 8.0;              // the thesis' distance factor
+  int min_points = 3;                         // the benchmark's annotation rule: ≥ 3 points
   double min_leg_width_meters = 0.03;
   double max_leg_width_meters = 0.30;
   double max_leg_pair_distance_meters = 0.55;
@@ -47,15 +38,6 @@ struct LaserPeopleOptions {
 
   // Throws core::InvalidOptions naming the field.
   void Validate() const;
-};
-
-struct LaserCluster {
-  int first_beam = 0;  // inclusive
-  int last_beam = 0;   // inclusive
-  int points = 0;
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  // sensor frame (m)
-  double width_meters = 0.0;                           // distance between the first and last point
-  double range_meters = 0.0;                           // of the centroid
 };
 
 struct PersonCandidate {
@@ -74,14 +56,6 @@ struct PersonCandidate {
 // one leg is at most 0.18 m across (a calf seen from any side, with a trouser), and a candidate
 // needs 0.4 m of free space around it (a person stands clear of walls and other objects).
 LaserPeopleOptions LegHeightOptions();
-
-// The break-point threshold D_th for two neighbouring ranges.
-double BreakPointThreshold(double r_i, double r_next, double angle_increment,
-                           const LaserPeopleOptions& options);
-
-// Clusters of consecutive valid beams split at break points (every cluster, any size).
-std::vector<LaserCluster> SegmentScan(const sensors::LaserScan& scan,
-                                      const LaserPeopleOptions& options = {});
 
 // Person candidates of a scan, in beam order of their first beam.
 std::vector<PersonCandidate> DetectPeople(const sensors::LaserScan& scan,

@@ -26,9 +26,9 @@ TEST(RealVmrImages, OuterRimCentreIsWithinHalfAPixelOfTheReferenceInEveryImage) 
     const auto path = omnilrf::testing::RealDataDir() / "omni/ocamcalib-vmr" /
                       ("VMRImage" + std::to_string(k) + ".jpg");
     const RimDetection rim = DetectRim(camera::LoadColorImage(path.string()));
-    EXPECT_LT((rim.fit.circle.center_px - reference).norm(), 0.5) << path;
+    EXPECT_LT((rim.fit.circle.centre_px - reference).norm(), 0.5) << path;
     EXPECT_NEAR(rim.fit.circle.radius_px, 452.0, 2.0) << path;
-    centres.push_back(rim.fit.circle.center_px);
+    centres.push_back(rim.fit.circle.centre_px);
   }
   Eigen::Vector2d mean = Eigen::Vector2d::Zero(), var = Eigen::Vector2d::Zero();
   for (const auto& c : centres) mean += c / 10.0;
@@ -44,8 +44,8 @@ TEST(RealMeiImages, OuterRimCentreIsNearTheCalibratedPrincipalPoint) {
     const auto path = omnilrf::testing::RealDataDir() / "omni/mei-gsoc2015/omnidir_images" /
                       (std::to_string(k) + ".jpg");
     const RimDetection rim = DetectRim(camera::LoadColorImage(path.string()));
-    EXPECT_LT((rim.fit.circle.center_px - Eigen::Vector2d(630.0, 432.0)).norm(), 5.0) << path;
-    EXPECT_NEAR(rim.fit.circle.center_px.y(), 436.1, 1.0) << path;
+    EXPECT_LT((rim.fit.circle.centre_px - Eigen::Vector2d(630.0, 432.0)).norm(), 5.0) << path;
+    EXPECT_NEAR(rim.fit.circle.centre_px.y(), 436.1, 1.0) << path;
   }
 }
 

@@ -32,17 +32,17 @@ TEST(ThesisCentreSearch, RecoversTheProjectionCentreOfARenderWithinATenthOfAPixe
   const CentreSearchResult result = SearchProjectionCentre(RenderWithBoard(mirror, 3));
   EXPECT_TRUE(result.converged);
   ASSERT_GE(result.iterations.size(), 3u);
-  EXPECT_EQ(result.iterations.front().center_px, Eigen::Vector2d(512.0, 384.0));
-  EXPECT_LT((result.fit.circle.center_px - mirror.center_px).norm(), 0.1)
-      << result.fit.circle.center_px.transpose();
+  EXPECT_EQ(result.iterations.front().centre_px, Eigen::Vector2d(512.0, 384.0));
+  EXPECT_LT((result.fit.circle.centre_px - mirror.centre_px).norm(), 0.1)
+      << result.fit.circle.centre_px.transpose();
 }
 
 TEST(ThesisCentreSearch, FollowsACentreThatIsNotTheThesisOne) {
   camera::HyperbolicCamera mirror;
-  mirror.center_px = {497.3, 371.6};
+  mirror.centre_px = {497.3, 371.6};
   const CentreSearchResult result = SearchProjectionCentre(RenderWithBoard(mirror, 4));
-  EXPECT_LT((result.fit.circle.center_px - mirror.center_px).norm(), 0.1)
-      << result.fit.circle.center_px.transpose();
+  EXPECT_LT((result.fit.circle.centre_px - mirror.centre_px).norm(), 0.1)
+      << result.fit.circle.centre_px.transpose();
 }
 
 TEST(ThesisCentreSearch, AnImageWithoutABoardIsAClearError) {
@@ -59,18 +59,18 @@ namespace {
 
 TEST(FitHyperbola, RecoversARotatedShiftedBranchFromAShortArc) {
   const double a = 8.1, b = 7.9, angle = 0.2;
-  const Eigen::Vector2d center(40.0, -12.0);
+  const Eigen::Vector2d centre(40.0, -12.0);
   const Eigen::Vector2d t_axis(std::sin(angle), std::cos(angle));
   const Eigen::Vector2d c_axis(t_axis.y(), -t_axis.x());
   std::vector<Eigen::Vector2d> points;
   for (double t = -1.0; t <= 1.0; t += 0.01) {
-    points.push_back(center + b * std::cosh(t) * t_axis + a * std::sinh(t) * c_axis);
+    points.push_back(centre + b * std::cosh(t) * t_axis + a * std::sinh(t) * c_axis);
   }
   const HyperbolaFit fit = FitHyperbola(points);
   EXPECT_NEAR(fit.transverse_semi_axis, b, 1e-6);
   EXPECT_NEAR(fit.conjugate_semi_axis, a, 1e-6);
   EXPECT_NEAR(fit.focal_distance, std::hypot(a, b), 1e-6);
-  EXPECT_NEAR((fit.center - center).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((fit.centre - centre).norm(), 0.0, 1e-6);
   EXPECT_NEAR(std::abs(fit.transverse_axis.dot(t_axis)), 1.0, 1e-9);
   EXPECT_LT(fit.residual_rms, 1e-8);
   EXPECT_THROW(FitHyperbola(std::vector<Eigen::Vector2d>(3, Eigen::Vector2d::Zero())),

@@ -33,7 +33,7 @@ TEST(UnwrapPanorama, MapsARadialLineToOneColumnAtItsAzimuth) {
   const Eigen::Vector2d c(530.0, 394.0);
   const double azimuth = 90.0;  // straight down in the image
   cv::line(omni, cv::Point(530, 394 + 70), cv::Point(530, 394 + 370), cv::Scalar(255), 3);
-  const PanoramaOptions options{.center_px = c};
+  const PanoramaOptions options{.centre_px = c};
   const cv::Mat pano = UnwrapPanorama(omni, options);
   ASSERT_EQ(pano.cols, 721);
   ASSERT_EQ(pano.rows, 350);

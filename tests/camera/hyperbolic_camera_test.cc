@@ -16,7 +16,7 @@ TEST(HyperbolicCamera, BackProjectInvertsProjectOverTheMirror) {
   for (double r = 1.0; r < camera.rim_radius_px; r += 17.0) {
     for (double phi = 0.0; phi < 2.0 * std::numbers::pi; phi += 0.37) {
       const Eigen::Vector2d pixel =
-          camera.center_px + r * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+          camera.centre_px + r * Eigen::Vector2d(std::cos(phi), std::sin(phi));
       const auto ray = camera.BackProject(pixel);
       ASSERT_TRUE(ray.has_value());
       EXPECT_NEAR(ray->norm(), 1.0, 1e-12);
@@ -53,8 +53,8 @@ TEST(HyperbolicCamera, PointsAtTheViewpointHeightLieOnTheThesisHorizonCircle) {
   for (double distance : {0.5, 2.0, 9.0}) {
     const auto pixel = camera.Project(Eigen::Vector3d(0.0, distance, 0.0));
     ASSERT_TRUE(pixel.has_value());
-    EXPECT_NEAR((*pixel - camera.center_px).norm(), camera.HorizonRadiusPx(), 1e-9);
-    EXPECT_GT(pixel->y(), camera.center_px.y());  // +Y is +v
+    EXPECT_NEAR((*pixel - camera.centre_px).norm(), camera.HorizonRadiusPx(), 1e-9);
+    EXPECT_GT(pixel->y(), camera.centre_px.y());  // +Y is +v
   }
 }
 
@@ -78,8 +78,8 @@ TEST(HyperbolicCamera, DirectionsAboveTheAsymptoteHaveNoPixel) {
   EXPECT_FALSE(camera.Project(Eigen::Vector3d(0.0, 0.0, 1.0)).has_value());
   EXPECT_FALSE(camera.Project(Eigen::Vector3d::Zero()).has_value());
   const double asymptote = camera.focal_length_px * camera.a_mm / camera.b_mm;
-  EXPECT_FALSE(camera.BackProject(camera.center_px + Eigen::Vector2d(asymptote + 1.0, 0.0)));
-  EXPECT_TRUE(camera.BackProject(camera.center_px + Eigen::Vector2d(asymptote - 1.0, 0.0)));
+  EXPECT_FALSE(camera.BackProject(camera.centre_px + Eigen::Vector2d(asymptote + 1.0, 0.0)));
+  EXPECT_TRUE(camera.BackProject(camera.centre_px + Eigen::Vector2d(asymptote - 1.0, 0.0)));
 }
 
 TEST(HyperbolicCamera, ValidateNamesTheBrokenField) {

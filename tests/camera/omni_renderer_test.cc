@@ -52,7 +52,7 @@ TEST(OmniRenderer, TheRotationOffsetTurnsTheImageAboutTheCentre) {
   const HyperbolicCamera mirror;
   const OmniRig rig{.rotation_offset_degrees = 4.75};
   const Eigen::Vector2d p = *rig.ProjectWorldPoint(mirror, {10.0, 0.0, 0.0});
-  const double azimuth = std::atan2(p.y() - mirror.center_px.y(), p.x() - mirror.center_px.x());
+  const double azimuth = std::atan2(p.y() - mirror.centre_px.y(), p.x() - mirror.centre_px.x());
   EXPECT_NEAR(azimuth * 180.0 / 3.14159265358979, -4.75, 1e-9);
 }
 

@@ -1,10 +1,14 @@
-// `omnilrf render` → `omnilrf calibrate center --feature gray-board` / `calibrate mirror`:
-// the rendered truth comes back through the command line.
+// `omnilrf render` → `omnilrf calibrate centre --feature gray-board` / `calibrate mirror`:
+// the rendered truth comes back through the command line; `calibrate horizon` on a synthetic band
+// image; a rig file with a wrong type stops every step with its file:line.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "tests/support/test_support.h"
 
@@ -27,7 +31,7 @@ TEST(RenderCli, RenderedTruthIsRecoveredByTheCalibrateCommands) {
   EXPECT_EQ(truth["projection_centre_px"][0], 530.0);
   EXPECT_EQ(truth["rig"]["rotation_offset_degrees"], 4.75);
 
-  const CliRun centre = RunOmnilrf("calibrate center --feature gray-board --image '" + omni +
+  const CliRun centre = RunOmnilrf("calibrate centre --feature gray-board --image '" + omni +
                                        "' --json '" + (dir / "centre.json").string() + "'",
                                    dir);
   ASSERT_EQ(centre.exit_code, 0) << centre.err;
@@ -51,7 +55,7 @@ TEST(RenderCli, RenderedTruthIsRecoveredByTheCalibrateCommands) {
   EXPECT_THAT(wrong.err, HasSubstr("not one hyperbola"));
   EXPECT_EQ(Slurp(rig), before);
   const CliRun no_board =
-      RunOmnilrf("calibrate center --feature gray-board --image '" + photo + "'", dir);
+      RunOmnilrf("calibrate centre --feature gray-board --image '" + photo + "'", dir);
   EXPECT_EQ(no_board.exit_code, 2);
 }
 
@@ -75,6 +79,76 @@ TEST(RenderCli, RotationOffsetFromASimulatedScanAndARender) {
   const auto r = nlohmann::json::parse(Slurp(dir / "rotation.json"));
   EXPECT_NEAR(r["offset_degrees"].get<double>(), 4.75, 0.5);  // one view; fig-5.17 pools four
   EXPECT_GE(r["pairs"].get<int>(), 5);
+}
+
+// A BGR image dark inside `radius` about (400, 350), bright outside.
+std::string WriteBandImage(const fs::path& dir, double radius) {
+  cv::Mat image(700, 800, CV_8UC3);
+  for (int v = 0; v < image.rows; ++v) {
+    for (int u = 0; u < image.cols; ++u) {
+      const double d = std::hypot(u - 400.0, v - 350.0) - radius;
+      const auto level = static_cast<unsigned char>(40.0 + 160.0 * std::clamp(d + 0.5, 0.0, 1.0));
+      image.at<cv::Vec3b>(v, u) = {level, level, level};
+    }
+  }
+  const std::string path = (dir / "band.png").string();
+  cv::imwrite(path, image);
+  return path;
+}
+
+void WriteText(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+TEST(CalibrateCli, HorizonMeasuresTheBandEdgeAndMergesIntoTheRig) {
+  const fs::path dir = omnilrf::testing::ScratchDir("calibrate_horizon");
+  const std::string image = WriteBandImage(dir, 300.4);
+  const std::string rig = (dir / "rig.json").string();
+  const CliRun run = RunOmnilrf("calibrate horizon --image '" + image +
+                                    "' --centre 400 350 --expected-radius 310 --rig '" + rig + "'",
+                                dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("HPVCL radius"));
+  const auto h = nlohmann::json::parse(Slurp(rig))["horizon"];
+  EXPECT_NEAR(h["radius_px"].get<double>(), 300.4, 0.15);
+  EXPECT_EQ(h["azimuths"], 720);
+  EXPECT_EQ(h["centre_px"], nlohmann::json({400.0, 350.0}));
+  // The centre from the rig file when --centre is not given.
+  const CliRun again = RunOmnilrf(
+      "calibrate horizon --image '" + image + "' --expected-radius 310 --rig '" + rig + "'", dir);
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_THAT(again.err, HasSubstr("needs the projection centre"));
+}
+
+TEST(CalibrateCli, CenterIsAnAliasOfCentre) {
+  const fs::path dir = omnilrf::testing::ScratchDir("calibrate_center_alias");
+  const CliRun centre = RunOmnilrf("calibrate centre --help", dir);
+  const CliRun center = RunOmnilrf("calibrate center --help", dir);
+  EXPECT_EQ(centre.exit_code, 0);
+  EXPECT_EQ(center.exit_code, 0);
+  EXPECT_THAT(center.out, HasSubstr("Projection centre"));
+}
+
+TEST(CalibrateCli, ARigFileWithAWrongTypeStopsEveryStepWithItsLine) {
+  const fs::path dir = omnilrf::testing::ScratchDir("calibrate_bad_rig");
+  const std::string image = WriteBandImage(dir, 300.0);
+  const fs::path rig = dir / "rig.json";
+  const fs::path out = dir / "out.json";
+  for (const auto& [text, line] :
+       {std::pair{"{\n  \"centre\": \"abc\"\n}\n", 2},
+        std::pair{"{\n  \"centre\": {\n    \"centre\": \"x\"\n  }\n}\n", 3}}) {
+    WriteText(rig, text);
+    for (const std::string& step :
+         {"horizon --image '" + image + "' --centre 400 350", "centre --image '" + image + "'"}) {
+      const CliRun run = RunOmnilrf(
+          "calibrate " + step + " --rig '" + rig.string() + "' --json '" + out.string() + "'", dir);
+      EXPECT_EQ(run.exit_code, 2) << step;
+      EXPECT_THAT(run.err, ::testing::StartsWith("omnilrf: error: " + rig.string() + ":" +
+                                                 std::to_string(line) + ": \"centre"))
+          << run.err;
+      EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+      EXPECT_FALSE(fs::exists(out)) << step;
+      EXPECT_EQ(Slurp(rig), text);
+    }
+  }
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ set(omnilrf_fuzzers
   relations_fuzzer|omnilrf::io
   trajectory_fuzzer|omnilrf::io
   pairs_csv_fuzzer|omnilrf::io
-  rig_file_fuzzer|omnilrf::io
+  rig_file_fuzzer|omnilrf::calibration
   people_scans_fuzzer|omnilrf::io
   scene_json_fuzzer|omnilrf::world
   option_map_fuzzer|omnilrf::core)

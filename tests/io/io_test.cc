@@ -18,7 +18,6 @@
 #include "experiments/io/line_reader.h"
 #include "experiments/io/pairs_csv.h"
 #include "experiments/io/relations.h"
-#include "experiments/io/rig_file.h"
 #include "experiments/io/trajectory.h"
 #include "models/core/error.h"
 
@@ -489,20 +488,6 @@ TEST(ReadPairsCsv, NamesLineAndProblem) {
   EXPECT_EQ(PairsError("1\n"), "pairs.csv:1: expected two columns, found 1: \"1\"");
   EXPECT_EQ(PairsError("x,y\n"), "pairs.csv: no data rows");
   EXPECT_EQ(PairsError(""), "pairs.csv: no data rows");
-}
-
-TEST(ParseRig, NamesTheLineOfAJsonErrorAndRefusesNonObjects) {
-  EXPECT_TRUE(ParseRig("rig.json", "{\"centre\": {\"x_px\": 1}}").contains("centre"));
-  try {
-    ParseRig("rig.json", "{\n  \"a\": 1,\n  \"b\": ]\n}");
-    ADD_FAILURE() << "bad JSON accepted";
-  } catch (const core::DataError& error) {
-    EXPECT_THAT(std::string(error.what()),
-                ::testing::StartsWith("rig.json:3: rig file is not valid JSON"));
-  }
-  EXPECT_THROW(ParseRig("rig.json", "[1, 2]"), core::DataError);
-  EXPECT_TRUE(ReadRigFile("").empty());
-  EXPECT_TRUE(ReadRigFile(WriteText("absent-dir-check.json", "{}")).empty());
 }
 
 // Fuzzer finding: "%.9f" of a huge coordinate overflowed a fixed line buffer, cutting the line.

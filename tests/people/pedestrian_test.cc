@@ -50,7 +50,7 @@ TEST(ImageConfirmer, BoxContainsTheRenderedWalkersPixels) {
     for (int u = 0; u < with.cols; ++u) {
       if (with.at<cv::Vec3b>(v, u) == without.at<cv::Vec3b>(v, u)) continue;
       ++walker_pixels;
-      inside += box.Contains(Eigen::Vector2d(u, v), rig.camera.center_px) ? 1 : 0;
+      inside += box.Contains(Eigen::Vector2d(u, v), rig.camera.centre_px) ? 1 : 0;
     }
   }
   ASSERT_GT(walker_pixels, 500);

@@ -58,7 +58,7 @@ sensors::LaserScan WallWithLegs(double legs_y = 0.0) { return WallWithDiscs(Legs
 
 TEST(LaserPeople, SegmentsAtBreakPointsAndPairsTwoLegsIntoOnePerson) {
   const sensors::LaserScan scan = WallWithLegs();
-  const auto clusters = people::SegmentScan(scan);
+  const auto clusters = sensors::SegmentScan(scan);
   EXPECT_GE(clusters.size(), 3u);  // wall pieces and the two legs
   // The legs, and the slice of wall seen between them (as wide as a person at 5 m: clutter the
   // tracker's motion test has to remove).
@@ -141,14 +141,6 @@ TEST(LaserPeople, RangeGateDropsFarClusters) {
   people::LaserPeopleOptions options;
   options.max_range_meters = 1.5;
   EXPECT_TRUE(people::DetectPeople(WallWithLegs(), options).empty());
-}
-
-TEST(LaserPeople, BreakPointThresholdGrowsWithRange) {
-  const people::LaserPeopleOptions options;
-  const double da = 2.0 * std::numbers::pi / 1024.0;
-  EXPECT_LT(people::BreakPointThreshold(1.0, 1.0, da, options),
-            people::BreakPointThreshold(4.0, 5.0, da, options));
-  EXPECT_NEAR(people::BreakPointThreshold(0.0, 1.0, da, options), options.c0_meters, 1e-12);
 }
 
 TEST(PeopleTracker, ConfirmsAWalkerButNotAChairLeg) {

@@ -38,8 +38,8 @@ Scene GlassInFrontOfWall(double glass_x, double incidence_degrees) {
   Scene scene;
   const double a = core::DegreesToRadians(incidence_degrees);
   const Eigen::Vector2d along(-std::sin(a), std::cos(a));
-  const Eigen::Vector2d center(glass_x, 0.0);
-  scene.AddElement(Wall({center - 3.0 * along, center + 3.0 * along}, "glass"));
+  const Eigen::Vector2d centre(glass_x, 0.0);
+  scene.AddElement(Wall({centre - 3.0 * along, centre + 3.0 * along}, "glass"));
   scene.AddElement(Wall({{glass_x + 2.0, -10.0}, {glass_x + 2.0, 10.0}}, "matte"));
   return scene;
 }
