@@ -132,8 +132,7 @@ void AddCentreCommand(CLI::App& calibrate) {
   CLI::App* command = calibrate.add_subcommand(
       "centre",
       "Projection centre of omnidirectional images from the circular mirror rim, the inner black "
-      "disc, or the thesis' gray-board search (§4.2.3): centre ± 1σ, radius, residual RMS "
-      "(alias: center)");
+      "disc, or the thesis' gray-board search (§4.2.3): centre ± 1σ, radius, residual RMS");
   command->alias("center");
   command->add_option("--image", args->images, "omnidirectional image(s)")->required();
   command->add_option("--json", args->json,
