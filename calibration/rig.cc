@@ -98,8 +98,14 @@ std::string Dotted(const std::string& pointer) {
   size_t start = 1;
   while (start <= pointer.size() && !pointer.empty()) {
     const size_t end = std::min(pointer.find('/', start), pointer.size());
-    std::string token = pointer.substr(start, end - start);
-    const bool index = !token.empty() && std::all_of(token.begin(), token.end(), ::isdigit);
+    std::string token;
+    for (size_t i = start; i < end; ++i) {  // unescape ~1 and ~0
+      const bool escaped = pointer[i] == '~' && i + 1 < end;
+      token += escaped ? (pointer[++i] == '1' ? '/' : '~') : pointer[i];
+    }
+    const bool index = !token.empty() && std::all_of(token.begin(), token.end(), [](char c) {
+      return std::isdigit(static_cast<unsigned char>(c)) != 0;
+    });
     out += index ? "[" + token + "]" : (out.empty() ? "" : ".") + token;
     start = end + 1;
   }

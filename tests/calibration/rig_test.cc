@@ -146,6 +146,14 @@ TEST(Rig, WrongTypesNameTheFileTheLineAndTheKey) {
   EXPECT_EQ(line, 1 + std::count(text.begin(), text.begin() + text.find("\"views\": 2.5"), '\n'));
 }
 
+TEST(Rig, KeysWithPointerCharactersAreNamedAsTyped) {
+  nlohmann::json json = ToJson(FullRig());
+  json["mirror"]["a/b~c"] = 1;
+  EXPECT_THAT(RigError(json.dump(2)), HasSubstr("unknown key \"a/b~c\" in \"mirror\""));
+  EXPECT_THAT(RigError("{\"centre\": {\"centre\": [1, 2, 3]}}"),
+              HasSubstr("\"centre.centre\" = [1,2,3]; expected [x, y] (2 numbers)"));
+}
+
 TEST(Rig, MissingAndUnknownKeysAreRefused) {
   EXPECT_THAT(RigError("{\n\"rotation\": {\"offset_degrees\": 4.5}}"),
               StartsWith("rig.json:2: \"rotation\" lacks the key"));
