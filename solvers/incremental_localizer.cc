@@ -40,6 +40,60 @@ std::vector<Eigen::Vector2d> ScanPoints(const sensors::LaserScan& scan,
   return dense;
 }
 
+// The points a scan is matched with: those within overlap_trim of the reference at the guess
+// (when the reference has a kd-tree), evenly subsampled to max_source_points.
+std::vector<Eigen::Vector2d> MatchSource(const std::vector<Eigen::Vector2d>& points,
+                                         const core::Pose2& guess, const KdTree2* tree,
+                                         const IncrementalLocalizerOptions& options) {
+  if (tree == nullptr) return Subsample(points, options.max_source_points);
+  const double max_squared = options.overlap_trim_meters * options.overlap_trim_meters;
+  std::vector<Eigen::Vector2d> overlapping;
+  overlapping.reserve(points.size());
+  for (const Eigen::Vector2d& p : points) {
+    if (tree->Nearest(guess.TransformPoint(p), max_squared).index >= 0) overlapping.push_back(p);
+  }
+  return Subsample(overlapping, options.max_source_points);
+}
+
+// The correction without its component along the weakest direction (x, y, θ·radius).
+core::Pose2 ProjectOutWeakest(const core::Pose2& corrected, const core::Pose2& guess,
+                              const std::vector<Eigen::Vector2d>& source,
+                              const Eigen::Vector3d& weakest) {
+  double radius2 = 0.0;
+  for (const Eigen::Vector2d& p : source) radius2 += p.squaredNorm();
+  const double radius = std::max(1e-3, std::sqrt(radius2 / static_cast<double>(source.size())));
+  Eigen::Vector3d delta(corrected.x() - guess.x(), corrected.y() - guess.y(),
+                        core::AngleDifference(corrected.theta(), guess.theta()) * radius);
+  delta -= delta.dot(weakest) * weakest;
+  return core::Pose2(guess.x() + delta.x(), guess.y() + delta.y(),
+                     guess.theta() + delta.z() / radius);
+}
+
+// The correction fused with the odometry increment direction by direction: the match's
+// information (scaled by its mean squared residual) against the odometry's.
+core::Pose2 FuseWithOdometry(const core::Pose2& corrected, const core::Pose2& guess,
+                             const MatchResult& match, const core::Pose2& increment,
+                             const IncrementalLocalizerOptions& options) {
+  const double radius = match.degeneracy->radius_meters;
+  const double floor = 0.005;  // residual σ floor (m): a perfect match is not infinitely sure
+  const Eigen::Matrix3d match_information =
+      match.degeneracy->information / std::max(match.cost, floor * floor);
+  const double sigma_t = options.odometry_sigma_meters +
+                         options.odometry_sigma_per_meter * increment.TranslationDistance({});
+  const double sigma_r = core::DegreesToRadians(options.odometry_sigma_degrees) +
+                         core::DegreesToRadians(options.odometry_sigma_per_degree) *
+                             std::abs(core::RadiansToDegrees(increment.theta()));
+  const Eigen::Vector3d odometry_information(1.0 / (sigma_t * sigma_t), 1.0 / (sigma_t * sigma_t),
+                                             1.0 / (sigma_r * sigma_r * radius * radius));
+  const Eigen::Vector3d delta(corrected.x() - guess.x(), corrected.y() - guess.y(),
+                              core::AngleDifference(corrected.theta(), guess.theta()) * radius);
+  Eigen::Matrix3d total = match_information;
+  total.diagonal() += odometry_information;
+  const Eigen::Vector3d fused = total.ldlt().solve(match_information * delta);
+  return core::Pose2(guess.x() + fused.x(), guess.y() + fused.y(),
+                     guess.theta() + fused.z() / radius);
+}
+
 }  // namespace
 
 const char* ToString(LocalizerMode mode) {
@@ -185,20 +239,8 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
     const bool have_reference = UpdateReference(prediction);
     // The prediction in the reference's frame (the identity when the reference was built now).
     const core::Pose2 guess = core::Pose2::Between(reference_.anchor, prediction);
-    std::vector<Eigen::Vector2d> source;
-    if (reference_.tree) {
-      const double max_squared = options_.overlap_trim_meters * options_.overlap_trim_meters;
-      std::vector<Eigen::Vector2d> overlapping;
-      overlapping.reserve(points.size());
-      for (const Eigen::Vector2d& p : points) {
-        if (reference_.tree->Nearest(guess.TransformPoint(p), max_squared).index >= 0) {
-          overlapping.push_back(p);
-        }
-      }
-      source = Subsample(overlapping, options_.max_source_points);
-    } else {
-      source = Subsample(points, options_.max_source_points);
-    }
+    const std::vector<Eigen::Vector2d> source =
+        MatchSource(points, guess, reference_.tree.get(), options_);
     matcher_->set_seed(core::DeriveSeed(options_.seed, "localizer", index));
     try {
       if (!have_reference) {
@@ -218,40 +260,11 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
         ++stats_.degenerate;
       }
       if (options_.project_degenerate && degenerate) {
-        // Remove the correction's component along the weakest direction (x, y, θ·radius).
-        double radius2 = 0.0;
-        for (const Eigen::Vector2d& p : source) radius2 += p.squaredNorm();
-        const double radius =
-            std::max(1e-3, std::sqrt(radius2 / static_cast<double>(source.size())));
-        Eigen::Vector3d delta(corrected.x() - guess.x(), corrected.y() - guess.y(),
-                              core::AngleDifference(corrected.theta(), guess.theta()) * radius);
-        const Eigen::Vector3d& w = match.degeneracy->weakest_direction;
-        delta -= delta.dot(w) * w;
-        corrected = core::Pose2(guess.x() + delta.x(), guess.y() + delta.y(),
-                                guess.theta() + delta.z() / radius);
+        corrected =
+            ProjectOutWeakest(corrected, guess, source, match.degeneracy->weakest_direction);
       }
       if (options_.odometry_sigma_per_meter > 0.0 && match.degeneracy) {
-        const double radius = match.degeneracy->radius_meters;
-        const double floor = 0.005;  // residual σ floor (m): a perfect match is not infinitely sure
-        const Eigen::Matrix3d match_information =
-            match.degeneracy->information / std::max(match.cost, floor * floor);
-        const double sigma_t =
-            options_.odometry_sigma_meters +
-            options_.odometry_sigma_per_meter * increment.TranslationDistance({});
-        const double sigma_r = core::DegreesToRadians(options_.odometry_sigma_degrees) +
-                               core::DegreesToRadians(options_.odometry_sigma_per_degree) *
-                                   std::abs(core::RadiansToDegrees(increment.theta()));
-        const Eigen::Vector3d odometry_information(1.0 / (sigma_t * sigma_t),
-                                                   1.0 / (sigma_t * sigma_t),
-                                                   1.0 / (sigma_r * sigma_r * radius * radius));
-        const Eigen::Vector3d delta(
-            corrected.x() - guess.x(), corrected.y() - guess.y(),
-            core::AngleDifference(corrected.theta(), guess.theta()) * radius);
-        Eigen::Matrix3d total = match_information;
-        total.diagonal() += odometry_information;
-        const Eigen::Vector3d fused = total.ldlt().solve(match_information * delta);
-        corrected = core::Pose2(guess.x() + fused.x(), guess.y() + fused.y(),
-                                guess.theta() + fused.z() / radius);
+        corrected = FuseWithOdometry(corrected, guess, match, increment, options_);
       }
       const bool cost_ok = std::isfinite(match.cost) && match.cost <= max_cost;
       const double max_jump = options_.max_correction_meters +

@@ -39,47 +39,9 @@ void ExpectOneLineError(const CliRun& run, const std::string& fragment) {
   EXPECT_THAT(run.err, HasSubstr(fragment));
 }
 
-double LastShare(const nlohmann::json& table) { return table["rows"].back().back().get<double>(); }
-
 nlohmann::json WithoutTiming(nlohmann::json j) {
   j.erase("wall_time_seconds");
   return j;
-}
-
-TEST(Cli, ReproduceQuickWritesEveryExperimentInTheResultsFormat) {
-  const fs::path dir = TempDir("quick");
-  const CliRun run = Omnilrf("reproduce --quick --out '" + (dir / "out").string() + "'", dir);
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  const std::string report = Slurp(dir / "out" / "REPORT.md");
-  for (const auto& e : omnilrf::experiments::tables::Registry()) {
-    SCOPED_TRACE(e.id);
-    const fs::path json_path = dir / "out" / (e.id + ".json");
-    ASSERT_TRUE(fs::exists(json_path));
-    ASSERT_TRUE(fs::exists(dir / "out" / (e.id + ".csv")));
-    const nlohmann::json j = nlohmann::json::parse(Slurp(json_path));
-    for (const char* key :
-         {"id", "title", "columns", "rows", "thesis", "notes", "config", "seeds"}) {
-      EXPECT_TRUE(j.contains(key)) << key;
-    }
-    EXPECT_EQ(j["id"], e.id);
-    EXPECT_FALSE(j["rows"].empty());
-    for (const auto& row : j["rows"]) EXPECT_EQ(row.size(), j["columns"].size());
-    for (const auto& figure : j["figures"]) {
-      EXPECT_TRUE(fs::exists(dir / "out" / figure.get<std::string>())) << figure;
-      EXPECT_THAT(figure.get<std::string>(), StartsWith(e.id + "-"));
-    }
-    EXPECT_THAT(report, HasSubstr("## " + e.id));
-  }
-  EXPECT_TRUE(fs::exists(dir / "out" / "manifest.json"));
-  const auto t51 = nlohmann::json::parse(Slurp(dir / "out" / "table-5.1.json"));
-  const auto t52 = nlohmann::json::parse(Slurp(dir / "out" / "table-5.2.json"));
-  EXPECT_GE(LastShare(t51), 90.0);
-  EXPECT_LE(LastShare(t51), 99.0);
-  EXPECT_GE(LastShare(t52), 40.0);
-  EXPECT_LE(LastShare(t52), 70.0);
-  double total = 0;
-  for (const auto& row : t51["rows"]) total += row[2].get<double>();
-  EXPECT_NEAR(total, 100.0, 1e-9);
 }
 
 TEST(Cli, SameCommandTwiceGivesIdenticalTables) {

@@ -5,6 +5,7 @@
 // - another seed changes the numbers of every experiment whose numbers depend on it;
 // - a run interrupted by SIGINT (or killed outright) leaves the output folder exactly as it was,
 //   and the next run cleans up after it and publishes complete results.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -68,6 +69,47 @@ void Reproduce(const std::string& args, const fs::path& out, const fs::path& scr
   ASSERT_EQ(run.exit_code, 0) << run.err;
 }
 
+// What `reproduce --quick` must write for every experiment (the results format of DESIGN.md):
+// checked on the first run of the determinism test, so the suite runs the quick reproduction
+// three times (twice with one seed, once with another), not four.
+void ExpectEveryExperimentInTheResultsFormat(const fs::path& out) {
+  using ::testing::HasSubstr;
+  using ::testing::StartsWith;
+  const std::string report = Slurp(out / "REPORT.md");
+  for (const auto& e : omnilrf::experiments::tables::Registry()) {
+    SCOPED_TRACE(e.id);
+    const fs::path json_path = out / (e.id + ".json");
+    ASSERT_TRUE(fs::exists(json_path));
+    ASSERT_TRUE(fs::exists(out / (e.id + ".csv")));
+    const nlohmann::json j = nlohmann::json::parse(Slurp(json_path));
+    for (const char* key :
+         {"id", "title", "columns", "rows", "thesis", "notes", "config", "seeds"}) {
+      EXPECT_TRUE(j.contains(key)) << key;
+    }
+    EXPECT_EQ(j["id"], e.id);
+    EXPECT_FALSE(j["rows"].empty());
+    for (const auto& row : j["rows"]) EXPECT_EQ(row.size(), j["columns"].size());
+    for (const auto& figure : j["figures"]) {
+      EXPECT_TRUE(fs::exists(out / figure.get<std::string>())) << figure;
+      EXPECT_THAT(figure.get<std::string>(), StartsWith(e.id + "-"));
+    }
+    EXPECT_THAT(report, HasSubstr("## " + e.id));
+  }
+  EXPECT_TRUE(fs::exists(out / "manifest.json"));
+  const auto t51 = nlohmann::json::parse(Slurp(out / "table-5.1.json"));
+  const auto t52 = nlohmann::json::parse(Slurp(out / "table-5.2.json"));
+  const auto last_share = [](const nlohmann::json& t) {
+    return t["rows"].back().back().get<double>();
+  };
+  EXPECT_GE(last_share(t51), 90.0);
+  EXPECT_LE(last_share(t51), 99.0);
+  EXPECT_GE(last_share(t52), 40.0);
+  EXPECT_LE(last_share(t52), 70.0);
+  double total = 0;
+  for (const auto& row : t51["rows"]) total += row[2].get<double>();
+  EXPECT_NEAR(total, 100.0, 1e-9);
+}
+
 // Under AddressSanitizer the point is every experiment's code once, not its repetition: the
 // sanitizer run (.ci/run) does one pass, the plain build checks the bytes.
 #if defined(__SANITIZE_ADDRESS__)
@@ -76,18 +118,13 @@ constexpr bool kUnderSanitizer = true;
 constexpr bool kUnderSanitizer = false;
 #endif
 
-TEST(Determinism, EveryExperimentTwiceWithTheSameSeedGivesTheSameBytes) {
+TEST(Determinism, EveryExperimentInTheResultsFormatAndTwiceWithTheSameSeedTheSameBytes) {
   const fs::path dir = ScratchDir("determinism_same_seed");
+  Reproduce("--quick --seed 7", dir / "a", dir);
+  ExpectEveryExperimentInTheResultsFormat(dir / "a");
   if (kUnderSanitizer) {
-    Reproduce("--quick --seed 7", dir / "a", dir);
-    const auto a = Snapshot(dir / "a");
-    for (const auto& e : omnilrf::experiments::tables::Registry()) {
-      ASSERT_TRUE(a.count(e.id + ".json")) << e.id;
-      EXPECT_NO_THROW(nlohmann::json::parse(a.at(e.id + ".json"))) << e.id;
-    }
     GTEST_SKIP() << "one pass under the sanitizer; the byte comparison runs in the plain build";
   }
-  Reproduce("--quick --seed 7", dir / "a", dir);
   Reproduce("--quick --seed 7", dir / "b", dir);
   Reproduce("--quick --seed 8", dir / "c", dir);
   const auto a = Snapshot(dir / "a"), b = Snapshot(dir / "b"), c = Snapshot(dir / "c");

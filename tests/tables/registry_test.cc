@@ -86,13 +86,11 @@ TEST(Registry, EveryExperimentFileContributesItsFactories) {
 // One experiment per file, shared fixtures in files of their own. The files listed here still
 // hold several and are being split (issue 19).
 TEST(Registry, EachFileDefinesOneExperiment) {
-  const std::set<std::string> not_yet_split = {"omni_experiments.cc", "calibration_experiments.cc"};
   std::map<std::string, std::vector<std::string>> by_file;
   for (const auto& [factory, files] : DefinedFactories()) {
     for (const std::string& file : files) by_file[file].push_back(factory);
   }
   for (const auto& [file, factories] : by_file) {
-    if (not_yet_split.count(file)) continue;
     EXPECT_EQ(factories.size(), 1u) << file << " defines " << factories.size() << " experiments";
   }
 }
