@@ -25,7 +25,7 @@ void AddLocalizeCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "localize",
       "Correct a CARMEN log's raw odometry by incremental scan matching (no loop closure) and "
-      "write the trajectory (time_seconds x_meters y_meters theta_radians per scan)");
+      "write the trajectory (one pose per scan, in the format of --out's extension)");
   command->add_option("--log", args->log, "CARMEN log (.log or .log.gz)")->required();
   command->add_option("--solver", args->solver, "registered solver (see `omnilrf solvers`)")
       ->capture_default_str();
@@ -36,7 +36,12 @@ void AddLocalizeCommand(CLI::App& app) {
   command->add_option("--localizer-options", args->localizer_options,
                       "key=value,... for the localiser (keyframe_distance, local_map_keyframes, "
                       "kept_keyframes, max_cost_fraction, overlap_trim, ...; see README)");
-  command->add_option("--out", args->out, "trajectory file to write")->required();
+  command
+      ->add_option("--out", args->out,
+                   "trajectory file to write, format by extension: .tum → TUM/evo (t_s x_m y_m "
+                   "z_m qx qy qz qw), .kitti → KITTI (3×4 [R|t] row-major, m; no times), else "
+                   "time_seconds x_meters y_meters theta_radians")
+      ->required();
   command
       ->add_option("--max-range", args->max_range_meters,
                    "treat readings at or above this (m) as no return (default: detect)")

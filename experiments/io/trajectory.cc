@@ -1,12 +1,11 @@
 #include "experiments/io/trajectory.h"
 
-#include <charconv>
-#include <cmath>
 #include <cstdio>
 #include <string_view>
 
 #include "experiments/io/atomic_file.h"
 #include "experiments/io/line_reader.h"
+#include "experiments/io/trajectory_formats.h"
 #include "models/core/error.h"
 
 namespace omnilrf::experiments::io {
@@ -14,46 +13,58 @@ namespace {
 
 constexpr const char* kColumns[] = {"time_seconds", "x_meters", "y_meters", "theta_radians"};
 
-std::vector<std::string_view> SplitFields(std::string_view line) {
-  std::vector<std::string_view> fields;
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-    const size_t begin = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
-    if (i > begin) fields.push_back(line.substr(begin, i - begin));
-  }
-  return fields;
-}
-
 }  // namespace
 
-std::vector<TrajectoryPose> ReadTrajectory(const std::string& path) {
+TrajectoryFormat TrajectoryFormatForPath(std::string_view path) {
+  if (path.ends_with(".gz")) path.remove_suffix(3);
+  if (path.ends_with(".tum")) return TrajectoryFormat::kTum;
+  if (path.ends_with(".kitti")) return TrajectoryFormat::kKitti;
+  return TrajectoryFormat::kOmnilrf;
+}
+
+std::string_view TrajectoryFormatName(TrajectoryFormat format) {
+  switch (format) {
+    case TrajectoryFormat::kTum:
+      return "tum";
+    case TrajectoryFormat::kKitti:
+      return "kitti";
+    case TrajectoryFormat::kOmnilrf:
+      break;
+  }
+  return "omnilrf";
+}
+
+std::vector<TrajectoryPose> ReadTrajectory(const std::string& path,
+                                           const TrajectoryReadOptions& options) {
   LineReader reader(path);
+  switch (TrajectoryFormatForPath(path)) {
+    case TrajectoryFormat::kTum:
+      return ReadTumTrajectory(reader, options.max_tilt_degrees);
+    case TrajectoryFormat::kKitti: {
+      std::vector<double> times;
+      if (!options.kitti_times_path.empty()) {
+        LineReader times_reader(options.kitti_times_path);
+        times = ReadTimes(times_reader);
+      }
+      return ReadKittiTrajectory(reader, times, options.max_tilt_degrees);
+    }
+    case TrajectoryFormat::kOmnilrf:
+      break;
+  }
   return ReadTrajectory(reader);
 }
 
 std::vector<TrajectoryPose> ReadTrajectory(LineReader& reader) {
   std::vector<TrajectoryPose> trajectory;
-  std::string_view line;
-  while (reader.Next(&line)) {
-    const std::vector<std::string_view> fields = SplitFields(line);
-    if (fields.empty() || fields[0].front() == '#') continue;
+  std::vector<std::string_view> fields;
+  while (internal::NextTrajectoryLine(reader, &fields)) {
     if (fields.size() < 4) {
       reader.Fail("missing column " + std::to_string(fields.size() + 1) + " (" +
                   kColumns[fields.size()] + "); a pose line is '" + kColumns[0] + " " +
                   kColumns[1] + " " + kColumns[2] + " " + kColumns[3] + "'");
     }
     double values[4];
-    for (int c = 0; c < 4; ++c) {
-      const std::string_view field = fields[c];
-      const auto [end, error] =
-          std::from_chars(field.data(), field.data() + field.size(), values[c]);
-      if (error != std::errc() || end != field.data() + field.size() || !std::isfinite(values[c])) {
-        reader.Fail("column " + std::to_string(c + 1) + " (" + kColumns[c] +
-                    ") is not a finite number: '" + std::string(field) + "'");
-      }
-    }
+    internal::ParseTrajectoryColumns(reader, fields, kColumns, values);
     trajectory.push_back({values[0], core::Pose2(values[1], values[2], values[3])});
   }
   if (trajectory.empty()) throw core::DataError(reader.path(), 0, "no pose in the trajectory file");
@@ -77,8 +88,21 @@ std::string TrajectoryToText(const std::vector<TrajectoryPose>& trajectory) {
   return text;
 }
 
+std::string TrajectoryToText(const std::vector<TrajectoryPose>& trajectory,
+                             TrajectoryFormat format) {
+  switch (format) {
+    case TrajectoryFormat::kTum:
+      return TumTrajectoryToText(trajectory);
+    case TrajectoryFormat::kKitti:
+      return KittiTrajectoryToText(trajectory);
+    case TrajectoryFormat::kOmnilrf:
+      break;
+  }
+  return TrajectoryToText(trajectory);
+}
+
 void WriteTrajectory(const std::string& path, const std::vector<TrajectoryPose>& trajectory) {
-  WriteFileAtomically(path, TrajectoryToText(trajectory));
+  WriteFileAtomically(path, TrajectoryToText(trajectory, TrajectoryFormatForPath(path)));
 }
 
 }  // namespace omnilrf::experiments::io
