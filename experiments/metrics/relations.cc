@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "experiments/metrics/trajectory_errors.h"
 #include "models/core/angles.h"
 #include "models/core/error.h"
 
@@ -14,16 +15,9 @@ namespace omnilrf::experiments::metrics {
 namespace {
 
 void MeanAndStd(const std::vector<double>& values, double* mean, double* std_dev) {
-  if (values.empty()) {
-    *mean = *std_dev = 0.0;
-    return;
-  }
-  double sum = 0.0;
-  for (const double v : values) sum += v;
-  *mean = sum / static_cast<double>(values.size());
-  double squares = 0.0;
-  for (const double v : values) squares += (v - *mean) * (v - *mean);
-  *std_dev = std::sqrt(squares / static_cast<double>(values.size()));
+  const ErrorStatistics statistics = ComputeErrorStatistics(values);
+  *mean = statistics.mean;
+  *std_dev = statistics.std;
 }
 
 }  // namespace
