@@ -25,6 +25,8 @@ void AddSimulateCommand(CLI::App& app);
 void AddInspectCommand(CLI::App& app);
 void AddLocalizeCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
+// `evaluate ape` and `evaluate rpe`, added to the `evaluate` command by AddEvaluateCommand.
+void AddTrajectoryErrorCommands(CLI::App* evaluate);
 void AddMapCommand(CLI::App& app);
 void AddMatchCommand(CLI::App& app);
 void AddSolversCommand(CLI::App& app);

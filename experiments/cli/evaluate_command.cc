@@ -42,6 +42,7 @@ void AddEvaluateCommand(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* evaluate = app.add_subcommand("evaluate", "Score a trajectory against ground truth");
   evaluate->require_subcommand(1);
+  AddTrajectoryErrorCommands(evaluate);
   CLI::App* command = evaluate->add_subcommand(
       "relations",
       "Relation error (Kümmerle et al. 2009): mean ± std of |translation| (m) and |yaw| (deg) of "

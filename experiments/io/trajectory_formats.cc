@@ -55,7 +55,8 @@ void CheckTilt(const LineReader& reader, double tilt_radians, double max_tilt_de
 
 void AppendNumber(double value, std::string* text) {
   char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  // + 0.0 writes -0 (e.g. -sin 0) as 0.
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value + 0.0);
   text->append(buffer, result.ptr);
 }
 
