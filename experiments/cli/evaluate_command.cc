@@ -9,6 +9,7 @@
 #include "experiments/cli/command.h"
 #include "experiments/io/atomic_file.h"
 #include "experiments/io/carmen_log.h"
+#include "experiments/io/line_reader.h"
 #include "experiments/io/relations.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/metrics/relations.h"
@@ -37,6 +38,7 @@ void AddEvaluateCommand(CLI::App& app) {
     bool offset_given = false;
     std::string log;
     std::string json;
+    std::string csv;
     bool skip_outside = false;
   };
   auto args = std::make_shared<Args>();
@@ -59,7 +61,12 @@ void AddEvaluateCommand(CLI::App& app) {
   command->add_option("--log", args->log,
                       "the CARMEN log the trajectory came from: its raw odometry moves poses from "
                       "the nearest scan to the relation time");
-  command->add_option("--json", args->json, "write the result as JSON here");
+  command->add_option("--json", args->json,
+                      "write the result as JSON here (mean and std of the errors and of their "
+                      "squares, as Cartographer's metrics tool prints them)");
+  command->add_option("--csv", args->csv,
+                      "write one row per relation used here (t1_s, t2_s, translation_error_m, "
+                      "rotation_error_deg and their squares in m2 and deg2)");
   command->add_flag("--skip-outside", args->skip_outside,
                     "leave out relations outside the trajectory's time span instead of failing");
   command->callback([args] {
@@ -124,13 +131,30 @@ void AddEvaluateCommand(CLI::App& app) {
          {{"mean", errors.translation_mean_meters}, {"std", errors.translation_std_meters}}},
         {"rotation_deg",
          {{"mean", errors.rotation_mean_degrees}, {"std", errors.rotation_std_degrees}}},
+        {"squared_translation_m2",
+         {{"mean", errors.squared_translation_mean_meters2},
+          {"std", errors.squared_translation_std_meters2}}},
+        {"squared_rotation_deg2",
+         {{"mean", errors.squared_rotation_mean_degrees2},
+          {"std", errors.squared_rotation_std_degrees2}}},
         {"relations_used", errors.count},
         {"relations_total", relations.size()},
         {"offset_seconds", offset},
         {"trajectory", args->trajectory},
         {"relations", args->relations},
         {"odometry_from_log", !args->log.empty()}};
+    std::string csv =
+        "t1_s,t2_s,translation_error_m,rotation_error_deg,squared_translation_error_m2,"
+        "squared_rotation_error_deg2\n";
+    for (size_t k = 0; k < inside.size(); ++k) {
+      const double t = errors.translation_errors_meters[k], r = errors.rotation_errors_degrees[k];
+      for (const double value : {inside[k].t1_seconds, inside[k].t2_seconds, t, r, t * t, r * r}) {
+        csv += io::ShortestNumber(value) + ",";
+      }
+      csv.back() = '\n';
+    }
     if (!args->json.empty()) io::WriteFileAtomically(args->json, json.dump(2) + "\n");
+    if (!args->csv.empty()) io::WriteFileAtomically(args->csv, csv);
     std::cout << errors.BriefReport() << " (" << errors.count << " of " << relations.size()
               << " relations)\n";
   });

@@ -2,7 +2,6 @@
 // estimated trajectory against a reference, as evo_ape / evo_rpe compute them
 // (experiments/metrics/trajectory_errors.h).
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -12,6 +11,7 @@
 
 #include "experiments/cli/command.h"
 #include "experiments/io/atomic_file.h"
+#include "experiments/io/line_reader.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/metrics/trajectory_errors.h"
 #include "models/core/angles.h"
@@ -34,12 +34,6 @@ struct TrajectoryErrorArgs {
   std::string json;
   std::string csv;
 };
-
-std::string Number(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
 
 nlohmann::json StatisticsJson(const metrics::ErrorStatistics& s) {
   return {{"rmse", s.rmse}, {"mean", s.mean}, {"median", s.median},
@@ -120,7 +114,7 @@ std::vector<metrics::PosePair> ReadAndAssociate(const TrajectoryErrorArgs& args,
                                .estimate_time_offset_seconds = args.time_offset_seconds});
   if (pairs.empty()) {
     throw core::DataError(args.estimate, 0,
-                          "no pose within " + Number(args.max_time_diff_seconds) +
+                          "no pose within " + io::ShortestNumber(args.max_time_diff_seconds) +
                               " s of a reference pose (estimate " + TimeSpan(estimate) +
                               ", reference " + TimeSpan(reference) + " in " + args.reference +
                               "); --time-offset or --max-time-diff pairs them");
@@ -156,16 +150,16 @@ void Report(const std::string& metric, const TrajectoryErrorArgs& args,
             "translation_error_m,rotation_error_deg\n";
   for (size_t k = 0; k < errors.index_pairs.size(); ++k) {
     const auto [i, j] = errors.index_pairs[k];
-    csv += Number(pairs[i].reference_time_seconds) + ",";
+    csv += io::ShortestNumber(pairs[i].reference_time_seconds) + ",";
     if (metric == "ape") {
-      csv += Number(pairs[i].estimate_time_seconds) + ",";
+      csv += io::ShortestNumber(pairs[i].estimate_time_seconds) + ",";
     } else {
-      csv += Number(pairs[j].reference_time_seconds) + "," +
-             Number(pairs[i].estimate_time_seconds) + "," + Number(pairs[j].estimate_time_seconds) +
-             ",";
+      csv += io::ShortestNumber(pairs[j].reference_time_seconds) + "," +
+             io::ShortestNumber(pairs[i].estimate_time_seconds) + "," +
+             io::ShortestNumber(pairs[j].estimate_time_seconds) + ",";
     }
-    csv += Number(errors.translation_errors_meters[k]) + "," +
-           Number(errors.rotation_errors_degrees[k]) + "\n";
+    csv += io::ShortestNumber(errors.translation_errors_meters[k]) + "," +
+           io::ShortestNumber(errors.rotation_errors_degrees[k]) + "\n";
   }
   if (!args.json.empty()) io::WriteFileAtomically(args.json, json.dump(2) + "\n");
   if (!args.csv.empty()) io::WriteFileAtomically(args.csv, csv);
@@ -224,18 +218,19 @@ void AddTrajectoryErrorCommands(CLI::App* evaluate) {
         .alignment = *metrics::TrajectoryAlignmentFromString(args.align)};
     if (options.delta_unit == metrics::RpeDeltaUnit::kFrames &&
         args.delta != std::floor(args.delta)) {
-      throw core::InvalidOptions("--delta " + Number(args.delta) +
+      throw core::InvalidOptions("--delta " + io::ShortestNumber(args.delta) +
                                  ": must be a whole number of frames with --delta-unit frames");
     }
     size_t reference_poses = 0, estimate_poses = 0;
     const std::vector<metrics::PosePair> pairs =
         ReadAndAssociate(args, options.alignment, &reference_poses, &estimate_poses);
     if (metrics::RpeIndexPairs(pairs, options).empty()) {
-      throw core::DataError(
-          args.reference, 0,
-          "no two of the " + std::to_string(pairs.size()) + " associated poses are " +
-              Number(args.delta) + " " + args.delta_unit + " apart (--delta " + Number(args.delta) +
-              " --delta-unit " + args.delta_unit + "); a smaller --delta gives pairs");
+      throw core::DataError(args.reference, 0,
+                            "no two of the " + std::to_string(pairs.size()) +
+                                " associated poses are " + io::ShortestNumber(args.delta) + " " +
+                                args.delta_unit + " apart (--delta " +
+                                io::ShortestNumber(args.delta) + " --delta-unit " +
+                                args.delta_unit + "); a smaller --delta gives pairs");
     }
     const metrics::TrajectoryErrors errors = metrics::ComputeRpe(pairs, options);
     Report("rpe", args, pairs, errors,

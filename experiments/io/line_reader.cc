@@ -145,6 +145,12 @@ std::string_view StripPlus(std::string_view text) {
 }
 }  // namespace
 
+std::string ShortestNumber(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value + 0.0);
+  return std::string(buffer, result.ptr);
+}
+
 bool ParseDouble(std::string_view text, double* value) {
   text = StripPlus(text);
   const char* end = text.data() + text.size();

@@ -63,6 +63,9 @@ void SplitFields(std::string_view line, std::vector<std::string_view>* fields);
 // parse, so callers that need a finite value check std::isfinite themselves.
 bool ParseDouble(std::string_view text, double* value);
 
+// The shortest text ParseDouble reads back to exactly `value` (std::to_chars; -0 is written 0).
+std::string ShortestNumber(double value);
+
 // Parses the whole of `text` as a base-10 integer (leading '+' accepted).
 bool ParseInt64(std::string_view text, long long* value);
 

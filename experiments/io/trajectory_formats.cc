@@ -1,7 +1,6 @@
 #include "experiments/io/trajectory_formats.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string_view>
@@ -51,13 +50,6 @@ void CheckTilt(const LineReader& reader, double tilt_radians, double max_tilt_de
                   tilt_degrees, max_tilt_degrees);
     reader.Fail(text);
   }
-}
-
-void AppendNumber(double value, std::string* text) {
-  char buffer[64];
-  // + 0.0 writes -0 (e.g. -sin 0) as 0.
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value + 0.0);
-  text->append(buffer, result.ptr);
 }
 
 }  // namespace
@@ -113,7 +105,7 @@ std::string TumTrajectoryToText(const std::vector<TrajectoryPose>& trajectory) {
     const double half = 0.5 * p.pose.theta();
     for (const double value :
          {p.time_seconds, p.pose.x(), p.pose.y(), 0.0, 0.0, 0.0, std::sin(half), std::cos(half)}) {
-      AppendNumber(value, &text);
+      text += ShortestNumber(value);
       text += ' ';
     }
     text.back() = '\n';
@@ -164,7 +156,7 @@ std::string KittiTrajectoryToText(const std::vector<TrajectoryPose>& trajectory)
   for (const TrajectoryPose& p : trajectory) {
     const double c = std::cos(p.pose.theta()), s = std::sin(p.pose.theta());
     for (const double value : {c, -s, 0.0, p.pose.x(), s, c, 0.0, p.pose.y(), 0.0, 0.0, 1.0, 0.0}) {
-      AppendNumber(value, &text);
+      text += ShortestNumber(value);
       text += ' ';
     }
     text.back() = '\n';

@@ -129,4 +129,22 @@ TEST(EvaluateApe, BadInputIsOneLineExitTwoAndWritesNothing) {
       out, "--delta 1.5: must be a whole number of frames");
 }
 
+TEST(EvaluateRelations, WritesOneCsvRowPerRelationAndTheSquaredErrors) {
+  const fs::path dir = omnilrf::testing::ScratchDir("evaluate_relations_csv");
+  const fs::path fixtures = fs::path(OMNILRF_SOURCE_DIR) / "tests" / "bad_inputs" / "fixtures";
+  const CliRun run =
+      RunOmnilrf("evaluate relations --trajectory '" + (fixtures / "trajectory.txt").string() +
+                     "' --relations '" + (fixtures / "good.relations.txt").string() + "' --json '" +
+                     (dir / "r.json").string() + "' --csv '" + (dir / "r.csv").string() + "'",
+                 dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json json = nlohmann::json::parse(Slurp(dir / "r.json"));
+  EXPECT_TRUE(json.at("squared_translation_m2").at("mean").is_number());
+  EXPECT_TRUE(json.at("squared_rotation_deg2").at("std").is_number());
+  const std::string csv = Slurp(dir / "r.csv");
+  EXPECT_THAT(csv, StartsWith("t1_s,t2_s,translation_error_m,rotation_error_deg,"
+                              "squared_translation_error_m2,squared_rotation_error_deg2\n"));
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + json.at("relations_used").get<int>());
+}
+
 }  // namespace
