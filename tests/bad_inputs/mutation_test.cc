@@ -182,6 +182,12 @@ INSTANTIATE_TEST_SUITE_P(
         Kind{"Trajectory", "trajectory.txt",
              "evaluate relations --trajectory {file} --relations {fixtures}/good.relations.txt "
              "--json {out}/result.json"},
+        Kind{"Tum", "trajectory.tum",
+             "evaluate ape --reference {fixtures}/trajectory.txt --estimate {file} --align se2 "
+             "--json {out}/ape.json --csv {out}/ape.csv"},
+        Kind{"Kitti", "trajectory.kitti",
+             "evaluate ape --reference {fixtures}/trajectory.kitti --estimate {file} --align se2 "
+             "--json {out}/ape.json --csv {out}/ape.csv"},
         Kind{"Pairs", "good_pairs.csv",
              "calibrate distance-pixel --pairs {file} --json {out}/result.json"},
         Kind{"PeopleScans", "people_scans.txt", "track --scans {file} --frames {out}/frames.json"},
