@@ -6,6 +6,8 @@ set(omnilrf_fuzzers
   carmen_log_gz_fuzzer|omnilrf::io
   relations_fuzzer|omnilrf::io
   trajectory_fuzzer|omnilrf::io
+  tum_trajectory_fuzzer|omnilrf::io
+  kitti_trajectory_fuzzer|omnilrf::io
   pairs_csv_fuzzer|omnilrf::io
   rig_file_fuzzer|omnilrf::io
   people_scans_fuzzer|omnilrf::io
