@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -96,6 +97,37 @@ TEST(TumTrajectory, WritesPlanarUnitQuaternionsUnderEvosHeader) {
   ASSERT_TRUE(ParseDouble(fields[6], &qz) && ParseDouble(fields[7], &qw));
   EXPECT_NEAR(qz, std::sqrt(0.5), 1e-15);
   EXPECT_NEAR(qw, std::sqrt(0.5), 1e-15);
+}
+
+// evo's readers (evo/tools/file_interface.py, read_tum_trajectory_file and
+// read_kitti_poses_file) split each line that does not start with '#' at single spaces with
+// Python's csv module: every row must have exactly 8 (12) fields, so no double, leading or
+// trailing spaces, no tabs, no blank lines.
+void ExpectEvoReadable(const std::string& text, size_t fields_per_row) {
+  std::istringstream in(text);
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.starts_with("#")) continue;
+    ++rows;
+    size_t count = 0;
+    for (size_t begin = 0;; ++count) {
+      const size_t end = line.find(' ', begin);
+      const std::string field = line.substr(begin, end - begin);
+      double value = 0.0;
+      EXPECT_TRUE(ParseDouble(field, &value)) << "'" << field << "' in '" << line << "'";
+      if (end == std::string::npos) break;
+      begin = end + 1;
+    }
+    EXPECT_EQ(count + 1, fields_per_row) << line;
+  }
+  EXPECT_EQ(rows, 50);
+  EXPECT_EQ(text.find('\t'), std::string::npos);
+  EXPECT_EQ(text.back(), '\n');
+}
+
+TEST(TumTrajectory, WritesWhatEvosReadersAccept) {
+  ExpectEvoReadable(TumTrajectoryToText(Wander()), 8);
+  ExpectEvoReadable(KittiTrajectoryToText(Wander()), 12);
 }
 
 TEST(TumTrajectory, ProjectsSmallTiltsAndHeightsAndRefusesLargeTilts) {
