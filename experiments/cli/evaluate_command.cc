@@ -49,7 +49,10 @@ void AddEvaluateCommand(CLI::App& app) {
       "relations",
       "Relation error (Kümmerle et al. 2009): mean ± std of |translation| (m) and |yaw| (deg) of "
       "(T(t1)⁻¹ T(t2)) ⊖ relation over the relations in the trajectory's time span");
-  command->add_option("--trajectory", args->trajectory, "trajectory file (omnilrf localize)")
+  command
+      ->add_option("--trajectory", args->trajectory,
+                   "trajectory file (omnilrf localize; .tum and .kitti by extension, KITTI times = "
+                   "frame index)")
       ->required();
   command->add_option("--relations", args->relations, "relations file (t1 t2 x y z roll pitch yaw)")
       ->required();

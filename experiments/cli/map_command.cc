@@ -36,8 +36,10 @@ void AddMapCommand(CLI::App& app) {
                    "reference: the log's reported (corrected) poses")
       ->check(CLI::IsMember({"localize", "odometry", "reference"}))
       ->capture_default_str();
-  command->add_option("--trajectory", args->trajectory,
-                      "use this trajectory file (one pose per scan) instead of --poses");
+  command->add_option(
+      "--trajectory", args->trajectory,
+      "use this trajectory file (one pose per scan; .tum, .kitti or omnilrf's format by "
+      "extension) instead of --poses");
   command->add_option("--solver", args->solver, "solver for --poses localize")
       ->capture_default_str();
   command->add_option("--localizer-options", args->localizer_options,
