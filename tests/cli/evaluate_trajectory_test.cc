@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "tests/support/test_support.h"
@@ -127,6 +128,37 @@ TEST(EvaluateApe, BadInputIsOneLineExitTwoAndWritesNothing) {
                      (dir / "reference.tum").string() + "'" + outputs,
                  dir),
       out, "--delta 1.5: must be a whole number of frames");
+}
+
+TEST(Localize, WritesTumThatEvoReadsAndThatEvaluateApeTakesBack) {
+  const fs::path dir = omnilrf::testing::ScratchDir("localize_tum");
+  const fs::path fixtures = fs::path(OMNILRF_SOURCE_DIR) / "tests" / "bad_inputs" / "fixtures";
+  const std::string log = "--log '" + (fixtures / "good.log").string() + "' --solver icp-line";
+  ASSERT_EQ(
+      RunOmnilrf("localize " + log + " --out '" + (dir / "t.tum").string() + "'", dir).exit_code,
+      0);
+  ASSERT_EQ(
+      RunOmnilrf("localize " + log + " --out '" + (dir / "t.txt").string() + "'", dir).exit_code,
+      0);
+  // evo's read_tum_trajectory_file: '#' lines skipped, the rest split at single spaces into 8.
+  std::istringstream tum(Slurp(dir / "t.tum"));
+  int rows = 0;
+  for (std::string line; std::getline(tum, line);) {
+    if (line.starts_with("#")) continue;
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ' '), 7) << line;
+    EXPECT_THAT(line, ::testing::Not(::testing::HasSubstr("  ")));
+    EXPECT_NE(line.back(), ' ');
+  }
+  EXPECT_GT(rows, 0);
+  const CliRun ape =
+      RunOmnilrf("evaluate ape --reference '" + (dir / "t.txt").string() + "' --estimate '" +
+                     (dir / "t.tum").string() + "' --json '" + (dir / "ape.json").string() + "'",
+                 dir);
+  ASSERT_EQ(ape.exit_code, 0) << ape.err;
+  const nlohmann::json json = nlohmann::json::parse(Slurp(dir / "ape.json"));
+  EXPECT_EQ(json.at("pairs").get<int>(), rows);
+  EXPECT_LT(json["translation_m"]["max"].get<double>(), 1e-8);
 }
 
 TEST(EvaluateRelations, WritesOneCsvRowPerRelationAndTheSquaredErrors) {
