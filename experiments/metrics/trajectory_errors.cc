@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "experiments/io/line_reader.h"
 #include "models/core/angles.h"
 #include "models/core/error.h"
 
@@ -218,7 +219,7 @@ std::vector<std::pair<size_t, size_t>> RpeIndexPairs(std::span<const PosePair> p
 TrajectoryErrors ComputeRpe(std::span<const PosePair> pairs, const RpeOptions& options) {
   const std::vector<std::pair<size_t, size_t>> index_pairs = RpeIndexPairs(pairs, options);
   if (index_pairs.empty()) {
-    throw core::InvalidInput("RPE: no pose pair " + std::to_string(options.delta) + " " +
+    throw core::InvalidInput("RPE: no pose pair " + io::ShortestNumber(options.delta) + " " +
                              std::string(ToString(options.delta_unit)) + " apart among " +
                              std::to_string(pairs.size()) + " associated poses");
   }
