@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "models/core/error.h"
+#include "models/sensors/synthetic_scans.h"
 #include "solvers/objective.h"
 #include "solvers/registry.h"
-#include "tests/solvers/synthetic_scans.h"
 
 namespace omnilrf::solvers {
 namespace {
@@ -18,7 +18,7 @@ TEST(PsoOptions, ValidateNamesFieldValueAndRule) {
     PsoOptions{.swarm_size = 0}.Validate();
     FAIL();
   } catch (const core::InvalidOptions& e) {
-    EXPECT_STREQ(e.what(), "PsoOptions::swarm_size = 0; must be >= 2");
+    EXPECT_STREQ(e.what(), "pso: swarm_size = 0 particles; must be >= 2");
   }
   EXPECT_THROW((PsoOptions{.constriction = true}.Validate()), core::InvalidOptions);
   EXPECT_NO_THROW((PsoOptions{.cognitive = 2.05, .social = 2.05, .constriction = true}.Validate()));
@@ -61,8 +61,8 @@ TEST(MinimizeWithSwarm, RespectsTheEvaluationBudget) {
 
 TEST(MinimizeWithSwarm, StoppedSumsMoveTheSwarmExactlyAsFullOnes) {
   // The matcher's path: each particle's sum stops once it cannot beat the particle's best.
-  const testing::ScanPair pair =
-      testing::MakePair(testing::LRoom(), core::Pose2(0.5, 0.3, 0.2), core::Pose2(0.3, -0.2, 0.1));
+  const sensors::synthetic::ScanPair pair = sensors::synthetic::MakePair(
+      sensors::synthetic::LRoom(), core::Pose2(0.5, 0.3, 0.2), core::Pose2(0.3, -0.2, 0.1));
   const Objective objective(pair.reference, pair.source);
   const PsoOptions options{.swarm_size = 37, .max_iterations = 50, .still_tolerance = 0.0};
   const std::array<double, 3> lower = {-0.5, -0.8, -0.6}, upper = {1.0, 0.6, 0.8};
@@ -89,13 +89,12 @@ TEST(MinimizeWithSwarm, StoppedSumsMoveTheSwarmExactlyAsFullOnes) {
 
 // Oracle: on a tiny window the swarm's best is no worse than an exhaustive grid's.
 TEST(PsoScanMatcher, BestIsNoWorseThanAGridSearchOnATinyWindow) {
-  const auto pair = testing::MakePair(testing::LRoom(), core::Pose2(0.2, 0.1, 0.3),
-                                      core::Pose2(0.12, -0.05, 0.04));
+  const auto pair = sensors::synthetic::MakePair(
+      sensors::synthetic::LRoom(), core::Pose2(0.2, 0.1, 0.3), core::Pose2(0.12, -0.05, 0.04));
   const core::Pose2 guess(0.1, -0.03, 0.03);
   const PsoOptions options{.swarm_size = 20,
                            .max_iterations = 80,
-                           .window_xy_meters = 0.05,
-                           .window_theta_degrees = 2.0};
+                           .window = {.xy_meters = 0.05, .theta_degrees = 2.0}};
   PsoScanMatcher pso(options);
   const MatchResult result = pso.Match(pair.reference, pair.source, guess);
   const Objective objective(pair.reference, pair.source);
@@ -116,8 +115,8 @@ TEST(PsoScanMatcher, BestIsNoWorseThanAGridSearchOnATinyWindow) {
 }
 
 TEST(PsoScanMatcher, RecoversALargeOffsetInTheRoom) {
-  const auto pair =
-      testing::MakePair(testing::LRoom(), core::Pose2(0.0, 0.0, 0.0), core::Pose2(0.1, 0.05, 0.05));
+  const auto pair = sensors::synthetic::MakePair(
+      sensors::synthetic::LRoom(), core::Pose2(0.0, 0.0, 0.0), core::Pose2(0.1, 0.05, 0.05));
   const core::Pose2 guess(0.9, -0.4, 0.05 + 0.5);  // 1 m, ~29° off
   auto matcher = CreateScanMatcher("pso+field-lm");
   const MatchResult result = matcher->Match(pair.reference, pair.source, guess);
