@@ -448,7 +448,7 @@ void AddMirrorCommand(CLI::App& calibrate) {
   command->add_option("--image", args->image, "side photograph, mirror axis vertical")->required();
   command->add_option("--px-per-mm", args->px_per_mm, "scale of the photograph at the mirror")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_option("--region", args->region, "the mirror's region: X Y WIDTH HEIGHT (px)")
       ->expected(4);
   command->add_option("--json", args->json,
@@ -519,10 +519,11 @@ void AddHorizonCommand(CLI::App& calibrate) {
                    "where to look for the edge (px)")
       ->capture_default_str();
   command->add_option("--window", args->edge.window_px, "search ± this about it (px)")
+      ->check(Positive())
       ->capture_default_str();
   command->add_option("--azimuths", args->azimuths, "rays, evenly spaced from azimuth 0")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_option("--json", args->json,
                       "write {\"radius_px\": r, \"mean_abs_difference_px\": d, ...}");
   command->add_option("--rig", args->rig, "merge the result into this rig file (key \"horizon\")");

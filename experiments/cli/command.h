@@ -14,6 +14,11 @@ namespace omnilrf::experiments::cli {
 void AddDataDirOption(CLI::App* command, std::string* data_dir);
 std::string DefaultDataDir();
 
+// Number checks for options, whose failure says the rule ("--resolution: must be > 0, got -1");
+// CLI11's own PositiveNumber prints its whole range up to the largest double instead.
+CLI::Validator Positive();
+CLI::Validator NonNegative();
+
 // The whole command line as typed, for manifests (set once by main).
 std::string& CommandLine();
 

@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -29,5 +30,30 @@ std::string& CommandLine() {
 }
 
 bool ShowProgress() { return isatty(STDERR_FILENO) == 1; }
+
+namespace {
+
+// A validator accepting numbers for which `holds` is true; the message names the rule.
+CLI::Validator NumberRule(bool (*holds)(double), const std::string& rule) {
+  return CLI::Validator(
+      [holds, rule](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) {
+          return "must be a number " + rule + ", got '" + text + "'";
+        }
+        return holds(value) ? std::string() : "must be " + rule + ", got " + text;
+      },
+      rule);
+}
+
+}  // namespace
+
+CLI::Validator Positive() {
+  return NumberRule([](double v) { return v > 0.0; }, "> 0");
+}
+
+CLI::Validator NonNegative() {
+  return NumberRule([](double v) { return v >= 0.0; }, ">= 0");
+}
 
 }  // namespace omnilrf::experiments::cli

@@ -77,7 +77,7 @@ CLI::App* AddCommand(CLI::App* evaluate, const std::string& name, const std::str
   command
       ->add_option("--max-time-diff", args->max_time_diff_seconds,
                    "pair poses at most this many seconds apart (s)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str();
   command
       ->add_option("--time-offset", args->time_offset_seconds,
@@ -200,7 +200,7 @@ void AddTrajectoryErrorCommands(CLI::App* evaluate) {
   rpe->add_option("--delta", rpe_args->delta,
                   "distance between the two poses of a pair: frames (a whole number >= 1) or "
                   "metres of reference path, by --delta-unit")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str();
   rpe->add_option("--delta-unit", rpe_args->delta_unit,
                   "frames: the pose delta frames later; m: the first pose at least delta metres "

@@ -24,7 +24,7 @@ void AddInspectCommand(CLI::App& app) {
   command
       ->add_option("--max-range", args->max_range_meters,
                    "treat readings at or above this (m) as no return (default: detect the code)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->callback([args] {
     if (args->log.empty() && args->relations.empty()) {
       throw core::InvalidInput("inspect: give --log and/or --relations");

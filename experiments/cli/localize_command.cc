@@ -48,7 +48,7 @@ void AddLocalizeCommand(CLI::App& app) {
   command
       ->add_option("--max-range", args->max_range_meters,
                    "treat readings at or above this (m) as no return (default: detect)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->callback([args] {
     io::CarmenReadOptions read_options;
     if (args->max_range_meters > 0) read_options.max_range_meters = args->max_range_meters;

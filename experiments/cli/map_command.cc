@@ -45,7 +45,7 @@ void AddMapCommand(CLI::App& app) {
   command->add_option("--localizer-options", args->localizer_options,
                       "key=value,... for the localiser (as `omnilrf localize`)");
   command->add_option("--resolution", args->resolution_meters, "cell size (m)")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str();
   command->callback([args] {
     const io::CarmenLog log = io::ReadCarmenLog(args->log);

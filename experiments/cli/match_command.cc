@@ -120,7 +120,7 @@ void AddMatchCommand(CLI::App& app) {
   basin->add_option("--log", args->log, "CARMEN log (.log or .log.gz); truth = corrected poses")
       ->required();
   basin->add_option("--stride", args->stride, "pair every K-th scan with its successor")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str();
   basin->add_option("--solver", args->solvers,
                     "solver NAME or NAME[key=value,...] (repeatable; default: every registered "
@@ -129,11 +129,11 @@ void AddMatchCommand(CLI::App& app) {
       ->capture_default_str();
   basin->add_option("--json", args->json, "write the results as JSON here (atomically)");
   basin->add_option("--max-pairs", args->max_pairs, "only the first N pairs (0: all; quick looks)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   basin
       ->add_option("--max-range", args->max_range_meters,
                    "readings at or above this (m) are no return (default: detect the code)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   basin->callback([args] {
     RunBasinCommand(args->log, args->stride, args->solvers, args->seed, args->json, args->max_pairs,
                     args->max_range_meters);

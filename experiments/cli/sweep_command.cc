@@ -179,7 +179,7 @@ void AddSweepCommand(CLI::App& app) {
       ->add_option("--stride", args->strides,
                    "pair every K-th scan with its successor: one for every log, or one per "
                    "--log in order (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_option("--solver", args->solvers,
                       "solver grid NAME or NAME[key=v1,v2,...,key2=w] (a value without '=' is "
                       "another value of the key before it; v1|v2 also works), e.g. "
@@ -191,7 +191,7 @@ void AddSweepCommand(CLI::App& app) {
           "--max-pairs", args->max_pairs,
           "only the first N pairs of each log (0: all; overrides the spec's; part of every "
           "task id, so give the same value to every slice)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command->add_flag("--list", args->list,
                     "print the (selected) tasks, one line each: id and parameters; run nothing");
   command->add_option("--out", args->out,
@@ -207,7 +207,7 @@ void AddSweepCommand(CLI::App& app) {
                    "threads for the trials of one task (default 0: every core, " +
                        std::to_string(std::max(1u, std::thread::hardware_concurrency())) +
                        " here); results do not depend on it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   AddDataDirOption(command, &args->data_dir);
   command->callback([args, command] { RunSweepCommand(*args, *command); });
 }

@@ -198,13 +198,13 @@ void AddTrackCommand(CLI::App& app) {
       ->add_option("--confirm-motion", args->confirm_motion_meters,
                    "a track is a person once it has moved this far (m) from where it started "
                    "(0: four sightings suffice, so people who stand still are kept)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str();
   command
       ->add_option("--clearance", args->clearance_meters,
                    "free space (m) a candidate needs around it: no other scan point this close "
                    "(0: off)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str();
   command->add_flag("--chest-height", args->chest_height,
                     "the laser scans at chest height (the thesis' LMS-100 at 0.9 m): one cluster "
@@ -212,7 +212,7 @@ void AddTrackCommand(CLI::App& app) {
   command
       ->add_option("--static-radius", args->static_radius_meters,
                    "static-map cue: occupied cells within this distance (m) reject a candidate")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str();
   command->add_option("--detector-options", args->detector_options,
                       "key=value,... for the laser person detector, over the flags above "
@@ -229,7 +229,7 @@ void AddTrackCommand(CLI::App& app) {
   command
       ->add_option("--max-range", args->max_range_meters,
                    "distance factor: candidates farther than this (m) are dropped")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str();
   command->callback([args] {
     if (!args->scenario.empty()) {
