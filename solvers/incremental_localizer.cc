@@ -177,13 +177,9 @@ bool IncrementalLocalizer::UpdateReference(const core::Pose2& prediction) {
   reference_.keyframe_ids = std::move(ids);
   reference_.anchor = prediction;
   reference_.prepared.reset();
-  reference_.tree.reset();
   ++stats_.reference_builds;
   if (merged.size() < 2) return false;
   reference_.prepared = std::make_unique<PreparedReference>(merged, matcher_->scoring_options());
-  if (options_.overlap_trim_meters > 0.0) {
-    reference_.tree = std::make_unique<KdTree2>(reference_.prepared->points());
-  }
   return true;
 }
 
@@ -239,8 +235,11 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
     const bool have_reference = UpdateReference(prediction);
     // The prediction in the reference's frame (the identity when the reference was built now).
     const core::Pose2 guess = core::Pose2::Between(reference_.anchor, prediction);
-    const std::vector<Eigen::Vector2d> source =
-        MatchSource(points, guess, reference_.tree.get(), options_);
+    const std::vector<Eigen::Vector2d> source = MatchSource(
+        points, guess,
+        options_.overlap_trim_meters > 0.0 && reference_.prepared ? &reference_.prepared->Tree()
+                                                                  : nullptr,
+        options_);
     matcher_->set_seed(core::DeriveSeed(options_.seed, "localizer", index));
     try {
       if (!have_reference) {

@@ -215,12 +215,12 @@ class IncrementalLocalizer {
     std::uint64_t id = 0;                 // in order of creation
   };
   // The reference: the chosen keyframes' points merged in the frame of `anchor` (the prediction
-  // of the scan that built it), their field, and the kd-tree of the overlap trim.
+  // of the scan that built it) and their prepared reference, whose kd-tree serves the overlap
+  // trim and any ICP matcher alike.
   struct Reference {
     std::vector<std::uint64_t> keyframe_ids;  // ascending
     core::Pose2 anchor;
     std::unique_ptr<PreparedReference> prepared;
-    std::unique_ptr<KdTree2> tree;
   };
   // The keyframes the reference of a scan predicted at `prediction` is made of (ascending ids).
   std::vector<std::uint64_t> ChooseKeyframes(const core::Pose2& prediction) const;

@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "models/core/error.h"
-#include "models/core/timer.h"
 #include "models/core/option_schema.h"
+#include "models/core/timer.h"
 #include "solvers/registry.h"
 
 namespace omnilrf::experiments::tables {

@@ -131,8 +131,9 @@ TEST(IncrementalLocalizerOptions, ReadFromKeyValueTextOverDefaultsAndRejectUnkno
             solvers::LocalizerMode::kScanToScan);
   EXPECT_THAT([] { experiments::tables::ParseLocalizerOptions("keyframes=3"); },
               ::testing::ThrowsMessage<core::InvalidOptions>(HasSubstr("keyframes")));
-  EXPECT_THAT([] { experiments::tables::ParseLocalizerOptions("mode=grid"); },
-              ::testing::ThrowsMessage<core::InvalidOptions>(HasSubstr("must be one of scan, map")));
+  EXPECT_THAT(
+      [] { experiments::tables::ParseLocalizerOptions("mode=grid"); },
+      ::testing::ThrowsMessage<core::InvalidOptions>(HasSubstr("must be one of scan, map")));
   EXPECT_THROW(experiments::tables::ParseLocalizerOptions("kept_keyframes=-1"),
                core::InvalidOptions);
 }
@@ -142,8 +143,8 @@ TEST(IncrementalLocalizerOptions, ValidateNamesFieldAndRule) {
               ::testing::ThrowsMessage<core::InvalidOptions>(
                   HasSubstr("localizer: local_map_keyframes = 0 keyframes; must be >= 1")));
   EXPECT_THAT([] { solvers::IncrementalLocalizerOptions{.degenerate_condition = 2}.Validate(); },
-              ::testing::ThrowsMessage<core::InvalidOptions>(HasSubstr(
-                  "localizer: degenerate_condition = 2; must be in [0, 1]")));
+              ::testing::ThrowsMessage<core::InvalidOptions>(
+                  HasSubstr("localizer: degenerate_condition = 2; must be in [0, 1]")));
   EXPECT_THROW(solvers::LocalizerModeFromString("grid"), core::InvalidOptions);
 }
 

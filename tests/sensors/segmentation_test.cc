@@ -47,7 +47,8 @@ TEST(SegmentScan, RefusesANegativeNoiseMarginByName) {
     SegmentScan(ScanOf({1.0, 1.0}), {.c0_meters = -1.0});
     FAIL() << "no throw";
   } catch (const core::InvalidOptions& e) {
-    EXPECT_NE(std::string(e.what()).find("c0_m = -1 m; must be >= 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("c0_m = -1 m; must be >= 0"), std::string::npos)
+        << e.what();
   }
 }
 

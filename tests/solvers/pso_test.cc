@@ -92,9 +92,8 @@ TEST(PsoScanMatcher, BestIsNoWorseThanAGridSearchOnATinyWindow) {
   const auto pair = sensors::synthetic::MakePair(
       sensors::synthetic::LRoom(), core::Pose2(0.2, 0.1, 0.3), core::Pose2(0.12, -0.05, 0.04));
   const core::Pose2 guess(0.1, -0.03, 0.03);
-  const PsoOptions options{.swarm_size = 20,
-                           .max_iterations = 80,
-                           .window = {.xy_meters = 0.05, .theta_degrees = 2.0}};
+  const PsoOptions options{
+      .swarm_size = 20, .max_iterations = 80, .window = {.xy_meters = 0.05, .theta_degrees = 2.0}};
   PsoScanMatcher pso(options);
   const MatchResult result = pso.Match(pair.reference, pair.source, guess);
   const Objective objective(pair.reference, pair.source);
