@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "experiments/io/carmen_log.h"
-#include "experiments/tables/localization_common.h"
+#include "experiments/pipelines/localize_log.h"
 
 namespace {
 
@@ -43,16 +43,16 @@ void RunPipeline(benchmark::State& state, const std::string& localizer_options) 
     state.SkipWithError(("fr079 not found under " + DataDir().string()).c_str());
     return;
   }
-  namespace tables = omnilrf::experiments::tables;
-  const auto options = tables::ParseLocalizerOptions(localizer_options);
+  namespace pipelines = omnilrf::pipelines;
+  const auto options = pipelines::ParseLocalizerOptions(localizer_options);
   std::vector<omnilrf::sensors::LaserScan> scans;
   for (const auto& record : log->scans) scans.push_back(record.scan);
   for (auto _ : state) {
-    const tables::LocalizationRun run = tables::LocalizeLog(*log, "ceres", "", options);
+    const pipelines::LocalizationRun run = pipelines::LocalizeLog(*log, "ceres", "", options);
     std::vector<omnilrf::core::Pose2> poses;
     poses.reserve(run.trajectory.size());
     for (const auto& p : run.trajectory) poses.push_back(p.pose);
-    auto image = tables::GridOfScans(scans, poses).ToImage();
+    auto image = pipelines::GridOfScans(scans, poses).ToImage();
     benchmark::DoNotOptimize(image);
   }
   const double scans_per_pass = static_cast<double>(log->scans.size());

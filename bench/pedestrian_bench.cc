@@ -1,4 +1,4 @@
-// One frame of the pedestrian pipeline at 1024 × 768 (experiments/tables/pedestrian_cases.h):
+// One frame of the pedestrian pipeline at 1024 × 768 (experiments/pipelines/pedestrian_cases.h):
 // laser detection (break points, leg clusters), image confirmation of every candidate (box,
 // local panorama crop, equalisation, Hough head circle, head/body ratio, skin) and target
 // tracking (appearance histograms, Bhattacharyya, Kalman fusion) — rendering excluded: the
@@ -6,18 +6,18 @@
 // case's frames; the laser-only detection is measured alone as the baseline in the same run.
 #include <benchmark/benchmark.h>
 
-#include "experiments/tables/pedestrian_cases.h"
+#include "experiments/pipelines/pedestrian_cases.h"
 #include "models/people/laser_people.h"
 
 namespace {
 
-using omnilrf::experiments::tables::CachedPedestrianFrames;
-using omnilrf::experiments::tables::PedestrianCaseByName;
-using omnilrf::experiments::tables::RunPedestrianPipeline;
+using omnilrf::pipelines::CachedPedestrianFrames;
+using omnilrf::pipelines::PedestrianCaseByName;
+using omnilrf::pipelines::RunPedestrianPipeline;
 
 constexpr int kFrames = 40;  // a prefix of Case I keeps the setup short
 
-const std::vector<omnilrf::experiments::tables::PedestrianFrame>& Frames() {
+const std::vector<omnilrf::pipelines::PedestrianFrame>& Frames() {
   static const auto frames = [] {
     auto all = CachedPedestrianFrames("case-1");
     all.resize(std::min<size_t>(all.size(), kFrames));

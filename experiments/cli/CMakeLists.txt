@@ -1,7 +1,7 @@
 # The one program. Every *_command.cc here is a subcommand (added to the program in main.cc).
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(omnilrf ${cli_sources})
-target_link_libraries(omnilrf PRIVATE omnilrf::tables omnilrf::io omnilrf::figures omnilrf::metrics
+target_link_libraries(omnilrf PRIVATE omnilrf::tables omnilrf::pipelines omnilrf::io omnilrf::figures omnilrf::metrics
                       omnilrf::sweep omnilrf::world omnilrf::sensors omnilrf::camera
                       omnilrf::calibration CLI11::CLI11)
 if(TARGET omnilrf_solvers)

@@ -6,7 +6,7 @@
 #include "experiments/cli/progress.h"
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/trajectory.h"
-#include "experiments/tables/localization_common.h"
+#include "experiments/pipelines/localize_log.h"
 #include "models/core/option_schema.h"
 #include "solvers/incremental_localizer.h"
 
@@ -56,11 +56,11 @@ void AddLocalizeCommand(CLI::App& app) {
     solvers::IncrementalLocalizerOptions defaults;
     defaults.mode = solvers::LocalizerModeFromString(args->mode);
     const solvers::IncrementalLocalizerOptions options =
-        tables::ParseLocalizerOptions(args->localizer_options, defaults);
+        pipelines::ParseLocalizerOptions(args->localizer_options, defaults);
     Progress progress(ShowProgress());
-    const tables::LocalizationRun run =
-        tables::LocalizeLog(log, args->solver, args->solver_options, options,
-                            [&](double fraction) { progress.Set("localize", fraction); });
+    const pipelines::LocalizationRun run =
+        pipelines::LocalizeLog(log, args->solver, args->solver_options, options,
+                               [&](double fraction) { progress.Set("localize", fraction); });
     progress.Finish();
     io::WriteTrajectory(args->out, run.trajectory);
     std::cout << args->out << ": " << run.trajectory.size() << " poses (" << run.stats.matched

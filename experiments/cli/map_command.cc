@@ -8,7 +8,7 @@
 #include "experiments/figures/plot.h"
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/trajectory.h"
-#include "experiments/tables/localization_common.h"
+#include "experiments/pipelines/localize_log.h"
 #include "models/core/error.h"
 
 namespace omnilrf::experiments::cli {
@@ -61,8 +61,8 @@ void AddMapCommand(CLI::App& app) {
       for (const auto& p : trajectory) poses.push_back(p.pose);
     } else if (args->poses == "localize") {
       Progress progress(ShowProgress());
-      const auto run = tables::LocalizeLog(
-          log, args->solver, "", tables::ParseLocalizerOptions(args->localizer_options),
+      const auto run = pipelines::LocalizeLog(
+          log, args->solver, "", pipelines::ParseLocalizerOptions(args->localizer_options),
           [&](double fraction) { progress.Set("localize", fraction); });
       for (const auto& p : run.trajectory) poses.push_back(p.pose);
     } else {
@@ -74,8 +74,8 @@ void AddMapCommand(CLI::App& app) {
     scans.reserve(log.scans.size());
     for (const auto& record : log.scans) scans.push_back(record.scan);
     const maps::OccupancyGrid grid =
-        tables::GridOfScans(scans, poses, {.resolution_meters = args->resolution_meters});
-    figures::WritePng(args->out, tables::ToMat(grid.ToImage()));
+        pipelines::GridOfScans(scans, poses, {.resolution_meters = args->resolution_meters});
+    figures::WritePng(args->out, pipelines::ToMat(grid.ToImage()));
     std::cout << args->out << ": " << grid.width() << " x " << grid.height() << " cells at "
               << args->resolution_meters << " m, " << grid.CountCells(maps::CellState::kOccupied)
               << " occupied, " << grid.CountCells(maps::CellState::kFree) << " free\n";

@@ -1,6 +1,6 @@
 // `omnilrf track`: laser people detection and tracking on a scan file, scored with CLEAR-MOT
-// when labels are given (experiments/metrics/people_tracking.h); or, with --scenario, the
-// simulated target-following cases (experiments/tables/pedestrian_cases.h): laser detection,
+// when labels are given (experiments/pipelines/track_people.h); or, with --scenario, the
+// simulated target-following cases (experiments/pipelines/pedestrian_cases.h): laser detection,
 // image confirmation and target tracking per frame as JSON and a contact sheet PNG.
 #include <cmath>
 #include <filesystem>
@@ -19,7 +19,8 @@
 #include "experiments/io/trajectory.h"
 #include "experiments/metrics/basin_json.h"
 #include "experiments/metrics/people_tracking.h"
-#include "experiments/tables/pedestrian_cases.h"
+#include "experiments/pipelines/pedestrian_cases.h"
+#include "experiments/pipelines/track_people.h"
 #include "models/core/error.h"
 #include "models/core/option_schema.h"
 #include "models/core/timer.h"
@@ -31,11 +32,11 @@ namespace {
 // --scenario NAME --out DIR: frames.json, scenario.json, summary.json, contact-sheet.png.
 void TrackScenario(const std::string& name, const std::string& out_dir, bool full_images,
                    std::uint64_t seed) {
-  const tables::PedestrianCase c = tables::PedestrianCaseByName(name, seed);
+  const pipelines::PedestrianCase c = pipelines::PedestrianCaseByName(name, seed);
   if (out_dir.empty()) throw core::InvalidOptions("--scenario needs --out DIR");
   std::filesystem::create_directories(out_dir);
-  const auto frames = tables::SimulatePedestrianCase(c, {.full_images = full_images});
-  const tables::PipelineResult r = tables::RunPedestrianPipeline(c, frames);
+  const auto frames = pipelines::SimulatePedestrianCase(c, {.full_images = full_images});
+  const pipelines::PipelineResult r = pipelines::RunPedestrianPipeline(c, frames);
   nlohmann::json out = nlohmann::json::array();
   for (size_t k = 0; k < frames.size(); ++k) {
     const auto& f = frames[k];
@@ -84,8 +85,8 @@ void TrackScenario(const std::string& name, const std::string& out_dir, bool ful
   const std::filesystem::path dir(out_dir);
   io::WriteFileAtomically((dir / "frames.json").string(), out.dump(1) + "\n");
   io::WriteFileAtomically((dir / "scenario.json").string(),
-                          tables::PedestrianCaseToJson(c).dump(2) + "\n");
-  const auto counts = [](const tables::Counts& k) {
+                          pipelines::PedestrianCaseToJson(c).dump(2) + "\n");
+  const auto counts = [](const metrics::ConfusionCounts& k) {
     return nlohmann::json{
         {"tp", k.tp}, {"tn", k.tn}, {"fp", k.fp}, {"fn", k.fn}, {"acc", k.Accuracy()}};
   };
@@ -98,7 +99,7 @@ void TrackScenario(const std::string& name, const std::string& out_dir, bool ful
   // Contact sheet: every 8th frame's panorama strip (robot's forward half), 2 columns.
   std::vector<cv::Mat> strips;
   for (size_t k = 0; k < frames.size(); k += 8) {
-    cv::Mat pano = tables::DrawPedestrianFrame(frames[k], r.frames[k]);
+    cv::Mat pano = pipelines::DrawPedestrianFrame(frames[k], r.frames[k]);
     cv::Mat strip;
     cv::resize(pano, strip, cv::Size(pano.cols / 2, pano.rows / 2));
     cv::putText(strip, "frame " + std::to_string(k), cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX,
@@ -160,7 +161,7 @@ void AddTrackCommand(CLI::App& app) {
   command->add_option(
       "--scenario", args->scenario, "a simulated target-following case instead of --scans: " + [] {
         std::string known;
-        for (const auto& n : tables::PedestrianCaseNames()) {
+        for (const auto& n : pipelines::PedestrianCaseNames()) {
           known += (known.empty() ? "" : ", ") + n;
         }
         return known;
@@ -223,7 +224,7 @@ void AddTrackCommand(CLI::App& app) {
       "Detector options (--scans defaults; key=default unit (rule): what it does):\n" +
       core::FormatOptionDocs(core::DocumentOptions(people::LegHeightOptions())) +
       "Tracker options:\n" +
-      core::FormatOptionDocs(core::DocumentOptions(metrics::PeopleTrackingOptions{}.tracker)));
+      core::FormatOptionDocs(core::DocumentOptions(pipelines::PeopleTrackingOptions{}.tracker)));
   command->add_flag("--no-ego-motion", args->no_ego_motion,
                     "track in the laser frame (the robot stands still)");
   command
@@ -247,7 +248,7 @@ void AddTrackCommand(CLI::App& app) {
     const std::vector<io::PersonLabel> labels =
         args->truth.empty() ? std::vector<io::PersonLabel>{} : io::ReadPersonLabels(args->truth);
     if (!args->truth.empty()) metrics::LabelsByScan(scans, labels, args->truth);
-    metrics::PeopleTrackingOptions options;
+    pipelines::PeopleTrackingOptions options;
     io::OdometryTrack odometry;
     const std::filesystem::path folder = std::filesystem::path(args->scans).parent_path();
     std::string odom_path = args->odom;
@@ -281,7 +282,7 @@ void AddTrackCommand(CLI::App& app) {
         core::ParseOptions(args->detector_options, options.detection, "the detector");
     options.tracker = core::ParseOptions(args->tracker_options, options.tracker, "the tracker");
     core::Stopwatch watch;
-    const std::vector<metrics::PeopleFrame> frames = metrics::TrackPeople(scans, options);
+    const std::vector<pipelines::PeopleFrame> frames = pipelines::TrackPeople(scans, options);
     const double ms_per_frame = 1e3 * watch.ElapsedSeconds() / static_cast<double>(scans.size());
     size_t candidates = 0, tracks = 0;
     for (const auto& f : frames) {
@@ -315,7 +316,8 @@ void AddTrackCommand(CLI::App& app) {
       io::WriteFileAtomically(args->frames, out.dump(1) + "\n");
     }
     if (args->truth.empty()) return;
-    const metrics::PeopleScore score = metrics::ScorePeople(scans, frames, labels, args->truth);
+    const metrics::PeopleScore score =
+        metrics::ScorePeople(scans, pipelines::TracksPerScan(frames), labels, args->truth);
     const metrics::ClearMotResult& m = score.mot;
     std::cout << "CLEAR-MOT over scans " << score.first_scan << ".." << score.last_scan << " ("
               << m.frames << " frames, " << score.labelled_scans << " labelled, " << m.truth_objects

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "experiments/figures/plot.h"
-#include "experiments/tables/localization_common.h"
+#include "experiments/pipelines/localize_log.h"
 #include "models/core/rng.h"
 #include "models/world/scene_io.h"
 
@@ -78,7 +78,8 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
     for (size_t m = 0; m < rows.size(); ++m) {
       std::vector<core::Pose2> estimate = odometry;
       if (m > 0) {
-        const LocalizationRun localized = LocalizeScenario(run, rows[m], "", localizer);
+        const pipelines::LocalizationRun localized =
+            pipelines::LocalizeScenario(run, rows[m], "", localizer);
         estimate.clear();
         for (const auto& p : localized.trajectory) estimate.push_back(p.pose);
         fallbacks[m] += localized.stats.fallbacks;

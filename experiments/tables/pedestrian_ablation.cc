@@ -10,10 +10,10 @@ namespace {
 io::ResultTable RunAblation(const RunContext& context) {
   struct Row {
     const char* name;
-    PedestrianPipelineOptions options;
+    pipelines::PedestrianPipelineOptions options;
   };
   std::vector<Row> rows;
-  PedestrianPipelineOptions o;
+  pipelines::PedestrianPipelineOptions o;
   o.image_confirmation = false;
   o.colour_tracker = false;
   o.tracker.fuse_laser_tracks = true;
@@ -32,7 +32,7 @@ io::ResultTable RunAblation(const RunContext& context) {
   io::ResultTable r;
   r.table.columns = {"case",        "pipeline",    "detection ACC (%)",     "tracking ACC (%)",
                      "tracking FP", "tracking FN", "mean head diameter (m)"};
-  const auto names = PedestrianCaseNames();
+  const auto names = pipelines::PedestrianCaseNames();
   size_t done = 0;
   for (const auto& name : names) {
     for (const auto& row : rows) {
@@ -44,7 +44,7 @@ io::ResultTable RunAblation(const RunContext& context) {
       context.progress(static_cast<double>(++done) /
                        static_cast<double>(names.size() * rows.size()));
     }
-    r.seeds.push_back(PedestrianCaseByName(name, context.seed).seed);
+    r.seeds.push_back(pipelines::PedestrianCaseByName(name, context.seed).seed);
   }
   r.config = pedestrian::PipelineConfig();
   r.notes = {pedestrian::kSimulationNote, pedestrian::kCountingNote,

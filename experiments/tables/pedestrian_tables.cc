@@ -15,16 +15,16 @@ std::string CaseLabel(const std::string& name) {
 }
 
 CaseRun RunCase(const RunContext& context, const std::string& name,
-                const PedestrianPipelineOptions& options, bool keep_crops) {
+                const pipelines::PedestrianPipelineOptions& options, bool keep_crops) {
   const int max_frames = context.quick ? kQuickFrames : 0;
-  CaseRun run{.c = PedestrianCaseByName(name, context.seed),
-              .frames = &CachedPedestrianFrames(name, context.seed, max_frames)};
+  CaseRun run{.c = pipelines::PedestrianCaseByName(name, context.seed),
+              .frames = &pipelines::CachedPedestrianFrames(name, context.seed, max_frames)};
   run.c.frames = static_cast<int>(run.frames->size());
-  run.result = RunPedestrianPipeline(run.c, *run.frames, options, keep_crops);
+  run.result = pipelines::RunPedestrianPipeline(run.c, *run.frames, options, keep_crops);
   return run;
 }
 
-io::Cell MeanHeadDiameter(const PipelineResult& result) {
+io::Cell MeanHeadDiameter(const pipelines::PipelineResult& result) {
   double sum = 0.0;
   int n = 0;
   for (const auto& f : result.frames) {
@@ -40,7 +40,7 @@ io::Cell MeanHeadDiameter(const PipelineResult& result) {
 }
 
 nlohmann::json PipelineConfig() {
-  const PedestrianPipelineOptions o;
+  const pipelines::PedestrianPipelineOptions o;
   const auto& c = o.confirmation;
   return {{"laser_max_range_m", o.laser.max_range_meters},
           {"head_diameter_m", {c.head_diameter_min_meters, c.head_diameter_max_meters}},
@@ -59,7 +59,7 @@ std::string WriteStrips(const RunContext& context, const std::string& file, cons
   std::vector<cv::Mat> strips;
   for (size_t k : frames) {
     if (k >= run.frames->size()) continue;
-    cv::Mat pano = DrawPedestrianFrame((*run.frames)[k], run.result.frames[k]);
+    cv::Mat pano = pipelines::DrawPedestrianFrame((*run.frames)[k], run.result.frames[k]);
     cv::putText(pano, CaseLabel(run.c.name) + ", frame " + std::to_string(k), cv::Point(8, 22),
                 cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1);
     strips.push_back(pano);
@@ -98,7 +98,8 @@ io::ResultTable CountsTable(const RunContext& context, const std::vector<std::st
   std::vector<CaseRun> runs;
   for (size_t i = 0; i < cases.size(); ++i) {
     runs.push_back(RunCase(context, cases[i]));
-    const Counts& n = tracking ? runs.back().result.tracking : runs.back().result.detection;
+    const metrics::ConfusionCounts& n =
+        tracking ? runs.back().result.tracking : runs.back().result.detection;
     r.table.AddRow({CaseLabel(cases[i]), std::int64_t{runs.back().c.frames}, n.tp, n.tn, n.fp, n.fn,
                     100.0 * n.Accuracy(), MeanHeadDiameter(runs.back().result),
                     1e3 * runs.back().result.seconds_per_frame});

@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "experiments/io/result_table.h"
+#include "experiments/pipelines/pedestrian_cases.h"
 #include "experiments/tables/experiment.h"
-#include "experiments/tables/pedestrian_cases.h"
 
 namespace omnilrf::experiments::tables::pedestrian {
 
@@ -52,19 +52,19 @@ inline constexpr const char* kSimulationNote =
 std::string CaseLabel(const std::string& name);
 
 struct CaseRun {
-  PedestrianCase c;
-  const std::vector<PedestrianFrame>* frames = nullptr;
-  PipelineResult result;
+  pipelines::PedestrianCase c;
+  const std::vector<pipelines::PedestrianFrame>* frames = nullptr;
+  pipelines::PipelineResult result;
 };
 
 // Quick runs (smoke tests) take the first frames of each case.
 constexpr int kQuickFrames = 30;
 
 CaseRun RunCase(const RunContext& context, const std::string& name,
-                const PedestrianPipelineOptions& options = {}, bool keep_crops = false);
+                const pipelines::PedestrianPipelineOptions& options = {}, bool keep_crops = false);
 
 // Mean diameter of the confirmed detections' head circles (the renderer's heads: 0.20 m).
-io::Cell MeanHeadDiameter(const PipelineResult& result);
+io::Cell MeanHeadDiameter(const pipelines::PipelineResult& result);
 
 nlohmann::json PipelineConfig();
 

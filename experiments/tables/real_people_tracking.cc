@@ -6,6 +6,7 @@
 
 #include "experiments/io/people_scans.h"
 #include "experiments/metrics/people_tracking.h"
+#include "experiments/pipelines/track_people.h"
 #include "experiments/tables/real_data.h"
 #include "experiments/tables/registry_entries.h"
 #include "models/core/timer.h"
@@ -29,10 +30,10 @@ io::ResultTable RunRealPeopleTracking(const RunContext& context) {
 
   struct Row {
     const char* name;
-    metrics::PeopleTrackingOptions options;
+    pipelines::PeopleTrackingOptions options;
   };
   std::vector<Row> rows;
-  metrics::PeopleTrackingOptions o;
+  pipelines::PeopleTrackingOptions o;
   o.detection = people::LaserPeopleOptions{};
   o.ego_motion = false;
   o.static_map_cue = false;
@@ -63,9 +64,10 @@ io::ResultTable RunRealPeopleTracking(const RunContext& context) {
   r.timing_columns = {"time per frame (ms)"};
   for (size_t k = 0; k < rows.size(); ++k) {
     core::Stopwatch watch;
-    const auto frames = metrics::TrackPeople(scans, rows[k].options);
+    const auto frames = pipelines::TrackPeople(scans, rows[k].options);
     const double ms = 1e3 * watch.ElapsedSeconds() / static_cast<double>(scans.size());
-    const metrics::PeopleScore score = metrics::ScorePeople(scans, frames, labels, labels_path);
+    const metrics::PeopleScore score =
+        metrics::ScorePeople(scans, pipelines::TracksPerScan(frames), labels, labels_path);
     const auto& m = score.mot;
     r.table.AddRow({std::string(rows[k].name), m.mota(), m.motp_m(), std::int64_t{m.id_switches},
                     std::int64_t{m.false_positives}, std::int64_t{m.misses},
@@ -94,7 +96,7 @@ io::ResultTable RunRealPeopleTracking(const RunContext& context) {
       "No thesis table: the thesis measures detection on its own recordings (Tables 5.11-5.14)."};
   r.config = {{"folder", kFolder},
               {"match_radius_m", 0.75},
-              {"max_range_m", metrics::PeopleTrackingOptions{}.detection.max_range_meters}};
+              {"max_range_m", pipelines::PeopleTrackingOptions{}.detection.max_range_meters}};
   return r;
 }
 

@@ -16,7 +16,7 @@
 
 #include "experiments/figures/plot.h"
 #include "experiments/io/relations.h"
-#include "experiments/tables/localization_common.h"
+#include "experiments/pipelines/localize_log.h"
 #include "experiments/tables/real_data.h"
 #include "experiments/tables/registry_entries.h"
 
@@ -154,24 +154,25 @@ io::ResultTable RunRealRelations(const RunContext& context) {
     const io::Cell none = std::monostate{};
     result.table.AddRow(
         ErrorRow(log->name, "raw odometry", "",
-                 LogRelationErrors(carmen, odometry, relations, log->offset_seconds),
+                 pipelines::LogRelationErrors(carmen, odometry, relations, log->offset_seconds),
                  relations.size(), none, none));
     result.table.AddRow(
         ErrorRow(log->name, "the log's corrected poses (GMapping; a check of the metric)", "",
-                 LogRelationErrors(carmen, corrected, relations, log->offset_seconds),
+                 pipelines::LogRelationErrors(carmen, corrected, relations, log->offset_seconds),
                  relations.size(), none, none));
     context.progress(static_cast<double>(++done) / static_cast<double>(total_runs));
 
     bool mapped = false;
     for (const Run& run : RunsFor(*log, context)) {
-      const LocalizationRun localized =
-          LocalizeLog(carmen, run.solver, "", ParseLocalizerOptions(run.settings));
+      const pipelines::LocalizationRun localized = pipelines::LocalizeLog(
+          carmen, run.solver, "", pipelines::ParseLocalizerOptions(run.settings));
       const double seconds = localized.wall_time_seconds;
-      result.table.AddRow(
-          ErrorRow(log->name, "omnilrf " + run.solver, run.settings,
-                   LogRelationErrors(carmen, localized.trajectory, relations, log->offset_seconds),
-                   relations.size(), 1000.0 * seconds / static_cast<double>(carmen.scans.size()),
-                   seconds > 0.0 ? span_seconds / seconds : 0.0));
+      result.table.AddRow(ErrorRow(log->name, "omnilrf " + run.solver, run.settings,
+                                   pipelines::LogRelationErrors(carmen, localized.trajectory,
+                                                                relations, log->offset_seconds),
+                                   relations.size(),
+                                   1000.0 * seconds / static_cast<double>(carmen.scans.size()),
+                                   seconds > 0.0 ? span_seconds / seconds : 0.0));
       runs_config.push_back(
           {{"log", log->name}, {"solver", run.solver}, {"settings", run.settings}});
       // The map of the first (the default set's) trajectory of each log.
@@ -184,7 +185,7 @@ io::ResultTable RunRealRelations(const RunContext& context) {
         }
         const std::string figure = "real-relations-" + log->name + "-map.png";
         figures::WritePng((std::filesystem::path(context.out_dir) / figure).string(),
-                          ToMat(GridOfScans(scans, poses).ToImage()));
+                          pipelines::ToMat(pipelines::GridOfScans(scans, poses).ToImage()));
         result.figures.push_back(figure);
         result.figure_captions.push_back("Occupancy grid of " + log->name + " from omnilrf " +
                                          run.solver +

@@ -1,4 +1,4 @@
 omnilrf_add_test(localization_test SOURCES localization_test.cc
-    DEPS omnilrf::tables omnilrf::solvers omnilrf::world omnilrf::io)
+    DEPS omnilrf::pipelines omnilrf::solvers omnilrf::world omnilrf::io)
 omnilrf_add_test(localization_real_data_test SOURCES localization_real_data_test.cc
-    DEPS omnilrf::tables omnilrf::solvers omnilrf::io omnilrf::metrics LABELS real-data)
+    DEPS omnilrf::pipelines omnilrf::solvers omnilrf::io omnilrf::metrics LABELS real-data)

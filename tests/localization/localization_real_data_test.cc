@@ -8,7 +8,7 @@
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/relations.h"
 #include "experiments/metrics/relations.h"
-#include "experiments/tables/localization_common.h"
+#include "experiments/pipelines/localize_log.h"
 #include "tests/support/test_support.h"
 
 namespace omnilrf {
@@ -19,7 +19,7 @@ TEST(IncrementalLocalizerOnIntel, DefaultCeresBeatsPublishedScanMatchingOnTheRel
   OMNILRF_SKIP_WITHOUT_REAL_DATA("relations");
   const auto log_path = testing::RealDataDir() / "carmen" / "intel-corrected.log.gz";
   const experiments::io::CarmenLog log = experiments::io::ReadCarmenLog(log_path.string());
-  const auto run = experiments::tables::LocalizeLog(log, "ceres", "", {});
+  const auto run = pipelines::LocalizeLog(log, "ceres", "", {});
   std::vector<experiments::metrics::TimedPose> trajectory;
   for (const auto& p : run.trajectory) trajectory.push_back({p.time_seconds, p.pose});
   const experiments::metrics::RelationPoseLookup lookup(trajectory, log.odometry_track);

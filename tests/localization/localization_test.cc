@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "experiments/io/trajectory.h"
-#include "experiments/tables/localization_common.h"
+#include "experiments/pipelines/localize_log.h"
 #include "models/core/error.h"
 #include "models/world/scenario.h"
 #include "models/world/scene_io.h"
@@ -27,8 +27,7 @@ std::string TempPath(const std::string& name) {
   return (dir / name).string();
 }
 
-double MeanError(const experiments::tables::LocalizationRun& localized,
-                 const world::ScenarioRun& run) {
+double MeanError(const pipelines::LocalizationRun& localized, const world::ScenarioRun& run) {
   std::vector<core::Pose2> estimate, truth;
   for (size_t k = 0; k < run.frames.size(); ++k) {
     estimate.push_back(localized.trajectory[k].pose);
@@ -52,7 +51,7 @@ TEST(IncrementalLocalizer, BeatsSlippingOdometryOnTheCirclePathOnAverage) {
       truth.push_back(f.truth);
     }
     encoder += world::SummarizeErrors(world::PositionErrors(odometry, truth)).mean_meters;
-    const auto localized = experiments::tables::LocalizeScenario(run, "icp-point", "", {});
+    const auto localized = pipelines::LocalizeScenario(run, "icp-point", "", {});
     ASSERT_EQ(localized.trajectory.size(), run.frames.size());
     localized_error += MeanError(localized, run);
   }
@@ -76,10 +75,10 @@ TEST(IncrementalLocalizer, KeepsTheOdometrysDriveAlongAFeaturelessCorridor) {
   fused.max_point_spacing_meters = 0.2;
   fused.odometry_sigma_per_meter = 0.01;
   fused.odometry_sigma_meters = 0.001;
-  const double end_plain = experiments::tables::LocalizeScenario(run, "ceres", "", plain)
+  const double end_plain = pipelines::LocalizeScenario(run, "ceres", "", plain)
                                .trajectory.back()
                                .pose.TranslationDistance(run.frames.back().truth);
-  const double end_fused = experiments::tables::LocalizeScenario(run, "ceres", "", fused)
+  const double end_fused = pipelines::LocalizeScenario(run, "ceres", "", fused)
                                .trajectory.back()
                                .pose.TranslationDistance(run.frames.back().truth);
   EXPECT_GT(end_plain, 0.3);
@@ -98,8 +97,8 @@ TEST(IncrementalLocalizer, RebuildsTheMapReferenceOnlyWhenEnoughKeyframesAreNew)
   every.local_map_keyframes = 3;
   solvers::IncrementalLocalizerOptions lazy = every;
   lazy.map_rebuild_keyframes = 3;
-  const auto a = experiments::tables::LocalizeScenario(run, "icp-point", "", every);
-  const auto b = experiments::tables::LocalizeScenario(run, "icp-point", "", lazy);
+  const auto a = pipelines::LocalizeScenario(run, "icp-point", "", every);
+  const auto b = pipelines::LocalizeScenario(run, "icp-point", "", lazy);
   EXPECT_GT(a.stats.reference_builds, b.stats.reference_builds);
   EXPECT_GE(a.stats.reference_builds, a.stats.keyframes - 1);
   EXPECT_LT(MeanError(b, run), 0.1);
@@ -121,21 +120,20 @@ TEST(IncrementalLocalizer, FallsBackToOdometryWhenThereIsNothingToMatch) {
 TEST(IncrementalLocalizerOptions, ReadFromKeyValueTextOverDefaultsAndRejectUnknownKeys) {
   solvers::IncrementalLocalizerOptions defaults;
   defaults.mode = solvers::LocalizerMode::kScanToScan;
-  const auto options = experiments::tables::ParseLocalizerOptions(
+  const auto options = pipelines::ParseLocalizerOptions(
       "local_map_keyframes=7,project_degenerate=true,overlap_trim=0.5", defaults);
   EXPECT_EQ(options.mode, solvers::LocalizerMode::kScanToScan);
   EXPECT_EQ(options.local_map_keyframes, 7);
   EXPECT_TRUE(options.project_degenerate);
   EXPECT_DOUBLE_EQ(options.overlap_trim_meters, 0.5);
-  EXPECT_EQ(experiments::tables::ParseLocalizerOptions("mode=scan").mode,
+  EXPECT_EQ(pipelines::ParseLocalizerOptions("mode=scan").mode,
             solvers::LocalizerMode::kScanToScan);
-  EXPECT_THAT([] { experiments::tables::ParseLocalizerOptions("keyframes=3"); },
+  EXPECT_THAT([] { pipelines::ParseLocalizerOptions("keyframes=3"); },
               ::testing::ThrowsMessage<core::InvalidOptions>(HasSubstr("keyframes")));
   EXPECT_THAT(
-      [] { experiments::tables::ParseLocalizerOptions("mode=grid"); },
+      [] { pipelines::ParseLocalizerOptions("mode=grid"); },
       ::testing::ThrowsMessage<core::InvalidOptions>(HasSubstr("must be one of scan, map")));
-  EXPECT_THROW(experiments::tables::ParseLocalizerOptions("kept_keyframes=-1"),
-               core::InvalidOptions);
+  EXPECT_THROW(pipelines::ParseLocalizerOptions("kept_keyframes=-1"), core::InvalidOptions);
 }
 
 TEST(IncrementalLocalizerOptions, ValidateNamesFieldAndRule) {

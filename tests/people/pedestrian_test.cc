@@ -6,7 +6,7 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 
-#include "experiments/tables/pedestrian_cases.h"
+#include "experiments/pipelines/pedestrian_cases.h"
 #include "models/camera/image_ops.h"
 #include "models/camera/omni_renderer.h"
 #include "models/core/error.h"
@@ -17,10 +17,10 @@
 namespace omnilrf {
 namespace {
 
-using experiments::tables::PedestrianCaseByName;
-using experiments::tables::PedestrianRig;
-using experiments::tables::RunPedestrianPipeline;
-using experiments::tables::SimulatePedestrianCase;
+using pipelines::PedestrianCaseByName;
+using pipelines::PedestrianRig;
+using pipelines::RunPedestrianPipeline;
+using pipelines::SimulatePedestrianCase;
 
 TEST(ImageConfirmer, BoxContainsTheRenderedWalkersPixels) {
   const world::Scene scene = world::LoadScene("corridor-5f");

@@ -11,6 +11,7 @@
 #include "experiments/io/people_scans.h"
 #include "experiments/metrics/clear_mot.h"
 #include "experiments/metrics/people_tracking.h"
+#include "experiments/pipelines/track_people.h"
 #include "models/core/error.h"
 #include "models/people/laser_people.h"
 #include "models/people/people_tracker.h"
@@ -109,9 +110,9 @@ TEST(PeopleTracking, KeepsAPersonWhoStandsStillAndDropsAPost) {
     scans[k].scan.time = 0.133 * static_cast<double>(k);
     scans[k].frame_id = "laser";
   }
-  experiments::metrics::PeopleTrackingOptions options;
+  pipelines::PeopleTrackingOptions options;
   options.ego_motion = false;
-  const auto frames = experiments::metrics::TrackPeople(scans, options);
+  const auto frames = pipelines::TrackPeople(scans, options);
   const auto& last = frames.back().tracks;
   ASSERT_EQ(last.size(), 1u);
   EXPECT_NEAR(last[0].position.x(), 2.0, 0.1);
@@ -119,7 +120,7 @@ TEST(PeopleTracking, KeepsAPersonWhoStandsStillAndDropsAPost) {
   // With the person's returns mapped like any others (no remedy), the map turns them static too.
   options.keep_people_out_of_map = false;
   options.leg_pairs_bypass_static_cue = false;
-  EXPECT_TRUE(experiments::metrics::TrackPeople(scans, options).back().tracks.empty());
+  EXPECT_TRUE(pipelines::TrackPeople(scans, options).back().tracks.empty());
 
   // Scoring: labels ahead (bearings within ±25°) define the annotated field of view; a track
   // behind the robot is outside it, a don't-care, but counts in the whole-scan score.
@@ -129,7 +130,8 @@ TEST(PeopleTracking, KeepsAPersonWhoStandsStillAndDropsAPost) {
   }
   auto scored = frames;
   for (auto& f : scored) f.tracks.push_back({99, {-2.0, 0.5}});
-  const auto score = experiments::metrics::ScorePeople(scans, scored, labels, "people.txt");
+  const auto score = experiments::metrics::ScorePeople(scans, pipelines::TracksPerScan(scored),
+                                                       labels, "people.txt");
   EXPECT_NEAR(score.annotated_bearing_max_radians,
               std::atan2(0.8, 2.0) + 5.0 * std::numbers::pi / 180.0, 1e-9);
   EXPECT_EQ(score.mot.false_positives, 0);

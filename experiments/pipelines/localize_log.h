@@ -17,7 +17,10 @@
 #include "models/world/scenario.h"
 #include "solvers/incremental_localizer.h"
 
-namespace omnilrf::experiments::tables {
+namespace omnilrf::pipelines {
+
+namespace io = experiments::io;
+namespace metrics = experiments::metrics;
 
 struct LocalizationRun {
   std::vector<io::TrajectoryPose> trajectory;  // one pose per scan, the scan's time
@@ -61,4 +64,4 @@ maps::OccupancyGrid GridOfScans(std::span<const sensors::LaserScan> scans,
 // A GrayImage as an 8-bit single-channel cv::Mat (copied).
 cv::Mat ToMat(const maps::GrayImage& image);
 
-}  // namespace omnilrf::experiments::tables
+}  // namespace omnilrf::pipelines

@@ -12,8 +12,7 @@
 //                reappears first and walks on for a long time, then the target comes out and walks
 //                in front of the robot;
 //  - case-2-1-alike: case-2-1 with the other pedestrian dressed as the target (the hard case).
-// Walkers follow keyframes (time, position), linear in between and standing still where two
-// keyframes share a position; before the first and after the last keyframe they are absent.
+// Walkers follow keyframes (world::ScriptedWalker, models/world/scripted_walker.h).
 // Frames are 0.15 s apart (the thesis' frame counts over ~19–24 s).
 //
 // The robot follows the target with a simple controller on the TRUE target position (not the
@@ -39,21 +38,18 @@
 #include <string>
 #include <vector>
 
+#include "experiments/metrics/confusion_counts.h"
 #include "models/camera/omni_renderer.h"
 #include "models/core/pose2.h"
 #include "models/people/image_confirmation.h"
 #include "models/people/laser_people.h"
 #include "models/people/target_tracker.h"
 #include "models/sensors/laser_scan.h"
+#include "models/world/scripted_walker.h"
 
-namespace omnilrf::experiments::tables {
+namespace omnilrf::pipelines {
 
-struct ScriptedWalker {
-  std::string name;
-  std::vector<std::pair<double, Eigen::Vector2d>> keyframes;  // (time s, position m), increasing
-  camera::Bgr shirt{}, trousers{};
-  std::optional<Eigen::Vector2d> PositionAt(double time_seconds) const;
-};
+namespace metrics = experiments::metrics;
 
 struct PedestrianCase {
   std::string name;
@@ -62,10 +58,9 @@ struct PedestrianCase {
   int frames = 0;
   double frame_period_seconds = 0.15;
   size_t target = 0;  // index into walkers
-  std::vector<ScriptedWalker> walkers;
+  std::vector<world::ScriptedWalker> walkers;
   core::Pose2 robot_start;
-  double follow_distance_meters = 2.0;
-  double follow_min_meters = 1.5;
+  world::FollowControllerOptions follow;
   std::uint64_t seed = 1;
 };
 
@@ -126,24 +121,19 @@ struct CandidateResult {
   int walker = -1;                    // truth: the walker it lies on, or -1
 };
 
-struct Counts {
-  std::int64_t tp = 0, tn = 0, fp = 0, fn = 0;
-  double Accuracy() const;  // Eq. 5.9: (TP + TN) / (P + N)
-};
-
 struct FrameResult {
   std::vector<CandidateResult> candidates;
   int missed_walkers = 0;        // visible walkers without any candidate (FN of detection)
   std::optional<size_t> target;  // index into candidates labelled as the target
   std::optional<Eigen::Vector2d> target_estimate;
-  bool target_visible = false;  // truth
-  bool target_correct = false;  // labelled the true target
-  Counts detection, tracking;   // this frame's contribution
+  bool target_visible = false;                   // truth
+  bool target_correct = false;                   // labelled the true target
+  metrics::ConfusionCounts detection, tracking;  // this frame's contribution
 };
 
 struct PipelineResult {
   std::vector<FrameResult> frames;
-  Counts detection, tracking;
+  metrics::ConfusionCounts detection, tracking;
   int tracked_frames = 0;          // frames after the initialisation frame
   double seconds_per_frame = 0.0;  // detection + confirmation + tracking (rendering excluded)
 };
@@ -157,4 +147,4 @@ PipelineResult RunPedestrianPipeline(const PedestrianCase& c,
 // target's box thick yellow), for figures and contact sheets.
 cv::Mat DrawPedestrianFrame(const PedestrianFrame& frame, const FrameResult& result);
 
-}  // namespace omnilrf::experiments::tables
+}  // namespace omnilrf::pipelines

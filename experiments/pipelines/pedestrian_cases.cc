@@ -1,4 +1,4 @@
-#include "experiments/tables/pedestrian_cases.h"
+#include "experiments/pipelines/pedestrian_cases.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +18,7 @@
 #include "models/world/scene_io.h"
 #include "models/world/walkers.h"
 
-namespace omnilrf::experiments::tables {
+namespace omnilrf::pipelines {
 namespace {
 
 using V = Eigen::Vector2d;
@@ -27,22 +27,12 @@ using V = Eigen::Vector2d;
 camera::Bgr Shirt(size_t k) { return camera::WalkerClothing(k).first; }
 camera::Bgr Trousers(size_t k) { return camera::WalkerClothing(k).second; }
 
-ScriptedWalker MakeWalker(std::string name, size_t clothing,
-                          std::vector<std::pair<double, V>> keyframes) {
-  return ScriptedWalker{.name = std::move(name),
-                        .keyframes = std::move(keyframes),
-                        .shirt = Shirt(clothing),
-                        .trousers = Trousers(clothing)};
-}
-
-// Appends a leg walked at `speed` from the last keyframe to `to`.
-void WalkTo(ScriptedWalker* w, const V& to, double speed = 1.0) {
-  const auto& [t, from] = w->keyframes.back();
-  w->keyframes.emplace_back(t + (to - from).norm() / speed, to);
-}
-void WaitUntil(ScriptedWalker* w, double time) {
-  const V at = w->keyframes.back().second;
-  w->keyframes.emplace_back(time, at);
+world::ScriptedWalker MakeWalker(std::string name, size_t clothing,
+                                 std::vector<std::pair<double, V>> keyframes) {
+  return world::ScriptedWalker{.name = std::move(name),
+                               .keyframes = std::move(keyframes),
+                               .shirt = Shirt(clothing),
+                               .trousers = Trousers(clothing)};
 }
 
 PedestrianCase CaseOne() {
@@ -55,13 +45,13 @@ PedestrianCase CaseOne() {
                    .target = 0,
                    .robot_start = core::Pose2(0.0, -0.2, 0.0),
                    .seed = 511};
-  ScriptedWalker target = MakeWalker("target", 0, {{0.0, V(2.0, 0.0)}});
-  WalkTo(&target, V(21.0, 0.0));
-  ScriptedWalker crosser = MakeWalker("newcomer-crossing", 1, {{5.0, V(9.0, 1.75)}});
-  WalkTo(&crosser, V(8.6, -1.7));
-  ScriptedWalker beside = MakeWalker("newcomer-beside", 2, {{12.6, V(16.9, -2.1)}});
-  WalkTo(&beside, V(16.9, -0.7));
-  WalkTo(&beside, V(22.0, -0.7));
+  world::ScriptedWalker target = MakeWalker("target", 0, {{0.0, V(2.0, 0.0)}});
+  target.WalkTo(V(21.0, 0.0));
+  world::ScriptedWalker crosser = MakeWalker("newcomer-crossing", 1, {{5.0, V(9.0, 1.75)}});
+  crosser.WalkTo(V(8.6, -1.7));
+  world::ScriptedWalker beside = MakeWalker("newcomer-beside", 2, {{12.6, V(16.9, -2.1)}});
+  beside.WalkTo(V(16.9, -0.7));
+  beside.WalkTo(V(22.0, -0.7));
   c.walkers = {target, crosser, beside};
   return c;
 }
@@ -77,17 +67,17 @@ PedestrianCase CaseTwoOne(bool alike) {
       .target = 0,
       .robot_start = core::Pose2(0.0, 0.0, 0.0),
       .seed = alike ? 5213u : 5121u};
-  ScriptedWalker target = MakeWalker("target", 0, {{0.0, V(2.0, 0.3)}});
-  WalkTo(&target, V(11.8, 0.5));
-  WalkTo(&target, V(13.1, 1.72));
-  WaitUntil(&target, 14.6);
-  WalkTo(&target, V(14.8, 0.6));
-  WalkTo(&target, V(21.5, 0.5));
-  ScriptedWalker other = MakeWalker("other", alike ? 0 : 1, {{8.6, V(16.8, 1.72)}});
-  WalkTo(&other, V(13.7, 1.72), 0.9);
-  WaitUntil(&other, 14.6);
-  WalkTo(&other, V(15.3, -0.3));
-  WalkTo(&other, V(16.9, -2.1));
+  world::ScriptedWalker target = MakeWalker("target", 0, {{0.0, V(2.0, 0.3)}});
+  target.WalkTo(V(11.8, 0.5));
+  target.WalkTo(V(13.1, 1.72));
+  target.WaitUntil(14.6);
+  target.WalkTo(V(14.8, 0.6));
+  target.WalkTo(V(21.5, 0.5));
+  world::ScriptedWalker other = MakeWalker("other", alike ? 0 : 1, {{8.6, V(16.8, 1.72)}});
+  other.WalkTo(V(13.7, 1.72), 0.9);
+  other.WaitUntil(14.6);
+  other.WalkTo(V(15.3, -0.3));
+  other.WalkTo(V(16.9, -2.1));
   c.walkers = {target, other};
   return c;
 }
@@ -103,46 +93,21 @@ PedestrianCase CaseTwoTwo() {
                    .target = 0,
                    .robot_start = core::Pose2(0.0, 0.0, 0.0),
                    .seed = 5122};
-  ScriptedWalker target = MakeWalker("target", 0, {{0.0, V(2.0, 0.2)}});
-  WalkTo(&target, V(11.8, 0.4));
-  WalkTo(&target, V(13.0, 1.72));
-  WaitUntil(&target, 16.2);
-  WalkTo(&target, V(13.2, 0.2));
-  WalkTo(&target, V(12.9, -1.0), 0.8);
-  WalkTo(&target, V(17.5, -0.9));
-  ScriptedWalker other = MakeWalker("other", 1, {{0.0, V(1.6, 0.9)}});
-  WalkTo(&other, V(11.6, 0.95));
-  WalkTo(&other, V(13.6, 1.72));
-  WaitUntil(&other, 13.4);
-  WalkTo(&other, V(15.0, 0.9));
-  WalkTo(&other, V(26.0, 0.9));
+  world::ScriptedWalker target = MakeWalker("target", 0, {{0.0, V(2.0, 0.2)}});
+  target.WalkTo(V(11.8, 0.4));
+  target.WalkTo(V(13.0, 1.72));
+  target.WaitUntil(16.2);
+  target.WalkTo(V(13.2, 0.2));
+  target.WalkTo(V(12.9, -1.0), 0.8);
+  target.WalkTo(V(17.5, -0.9));
+  world::ScriptedWalker other = MakeWalker("other", 1, {{0.0, V(1.6, 0.9)}});
+  other.WalkTo(V(11.6, 0.95));
+  other.WalkTo(V(13.6, 1.72));
+  other.WaitUntil(13.4);
+  other.WalkTo(V(15.0, 0.9));
+  other.WalkTo(V(26.0, 0.9));
   c.walkers = {target, other};
   return c;
-}
-
-// Robot pose after one control step towards the point short of the target.
-core::Pose2 FollowStep(const core::Pose2& robot, const V& target, double follow, double minimum,
-                       double dt) {
-  const V at(robot.x(), robot.y());
-  const V to_target = target - at;
-  const double distance = to_target.norm();
-  double theta = robot.theta();
-  if (distance > 1e-6) {
-    const double wanted = std::atan2(to_target.y(), to_target.x());
-    const double max_turn = core::DegreesToRadians(120.0) * dt;
-    theta += std::clamp(core::AngleDifference(wanted, theta), -max_turn, max_turn);
-  }
-  V next = at;
-  if (distance > minimum) {
-    const V goal = target - follow * to_target / distance;
-    const V step = goal - at;
-    const double max_step = 1.3 * dt;
-    if (step.norm() > 1e-9 && (goal - at).dot(to_target) > 0.0) {
-      next = at + step * std::min(1.0, max_step / step.norm());
-    }
-  }
-  next.y() = std::clamp(next.y(), -1.5, 0.9);  // stay clear of the pillars and the walls
-  return core::Pose2(next.x(), next.y(), core::NormalizeAngle(theta));
 }
 
 // A walker that stands at `p` at `t` (the renderer and the LRF take world::Walker).
@@ -153,18 +118,6 @@ world::Walker Snapshot(const V& p, double t) {
 }
 
 }  // namespace
-
-std::optional<Eigen::Vector2d> ScriptedWalker::PositionAt(double t) const {
-  if (keyframes.empty() || t < keyframes.front().first || t > keyframes.back().first) {
-    return std::nullopt;
-  }
-  for (size_t k = 1; k < keyframes.size(); ++k) {
-    const auto& [t0, p0] = keyframes[k - 1];
-    const auto& [t1, p1] = keyframes[k];
-    if (t <= t1) return t1 > t0 ? V(p0 + (p1 - p0) * ((t - t0) / (t1 - t0))) : p1;
-  }
-  return keyframes.back().second;
-}
 
 std::vector<std::string> PedestrianCaseNames() {
   return {"case-1", "case-2-1", "case-2-2", "case-2-1-alike"};
@@ -201,8 +154,8 @@ nlohmann::json PedestrianCaseToJson(const PedestrianCase& c) {
           {"frame_period_seconds", c.frame_period_seconds},
           {"target", c.target},
           {"robot_start", {c.robot_start.x(), c.robot_start.y(), c.robot_start.theta()}},
-          {"follow_distance_meters", c.follow_distance_meters},
-          {"follow_min_meters", c.follow_min_meters},
+          {"follow_distance_meters", c.follow.follow_distance_meters},
+          {"follow_min_meters", c.follow.min_distance_meters},
           {"controller", "on the true target position"},
           {"seed", c.seed},
           {"walkers", walkers}};
@@ -236,8 +189,7 @@ std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
     f.time_seconds = t;
     if (k > 0) {
       if (const auto p = c.walkers[c.target].PositionAt(t)) {
-        robot = FollowStep(robot, *p, c.follow_distance_meters, c.follow_min_meters,
-                           c.frame_period_seconds);
+        robot = world::FollowStep(robot, *p, c.frame_period_seconds, c.follow);
       }
     }
     f.robot = robot;
@@ -320,22 +272,6 @@ const std::vector<PedestrianFrame>& CachedPedestrianFrames(const std::string& na
   }
   return it->second;
 }
-
-double Counts::Accuracy() const {
-  const std::int64_t all = tp + tn + fp + fn;
-  return all > 0 ? static_cast<double>(tp + tn) / static_cast<double>(all) : 0.0;
-}
-
-namespace {
-
-void Add(Counts* total, const Counts& c) {
-  total->tp += c.tp;
-  total->tn += c.tn;
-  total->fp += c.fp;
-  total->fn += c.fn;
-}
-
-}  // namespace
 
 PipelineResult RunPedestrianPipeline(const PedestrianCase& c,
                                      const std::vector<PedestrianFrame>& frames,
@@ -435,8 +371,8 @@ PipelineResult RunPedestrianPipeline(const PedestrianCase& c,
         ++(fr.target_visible ? fr.tracking.fn : fr.tracking.tn);
       }
     }
-    Add(&result.detection, fr.detection);
-    Add(&result.tracking, fr.tracking);
+    result.detection += fr.detection;
+    result.tracking += fr.tracking;
     result.frames.push_back(std::move(fr));
   }
   result.seconds_per_frame = frames.empty() ? 0.0 : seconds / static_cast<double>(frames.size());
@@ -479,4 +415,4 @@ cv::Mat DrawPedestrianFrame(const PedestrianFrame& frame, const FrameResult& res
   return pano;
 }
 
-}  // namespace omnilrf::experiments::tables
+}  // namespace omnilrf::pipelines

@@ -1,4 +1,4 @@
-#include "experiments/tables/localization_common.h"
+#include "experiments/pipelines/localize_log.h"
 
 #include <algorithm>
 
@@ -7,7 +7,7 @@
 #include "models/core/timer.h"
 #include "solvers/registry.h"
 
-namespace omnilrf::experiments::tables {
+namespace omnilrf::pipelines {
 namespace {
 
 // Relation end points up to this far outside the trajectory still count (their pose is moved
@@ -101,4 +101,4 @@ cv::Mat ToMat(const maps::GrayImage& image) {
   return mat;
 }
 
-}  // namespace omnilrf::experiments::tables
+}  // namespace omnilrf::pipelines

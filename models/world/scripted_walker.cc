@@ -1,0 +1,58 @@
+#include "models/world/scripted_walker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "models/core/angles.h"
+
+namespace omnilrf::world {
+
+using V = Eigen::Vector2d;
+
+std::optional<V> ScriptedWalker::PositionAt(double t) const {
+  if (keyframes.empty() || t < keyframes.front().first || t > keyframes.back().first) {
+    return std::nullopt;
+  }
+  for (size_t k = 1; k < keyframes.size(); ++k) {
+    const auto& [t0, p0] = keyframes[k - 1];
+    const auto& [t1, p1] = keyframes[k];
+    if (t <= t1) return t1 > t0 ? V(p0 + (p1 - p0) * ((t - t0) / (t1 - t0))) : p1;
+  }
+  return keyframes.back().second;
+}
+
+void ScriptedWalker::WalkTo(const V& to, double speed) {
+  const auto [t, from] = keyframes.back();
+  keyframes.emplace_back(t + (to - from).norm() / speed, to);
+}
+
+void ScriptedWalker::WaitUntil(double time) {
+  const V at = keyframes.back().second;
+  keyframes.emplace_back(time, at);
+}
+
+core::Pose2 FollowStep(const core::Pose2& robot, const V& target, double dt,
+                       const FollowControllerOptions& o) {
+  const V at(robot.x(), robot.y());
+  const V to_target = target - at;
+  const double distance = to_target.norm();
+  double theta = robot.theta();
+  if (distance > 1e-6) {
+    const double wanted = std::atan2(to_target.y(), to_target.x());
+    const double max_turn = core::DegreesToRadians(o.max_turn_rate_degrees_per_second) * dt;
+    theta += std::clamp(core::AngleDifference(wanted, theta), -max_turn, max_turn);
+  }
+  V next = at;
+  if (distance > o.min_distance_meters) {
+    const V goal = target - o.follow_distance_meters * to_target / distance;
+    const V step = goal - at;
+    const double max_step = o.max_speed_meters_per_second * dt;
+    if (step.norm() > 1e-9 && step.dot(to_target) > 0.0) {
+      next = at + step * std::min(1.0, max_step / step.norm());
+    }
+  }
+  next.y() = std::clamp(next.y(), o.lane_min_y_meters, o.lane_max_y_meters);
+  return core::Pose2(next.x(), next.y(), core::NormalizeAngle(theta));
+}
+
+}  // namespace omnilrf::world
