@@ -329,25 +329,8 @@ void AddTrackCommand(CLI::App& app) {
               << "over the whole scan: MOTA " << score.mot_whole_scan.mota() << ", "
               << score.mot_whole_scan.false_positives << " false positives\n";
     if (!args->json.empty()) {
-      const nlohmann::json j = {{"frames", m.frames},
-                                {"mota", metrics::NumberOrNull(m.mota())},
-                                {"motp_m", metrics::NumberOrNull(m.motp_m())},
-                                {"id_switches", m.id_switches},
-                                {"false_positives", m.false_positives},
-                                {"misses", m.misses},
-                                {"matches", m.matches},
-                                {"truth_objects", m.truth_objects},
-                                {"first_scan", score.first_scan},
-                                {"last_scan", score.last_scan},
-                                {"annotated_bearing_deg",
-                                 {score.annotated_bearing_min_radians * 180.0 / std::numbers::pi,
-                                  score.annotated_bearing_max_radians * 180.0 / std::numbers::pi}},
-                                {"whole_scan",
-                                 {{"mota", metrics::NumberOrNull(score.mot_whole_scan.mota())},
-                                  {"false_positives", score.mot_whole_scan.false_positives},
-                                  {"misses", score.mot_whole_scan.misses},
-                                  {"id_switches", score.mot_whole_scan.id_switches}}},
-                                {"ms_per_frame", ms_per_frame}};
+      nlohmann::json j = metrics::ToJson(score);
+      j["ms_per_frame"] = ms_per_frame;
       io::WriteFileAtomically(args->json, j.dump(2) + "\n");
     }
   });

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 
+#include "experiments/metrics/basin_json.h"
 #include "models/core/error.h"
 
 namespace omnilrf::experiments::metrics {
@@ -73,6 +75,29 @@ PeopleScore ScorePeople(const std::vector<io::PeopleScan>& scans,
   score.mot = mot.result();
   score.mot_whole_scan = whole.result();
   return score;
+}
+
+nlohmann::json ToJson(const PeopleScore& score) {
+  const ClearMotResult& m = score.mot;
+  const double to_deg = 180.0 / std::numbers::pi;
+  return {{"frames", m.frames},
+          {"mota", NumberOrNull(m.mota())},
+          {"motp_m", NumberOrNull(m.motp_m())},
+          {"id_switches", m.id_switches},
+          {"false_positives", m.false_positives},
+          {"misses", m.misses},
+          {"matches", m.matches},
+          {"truth_objects", m.truth_objects},
+          {"first_scan", score.first_scan},
+          {"last_scan", score.last_scan},
+          {"annotated_bearing_deg",
+           {score.annotated_bearing_min_radians * to_deg,
+            score.annotated_bearing_max_radians * to_deg}},
+          {"whole_scan",
+           {{"mota", NumberOrNull(score.mot_whole_scan.mota())},
+            {"false_positives", score.mot_whole_scan.false_positives},
+            {"misses", score.mot_whole_scan.misses},
+            {"id_switches", score.mot_whole_scan.id_switches}}}};
 }
 
 }  // namespace omnilrf::experiments::metrics

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -45,5 +46,10 @@ PeopleScore ScorePeople(const std::vector<io::PeopleScan>& scans,
                         const std::vector<io::PersonLabel>& labels, const std::string& labels_path,
                         double match_radius_meters = 0.75,
                         double margin_radians = 5.0 * std::numbers::pi / 180.0);
+
+// The score as `omnilrf track --json` and `omnilrf run` write it: frames, mota, motp_m,
+// id_switches, false_positives, misses, matches, truth_objects, first_scan, last_scan,
+// annotated_bearing_deg and whole_scan {mota, false_positives, misses, id_switches}.
+nlohmann::json ToJson(const PeopleScore& score);
 
 }  // namespace omnilrf::experiments::metrics

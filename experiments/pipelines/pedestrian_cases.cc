@@ -117,10 +117,42 @@ world::Walker Snapshot(const V& p, double t) {
                        .start_time_seconds = t};
 }
 
+PedestrianCase Crowded() {
+  PedestrianCase c{.name = "crowded",
+                   .description =
+                       "A crowded corridor (the §4.3.4 test): the robot follows the target east "
+                       "while eight people cross the corridor just ahead of the robot, one after "
+                       "the other from alternating sides, and two walk west past it",
+                   .frames = 126,
+                   .target = 0,
+                   .robot_start = core::Pose2(0.0, -0.2, 0.0),
+                   .seed = 4343};
+  world::ScriptedWalker target = MakeWalker("target", 0, {{0.0, V(2.0, 0.0)}});
+  target.WalkTo(V(21.0, 0.0));
+  c.walkers.push_back(target);
+  for (int i = 0; i < 8; ++i) {
+    // Crossing about 1–2.6 m ahead of the robot (which keeps ~2 m behind the target).
+    const double t = 1.5 + 2.0 * i;
+    const double x = t + 0.6 + 0.8 * (i % 3);
+    const double from = i % 2 == 0 ? 1.65 : -1.75, to = -from;
+    world::ScriptedWalker w = MakeWalker("crosser-" + std::to_string(i + 1),
+                                         1 + static_cast<size_t>(i % 7), {{t, V(x, from)}});
+    w.WalkTo(V(x + 0.4, to), 1.1);
+    c.walkers.push_back(w);
+  }
+  world::ScriptedWalker west_1 = MakeWalker("westbound-1", 3, {{3.0, V(22.0, -1.2)}});
+  west_1.WalkTo(V(-2.0, -1.2), 1.2);
+  world::ScriptedWalker west_2 = MakeWalker("westbound-2", 5, {{8.0, V(24.0, 1.0)}});
+  west_2.WalkTo(V(0.0, 1.0), 1.2);
+  c.walkers.push_back(west_1);
+  c.walkers.push_back(west_2);
+  return c;
+}
+
 }  // namespace
 
 std::vector<std::string> PedestrianCaseNames() {
-  return {"case-1", "case-2-1", "case-2-2", "case-2-1-alike"};
+  return {"case-1", "case-2-1", "case-2-2", "case-2-1-alike", "crowded"};
 }
 
 PedestrianCase PedestrianCaseByName(const std::string& name, std::uint64_t seed) {
@@ -132,6 +164,7 @@ PedestrianCase PedestrianCaseByName(const std::string& name, std::uint64_t seed)
   if (name == "case-2-1") return seeded(CaseTwoOne(false));
   if (name == "case-2-2") return seeded(CaseTwoTwo());
   if (name == "case-2-1-alike") return seeded(CaseTwoOne(true));
+  if (name == "crowded") return seeded(Crowded());
   std::string known;
   for (const auto& n : PedestrianCaseNames()) known += (known.empty() ? "" : ", ") + n;
   throw core::InvalidInput("unknown scenario '" + name + "'; known: " + known);
@@ -167,93 +200,103 @@ people::ConfirmationRig PedestrianRig() {
   return rig;
 }
 
-std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
-                                                    const SimulationOptions& options) {
+PedestrianWorld::PedestrianWorld(const PedestrianCase& c, const SimulationOptions& options)
+    : case_(c),
+      options_(options),
+      scene_(world::LoadScene(c.scene)),
+      lrf_(sensors::LrfSpec::Lms100(), sensors::LrfSimulatorOptions{.sub_rays_per_beam = 1}),
+      rig_(PedestrianRig()),
+      rng_(core::DeriveSeed(c.seed, "pedestrian-lrf")) {
   if (c.target >= c.walkers.size()) {
     throw core::InvalidInput("pedestrian case '" + c.name + "': target index out of range");
   }
-  const world::Scene scene = world::LoadScene(c.scene);
-  const sensors::LrfSimulator lrf(sensors::LrfSpec::Lms100(),
-                                  sensors::LrfSimulatorOptions{.sub_rays_per_beam = 1});
-  const people::ConfirmationRig rig = PedestrianRig();
-  const people::ImageConfirmer boxes(rig);
-  core::Rng rng(core::DeriveSeed(c.seed, "pedestrian-lrf"));
-  std::vector<std::pair<camera::Bgr, camera::Bgr>> clothing;
-  for (const auto& w : c.walkers) clothing.emplace_back(w.shirt, w.trousers);
+  for (const auto& w : c.walkers) clothing_.emplace_back(w.shirt, w.trousers);
+}
 
+PedestrianFrame PedestrianWorld::Frame(int k, const core::Pose2& robot) {
+  const PedestrianCase& c = case_;
+  const world::Scene& scene = scene_;
+  const people::ConfirmationRig& rig = rig_;
+  const double t = k * c.frame_period_seconds;
+  PedestrianFrame f;
+  f.time_seconds = t;
+  f.robot = robot;
+  // Absent walkers are parked far outside the corridor so indices (clothing) stay fixed.
+  std::vector<world::Walker> snapshot;
+  for (const auto& w : c.walkers) {
+    const auto p = w.PositionAt(t);
+    WalkerTruth truth;
+    truth.present = p.has_value();
+    truth.position = p.value_or(V(-1000.0, -1000.0));
+    snapshot.push_back(Snapshot(truth.position, t));
+    truth.radius_meters = snapshot.back().radius_meters;
+    f.walkers.push_back(truth);
+  }
+  const world::WalkersInScene world(scene, snapshot, t);
+  f.scan = lrf_.Simulate(world, robot, 0.9, t, rng_);
+  for (size_t i = 0; i < f.scan.size(); ++i) {
+    if (!f.scan.IsValid(i)) continue;
+    const V end = robot.TransformPoint(f.scan.Point(i));
+    for (size_t w = 0; w < f.walkers.size(); ++w) {
+      if (f.walkers[w].present &&
+          (end - f.walkers[w].position).norm() <= snapshot[w].radius_meters + 0.1) {
+        ++f.walkers[w].beams;
+      }
+    }
+  }
+  for (auto& w : f.walkers) {
+    const double range = (w.position - V(robot.x(), robot.y())).norm();
+    w.visible = w.present && w.beams >= 3 && range <= 8.0;
+  }
+  camera::OmniRenderOptions render{
+      .time_seconds = t,
+      .seed = core::DeriveSeed(c.seed, "pedestrian-image", static_cast<std::uint64_t>(k))};
+  render.walker_clothing = clothing_;
+  if (!options_.full_images) {
+    cv::Mat mask = cv::Mat::zeros(rig.camera.height_px, rig.camera.width_px, CV_8UC1);
+    for (const auto& cand : people::DetectPeople(f.scan)) {
+      const people::PanoramaBox box = people::ImageConfirmer(rig).Box(cand);
+      if (box.azimuth_span_degrees <= 0.0) continue;
+      // The annular sector, as a polygon, dilated by 8 px.
+      std::vector<cv::Point> polygon;
+      const int steps = 8;
+      for (int s = 0; s <= steps; ++s) {
+        const double a = core::DegreesToRadians(box.azimuth_start_degrees +
+                                                box.azimuth_span_degrees * s / steps);
+        polygon.emplace_back(cv::Point(
+            static_cast<int>(rig.camera.centre_px.x() + (box.radius_top_px + 8) * std::cos(a)),
+            static_cast<int>(rig.camera.centre_px.y() + (box.radius_top_px + 8) * std::sin(a))));
+      }
+      for (int s = steps; s >= 0; --s) {
+        const double a = core::DegreesToRadians(box.azimuth_start_degrees +
+                                                box.azimuth_span_degrees * s / steps);
+        const double r = std::max(0.0, box.radius_bottom_px - 8);
+        polygon.emplace_back(
+            cv::Point(static_cast<int>(rig.camera.centre_px.x() + r * std::cos(a)),
+                      static_cast<int>(rig.camera.centre_px.y() + r * std::sin(a))));
+      }
+      cv::fillConvexPoly(mask, polygon, cv::Scalar(255));
+      cv::polylines(mask, polygon, true, cv::Scalar(255), 17);
+    }
+    render.render_mask = mask;
+  }
+  f.image = camera::RenderOmniImage(scene, snapshot, rig.camera, camera::OmniRig{.pose = robot},
+                                    render);
+  return f;
+}
+
+std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
+                                                    const SimulationOptions& options) {
+  PedestrianWorld simulator(c, options);
   std::vector<PedestrianFrame> frames;
   core::Pose2 robot = c.robot_start;
   for (int k = 0; k < c.frames; ++k) {
-    const double t = k * c.frame_period_seconds;
-    PedestrianFrame f;
-    f.time_seconds = t;
     if (k > 0) {
-      if (const auto p = c.walkers[c.target].PositionAt(t)) {
+      if (const auto p = c.walkers[c.target].PositionAt(k * c.frame_period_seconds)) {
         robot = world::FollowStep(robot, *p, c.frame_period_seconds, c.follow);
       }
     }
-    f.robot = robot;
-    // Absent walkers are parked far outside the corridor so indices (clothing) stay fixed.
-    std::vector<world::Walker> snapshot;
-    for (const auto& w : c.walkers) {
-      const auto p = w.PositionAt(t);
-      WalkerTruth truth;
-      truth.present = p.has_value();
-      truth.position = p.value_or(V(-1000.0, -1000.0));
-      f.walkers.push_back(truth);
-      snapshot.push_back(Snapshot(truth.position, t));
-    }
-    const world::WalkersInScene world(scene, snapshot, t);
-    f.scan = lrf.Simulate(world, robot, 0.9, t, rng);
-    for (size_t i = 0; i < f.scan.size(); ++i) {
-      if (!f.scan.IsValid(i)) continue;
-      const V end = robot.TransformPoint(f.scan.Point(i));
-      for (size_t w = 0; w < f.walkers.size(); ++w) {
-        if (f.walkers[w].present &&
-            (end - f.walkers[w].position).norm() <= snapshot[w].radius_meters + 0.1) {
-          ++f.walkers[w].beams;
-        }
-      }
-    }
-    for (auto& w : f.walkers) {
-      const double range = (w.position - V(robot.x(), robot.y())).norm();
-      w.visible = w.present && w.beams >= 3 && range <= 8.0;
-    }
-    camera::OmniRenderOptions render{
-        .time_seconds = t,
-        .seed = core::DeriveSeed(c.seed, "pedestrian-image", static_cast<std::uint64_t>(k))};
-    render.walker_clothing = clothing;
-    if (!options.full_images) {
-      cv::Mat mask = cv::Mat::zeros(rig.camera.height_px, rig.camera.width_px, CV_8UC1);
-      for (const auto& cand : people::DetectPeople(f.scan)) {
-        const people::PanoramaBox box = boxes.Box(cand);
-        if (box.azimuth_span_degrees <= 0.0) continue;
-        // The annular sector, as a polygon, dilated by 8 px.
-        std::vector<cv::Point> polygon;
-        const int steps = 8;
-        for (int s = 0; s <= steps; ++s) {
-          const double a = core::DegreesToRadians(box.azimuth_start_degrees +
-                                                  box.azimuth_span_degrees * s / steps);
-          polygon.emplace_back(cv::Point(
-              static_cast<int>(rig.camera.centre_px.x() + (box.radius_top_px + 8) * std::cos(a)),
-              static_cast<int>(rig.camera.centre_px.y() + (box.radius_top_px + 8) * std::sin(a))));
-        }
-        for (int s = steps; s >= 0; --s) {
-          const double a = core::DegreesToRadians(box.azimuth_start_degrees +
-                                                  box.azimuth_span_degrees * s / steps);
-          const double r = std::max(0.0, box.radius_bottom_px - 8);
-          polygon.emplace_back(
-              cv::Point(static_cast<int>(rig.camera.centre_px.x() + r * std::cos(a)),
-                        static_cast<int>(rig.camera.centre_px.y() + r * std::sin(a))));
-        }
-        cv::fillConvexPoly(mask, polygon, cv::Scalar(255));
-        cv::polylines(mask, polygon, true, cv::Scalar(255), 17);
-      }
-      render.render_mask = mask;
-    }
-    f.image = camera::RenderOmniImage(scene, snapshot, rig.camera, camera::OmniRig{.pose = robot},
-                                      render);
-    frames.push_back(std::move(f));
+    frames.push_back(simulator.Frame(k, robot));
   }
   return frames;
 }
@@ -273,110 +316,147 @@ const std::vector<PedestrianFrame>& CachedPedestrianFrames(const std::string& na
   return it->second;
 }
 
-PipelineResult RunPedestrianPipeline(const PedestrianCase& c,
-                                     const std::vector<PedestrianFrame>& frames,
-                                     const PedestrianPipelineOptions& options, bool keep_crops) {
-  options.laser.Validate();
-  const people::ImageConfirmer confirmer(PedestrianRig(), options.confirmation);
-  people::TargetTrackerOptions tracker_options = options.tracker;
+namespace {
+
+people::TargetTrackerOptions TrackerOptions(const PedestrianPipelineOptions& options) {
+  people::TargetTrackerOptions tracker = options.tracker;
   if (!options.colour_tracker) {
     // No appearance: every detection passes, and the laser track (or, without fusion, the
     // nearest detection within the gate) decides.
-    tracker_options.appearance.thresholds = {0.0, 0.0, 0.0, 0.0};
-    tracker_options.keep_min_similarity = 0.0;
+    tracker.appearance.thresholds = {0.0, 0.0, 0.0, 0.0};
+    tracker.keep_min_similarity = 0.0;
   }
-  people::TargetTracker tracker(tracker_options);
-  PipelineResult result;
-  double seconds = 0.0;
-  for (const PedestrianFrame& frame : frames) {
-    FrameResult fr;
-    core::Stopwatch watch;
-    std::vector<people::TargetObservation> observations;
-    std::vector<size_t> observation_candidate;
-    for (const auto& cand : people::DetectPeople(frame.scan, options.laser)) {
-      CandidateResult cr;
-      cr.candidate = cand;
-      cr.world = frame.robot.TransformPoint(cand.position);
-      if (options.image_confirmation || options.colour_tracker) {
-        cr.confirmation = confirmer.Confirm(frame.image, cand);
-      }
-      cr.detected = options.image_confirmation
-                        ? cr.confirmation.confirmed
-                        : cand.range_meters <= options.laser.max_range_meters;
-      if (cr.detected) {
-        people::TargetObservation o{.position = cr.world};
-        if (!cr.confirmation.crop.empty() && cr.confirmation.body_region.area() > 0) {
-          o.appearance = people::DescribeRegion(cr.confirmation.crop, cr.confirmation.body_region);
-        }
-        observations.push_back(o);
-        observation_candidate.push_back(fr.candidates.size());
-      }
-      if (!keep_crops) cr.confirmation.crop.release();
-      fr.candidates.push_back(std::move(cr));
-    }
-    people::TargetDecision decision;
-    const bool first = !tracker.initialised();
-    if (first) {
-      // The user points at the target: the detection on it in the first frame it is detected.
-      const auto& truth = frame.walkers[c.target];
-      for (size_t i = 0; i < observations.size(); ++i) {
-        if (truth.present &&
-            (observations[i].position - truth.position).norm() <= options.match_radius_meters) {
-          tracker.Initialise(frame.time_seconds, observations, i);
-          decision.observation = i;
-          decision.estimate = observations[i].position;
-          break;
-        }
-      }
-    } else {
-      decision = tracker.Step(frame.time_seconds, observations);
-    }
-    seconds += watch.ElapsedSeconds();
+  return tracker;
+}
 
-    // Truth and scores.
-    std::vector<bool> has_candidate(frame.walkers.size(), false);
-    for (auto& cr : fr.candidates) {
-      double best = options.match_radius_meters;
-      for (size_t w = 0; w < frame.walkers.size(); ++w) {
-        if (!frame.walkers[w].present) continue;
-        const double d = (cr.world - frame.walkers[w].position).norm();
-        if (d <= best) {
-          best = d;
-          cr.walker = static_cast<int>(w);
-        }
-      }
-      if (cr.candidate.range_meters > options.laser.max_range_meters) continue;
-      if (cr.walker >= 0) has_candidate[cr.walker] = true;
-      const bool person = cr.walker >= 0;
-      if (person && cr.detected) ++fr.detection.tp;
-      if (person && !cr.detected) ++fr.detection.fn;
-      if (!person && cr.detected) ++fr.detection.fp;
-      if (!person && !cr.detected) ++fr.detection.tn;
+}  // namespace
+
+PedestrianPipeline::PedestrianPipeline(const PedestrianCase& c, const people::ConfirmationRig& rig,
+                                       const PedestrianPipelineOptions& options, bool keep_crops)
+    : case_(c),
+      options_(options),
+      confirmer_(rig, options.confirmation),
+      tracker_(TrackerOptions(options)),
+      keep_crops_(keep_crops) {
+  options_.laser.Validate();
+}
+
+FrameResult PedestrianPipeline::Detect(
+    const PedestrianFrame& frame, const std::vector<people::PersonCandidate>& candidates) const {
+  FrameResult fr;
+  core::Stopwatch watch;
+  for (const auto& cand : candidates) {
+    CandidateResult cr;
+    cr.candidate = cand;
+    if (options_.image_confirmation || options_.colour_tracker) {
+      cr.confirmation = confirmer_.Confirm(frame.image, cand);
     }
-    for (size_t w = 0; w < frame.walkers.size(); ++w) {
-      if (frame.walkers[w].visible && !has_candidate[w]) {
-        ++fr.missed_walkers;
-        ++fr.detection.fn;
-      }
-    }
-    fr.target_visible = frame.walkers[c.target].visible;
-    if (decision.observation) fr.target = observation_candidate[*decision.observation];
-    fr.target_estimate = decision.estimate;
-    if (tracker.initialised() && !first) {
-      ++result.tracked_frames;
-      if (fr.target) {
-        fr.target_correct = fr.candidates[*fr.target].walker == static_cast<int>(c.target);
-        ++(fr.target_correct ? fr.tracking.tp : fr.tracking.fp);
-      } else {
-        ++(fr.target_visible ? fr.tracking.fn : fr.tracking.tn);
-      }
-    }
-    result.detection += fr.detection;
-    result.tracking += fr.tracking;
-    result.frames.push_back(std::move(fr));
+    cr.detected = options_.image_confirmation
+                      ? cr.confirmation.confirmed
+                      : cand.range_meters <= options_.laser.max_range_meters;
+    fr.candidates.push_back(std::move(cr));
   }
-  result.seconds_per_frame = frames.empty() ? 0.0 : seconds / static_cast<double>(frames.size());
-  return result;
+  fr.seconds = watch.ElapsedSeconds();
+  return fr;
+}
+
+void PedestrianPipeline::Track(const PedestrianFrame& frame, const core::Pose2& pose,
+                               FrameResult fr) {
+  const PedestrianCase& c = case_;
+  const PedestrianPipelineOptions& options = options_;
+  core::Stopwatch watch;
+  std::vector<people::TargetObservation> observations;
+  std::vector<size_t> observation_candidate;
+  for (size_t i = 0; i < fr.candidates.size(); ++i) {
+    CandidateResult& cr = fr.candidates[i];
+    cr.world = pose.TransformPoint(cr.candidate.position);
+    if (cr.detected) {
+      people::TargetObservation o{.position = cr.world};
+      if (!cr.confirmation.crop.empty() && cr.confirmation.body_region.area() > 0) {
+        o.appearance = people::DescribeRegion(cr.confirmation.crop, cr.confirmation.body_region);
+      }
+      observations.push_back(o);
+      observation_candidate.push_back(i);
+    }
+    if (!keep_crops_) cr.confirmation.crop.release();
+  }
+  people::TargetDecision decision;
+  const bool first = !tracker_.initialised();
+  if (first) {
+    // The user points at the target: the detection on it in the first frame it is detected.
+    const auto& truth = frame.walkers[c.target];
+    for (size_t i = 0; i < observations.size(); ++i) {
+      const V truth_world = frame.robot.TransformPoint(
+          fr.candidates[observation_candidate[i]].candidate.position);
+      if (truth.present && (truth_world - truth.position).norm() <= options.match_radius_meters) {
+        tracker_.Initialise(frame.time_seconds, observations, i);
+        decision.observation = i;
+        decision.estimate = observations[i].position;
+        break;
+      }
+    }
+  } else {
+    decision = tracker_.Step(frame.time_seconds, observations);
+  }
+  fr.seconds += watch.ElapsedSeconds();
+
+  // Truth and scores: candidates are associated with walkers through the TRUE pose.
+  std::vector<bool> has_candidate(frame.walkers.size(), false);
+  for (auto& cr : fr.candidates) {
+    const V truth_world = frame.robot.TransformPoint(cr.candidate.position);
+    double best = options.match_radius_meters;
+    for (size_t w = 0; w < frame.walkers.size(); ++w) {
+      if (!frame.walkers[w].present) continue;
+      const double d = (truth_world - frame.walkers[w].position).norm();
+      if (d <= best) {
+        best = d;
+        cr.walker = static_cast<int>(w);
+      }
+    }
+    if (cr.candidate.range_meters > options.laser.max_range_meters) continue;
+    if (cr.walker >= 0) has_candidate[cr.walker] = true;
+    const bool person = cr.walker >= 0;
+    if (person && cr.detected) ++fr.detection.tp;
+    if (person && !cr.detected) ++fr.detection.fn;
+    if (!person && cr.detected) ++fr.detection.fp;
+    if (!person && !cr.detected) ++fr.detection.tn;
+  }
+  for (size_t w = 0; w < frame.walkers.size(); ++w) {
+    if (frame.walkers[w].visible && !has_candidate[w]) {
+      ++fr.missed_walkers;
+      ++fr.detection.fn;
+    }
+  }
+  fr.target_visible = frame.walkers[c.target].visible;
+  if (decision.observation) fr.target = observation_candidate[*decision.observation];
+  fr.target_estimate = decision.estimate;
+  if (tracker_.initialised() && !first) {
+    ++result_.tracked_frames;
+    if (fr.target) {
+      fr.target_correct = fr.candidates[*fr.target].walker == static_cast<int>(c.target);
+      ++(fr.target_correct ? fr.tracking.tp : fr.tracking.fp);
+    } else {
+      ++(fr.target_visible ? fr.tracking.fn : fr.tracking.tn);
+    }
+    if (fr.tracking.tp + fr.tracking.tn > 0) ++result_.tracking_frames_right;
+  }
+  if (fr.detection.fp == 0 && fr.detection.fn == 0) ++result_.detection_frames_right;
+  result_.detection += fr.detection;
+  result_.tracking += fr.tracking;
+  const double n = static_cast<double>(result_.frames.size());
+  result_.seconds_per_frame = (result_.seconds_per_frame * n + fr.seconds) / (n + 1.0);
+  result_.frames.push_back(std::move(fr));
+}
+
+PipelineResult RunPedestrianPipeline(const PedestrianCase& c,
+                                     const std::vector<PedestrianFrame>& frames,
+                                     const PedestrianPipelineOptions& options, bool keep_crops) {
+  PedestrianPipeline pipeline(c, PedestrianRig(), options, keep_crops);
+  for (const PedestrianFrame& frame : frames) {
+    pipeline.Track(frame, frame.robot,
+                   pipeline.Detect(frame, people::DetectPeople(frame.scan, options.laser)));
+  }
+  return std::move(pipeline.result());
 }
 
 cv::Mat DrawPedestrianFrame(const PedestrianFrame& frame, const FrameResult& result) {

@@ -44,7 +44,10 @@
 #include "models/people/image_confirmation.h"
 #include "models/people/laser_people.h"
 #include "models/people/target_tracker.h"
+#include "models/core/rng.h"
 #include "models/sensors/laser_scan.h"
+#include "models/sensors/lrf_simulator.h"
+#include "models/world/scene.h"
 #include "models/world/scripted_walker.h"
 
 namespace omnilrf::pipelines {
@@ -76,6 +79,7 @@ struct WalkerTruth {
   bool present = false;
   int beams = 0;
   bool visible = false;
+  double radius_meters = 0.2;  // the body's circle at the LRF's height
 };
 
 struct PedestrianFrame {
@@ -93,6 +97,29 @@ struct SimulationOptions {
 // The rig every case is rendered and confirmed with (the thesis' calibration values).
 people::ConfirmationRig PedestrianRig();
 
+// The world of a case, frame by frame, at whatever pose the robot is driven to: its LRF scan (the
+// noise stream in frame order), its omnidirectional image and the walkers' truth. Deterministic
+// for a case (its seed) and a sequence of poses.
+class PedestrianWorld {
+ public:
+  explicit PedestrianWorld(const PedestrianCase& c, const SimulationOptions& options = {});
+  // Frame k (time k · frame period) with the robot at `robot` (its true pose). Call in frame
+  // order: the LRF noise is one stream.
+  PedestrianFrame Frame(int k, const core::Pose2& robot);
+  const world::Scene& scene() const { return scene_; }
+  const PedestrianCase& pedestrian_case() const { return case_; }
+
+ private:
+  PedestrianCase case_;
+  SimulationOptions options_;
+  world::Scene scene_;
+  sensors::LrfSimulator lrf_;
+  people::ConfirmationRig rig_;
+  core::Rng rng_;
+  std::vector<std::pair<camera::Bgr, camera::Bgr>> clothing_;
+};
+
+// The frames of a case with the robot following the target's TRUE position (the idealised runs).
 // Deterministic for a case (its seed).
 std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
                                                     const SimulationOptions& options = {});
@@ -129,15 +156,48 @@ struct FrameResult {
   bool target_visible = false;                   // truth
   bool target_correct = false;                   // labelled the true target
   metrics::ConfusionCounts detection, tracking;  // this frame's contribution
+  double seconds = 0.0;                          // Detect + Track (rendering excluded)
 };
 
 struct PipelineResult {
   std::vector<FrameResult> frames;
   metrics::ConfusionCounts detection, tracking;
+  // Counted per frame as the thesis does: a frame is right when every person in it (and every
+  // rejected candidate) is classified right; tracking: when the target label is right.
+  int detection_frames_right = 0;  // of frames.size()
+  int tracking_frames_right = 0;   // of tracked_frames
   int tracked_frames = 0;          // frames after the initialisation frame
   double seconds_per_frame = 0.0;  // detection + confirmation + tracking (rendering excluded)
 };
 
+// The pipeline one frame at a time, in two halves so a caller can localise in between:
+// Detect (sensor frame: laser candidates → image confirmation; no pose needed) and Track (the
+// detections placed in the world at the robot's pose estimate → target tracker), then scoring
+// against the truth (association through the frame's TRUE pose).
+class PedestrianPipeline {
+ public:
+  // `rig` is what the boxes and the confirmation use (calibrated or the truth).
+  PedestrianPipeline(const PedestrianCase& c, const people::ConfirmationRig& rig,
+                     const PedestrianPipelineOptions& options = {}, bool keep_crops = false);
+  // Candidates (usually people::DetectPeople of frame.scan, maybe filtered) → confirmation.
+  FrameResult Detect(const PedestrianFrame& frame,
+                     const std::vector<people::PersonCandidate>& candidates) const;
+  // The tracker's step at `pose` (world pose of the LRF), the frame's scores added to result().
+  void Track(const PedestrianFrame& frame, const core::Pose2& pose, FrameResult fr);
+  const PipelineResult& result() const { return result_; }
+  PipelineResult& result() { return result_; }
+  bool tracker_initialised() const { return tracker_.initialised(); }
+
+ private:
+  const PedestrianCase& case_;
+  PedestrianPipelineOptions options_;
+  people::ImageConfirmer confirmer_;
+  people::TargetTracker tracker_;
+  bool keep_crops_ = false;
+  PipelineResult result_;
+};
+
+// Frame by frame with Detect(DetectPeople(scan)) and Track(frame.robot) (the true pose).
 PipelineResult RunPedestrianPipeline(const PedestrianCase& c,
                                      const std::vector<PedestrianFrame>& frames,
                                      const PedestrianPipelineOptions& options = {},

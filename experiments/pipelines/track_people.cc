@@ -40,8 +40,9 @@ std::vector<bool> CandidateBeams(size_t beams, const std::vector<people::PersonC
 
 }  // namespace
 
-std::vector<PeopleFrame> TrackPeople(const std::vector<io::PeopleScan>& scans,
-                                     const PeopleTrackingOptions& options) {
+std::vector<PeopleFrame> TrackPeople(
+    const std::vector<io::PeopleScan>& scans, const PeopleTrackingOptions& options,
+    const std::function<void(size_t scan, const maps::DynamicMap& map)>& on_map) {
   std::vector<PeopleFrame> frames(scans.size());
   // Pass 1: candidates and the ego-motion (the candidates' beams left out of the match: what
   // walks is not the static world). No odometry: the prediction is the previous pose.
@@ -126,6 +127,7 @@ std::vector<PeopleFrame> TrackPeople(const std::vector<io::PeopleScan>& scans,
       map->InsertScan(scans[k].scan, frame.ego,
                       people_seen.empty() ? std::vector<bool>{}
                                           : CandidateBeams(scans[k].scan.size(), people_seen));
+      if (on_map) on_map(k, *map);
     }
     const core::Pose2 to_laser = frame.ego.Inverse();
     for (const people::PersonTrack& t : tracker.Reported()) {

@@ -8,6 +8,7 @@
 //   back into the laser frame, where the truth is.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <numbers>
 #include <string>
@@ -17,6 +18,7 @@
 #include "experiments/io/people_scans.h"
 #include "experiments/metrics/clear_mot.h"
 #include "models/core/pose2.h"
+#include "models/maps/dynamic_map.h"
 #include "models/people/laser_people.h"
 #include "models/people/people_tracker.h"
 
@@ -64,9 +66,11 @@ struct PeopleFrame {
   int static_rejected = 0;  // candidates dropped by the static-map cue
 };
 
-// Runs the pipeline over `scans` in order.
-std::vector<PeopleFrame> TrackPeople(const std::vector<io::PeopleScan>& scans,
-                                     const PeopleTrackingOptions& options = {});
+// Runs the pipeline over `scans` in order. `on_map` (optional) sees the static/dynamic map after
+// each scan's insertion (only when the static-map cue is on: that is when there is a map).
+std::vector<PeopleFrame> TrackPeople(
+    const std::vector<io::PeopleScan>& scans, const PeopleTrackingOptions& options = {},
+    const std::function<void(size_t scan, const maps::DynamicMap& map)>& on_map = nullptr);
 
 // The confirmed tracks of each frame (laser frame), as metrics::ScorePeople takes them.
 std::vector<std::vector<MotObject>> TracksPerScan(const std::vector<PeopleFrame>& frames);

@@ -1,6 +1,7 @@
 #include "experiments/tables/localization_paths.h"
 
 #include <filesystem>
+#include <opencv2/imgproc.hpp>
 
 #include "experiments/figures/plot.h"
 #include "experiments/pipelines/localize_log.h"
@@ -53,6 +54,9 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
   world::ScenarioOptions scenario;
   scenario.path = path;
   const solvers::IncrementalLocalizerOptions localizer = DenseScanOptions();
+  // Thesis Fig. 5.28 is the circle path's error per scan, Fig. 5.30 the square's.
+  const std::string error_figure_id =
+      path == world::ScenarioPathKind::kSquare ? "fig-5.30" : "fig-5.28";
 
   io::ResultTable result;
   result.table.columns = {"method",        "mean error (m)",         "SD (m)",
@@ -66,6 +70,11 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
       fallbacks(rows.size()), seconds(rows.size()), scans(rows.size());
   figures::PlotSpec plot{
       .title = id + ": trajectories (seed 0)", .x_label = "x (m)", .y_label = "y (m)"};
+  figures::PlotSpec error_plot{.title = id + ": position error per scan (Eq. 5.5, seed 0)",
+                               .x_label = "scan",
+                               .y_label = "position error (m)",
+                               .y_min = 0.0};
+  std::vector<cv::Mat> maps;
   for (int s = 0; s < seeds; ++s) {
     const std::uint64_t seed = core::DeriveSeed(context.seed, id, static_cast<std::uint64_t>(s));
     result.seeds.push_back(seed);
@@ -93,6 +102,21 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
       trials.AddRow(
           {rows[m], std::int64_t{s}, e.mean_meters, e.sd_meters, std::int64_t(run.frames.size())});
       if (s == 0) {
+        figures::PlotSeries errors{.label = rows[m]};
+        const std::vector<double> per_scan = world::PositionErrors(estimate, truth);
+        for (size_t k = 0; k < per_scan.size(); ++k) {
+          errors.x.push_back(static_cast<double>(k));
+          errors.y.push_back(per_scan[k]);
+        }
+        error_plot.series.push_back(std::move(errors));
+        std::vector<sensors::LaserScan> scans_of_run;
+        for (const auto& f : run.frames) scans_of_run.push_back(f.scan);
+        cv::Mat map = pipelines::ToMat(
+            pipelines::GridOfScans(scans_of_run, estimate, {.resolution_meters = 0.05}).ToImage());
+        cv::cvtColor(map, map, cv::COLOR_GRAY2BGR);
+        cv::putText(map, rows[m], cv::Point(6, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                    cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
+        maps.push_back(map);
         figures::PlotSeries series{.label = rows[m]};
         for (const auto& p : estimate) {
           series.x.push_back(p.x());
@@ -127,9 +151,33 @@ io::ResultTable PathTable(const std::string& id, world::ScenarioPathKind path,
   result.thesis = std::move(thesis);
   const std::string figure = id + "-trajectories.png";
   figures::WritePlotPng((std::filesystem::path(context.out_dir) / figure).string(), plot);
-  result.figures = {figure};
-  result.figure_captions = {"Odometry, every solver and the truth on the " +
-                            std::string(world::ToString(path)) + " path (seed 0)"};
+  const std::string error_figure = id + "-" + error_figure_id + ".png";
+  figures::WritePlotPng((std::filesystem::path(context.out_dir) / error_figure).string(),
+                        error_plot);
+  // The maps side by side (same size: the grids are sized to each run's own scans, so pad).
+  int height = 0, width = 0;
+  for (const cv::Mat& m : maps) {
+    height = std::max(height, m.rows);
+    width = std::max(width, m.cols);
+  }
+  std::vector<cv::Mat> padded;
+  for (const cv::Mat& m : maps) {
+    cv::Mat p(height, width, CV_8UC3, cv::Scalar(128, 128, 128));
+    m.copyTo(p(cv::Rect(0, 0, m.cols, m.rows)));
+    padded.push_back(p);
+  }
+  cv::Mat montage;
+  cv::hconcat(padded, montage);
+  const std::string map_figure = id + "-fig-5.21-5.22-maps.png";
+  figures::WritePng((std::filesystem::path(context.out_dir) / map_figure).string(), montage);
+  result.figures = {figure, error_figure, map_figure};
+  result.figure_captions = {
+      "Odometry, every solver and the truth on the " + std::string(world::ToString(path)) +
+          " path (seed 0)",
+      "Like Fig. " + error_figure_id.substr(4) + ": the position error of each scan (Eq. 5.5), " +
+          "every method, seed 0",
+      "Like Figs. 5.21-5.22: the occupancy grid (5 cm) of the scans placed at each method's "
+      "poses, seed 0: Encoder first, then the solvers in the table's order"};
   result.config = {
       {"scene", "corridor-4f"},
       {"path", world::ToString(path)},

@@ -32,7 +32,7 @@ io::ResultTable RunAblation(const RunContext& context) {
   io::ResultTable r;
   r.table.columns = {"case",        "pipeline",    "detection ACC (%)",     "tracking ACC (%)",
                      "tracking FP", "tracking FN", "mean head diameter (m)"};
-  const auto names = pipelines::PedestrianCaseNames();
+  const std::vector<std::string> names = {"case-1", "case-2-1", "case-2-2", "case-2-1-alike"};
   size_t done = 0;
   for (const auto& name : names) {
     for (const auto& row : rows) {

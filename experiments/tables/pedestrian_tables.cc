@@ -1,8 +1,12 @@
 #include "experiments/tables/pedestrian_tables.h"
 
+#include <map>
+#include <mutex>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "experiments/figures/plot.h"
+#include "experiments/pipelines/rig_source.h"
 
 namespace omnilrf::experiments::tables::pedestrian {
 
@@ -12,6 +16,27 @@ std::string CaseLabel(const std::string& name) {
   if (name == "case-2-2") return "Case II-2";
   if (name == "case-2-1-alike") return "Case II-1, dressed alike";
   return name;
+}
+
+const pipelines::RobotRun& CachedRobotRun(const RunContext& context, const std::string& name) {
+  static std::mutex mutex;
+  static std::map<std::uint64_t, pipelines::RigChoice> rigs;
+  static std::map<std::tuple<std::string, std::uint64_t, bool>, pipelines::RobotRun> runs;
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto key = std::make_tuple(name, context.seed, context.quick);
+  auto it = runs.find(key);
+  if (it == runs.end()) {
+    auto rig = rigs.find(context.seed);
+    if (rig == rigs.end()) {
+      rig = rigs.emplace(context.seed, pipelines::ChooseRig("calibrated", "", context.seed)).first;
+    }
+    pipelines::RobotOptions options;
+    options.full_images = false;
+    options.max_frames = context.quick ? kQuickFrames : 0;
+    const pipelines::PedestrianCase c = pipelines::PedestrianCaseByName(name, context.seed);
+    it = runs.emplace(key, pipelines::RunRobot(c, rig->second.confirmation, options)).first;
+  }
+  return it->second;
 }
 
 CaseRun RunCase(const RunContext& context, const std::string& name,
@@ -86,12 +111,15 @@ io::ResultTable CountsTable(const RunContext& context, const std::vector<std::st
                             bool tracking, std::vector<CaseRun>* runs_out) {
   io::ResultTable r;
   r.table.columns = {"case",
+                     "run",
                      "frames",
                      "TP",
                      "TN",
                      "FP",
                      "FN",
                      "ACC (%)",
+                     "per-frame ACC (%)",
+                     "localisation mean error (m)",
                      "mean head diameter (m)",
                      "time per frame (ms)"};
   r.timing_columns = {"time per frame (ms)"};
@@ -100,9 +128,21 @@ io::ResultTable CountsTable(const RunContext& context, const std::vector<std::st
     runs.push_back(RunCase(context, cases[i]));
     const metrics::ConfusionCounts& n =
         tracking ? runs.back().result.tracking : runs.back().result.detection;
-    r.table.AddRow({CaseLabel(cases[i]), std::int64_t{runs.back().c.frames}, n.tp, n.tn, n.fp, n.fn,
-                    100.0 * n.Accuracy(), MeanHeadDiameter(runs.back().result),
+    const auto per_frame = [&](const pipelines::PipelineResult& p) {
+      const int right = tracking ? p.tracking_frames_right : p.detection_frames_right;
+      const int all = tracking ? p.tracked_frames : static_cast<int>(p.frames.size());
+      return all > 0 ? 100.0 * right / all : 0.0;
+    };
+    r.table.AddRow({CaseLabel(cases[i]), std::string("ideal"), std::int64_t{runs.back().c.frames},
+                    n.tp, n.tn, n.fp, n.fn, 100.0 * n.Accuracy(), per_frame(runs.back().result),
+                    0.0, MeanHeadDiameter(runs.back().result),
                     1e3 * runs.back().result.seconds_per_frame});
+    const pipelines::RobotRun& e2e = CachedRobotRun(context, cases[i]);
+    const metrics::ConfusionCounts& m = tracking ? e2e.people.tracking : e2e.people.detection;
+    r.table.AddRow({CaseLabel(cases[i]), std::string("end to end"),
+                    static_cast<std::int64_t>(e2e.frames.size()), m.tp, m.tn, m.fp, m.fn,
+                    100.0 * m.Accuracy(), per_frame(e2e.people), e2e.localisation.mean_meters,
+                    MeanHeadDiameter(e2e.people), 1e3 * e2e.pipeline_seconds_per_frame});
     r.seeds.push_back(runs.back().c.seed);
     context.progress(static_cast<double>(i + 1) / static_cast<double>(cases.size()));
   }

@@ -21,6 +21,7 @@
 
 #include "experiments/io/result_table.h"
 #include "experiments/pipelines/pedestrian_cases.h"
+#include "experiments/pipelines/robot.h"
 #include "experiments/tables/experiment.h"
 
 namespace omnilrf::experiments::tables::pedestrian {
@@ -43,10 +44,20 @@ inline constexpr const char* kThesisSlipNote =
     "slip in one of the two numbers.";
 
 inline constexpr const char* kSimulationNote =
-    "Simulated in corridor-5f (pillars every 5 m): the robot follows the target on its true "
-    "position (1.5-2.0 m behind, facing it), LMS-100 scans at 0.90 m, 1024 x 768 omnidirectional "
-    "renders (only the candidates' boxes ray-traced), frames 0.15 s apart; scenario keyframes in "
-    "`omnilrf track --scenario NAME --out DIR` (scenario.json).";
+    "Simulated in corridor-5f (pillars every 5 m), LMS-100 scans at 0.90 m, 1024 x 768 "
+    "omnidirectional renders, frames 0.15 s apart; scenario keyframes in `omnilrf track "
+    "--scenario NAME --out DIR` (scenario.json). 'ideal' rows are IDEALISED: the robot follows "
+    "the target's true position, the pipeline uses the true pose and the renderer's own rig. "
+    "'end to end' rows are the whole system (`omnilrf run --scenario NAME`, "
+    "experiments/pipelines/robot.h): slipping odometry, the incremental localiser's pose, the "
+    "rig from the calibration chain on renders, the detected pedestrians left out of matching "
+    "and mapping, candidates after the static/dynamic-map cue, and the follow controller steered "
+    "by the tracker's own estimate. Only the candidates' boxes are ray-traced in both (the "
+    "confirmation reads no other pixel: a test checks that whole-frame renders give the same "
+    "detections).";
+
+// The end-to-end run of a case with the calibrated rig (cached per process, like the frames).
+const pipelines::RobotRun& CachedRobotRun(const RunContext& context, const std::string& name);
 
 // "Case I", "Case II-1", ... for a case name.
 std::string CaseLabel(const std::string& name);

@@ -22,6 +22,21 @@ void DynamicMapOptions::Validate() const {
   require("dynamic_low_probability", dynamic_low_probability,
           dynamic_low_probability > 0.0 && dynamic_low_probability < dynamic_prior,
           "in (0, dynamic_prior)");
+  require("static_margin_cells", static_margin_cells, static_margin_cells >= 0, ">= 0");
+}
+
+bool DynamicMap::FreeForDynamic(int i, int j) const {
+  if (static_.State(i, j) != CellState::kFree) return false;
+  const int m = options_.static_margin_cells;
+  for (int dj = -m; dj <= m; ++dj) {
+    for (int di = -m; di <= m; ++di) {
+      if (static_.Contains(i + di, j + dj) &&
+          static_.State(i + di, j + dj) == CellState::kOccupied) {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 DynamicMap::DynamicMap(const GridBounds& bounds, const DynamicMapOptions& options)
@@ -39,11 +54,14 @@ DynamicMap::DynamicMap(const GridBounds& bounds, const DynamicMapOptions& option
 }
 
 void DynamicMap::InsertScan(const sensors::LaserScan& scan, const core::Pose2& sensor_pose,
-                            const std::vector<bool>& skip) {
-  if (!skip.empty() && skip.size() != scan.size()) {
-    throw core::InvalidInput("DynamicMap::InsertScan: skip mask has " +
-                             std::to_string(skip.size()) + " entries for " +
-                             std::to_string(scan.size()) + " beams");
+                            const std::vector<bool>& skip, const std::vector<bool>& people) {
+  for (const auto* mask : {&skip, &people}) {
+    if (!mask->empty() && mask->size() != scan.size()) {
+      throw core::InvalidInput(std::string("DynamicMap::InsertScan: ") +
+                               (mask == &skip ? "skip" : "people") + " mask has " +
+                               std::to_string(mask->size()) + " entries for " +
+                               std::to_string(scan.size()) + " beams");
+    }
   }
   if (++scan_counter_ == 0) {
     std::fill(stamp_.begin(), stamp_.end(), 0);
@@ -57,19 +75,21 @@ void DynamicMap::InsertScan(const sensors::LaserScan& scan, const core::Pose2& s
     return true;
   };
   std::vector<Eigen::Vector2d> ends;
+  std::vector<bool> on_person;
   ends.reserve(scan.size());
   for (size_t b = 0; b < scan.size(); ++b) {
     if (!scan.IsValid(b) || scan.ranges[b] > options_.grid.max_range_meters) continue;
     if (!skip.empty() && skip[b]) continue;
     ends.push_back(sensor_pose.TransformPoint(scan.Point(b)));
+    on_person.push_back(!people.empty() && people[b]);
   }
   const double hit = static_.hit_log_odds();
   const double miss = static_.miss_log_odds();
-  for (const Eigen::Vector2d& end : ends) {
+  for (size_t e = 0; e < ends.size(); ++e) {
     int i, j;
-    if (!static_.WorldToCell(end, &i, &j) || !first_visit(i, j)) continue;
-    const bool was_free = static_.State(i, j) == CellState::kFree;
-    if (was_free) {
+    if (!static_.WorldToCell(ends[e], &i, &j) || !first_visit(i, j)) continue;
+    const bool was_free = FreeForDynamic(i, j);
+    if (was_free || on_person[e]) {
       dynamic_.AddLogOdds(i, j, high_delta_);  // free → occupied: a moving object
     } else {
       dynamic_.AddLogOdds(i, j, low_delta_);

@@ -18,8 +18,8 @@
 //
 // The model's known failure, reproduced on purpose (thesis Fig. 3.5 and 5.24): an object first
 // seen where the static map is still unknown — a pedestrian ahead of a robot entering a new
-// corridor — is taken as static. The remedy (§4.3.4) is outside this class: skip the beams of
-// detected pedestrians (the `skip` mask). Value type; not thread-safe for writes.
+// corridor — is taken as static. The remedy (§4.3.4) comes from the detector: the `people` mask
+// of InsertScan (or the `skip` mask, which drops the beams altogether). Value type; not thread-safe for writes.
 #pragma once
 
 #include <span>
@@ -39,6 +39,11 @@ struct DynamicMapOptions {
   // Table 3.2 "Low": every other observation. 0.3 fades a walker's trail within two free
   // observations.
   double dynamic_low_probability = 0.3;
+  // "S^{t−1} free" of Table 3.2 also asks every cell within this many cells to be not occupied:
+  // a wall's end points scatter over the cells along it (range noise, and a wall on a cell
+  // border), and the beams grazing it free those cells, so without a margin a static wall
+  // flickers as "dynamic" along its whole length. 0 is the plain model.
+  int static_margin_cells = 1;
   // Throws core::InvalidOptions("DynamicMapOptions::<field> = <value>; must be ...").
   void Validate() const;
 };
@@ -47,8 +52,13 @@ class DynamicMap {
  public:
   DynamicMap(const GridBounds& bounds, const DynamicMapOptions& options = {});
 
+  // `skip` (empty or one per beam): beams left out entirely. `people` (empty or one per beam):
+  // beams ending on a detected pedestrian (§4.3.4): their end cell never becomes static and is
+  // raised in the dynamic map as a moving object (Table 3.2's "high"), whatever the static map
+  // held — the detector's remedy for the model's failure on objects first seen in unknown space;
+  // the free space before them is traced like any beam's.
   void InsertScan(const sensors::LaserScan& scan, const core::Pose2& sensor_pose,
-                  const std::vector<bool>& skip = {});
+                  const std::vector<bool>& skip = {}, const std::vector<bool>& people = {});
 
   const OccupancyGrid& static_map() const { return static_; }
   // p(D) per cell in the same geometry; State() ≥ 0.8 means "dynamic" (Table 3.1 thresholds).
@@ -56,6 +66,9 @@ class DynamicMap {
   const DynamicMapOptions& options() const { return options_; }
 
  private:
+  // Table 3.2's "S^{t−1} free", with the static margin.
+  bool FreeForDynamic(int i, int j) const;
+
   DynamicMapOptions options_;
   OccupancyGrid static_;
   OccupancyGrid dynamic_;

@@ -5,3 +5,5 @@ omnilrf_add_test(people_real_data_test SOURCES people_real_data_test.cc
 add_dependencies(people_real_data_test omnilrf)
 omnilrf_add_test(pedestrian_test SOURCES pedestrian_test.cc DEPS omnilrf::pipelines LABELS unit)
 add_dependencies(pedestrian_test omnilrf)
+omnilrf_add_test(robot_test SOURCES robot_test.cc DEPS omnilrf::pipelines LABELS unit)
+add_dependencies(robot_test omnilrf)

@@ -1,0 +1,285 @@
+// `omnilrf run`: the thesis' robot end to end (experiments/pipelines/robot.h) on a simulated
+// mission, or the laser part of it (localisation, static + dynamic maps, people tracks) on a
+// real recording.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "experiments/cli/command.h"
+#include "experiments/cli/progress.h"
+#include "experiments/figures/plot.h"
+#include "experiments/io/atomic_file.h"
+#include "experiments/io/people_scans.h"
+#include "experiments/io/trajectory.h"
+#include "experiments/metrics/people_tracking.h"
+#include "experiments/pipelines/pedestrian_cases.h"
+#include "experiments/pipelines/rig_source.h"
+#include "experiments/pipelines/robot.h"
+#include "experiments/pipelines/track_people.h"
+#include "models/core/error.h"
+#include "models/core/option_schema.h"
+#include "models/core/timer.h"
+
+namespace omnilrf::experiments::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Args {
+  std::string scenario;
+  std::string scans;
+  std::string odom;
+  std::string truth;
+  std::string out;
+  std::string pose;  // empty: the mode's default
+  std::string rig = "calibrated";
+  std::string rig_file;
+  bool no_filter_people = false;
+  std::string solver = pipelines::RobotOptions{}.solver;
+  std::string solver_options;
+  std::string localizer_options;
+  std::uint64_t seed = 1;
+  int max_frames = 0;
+  bool box_renders = false;
+};
+
+std::vector<io::TrajectoryPose> Trajectory(const std::vector<double>& times,
+                                           const std::vector<core::Pose2>& poses) {
+  std::vector<io::TrajectoryPose> t;
+  for (size_t k = 0; k < poses.size(); ++k) t.push_back({times[k], poses[k]});
+  return t;
+}
+
+void RunScenario(const Args& args) {
+  const pipelines::PedestrianCase c = pipelines::PedestrianCaseByName(args.scenario, args.seed);
+  pipelines::RobotOptions options;
+  const std::string pose = args.pose.empty() ? "estimated" : args.pose;
+  options.pose_source =
+      pose == "truth" ? pipelines::PoseSource::kTruth : pipelines::PoseSource::kEstimated;
+  options.filter_people = !args.no_filter_people;
+  options.solver = args.solver;
+  options.solver_options = args.solver_options;
+  options.localizer =
+      core::ParseOptions(args.localizer_options, options.localizer, "the localizer");
+  options.max_frames = args.max_frames;
+  options.full_images = !args.box_renders;
+  // The rig first: a bad rig file fails before any work.
+  Progress progress(ShowProgress());
+  const pipelines::RigChoice rig = pipelines::ChooseRig(
+      args.rig_file.empty() ? args.rig : "file", args.rig_file, c.seed,
+      [&](double f) { progress.Set("calibrate", f); });
+  options.progress = [&](double f) { progress.Set(c.name, f); };
+  const pipelines::RobotRun run = pipelines::RunRobot(c, rig.confirmation, options);
+  progress.Finish();
+
+  nlohmann::json summary = pipelines::ToJson(run);
+  summary["rig_source"] = rig.source;
+  summary["rig"] = rig.summary;
+  std::vector<double> times;
+  std::vector<core::Pose2> poses, truth, odometry;
+  for (const pipelines::RobotFrame& f : run.frames) {
+    times.push_back(f.time_seconds);
+    poses.push_back(f.estimate);
+    truth.push_back(f.truth);
+    odometry.push_back(f.odometry);
+  }
+  fs::create_directories(args.out);
+  const fs::path dir(args.out);
+  io::WriteTrajectory((dir / "trajectory.txt").string(), Trajectory(times, poses));
+  io::WriteTrajectory((dir / "truth.txt").string(), Trajectory(times, truth));
+  io::WriteTrajectory((dir / "odometry.txt").string(), Trajectory(times, odometry));
+  io::WriteFileAtomically((dir / "scenario.json").string(),
+                          pipelines::PedestrianCaseToJson(c).dump(2) + "\n");
+  figures::WritePng((dir / "static-map.png").string(), pipelines::DrawStaticMap(run));
+  figures::WritePng((dir / "dynamic-map.png").string(), pipelines::DrawDynamicMap(run));
+  figures::WritePng((dir / "contact-sheet.png").string(), pipelines::DrawContactSheet(run));
+  if (rig.summary.contains("rig_file") && rig.summary["rig_file"].is_object()) {
+    // The calibrated rig file, for `--rig-file` and `omnilrf calibrate`'s steps.
+    io::WriteFileAtomically((dir / "rig.json").string(), rig.summary["rig_file"].dump(2) + "\n");
+    summary["rig"]["rig_file"] = "rig.json";
+  }
+  io::WriteFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
+  std::cout << c.name << " (" << summary["pose_source"].get<std::string>() << " pose, "
+            << rig.source << " rig, filtering " << (options.filter_people ? "on" : "off")
+            << ", " << run.frames.size() << " frames): localisation mean "
+            << run.localisation.mean_meters << " m; detection ACC "
+            << run.people.detection.Accuracy() << "; tracking ACC "
+            << run.people.tracking.Accuracy() << "; dynamic map precision "
+            << run.dynamic_map.precision() << " recall " << run.dynamic_map.recall()
+            << "; walker cells in the static map " << run.walker_cell_share() << "; "
+            << 1e3 * run.pipeline_seconds_per_frame << " ms per frame; wrote " << args.out
+            << "\n";
+}
+
+void RunRecording(const Args& args) {
+  if (args.pose == "truth") {
+    throw core::InvalidOptions("--pose truth: a recording has no true poses (use --scenario)");
+  }
+  if (args.pose == "estimated" && args.odom.empty()) {
+    throw core::InvalidOptions(
+        "--pose estimated needs --odom FILE (odometry refined by scan matching); without it "
+        "the pose comes from scan matching alone (leave --pose out)");
+  }
+  const std::vector<io::PeopleScan> scans = io::ReadPeopleScans(args.scans);
+  const std::vector<io::PersonLabel> labels =
+      args.truth.empty() ? std::vector<io::PersonLabel>{} : io::ReadPersonLabels(args.truth);
+  if (!args.truth.empty()) metrics::LabelsByScan(scans, labels, args.truth);
+  pipelines::PeopleTrackingOptions options;
+  io::OdometryTrack odometry;
+  if (!args.odom.empty()) {
+    odometry = io::ReadOdometryTrack(args.odom);
+    options.odometry = &odometry;
+    options.refine_ego_motion = true;
+    options.laser_mount = io::ReadLaserMount(
+        (fs::path(args.scans).parent_path() / "tf_static.txt").string(), scans.front().frame_id);
+  }
+  // The dynamic map's trail: per cell the largest p(D) seen, and the last map.
+  cv::Mat trail;
+  std::optional<maps::DynamicMap> last;
+  Progress progress(ShowProgress());
+  const core::Stopwatch watch;
+  const std::vector<pipelines::PeopleFrame> frames = pipelines::TrackPeople(
+      scans, options, [&](size_t k, const maps::DynamicMap& map) {
+        const maps::OccupancyGrid& d = map.dynamic_map();
+        if (trail.empty()) trail = cv::Mat::zeros(d.height(), d.width(), CV_8UC1);
+        const double threshold = d.options().occupied_threshold;
+        for (int j = 0; j < d.height(); ++j) {
+          for (int i = 0; i < d.width(); ++i) {
+            if (d.Probability(i, j) >= threshold) trail.at<std::uint8_t>(j, i) = 255;
+          }
+        }
+        if (k + 1 == scans.size()) last = map;
+        progress.Set("track", static_cast<double>(k + 1) / static_cast<double>(scans.size()));
+      });
+  const double ms_per_frame = 1e3 * watch.ElapsedSeconds() / static_cast<double>(scans.size());
+  progress.Finish();
+  nlohmann::json summary = {{"scans", args.scans},
+                            {"pose_source", args.odom.empty() ? "scan-matching" : "estimated"},
+                            {"frames", scans.size()},
+                            {"ms_per_frame", ms_per_frame}};
+  std::int64_t matched = 0, candidates = 0;
+  for (const auto& f : frames) {
+    matched += f.ego_matched ? 1 : 0;
+    candidates += static_cast<std::int64_t>(f.candidates.size());
+  }
+  summary["localisation"] = {{"matched_share", static_cast<double>(matched) /
+                                                   static_cast<double>(frames.size())}};
+  summary["people"] = {{"candidates", candidates}};
+  if (!labels.empty()) {
+    summary["clear_mot"] = metrics::ToJson(
+        metrics::ScorePeople(scans, pipelines::TracksPerScan(frames), labels, args.truth));
+  }
+  fs::create_directories(args.out);
+  const fs::path dir(args.out);
+  std::vector<double> times;
+  std::vector<core::Pose2> poses;
+  for (const auto& f : frames) {
+    times.push_back(f.time_seconds);
+    poses.push_back(f.ego);
+  }
+  io::WriteTrajectory((dir / "trajectory.txt").string(), Trajectory(times, poses));
+  if (last) {
+    const auto draw = [&](bool dynamic) {
+      const maps::OccupancyGrid& grid = last->static_map();
+      const maps::GrayImage image = grid.ToImage();
+      cv::Mat gray(grid.height(), grid.width(), CV_8UC1);
+      std::copy(image.pixels.begin(), image.pixels.end(), gray.data);
+      cv::Mat canvas;
+      if (dynamic) gray.convertTo(gray, -1, 0.35, 160.0);
+      cv::cvtColor(gray, canvas, cv::COLOR_GRAY2BGR);
+      if (dynamic) {
+        for (int j = 0; j < grid.height(); ++j) {
+          for (int i = 0; i < grid.width(); ++i) {
+            if (trail.at<std::uint8_t>(j, i)) {
+              canvas.at<cv::Vec3b>(grid.height() - 1 - j, i) = cv::Vec3b(30, 30, 220);
+            }
+          }
+        }
+      }
+      cv::resize(canvas, canvas, cv::Size(), 4, 4, cv::INTER_NEAREST);
+      return canvas;
+    };
+    figures::WritePng((dir / "static-map.png").string(), draw(false));
+    figures::WritePng((dir / "dynamic-map.png").string(), draw(true));
+  }
+  io::WriteFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
+  std::cout << args.scans << ": " << scans.size() << " scans";
+  if (summary.contains("clear_mot")) std::cout << ", MOTA " << summary["clear_mot"]["mota"];
+  std::cout << "; wrote " << args.out << "\n";
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app) {
+  auto args = std::make_shared<Args>();
+  CLI::App* command = app.add_subcommand(
+      "run",
+      "The thesis' robot end to end: slipping odometry, incremental localisation with the "
+      "detected pedestrians left out, static and dynamic maps, laser candidates confirmed in "
+      "the omnidirectional image through a calibrated rig, the target tracker and the follow "
+      "controller it steers — on a simulated mission (--scenario), or the laser part on a real "
+      "recording (--scans)");
+  std::string known;
+  for (const auto& n : pipelines::PedestrianCaseNames()) known += (known.empty() ? "" : ", ") + n;
+  command->add_option("--scenario", args->scenario, "a simulated mission: " + known);
+  command->add_option("--scans", args->scans,
+                      "a real recording instead: scan file (t_sec frame_id angle_min "
+                      "angle_increment range_min range_max n r1..rn; plain or .gz)");
+  command->add_option("--odom", args->odom,
+                      "with --scans: wheel odometry (t_sec x y theta), refined by scan matching");
+  command->add_option("--truth", args->truth,
+                      "with --scans: labelled people (t_sec frame_id track_id x y) for CLEAR-MOT");
+  command->add_option("--out", args->out,
+                      "folder for summary.json, trajectory.txt, static-map.png, dynamic-map.png "
+                      "(and, for a scenario, truth.txt, odometry.txt, scenario.json, contact-sheet.png and, "
+                      "calibrated, the rig file rig.json)")
+      ->required();
+  command
+      ->add_option("--pose", args->pose,
+                   "estimated: the localiser's pose (default); truth: the simulation's (an "
+                   "idealised run)")
+      ->check(CLI::IsMember({"estimated", "truth"}));
+  command
+      ->add_option("--rig", args->rig,
+                   "calibrated: the calibration chain run on renders of this rig (default); "
+                   "truth: the renderer's own numbers (an idealised run)")
+      ->check(CLI::IsMember({"calibrated", "truth"}))
+      ->capture_default_str();
+  command->add_option("--rig-file", args->rig_file,
+                      "confirm through this rig file (`omnilrf calibrate`'s JSON) instead");
+  command->add_flag("--no-filter-people", args->no_filter_people,
+                    "keep the detected pedestrians in matching and in the static map");
+  command->add_option("--solver", args->solver, "localiser's solver (see `omnilrf solvers`)")
+      ->capture_default_str();
+  command->add_option("--solver-options", args->solver_options, "key=value,... for the solver");
+  command->add_option("--localizer-options", args->localizer_options,
+                      "key=value,... for the localiser (see `omnilrf localize --help`)");
+  command
+      ->add_option("--seed", args->seed,
+                   "base seed mixed into the scenario's (1 = the scenario's own, as in "
+                   "omnilrf reproduce)")
+      ->capture_default_str();
+  command->add_option("--max-frames", args->max_frames, "stop after this many frames (0: all)")
+      ->check(NonNegative())
+      ->capture_default_str();
+  command->add_flag("--box-renders", args->box_renders,
+                    "render only the laser candidates' boxes, on black (the idealised tables' "
+                    "images; faster)");
+  command->callback([args] {
+    if (args->scenario.empty() == args->scans.empty()) {
+      throw core::InvalidOptions("run needs --scenario NAME or --scans FILE (one of them)");
+    }
+    if (!args->scenario.empty()) {
+      if (!args->odom.empty() || !args->truth.empty()) {
+        throw core::InvalidOptions("--odom and --truth go with --scans, not --scenario");
+      }
+      RunScenario(*args);
+    } else {
+      RunRecording(*args);
+    }
+  });
+}
+
+}  // namespace omnilrf::experiments::cli

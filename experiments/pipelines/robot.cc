@@ -1,0 +1,354 @@
+#include "experiments/pipelines/robot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "models/core/error.h"
+#include "models/core/rng.h"
+#include "models/core/timer.h"
+#include "models/world/scripted_walker.h"
+#include "solvers/registry.h"
+
+namespace omnilrf::pipelines {
+namespace {
+
+using V = Eigen::Vector2d;
+
+// Distance from a point to a walker's body (its circle at the LRF's height), 0 inside.
+double BodyDistance(const V& point, const WalkerTruth& w) {
+  return std::max(0.0, (point - w.position).norm() - w.radius_meters);
+}
+
+// True when a cell within `radius` of `point` has p ≥ `threshold` in `grid`.
+bool NearProbability(const maps::OccupancyGrid& grid, const V& point, double radius,
+                     double threshold) {
+  int ci = 0, cj = 0;
+  if (!grid.WorldToCell(point, &ci, &cj)) return false;
+  const int reach = static_cast<int>(std::ceil(radius / grid.resolution_meters()));
+  for (int j = cj - reach; j <= cj + reach; ++j) {
+    for (int i = ci - reach; i <= ci + reach; ++i) {
+      if (!grid.Contains(i, j) || (grid.CellCenter(i, j) - point).norm() > radius) continue;
+      if (grid.Probability(i, j) >= threshold) return true;
+    }
+  }
+  return false;
+}
+
+std::vector<bool> BeamsOf(size_t beams, const FrameResult& fr, bool detected_only) {
+  std::vector<bool> mask(beams, false);
+  for (const CandidateResult& cr : fr.candidates) {
+    if (detected_only && !cr.detected) continue;
+    for (int i = cr.candidate.first_beam; i <= cr.candidate.last_beam; ++i) {
+      mask[static_cast<size_t>(i)] = true;
+    }
+  }
+  return mask;
+}
+
+// The corridor's grid: the scene's elements plus a margin, at the options' resolution.
+maps::GridBounds SceneBounds(const world::Scene& scene) {
+  V lo(1e9, 1e9), hi(-1e9, -1e9);
+  const auto add = [&](const V& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  for (const world::Element& e : scene.elements()) {
+    for (const V& p : e.points_meters) add(p);
+    if (e.points_meters.empty()) add(e.center_meters);
+  }
+  return {.min_meters = lo - V(1.0, 1.0), .max_meters = hi + V(1.0, 1.0)};
+}
+
+}  // namespace
+
+const char* PoseSourceName(PoseSource source) {
+  return source == PoseSource::kEstimated ? "estimated" : "truth";
+}
+
+maps::DynamicMapOptions RobotOptions::DefaultMapOptions() {
+  maps::DynamicMapOptions options;
+  // 10 cm: a walker's body (0.4 m) spans a few cells; finer cells make the LMS-100's noise on
+  // walls read as free → occupied (false dynamic cells).
+  options.grid.resolution_meters = 0.10;
+  options.grid.max_range_meters = 10.0;  // the 8 m gate plus the walls beside it
+  return options;
+}
+
+double DynamicMapScore::precision() const {
+  return dynamic_cells > 0 ? static_cast<double>(on_walker_cells) / static_cast<double>(dynamic_cells) : 0.0;
+}
+double DynamicMapScore::recall() const {
+  return walkers_in_view > 0 ? static_cast<double>(walkers_found) / static_cast<double>(walkers_in_view) : 0.0;
+}
+double RobotRun::walker_cell_share() const {
+  return static_occupied_cells > 0
+             ? static_cast<double>(static_walker_cells) / static_cast<double>(static_occupied_cells)
+             : 0.0;
+}
+
+RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
+                  const RobotOptions& options) {
+  options.localizer.Validate();
+  options.map.Validate();
+  PedestrianWorld world_sim(c, {.full_images = options.full_images});
+  PedestrianPipeline pipeline(c, rig, options.people, /*keep_crops=*/false);
+  solvers::IncrementalLocalizer localizer(
+      solvers::CreateScanMatcher(options.solver, options.solver_options), options.localizer,
+      c.robot_start);
+  world::WheelOdometry odometry(world::DifferentialDriveGeometry::Pioneer3Dx(), options.odometry,
+                                c.robot_start, core::DeriveSeed(c.seed, "robot-odometry"));
+  RobotRun run{.scenario = c,
+               .pose_source = options.pose_source,
+               .filter_people = options.filter_people,
+               .solver = options.solver,
+               .map = maps::DynamicMap(SceneBounds(world_sim.scene()), options.map)};
+  maps::DynamicMap& map = *run.map;
+  const maps::OccupancyGrid& dynamic = map.dynamic_map();
+  const double occupied = options.map.grid.occupied_threshold;
+  cv::Mat trail = cv::Mat::zeros(dynamic.height(), dynamic.width(), CV_8UC1);
+  // Every cell a walker's body covered at some frame (for the static map's walker share).
+  cv::Mat walked = cv::Mat::zeros(dynamic.height(), dynamic.width(), CV_8UC1);
+
+  const int frames = options.max_frames > 0 ? std::min(options.max_frames, c.frames) : c.frames;
+  const int sheet_every = std::max(1, frames / 8);
+  core::Pose2 truth = c.robot_start, estimate = c.robot_start;
+  std::optional<V> target;  // the tracker's last estimate of the target (world, robot's frame)
+  double pipeline_seconds = 0.0;
+  std::vector<double> errors;
+  for (int k = 0; k < frames; ++k) {
+    // Control: the robot computes its step in its own (estimated) frame; the true robot executes
+    // the same motion, and the wheels report it with their errors.
+    if (k > 0 && target) {
+      const core::Pose2 belief =
+          options.pose_source == PoseSource::kEstimated ? estimate : truth;
+      const core::Pose2 command = world::FollowStep(belief, *target, c.frame_period_seconds,
+                                                    c.follow);
+      const core::Pose2 next = truth * (belief.Inverse() * command);
+      odometry.Step(truth, next);
+      truth = next;
+    }
+    PedestrianFrame frame = world_sim.Frame(k, truth);
+    const core::Stopwatch watch;
+    const core::Pose2 odometry_pose = odometry.pose();
+    // The prediction the localiser will start from: the last estimate moved by the odometry.
+    const core::Pose2 predicted =
+        options.pose_source == PoseSource::kEstimated
+            ? (run.frames.empty() ? c.robot_start
+                                  : estimate * (run.frames.back().odometry.Inverse() *
+                                                odometry_pose))
+            : truth;
+    RobotFrame rf{.time_seconds = frame.time_seconds, .truth = truth, .odometry = odometry_pose};
+
+    // Laser candidates: segmentation + size + range gate, then the static-map cue.
+    std::vector<people::PersonCandidate> candidates;
+    for (const people::PersonCandidate& cand : people::DetectPeople(frame.scan, options.people.laser)) {
+      const V at = predicted.TransformPoint(cand.position);
+      const bool on_target = target && (at - *target).norm() <= options.target_exempt_radius_m;
+      if (NearProbability(dynamic, at, options.static_cue_radius_m, occupied)) {
+        ++rf.candidates_on_dynamic;
+      } else if (!on_target &&
+                 NearProbability(map.static_map(), at, options.static_cue_radius_m, occupied)) {
+        ++rf.candidates_dropped_static;
+        continue;
+      }
+      candidates.push_back(cand);
+    }
+    FrameResult fr = pipeline.Detect(frame, candidates);
+    const std::vector<bool> people_beams =
+        options.filter_people ? BeamsOf(frame.scan.size(), fr, true) : std::vector<bool>{};
+
+    if (options.pose_source == PoseSource::kEstimated) {
+      const solvers::LocalizedPose& p = localizer.AddScan(frame.scan, odometry_pose, people_beams);
+      estimate = p.pose;
+      rf.matched = p.matched;
+    } else {
+      estimate = truth;
+    }
+    rf.estimate = estimate;
+    map.InsertScan(frame.scan, estimate, {}, people_beams);
+    pipeline.Track(frame, estimate, std::move(fr));
+    pipeline_seconds += watch.ElapsedSeconds();
+    if (const auto& e = pipeline.result().frames.back().target_estimate) target = *e;
+
+    // Scores (truth side, not timed).
+    errors.push_back((V(truth.x(), truth.y()) - V(estimate.x(), estimate.y())).norm());
+    std::vector<bool> found(frame.walkers.size(), false);
+    for (size_t b = 0; b < frame.scan.size(); ++b) {
+      if (!frame.scan.IsValid(b) || frame.scan.ranges[b] > options.map.grid.max_range_meters) {
+        continue;
+      }
+      int i = 0, j = 0;
+      if (!dynamic.WorldToCell(estimate.TransformPoint(frame.scan.Point(b)), &i, &j)) continue;
+      const double pd = dynamic.Probability(i, j);
+      trail.at<std::uint8_t>(j, i) =
+          std::max(trail.at<std::uint8_t>(j, i), static_cast<std::uint8_t>(std::lround(255 * pd)));
+      if (pd < occupied) continue;
+      // In the world the cell truly is (the estimate's error is part of the map's).
+      const V cell = dynamic.CellCenter(i, j);
+      ++run.dynamic_map.dynamic_cells;
+      bool on_walker = false;
+      for (size_t w = 0; w < frame.walkers.size(); ++w) {
+        if (!frame.walkers[w].present) continue;
+        const double d = BodyDistance(cell, frame.walkers[w]);
+        on_walker |= d <= 0.2;
+        if (d <= 0.3) found[w] = true;
+      }
+      if (on_walker) ++run.dynamic_map.on_walker_cells;
+    }
+    for (size_t w = 0; w < frame.walkers.size(); ++w) {
+      const WalkerTruth& wt = frame.walkers[w];
+      if (!wt.present) continue;
+      if (wt.visible) {
+        ++run.dynamic_map.walkers_in_view;
+        if (found[w]) ++run.dynamic_map.walkers_found;
+      }
+      const double reach = wt.radius_meters + 0.1;
+      const int r = static_cast<int>(std::ceil(reach / dynamic.resolution_meters()));
+      int ci = 0, cj = 0;
+      dynamic.WorldToCell(wt.position, &ci, &cj);
+      for (int j = cj - r; j <= cj + r; ++j) {
+        for (int i = ci - r; i <= ci + r; ++i) {
+          if (dynamic.Contains(i, j) && (dynamic.CellCenter(i, j) - wt.position).norm() <= reach) {
+            walked.at<std::uint8_t>(j, i) = 255;
+          }
+        }
+      }
+    }
+    if (k % sheet_every == 0 && run.contact_panoramas.size() < 8) {
+      run.contact_frames.push_back(k);
+      run.contact_panoramas.push_back(DrawPedestrianFrame(frame, pipeline.result().frames.back()));
+    }
+    run.frames.push_back(rf);
+    options.progress(static_cast<double>(k + 1) / frames);
+  }
+  const maps::OccupancyGrid& static_map = map.static_map();
+  for (int j = 0; j < static_map.height(); ++j) {
+    for (int i = 0; i < static_map.width(); ++i) {
+      if (static_map.State(i, j) != maps::CellState::kOccupied) continue;
+      ++run.static_occupied_cells;
+      if (walked.at<std::uint8_t>(j, i)) ++run.static_walker_cells;
+    }
+  }
+  run.people = std::move(pipeline.result());
+  run.localisation = world::SummarizeErrors(errors);
+  run.dynamic_trail = trail;
+  run.pipeline_seconds_per_frame = frames > 0 ? pipeline_seconds / frames : 0.0;
+  return run;
+}
+
+nlohmann::json ToJson(const RobotRun& run) {
+  const auto counts = [](const metrics::ConfusionCounts& k) {
+    return nlohmann::json{
+        {"tp", k.tp}, {"tn", k.tn}, {"fp", k.fp}, {"fn", k.fn}, {"acc", k.Accuracy()}};
+  };
+  const auto share = [](std::int64_t part, std::int64_t all) {
+    return all > 0 ? static_cast<double>(part) / static_cast<double>(all) : 0.0;
+  };
+  std::int64_t matched = 0;
+  for (const RobotFrame& f : run.frames) matched += f.matched ? 1 : 0;
+  const auto frames = static_cast<std::int64_t>(run.frames.size());
+  return {{"scenario", run.scenario.name},
+          {"pose_source", PoseSourceName(run.pose_source)},
+          {"filter_people", run.filter_people},
+          {"solver", run.solver},
+          {"seed", run.scenario.seed},
+          {"frames", frames},
+          {"localisation",
+           {{"mean_error_m", run.localisation.mean_meters},
+            {"sd_error_m", run.localisation.sd_meters},
+            {"max_error_m", run.localisation.max_meters},
+            {"matched_share", share(matched, frames)}}},
+          {"detection", counts(run.people.detection)},
+          {"detection_per_frame",
+           {{"acc", share(run.people.detection_frames_right, frames)}, {"frames", frames}}},
+          {"tracking", counts(run.people.tracking)},
+          {"tracking_per_frame",
+           {{"acc", share(run.people.tracking_frames_right, run.people.tracked_frames)},
+            {"frames", run.people.tracked_frames}}},
+          {"dynamic_map",
+           {{"precision", run.dynamic_map.precision()},
+            {"recall", run.dynamic_map.recall()},
+            {"dynamic_cells", run.dynamic_map.dynamic_cells},
+            {"walkers_in_view", run.dynamic_map.walkers_in_view}}},
+          {"static_map",
+           {{"walker_cell_share", run.walker_cell_share()},
+            {"occupied_cells", run.static_occupied_cells}}},
+          {"ms_per_frame", 1e3 * run.pipeline_seconds_per_frame}};
+}
+
+namespace {
+
+// Grid cell (i, j) → image pixel (x right = +x world, y down = −y world), `scale` px per cell.
+cv::Point CellPixel(const maps::OccupancyGrid& grid, const V& p, int scale) {
+  const V rel = (p - grid.origin()) / grid.resolution_meters();
+  return cv::Point(static_cast<int>(std::lround(rel.x() * scale)),
+                   static_cast<int>(std::lround((grid.height() - rel.y()) * scale)));
+}
+
+cv::Mat MapCanvas(const RobotRun& run, bool dynamic_overlay) {
+  const maps::OccupancyGrid& grid = run.map->static_map();
+  const int scale = 4;
+  cv::Mat gray(grid.height(), grid.width(), CV_8UC1);
+  const maps::GrayImage image = grid.ToImage();
+  std::copy(image.pixels.begin(), image.pixels.end(), gray.data);
+  cv::Mat canvas;
+  if (dynamic_overlay) {
+    // Light background: the static map faded, the dynamic trail in red.
+    cv::Mat faded;
+    gray.convertTo(faded, -1, 0.35, 160.0);
+    cv::cvtColor(faded, canvas, cv::COLOR_GRAY2BGR);
+    const auto threshold = static_cast<std::uint8_t>(
+        std::lround(255 * run.map->options().grid.occupied_threshold));
+    for (int j = 0; j < grid.height(); ++j) {
+      for (int i = 0; i < grid.width(); ++i) {
+        if (run.dynamic_trail.at<std::uint8_t>(j, i) >= threshold) {
+          canvas.at<cv::Vec3b>(grid.height() - 1 - j, i) = cv::Vec3b(30, 30, 220);
+        }
+      }
+    }
+  } else {
+    cv::cvtColor(gray, canvas, cv::COLOR_GRAY2BGR);
+  }
+  cv::resize(canvas, canvas, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  const auto line = [&](const std::vector<V>& points, const cv::Scalar& colour) {
+    for (size_t k = 1; k < points.size(); ++k) {
+      cv::line(canvas, CellPixel(grid, points[k - 1], scale), CellPixel(grid, points[k], scale),
+               colour, 1, cv::LINE_AA);
+    }
+  };
+  for (const world::ScriptedWalker& w : run.scenario.walkers) {
+    std::vector<V> path;
+    for (const auto& [t, p] : w.keyframes) path.push_back(p);
+    line(path, cv::Scalar(230, 180, 90));
+  }
+  std::vector<V> truth, estimate;
+  for (const RobotFrame& f : run.frames) {
+    truth.emplace_back(f.truth.x(), f.truth.y());
+    estimate.emplace_back(f.estimate.x(), f.estimate.y());
+  }
+  line(truth, cv::Scalar(0, 170, 0));
+  line(estimate, cv::Scalar(0, 0, 255));
+  return canvas;
+}
+
+}  // namespace
+
+cv::Mat DrawStaticMap(const RobotRun& run) { return MapCanvas(run, false); }
+cv::Mat DrawDynamicMap(const RobotRun& run) { return MapCanvas(run, true); }
+
+cv::Mat DrawContactSheet(const RobotRun& run) {
+  if (run.contact_panoramas.empty()) return cv::Mat::zeros(16, 16, CV_8UC3);
+  std::vector<cv::Mat> rows;
+  for (size_t k = 0; k < run.contact_panoramas.size(); ++k) {
+    cv::Mat row = run.contact_panoramas[k].clone();
+    cv::putText(row, "frame " + std::to_string(run.contact_frames[k]), cv::Point(6, 18),
+                cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+    rows.push_back(row);
+  }
+  cv::Mat sheet;
+  cv::vconcat(rows, sheet);
+  return sheet;
+}
+
+}  // namespace omnilrf::pipelines
