@@ -12,6 +12,10 @@
 namespace omnilrf::calibration {
 
 void ScanCornerOptions::Validate() const {
+  if (!(near_edge_widening_degrees >= 0.0)) {
+    throw core::InvalidOptions("ScanCornerOptions: near_edge_widening_degrees = " +
+                               std::to_string(near_edge_widening_degrees) + "; must be >= 0");
+  }
   if (!(max_range_meters > 0.0) || !(angular_delta_meters > 0.0)) {
     throw core::InvalidOptions(
         "ScanCornerOptions: max_range_meters = " + std::to_string(max_range_meters) +
@@ -40,7 +44,9 @@ std::vector<double> ScanCornerDegrees(const sensors::LaserScan& scan,
     const int a = clusters[k].last_beam, b = clusters[k + 1].first_beam;
     if (b != a + 1) continue;  // invalid beams between: no edge position
     if (std::min(scan.ranges[a], scan.ranges[b]) > options.max_range_meters) continue;
-    corners.push_back(core::RadiansToDegrees(0.5 * (scan.BeamAngle(a) + scan.BeamAngle(b))));
+    const double midpoint = core::RadiansToDegrees(0.5 * (scan.BeamAngle(a) + scan.BeamAngle(b)));
+    const double towards_near = scan.ranges[a] < scan.ranges[b] ? -1.0 : 1.0;  // a below b
+    corners.push_back(midpoint + towards_near * options.near_edge_widening_degrees);
   }
   std::function<void(int, int)> split = [&](int first, int last) {
     if (last - first < 4) return;
@@ -77,10 +83,14 @@ AngleMatch MatchAngles(std::span<const AngleFeatures> views, const AngleMatchOpt
     for (double c : view.lrf_degrees) {
       for (double l : view.camera_degrees) {
         const double d = WrapDegrees(c - l);
+        // A triangular vote: a box would give a plateau whose first bin (the lowest offset it
+        // covers) wins, a bias of up to the window when few pairs agree.
         for (int b = 0; b <= bins; ++b) {
-          if (std::abs(d - (-options.search_degrees + options.bin_degrees * b)) <=
-              options.vote_window_degrees) {
-            votes[b] += 1.0;
+          const double distance = std::abs(d - (-options.search_degrees + options.bin_degrees * b));
+          if (distance <= options.vote_window_degrees) {
+            votes[b] += options.vote_window_degrees > 0.0
+                            ? 1.0 - distance / (options.vote_window_degrees + options.bin_degrees)
+                            : 1.0;
           }
         }
       }

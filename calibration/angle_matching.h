@@ -5,8 +5,11 @@
 // LRF corners: break points (Eq. 4.4–4.5, sensors::SegmentScan; the edge is placed halfway between
 // the two beams of the jump, where it lies on average) and angular points (Jia et al. 2010: the
 // point of a segment farthest from its chord, when farther than δ, split recursively).
+// With near_edge_widening_degrees the break point is moved towards the near beam by the
+// footprint's widening of the near surface (measured on renders: the plain midpoint of the
+// LMS-100 lies about a third of a degree out towards the far side).
 // Association: every corner/line difference of one view votes for the offsets within a window
-// of it; the most voted offset pairs each corner with its nearest line, the pairs give a circular
+// of it, weighted by closeness (a triangle); the most voted offset pairs each corner with its nearest line, the pairs give a circular
 // mean (calibration/rotation_offset.h), and the corners are re-paired with a tighter tolerance
 // around that mean and refitted. Views (rig poses) are pooled.
 //
@@ -26,6 +29,12 @@ struct ScanCornerOptions {
   double max_range_meters = 8.0;
   // δ of the angular points (m).
   double angular_delta_meters = 0.1;
+  // A first-echo LRF (the LMS-100) reads the near surface of a jump while any part of the beam's
+  // footprint is on it, so the near surface looks wider by up to half the beam divergence and the
+  // plain midpoint between the jump's beams lies that far out towards the far side. The break
+  // point is moved this far back towards the near beam (degrees; half the spec's divergence for
+  // such a sensor, 0 for the plain midpoint).
+  double near_edge_widening_degrees = 0.0;
 
   void Validate() const;
 };
@@ -44,7 +53,7 @@ struct AngleMatchOptions {
   // Offsets searched: [−search, +search] (degrees); a mounted camera is within a few degrees.
   double search_degrees = 20.0;
   double bin_degrees = 0.25;
-  // A difference votes for every bin within this distance (degrees).
+  // A difference votes for every bin within this distance, less the farther (degrees).
   double vote_window_degrees = 1.0;
   // Pairing tolerance around the voted offset, then around the first fit (degrees).
   double first_tolerance_degrees = 1.5;

@@ -530,6 +530,58 @@ json ToJson(const Rig& rig) {
   return out;
 }
 
+RigCentreImage CentreImageFromFit(std::string image, const CircleFitResult& fit) {
+  return RigCentreImage{.image = std::move(image),
+                        .centre_px = fit.circle.centre_px,
+                        .centre_stddev_px = fit.centre_stddev_px,
+                        .radius_px = fit.circle.radius_px,
+                        .radius_stddev_px = fit.radius_stddev_px,
+                        .residual_rms_px = fit.residual_rms_px,
+                        .points = static_cast<int>(fit.residuals_px.size())};
+}
+
+RigMirror MirrorFromFit(const MirrorFit& fit, double px_per_mm, std::string image) {
+  return RigMirror{.a_mm = fit.a_mm,
+                   .b_mm = fit.b_mm,
+                   .c_mm = fit.c_mm,
+                   .conic = fit.hyperbola.conic,
+                   .centre_px = fit.hyperbola.centre,
+                   .residual_rms_px = fit.hyperbola.residual_rms,
+                   .edge_points = static_cast<int>(fit.edge_points_px.size()),
+                   .px_per_mm = px_per_mm,
+                   .image = std::move(image)};
+}
+
+RigDistancePixel DistancePixelFromFit(const PolynomialFit& fit) {
+  return RigDistancePixel{.degree = static_cast<int>(fit.coefficients.size()) - 1,
+                          .coefficients = fit.coefficients,
+                          .coefficient_stddev = fit.coefficient_stddev,
+                          .residual_rms_px = fit.residual_rms,
+                          .max_abs_residual_px = fit.max_abs_residual,
+                          .pairs = static_cast<int>(fit.residuals.size())};
+}
+
+RigRotation RotationFromFit(const RotationOffset& offset) {
+  return RigRotation{.offset_degrees = offset.offset_degrees,
+                     .standard_error_degrees = offset.standard_error_degrees,
+                     .stddev_degrees = offset.stddev_degrees,
+                     .arithmetic_mean_degrees = offset.arithmetic_mean_degrees,
+                     .differences_degrees = offset.differences_degrees,
+                     .pairs = static_cast<int>(offset.differences_degrees.size())};
+}
+
+RigHorizon HorizonFromMeasurement(const HorizonRadius& horizon, std::string image,
+                                  const Eigen::Vector2d& centre_px) {
+  return RigHorizon{.image = std::move(image),
+                    .centre_px = centre_px,
+                    .radius_px = horizon.radius_px,
+                    .mean_abs_difference_px = horizon.mean_abs_difference_px,
+                    .max_abs_difference_px = horizon.max_abs_difference_px,
+                    .error_percent = horizon.error_percent,
+                    .azimuths = horizon.azimuths,
+                    .measured = static_cast<int>(horizon.radii_px.size())};
+}
+
 Rig ParseRig(const std::string& file_name, std::string_view text) {
   json parsed;
   try {

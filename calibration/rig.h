@@ -21,7 +21,12 @@
 #include <string_view>
 #include <vector>
 
+#include "calibration/circle_fit.h"
+#include "calibration/horizon_radius.h"
 #include "calibration/intrinsics.h"
+#include "calibration/mirror_fit.h"
+#include "calibration/polynomial_fit.h"
+#include "calibration/rotation_offset.h"
 #include "calibration/unified_model.h"
 
 namespace omnilrf::calibration {
@@ -112,6 +117,15 @@ struct Rig {
   std::optional<RigHorizon> horizon;
   nlohmann::json other = nlohmann::json::object();  // keys this version does not know
 };
+
+// The rig file's members from the calibration steps' results: one conversion each, shared by
+// `omnilrf calibrate` and the chain on renders (experiments/pipelines/rig_calibration.h).
+RigCentreImage CentreImageFromFit(std::string image, const CircleFitResult& fit);
+RigMirror MirrorFromFit(const MirrorFit& fit, double px_per_mm, std::string image);
+RigDistancePixel DistancePixelFromFit(const PolynomialFit& fit);
+RigRotation RotationFromFit(const RotationOffset& offset);
+RigHorizon HorizonFromMeasurement(const HorizonRadius& horizon, std::string image,
+                                  const Eigen::Vector2d& centre_px);
 
 // Parses `text` as the rig file `file_name`. Throws core::DataError(file_name, line, problem) when
 // it is not JSON (the line of the first error), not an object, or a member lacks a key or holds

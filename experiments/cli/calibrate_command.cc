@@ -87,14 +87,7 @@ std::pair<int, int> ParseTimes(const std::string& text, const std::string& what,
 calibration::RigCentreImage CentreImage(
     const std::string& path, const calibration::RimDetection& detection,
     const std::vector<calibration::CentreSearchIteration>& steps) {
-  const auto& fit = detection.fit;
-  calibration::RigCentreImage image{.image = path,
-                                    .centre_px = fit.circle.centre_px,
-                                    .centre_stddev_px = fit.centre_stddev_px,
-                                    .radius_px = fit.circle.radius_px,
-                                    .radius_stddev_px = fit.radius_stddev_px,
-                                    .residual_rms_px = fit.residual_rms_px,
-                                    .points = static_cast<int>(fit.residuals_px.size())};
+  calibration::RigCentreImage image = calibration::CentreImageFromFit(path, detection.fit);
   if (steps.empty()) image.rays_with_rim = detection.rays_with_rim;
   for (const auto& step : steps) image.iterations.push_back(step.centre_px);
   return image;
@@ -340,12 +333,7 @@ void AddDistancePixelCommand(CLI::App& calibrate) {
     }
     std::cout << "\nresidual RMS " << FormatFixed(fit.residual_rms, 3) << " px, max "
               << FormatFixed(fit.max_abs_residual, 3) << " px over " << pairs.size() << " pairs\n";
-    rig.distance_pixel = calibration::RigDistancePixel{.degree = args->degree,
-                                                       .coefficients = fit.coefficients,
-                                                       .coefficient_stddev = fit.coefficient_stddev,
-                                                       .residual_rms_px = fit.residual_rms,
-                                                       .max_abs_residual_px = fit.max_abs_residual,
-                                                       .pairs = static_cast<int>(pairs.size())};
+    rig.distance_pixel = calibration::DistancePixelFromFit(fit);
     WriteOutputs(args->json, args->rig, rig, calibration::ToJson(*rig.distance_pixel));
   });
 }
@@ -421,12 +409,7 @@ void AddRotationCommand(CLI::App& calibrate) {
               << FormatFixed(r.standard_error_degrees, 3)
               << " deg (circular mean ± standard error; "
               << "spread " << FormatFixed(r.stddev_degrees, 3) << " deg)\n";
-    rig.rotation = calibration::RigRotation{.offset_degrees = r.offset_degrees,
-                                            .standard_error_degrees = r.standard_error_degrees,
-                                            .stddev_degrees = r.stddev_degrees,
-                                            .arithmetic_mean_degrees = r.arithmetic_mean_degrees,
-                                            .differences_degrees = r.differences_degrees,
-                                            .pairs = static_cast<int>(pairs.size())};
+    rig.rotation = calibration::RotationFromFit(r);
     WriteOutputs(args->json, args->rig, rig, calibration::ToJson(*rig.rotation));
   });
 }
@@ -475,15 +458,7 @@ void AddMirrorCommand(CLI::App& calibrate) {
               << " mm (" << fit.edge_points_px.size() << " edge points, Sampson RMS "
               << FormatFixed(fit.hyperbola.residual_rms, 3) << " px"
               << (fit.hyperbola.constrained ? ", hyperbola constraint active" : "") << ")\n";
-    rig.mirror = calibration::RigMirror{.a_mm = fit.a_mm,
-                                        .b_mm = fit.b_mm,
-                                        .c_mm = fit.c_mm,
-                                        .conic = fit.hyperbola.conic,
-                                        .centre_px = fit.hyperbola.centre,
-                                        .residual_rms_px = fit.hyperbola.residual_rms,
-                                        .edge_points = static_cast<int>(fit.edge_points_px.size()),
-                                        .px_per_mm = args->px_per_mm,
-                                        .image = args->image};
+    rig.mirror = calibration::MirrorFromFit(fit, args->px_per_mm, args->image);
     if (!args->overlay.empty()) {
       figures::WritePng(args->overlay, calibration::DrawMirrorOverlay(image, fit));
     }
@@ -540,14 +515,7 @@ void AddHorizonCommand(CLI::App& calibrate) {
     } catch (const core::InvalidInput& e) {
       throw core::DataError(args->image, 0, e.what());
     }
-    rig.horizon = calibration::RigHorizon{.image = args->image,
-                                          .centre_px = centre,
-                                          .radius_px = h.radius_px,
-                                          .mean_abs_difference_px = h.mean_abs_difference_px,
-                                          .max_abs_difference_px = h.max_abs_difference_px,
-                                          .error_percent = h.error_percent,
-                                          .azimuths = h.azimuths,
-                                          .measured = static_cast<int>(h.radii_px.size())};
+    rig.horizon = calibration::HorizonFromMeasurement(h, args->image, centre);
     std::cout << args->image << ": HPVCL radius " << FormatFixed(h.radius_px, 3)
               << " px (median of " << h.radii_px.size() << " of " << h.azimuths
               << " rays), mean |difference| " << FormatFixed(h.mean_abs_difference_px, 3)

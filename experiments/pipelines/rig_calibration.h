@@ -1,0 +1,203 @@
+// The calibration chain of the thesis' rig on renders (thesis §4.2, §5.2.2, §4.3.2, §5.5.1):
+// every number of the rig file (calibration/rig.h) measured on ray-traced images and simulated
+// scans of a rig whose truth is known, never copied from the renderer.
+//
+//   centre          the gray-board search (Table 5.4, calibration/thesis_centre_search.h) on a
+//                   render with a round gray board under the rig and walkers around it
+//   mirror          the SVD hyperbola fit (Eq. 5.7, calibration/mirror_fit.h) to a side view of
+//                   the mirror (camera::RenderMirrorProfile)
+//   rotation        LRF corners (break and angular points) against the panorama's vertical lines
+//                   from several rig poses, paired automatically (Table 5.6,
+//                   calibration/angle_matching.h); the panorama unwrapped about the calibrated
+//                   centre
+//   horizon         the HPVCL radius (Fig. 5.15–5.16): every element dark up to the viewpoint's
+//                   height, the band edge's median radius about the calibrated centre; with the
+//                   mirror's a, b it gives the focal length f = R_HPVCL · 2bc / a² (Eq. 4.11)
+//   distance_pixel  the quartic (Table 5.5, Fig. 5.19): every element dark up to the LRF's
+//                   height, each beam's range against its edge's image radius along the beam's
+//                   image azimuth through the calibrated offset
+//
+// The renders whose pixels a step does not read are masked (OmniRenderOptions::render_mask):
+// a traced pixel has the value it has in the full image, so masking changes cost, not results.
+// Deterministic for a fixed seed; thread-safe (pure function of its inputs).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "calibration/angle_matching.h"
+#include "calibration/lower_line.h"
+#include "calibration/mirror_fit.h"
+#include "calibration/rig.h"
+#include "models/camera/hyperbolic_camera.h"
+#include "models/camera/omni_renderer.h"
+#include "models/core/option_schema.h"
+#include "models/people/image_confirmation.h"
+#include "models/sensors/laser_scan.h"
+#include "models/world/scene.h"
+
+namespace omnilrf::pipelines {
+
+// What the renders are made with: the truth the calibrated rig file is compared with.
+struct RenderedRigTruth {
+  camera::HyperbolicCamera camera;
+  double rotation_offset_degrees = 4.75;  // LRF azimuth − camera azimuth (thesis Table 5.6)
+  double viewpoint_height_meters = 1.8;   // thesis: camera at 180 cm
+};
+
+struct RigCalibrationOptions {
+  // The scene the rig stands in (data/scenes); the rig at its sensor pose.
+  std::string scene = "corridor-5f";
+  std::uint64_t seed = 1;
+  double lrf_height_meters = 0.9;  // the thesis' LMS-100 at 90 cm
+  // Walkers around the gray board (the centre search must survive feet on the board).
+  int centre_walkers = 3;
+  // Rig poses of the rotation step: the scene's sensor pose and pose k moved along its heading
+  // by k · step and turned by k · turn (more poses, more corner/line pairs).
+  int rotation_views = 3;
+  double rotation_view_step_meters = 1.5;
+  double rotation_view_turn_degrees = 20.0;
+  // The panorama of the vertical lines: the annulus between the camera's own reflection and the
+  // mirror rim as a person picks it on the image (px about the calibrated centre; the defaults of
+  // `omnilrf calibrate rotation`).
+  double panorama_min_radius_px = 65.0;
+  double panorama_max_radius_px = 375.0;
+  // The side view of the mirror: how far up the profile is photographed and its scale.
+  double profile_height_mm = 18.0;
+  double profile_px_per_mm = 25.0;
+  // Where the HPVCL edge is searched (px about the calibrated centre).
+  double horizon_expected_radius_px = 300.0;
+  double horizon_window_px = 40.0;
+  // Beams whose range lies in this interval give distance → pixel pairs (m).
+  double distance_pixel_min_range_meters = 2.0;
+  double distance_pixel_max_range_meters = 11.0;
+  // Render only the pixels a step reads (false: whole frames, for figures).
+  bool mask_renders = true;
+
+  template <typename Visitor>
+  void Visit(Visitor& v) {
+    v("scene", scene, "", "scene the rig stands in");
+    v("seed", seed, "", "seed of renders, noise and walkers");
+    v("lrf_height_m", lrf_height_meters, "m", "LRF plane above the floor", core::GreaterThan(0.0));
+    v("centre_walkers", centre_walkers, "walkers", "walkers around the gray board",
+      core::AtLeast(0));
+    v("rotation_views", rotation_views, "poses", "rig poses of the rotation step",
+      core::AtLeast(1));
+    v("rotation_view_step_m", rotation_view_step_meters, "m", "move between poses");
+    v("rotation_view_turn_deg", rotation_view_turn_degrees, "deg", "turn between poses");
+    v("panorama_min_radius_px", panorama_min_radius_px, "px", "panorama inner radius",
+      core::AtLeast(0.0));
+    v("panorama_max_radius_px", panorama_max_radius_px, "px", "panorama outer radius",
+      core::GreaterThan(0.0));
+    v("profile_height_mm", profile_height_mm, "mm", "mirror profile photographed up to",
+      core::GreaterThan(0.0));
+    v("profile_px_per_mm", profile_px_per_mm, "px/mm", "scale of the mirror profile",
+      core::GreaterThan(0.0));
+    v("horizon_expected_radius_px", horizon_expected_radius_px, "px", "HPVCL edge searched about",
+      core::GreaterThan(0.0));
+    v("horizon_window_px", horizon_window_px, "px", "± search window of the HPVCL edge",
+      core::GreaterThan(0.0));
+    v("distance_pixel_min_range_m", distance_pixel_min_range_meters, "m",
+      "shortest range of a distance-pixel pair", core::GreaterThan(0.0));
+    v("distance_pixel_max_range_m", distance_pixel_max_range_meters, "m",
+      "longest range of a distance-pixel pair", core::GreaterThan(0.0));
+    v("mask_renders", mask_renders, "", "render only the pixels a step reads");
+  }
+  // Throws core::InvalidOptions naming the key.
+  void Validate() const;
+};
+
+struct RigCalibrationOnRenders {
+  calibration::Rig rig;  // the rig file: centre, mirror, rotation, horizon, distance_pixel
+  RenderedRigTruth truth;
+  world::Scene scene;
+  camera::OmniRig true_rig;  // the scene's sensor pose with the true offset (what was rendered)
+  camera::OmniRenderOptions render_options;  // of the band renders (seeded)
+  sensors::LaserScan scan;                   // the LMS-100 scan at the sensor pose
+  calibration::MirrorFit mirror_fit;
+  // Per rig pose of the rotation step: its LRF corners and vertical lines (degrees), and the
+  // corner/line pairs matched among them.
+  std::vector<calibration::AngleFeatures> rotation_features;
+  calibration::AngleMatch rotation_match;
+  // The distance → pixel pairs the quartic was fitted to: beam range (m), edge radius (px).
+  std::vector<double> pair_ranges_meters;
+  std::vector<double> pair_radii_px;
+  double seconds = 0.0;  // wall time of the whole chain
+  int renders = 0;       // omnidirectional renders made
+
+  // Calibrated − true projection centre (px).
+  Eigen::Vector2d CentreErrorPx() const;
+  // Calibrated − true rotation offset, wrapped (degrees).
+  double RotationOffsetErrorDegrees() const;
+  // The lower-line model of the calibrated rig (LowerLineModelFromRig).
+  calibration::LowerLineModel Model() const;
+  // The image azimuth of scan beam `i` through the calibrated rotation offset (radians).
+  double Azimuth(size_t i) const;
+  // Gray (float) whole-frame render of the scene, no walkers, every element dark from the floor
+  // to `height_meters` (the thesis' gray board at a known height, Fig. 5.33).
+  cv::Mat RenderBand(double height_meters) const;
+};
+
+// Runs the chain. Throws core::InvalidOptions for broken options or truth camera, and core::Error
+// from the step that fails (no gray board found, too few corner/line pairs, ...).
+RigCalibrationOnRenders CalibrateRigOnRenders(const RenderedRigTruth& truth,
+                                              const RigCalibrationOptions& options = {});
+
+// A render of `scene` with a round gray board (camera::AddRoundFloorBoard) under `rig` and
+// `walkers` walkers around it: the input of the gray-board centre search. Only the pixels where
+// `render_mask` is non-zero are traced when it is given (OmniRenderOptions::render_mask).
+cv::Mat RenderGrayBoardScene(world::Scene scene, const camera::HyperbolicCamera& camera,
+                             const camera::OmniRig& rig, int walkers, std::uint64_t seed,
+                             const cv::Mat& render_mask = {});
+
+// `scene` with every element dark from the floor to `height_meters`: a horizontal colour edge at
+// that height on every wall, door and pillar (the thesis' gray board at a known height, Fig. 5.33).
+world::Scene WithDarkBand(const world::Scene& scene, double height_meters);
+
+// The lower-line model (calibration/lower_line.h) of a rig file's "centre", "mirror", "horizon"
+// and "rotation" members. Throws core::DataError(file_name, 0, ...) naming the first missing
+// member and the step that makes it, e.g. `rig.json: no "rotation" member (run omnilrf calibrate
+// rotation)`; core::InvalidOptions when the members' values break the model.
+calibration::LowerLineModel LowerLineModelFromRig(const calibration::Rig& rig,
+                                                  const std::string& file_name,
+                                                  double viewpoint_height_meters = 1.8);
+
+struct ConfirmationRigOptions {
+  // Mounting height of the mirror's viewpoint (measured by tape; no rig-file member holds it).
+  double viewpoint_height_meters = 1.8;
+  // The mirror's useful annulus (px about the centre) and the image size: the camera's, as the
+  // rig's photographs show them.
+  double rim_radius_px = camera::HyperbolicCamera{}.rim_radius_px;
+  double inner_radius_px = camera::HyperbolicCamera{}.inner_radius_px;
+  int image_width_px = 1024;
+  int image_height_px = 768;
+  // The frame panorama boxes are reported in (the thesis' 350 × 721).
+  int panorama_width_px = 721;
+  int panorama_height_px = 350;
+
+  template <typename Visitor>
+  void Visit(Visitor& v) {
+    v("viewpoint_height_m", viewpoint_height_meters, "m", "mirror viewpoint above the floor",
+      core::GreaterThan(0.0));
+    v("rim_radius_px", rim_radius_px, "px", "mirror rim about the centre", core::GreaterThan(0.0));
+    v("inner_radius_px", inner_radius_px, "px", "camera's own reflection about the centre",
+      core::AtLeast(0.0));
+    v("image_width_px", image_width_px, "px", "image width", core::AtLeast(1));
+    v("image_height_px", image_height_px, "px", "image height", core::AtLeast(1));
+    v("panorama_width_px", panorama_width_px, "px", "frame panorama columns", core::AtLeast(2));
+    v("panorama_height_px", panorama_height_px, "px", "frame panorama rows", core::AtLeast(1));
+  }
+  void Validate() const;
+};
+
+// The pedestrian confirmation's rig (people/image_confirmation.h) from a rig file: camera and
+// rotation offset from LowerLineModelFromRig (same errors), the panorama about the calibrated
+// centre between the inner reflection and the rim.
+people::ConfirmationRig ConfirmationRigFromRig(const calibration::Rig& rig,
+                                               const std::string& file_name,
+                                               const ConfirmationRigOptions& options = {});
+
+}  // namespace omnilrf::pipelines
