@@ -44,9 +44,9 @@ double ImageAzimuth(double lrf_angle_radians, double rotation_offset_degrees) {
 void RequireMember(bool present, const std::string& file_name, const char* member,
                    const char* step) {
   if (!present) {
-    throw core::DataError(file_name, 0,
-                          std::string("no \"") + member + "\" member (run omnilrf calibrate " +
-                              step + ")");
+    throw core::DataError(
+        file_name, 0,
+        std::string("no \"") + member + "\" member (run omnilrf calibrate " + step + ")");
   }
 }
 
@@ -54,6 +54,10 @@ void RequireMember(bool present, const std::string& file_name, const char* membe
 
 void RigCalibrationOptions::Validate() const {
   core::CheckRules(*this, "RigCalibrationOptions");
+  angle_match.Validate();
+  if (rotation_views.empty()) {
+    throw core::InvalidOptions("RigCalibrationOptions: rotation_views is empty; need >= 1 pose");
+  }
   if (!(panorama_min_radius_px < panorama_max_radius_px)) {
     throw core::InvalidOptions(
         "RigCalibrationOptions: panorama_min_radius_px must be < panorama_max_radius_px");
@@ -109,6 +113,48 @@ world::Scene WithDarkBand(const world::Scene& scene, double height_meters) {
   return banded;
 }
 
+std::vector<core::Pose2> RigCalibrationOptions::DefaultRotationViews() {
+  const auto pose = [](double x, double y, double degrees) {
+    return core::Pose2(x, y, core::DegreesToRadians(degrees));
+  };
+  return {pose(0.0, 0.0, 0.0), pose(0.4, 0.3, 25.0), pose(-0.4, -0.3, -30.0), pose(0.3, -0.4, 60.0),
+          pose(-0.3, 0.4, -65.0)};
+}
+
+std::vector<RotationView> RenderRotationViews(
+    const world::Scene& scene, const camera::HyperbolicCamera& camera, const camera::OmniRig& rig,
+    std::span<const core::Pose2> offsets, const camera::PanoramaOptions& panorama,
+    double lrf_height_meters, std::uint64_t seed, bool mask_renders) {
+  const sensors::LrfSimulator lrf(sensors::LrfSpec::ByName("lms100"));
+  // The near-edge widening of a first-echo LRF: half its beam divergence (a datasheet value).
+  const calibration::ScanCornerOptions corners{
+      .near_edge_widening_degrees =
+          0.5 * core::RadiansToDegrees(lrf.spec().beam_divergence_radians),
+      .refine_angular_points = true};
+  std::vector<RotationView> views;
+  for (size_t k = 0; k < offsets.size(); ++k) {
+    RotationView view{.rig = rig};
+    view.rig.pose = rig.pose * offsets[k];
+    camera::OmniRenderOptions render{.seed = core::DeriveSeed(seed, "view", k)};
+    if (mask_renders) {
+      render.render_mask =
+          AnnulusMask(camera, panorama.centre_px, panorama.min_radius_px, panorama.max_radius_px);
+    }
+    view.image = camera::RenderOmniImage(scene, {}, camera, view.rig, render);
+    view.panorama = camera::UnwrapPanorama(view.image, panorama);
+    view.lines =
+        camera::DetectVerticalLines(view.panorama, panorama, {.min_length_fraction = 0.08});
+    core::Rng lrf_rng(core::DeriveSeed(seed, "lrf", k));
+    view.scan = lrf.Simulate(scene, view.rig.pose, lrf_height_meters, 0.0, lrf_rng);
+    view.features.lrf_degrees = calibration::ScanCornerDegrees(view.scan, corners);
+    for (const auto& line : view.lines.lines) {
+      view.features.camera_degrees.push_back(line.azimuth_degrees);
+    }
+    views.push_back(std::move(view));
+  }
+  return views;
+}
+
 Eigen::Vector2d RigCalibrationOnRenders::CentreErrorPx() const {
   return rig.centre->centre_px - truth.camera.centre_px;
 }
@@ -154,9 +200,8 @@ RigCalibrationOnRenders CalibrateRigOnRenders(const RenderedRigTruth& truth,
                                        std::round((camera.height_px - 1) / 2.0));
     board_mask = AnnulusMask(camera, image_centre, 0.0, centre_options.cut_radius_px + 60.0);
   }
-  const cv::Mat board =
-      RenderGrayBoardScene(c.scene, camera, c.true_rig, options.centre_walkers,
-                           core::DeriveSeed(seed, "rig/centre"), board_mask);
+  const cv::Mat board = RenderGrayBoardScene(c.scene, camera, c.true_rig, options.centre_walkers,
+                                             core::DeriveSeed(seed, "rig/centre"), board_mask);
   ++c.renders;
   const calibration::CentreSearchResult search =
       calibration::SearchProjectionCentre(board, centre_options);
@@ -177,37 +222,28 @@ RigCalibrationOnRenders CalibrateRigOnRenders(const RenderedRigTruth& truth,
   // Rotation: LRF corners against vertical lines, pooled over the rig poses.
   const camera::PanoramaOptions panorama{.centre_px = centre,
                                          .min_radius_px = options.panorama_min_radius_px,
-                                         .max_radius_px = options.panorama_max_radius_px};
-  const sensors::LrfSimulator lrf(sensors::LrfSpec::ByName("lms100"));
-  std::vector<calibration::AngleFeatures>& features = c.rotation_features;
-  for (int k = 0; k < options.rotation_views; ++k) {
-    camera::OmniRig view = c.true_rig;
-    view.pose = c.true_rig.pose *
-                core::Pose2(k * options.rotation_view_step_meters, 0.0,
-                            core::DegreesToRadians(k * options.rotation_view_turn_degrees));
-    camera::OmniRenderOptions render{.seed = core::DeriveSeed(seed, "rig/rotation", k)};
-    if (options.mask_renders) {
-      render.render_mask = AnnulusMask(camera, centre, options.panorama_min_radius_px,
-                                       options.panorama_max_radius_px);
-    }
-    const cv::Mat image = camera::RenderOmniImage(c.scene, {}, camera, view, render);
+                                         .max_radius_px = options.panorama_max_radius_px,
+                                         .width_px = options.panorama_width_px};
+  const world::Scene rotation_scene =
+      options.rotation_scene.empty() ? c.scene : world::LoadScene(options.rotation_scene);
+  const camera::OmniRig rotation_rig{.pose = rotation_scene.sensor_pose(),
+                                     .viewpoint_height_meters = truth.viewpoint_height_meters,
+                                     .rotation_offset_degrees = truth.rotation_offset_degrees};
+  for (RotationView& view :
+       RenderRotationViews(rotation_scene, camera, rotation_rig, options.rotation_views, panorama,
+                           options.lrf_height_meters, core::DeriveSeed(seed, "rig/rotation"),
+                           options.mask_renders)) {
+    c.rotation_features.push_back(std::move(view.features));
     ++c.renders;
-    core::Rng lrf_rng(core::DeriveSeed(seed, "rig/lrf", k));
-    const sensors::LaserScan scan =
-        lrf.Simulate(c.scene, view.pose, options.lrf_height_meters, 0.0, lrf_rng);
-    calibration::AngleFeatures f;
-    f.lrf_degrees = calibration::ScanCornerDegrees(
-        scan, {.near_edge_widening_degrees =
-                   0.5 * core::RadiansToDegrees(lrf.spec().beam_divergence_radians)});
-    for (const auto& line : camera::DetectVerticalLines(camera::UnwrapPanorama(image, panorama),
-                                                        panorama, {.min_length_fraction = 0.08})
-                                .lines) {
-      f.camera_degrees.push_back(line.azimuth_degrees);
-    }
-    features.push_back(std::move(f));
-    if (k == 0) c.scan = scan;
   }
-  c.rotation_match = calibration::MatchAngles(features);
+  const std::vector<calibration::AngleFeatures>& features = c.rotation_features;
+  // The scan at the sensor pose of `scene` (the other steps' and the tables').
+  {
+    const sensors::LrfSimulator lrf(sensors::LrfSpec::ByName("lms100"));
+    core::Rng lrf_rng(core::DeriveSeed(seed, "rig/lrf"));
+    c.scan = lrf.Simulate(c.scene, c.true_rig.pose, options.lrf_height_meters, 0.0, lrf_rng);
+  }
+  c.rotation_match = calibration::MatchAngles(features, options.angle_match);
   c.rig.rotation = calibration::RotationFromFit(c.rotation_match.offset);
 
   // Horizon: the band edge at the viewpoint's height about the calibrated centre.
@@ -215,17 +251,17 @@ RigCalibrationOnRenders CalibrateRigOnRenders(const RenderedRigTruth& truth,
     camera::OmniRenderOptions render = c.render_options;
     if (options.mask_renders) render.render_mask = AnnulusMask(camera, centre, inner, outer);
     ++c.renders;
-    return calibration::ToGrayFloat(camera::RenderOmniImage(WithDarkBand(c.scene, height), {},
-                                                            camera, c.true_rig, render));
+    return calibration::ToGrayFloat(
+        camera::RenderOmniImage(WithDarkBand(c.scene, height), {}, camera, c.true_rig, render));
   };
   const calibration::BandEdgeOptions horizon_edge{
       .expected_radius_px = options.horizon_expected_radius_px,
       .window_px = options.horizon_window_px};
   const double margin_px = 3.0;
-  const cv::Mat horizon_gray = band(
-      truth.viewpoint_height_meters,
-      options.horizon_expected_radius_px - options.horizon_window_px - margin_px,
-      options.horizon_expected_radius_px + options.horizon_window_px + margin_px);
+  const cv::Mat horizon_gray =
+      band(truth.viewpoint_height_meters,
+           options.horizon_expected_radius_px - options.horizon_window_px - margin_px,
+           options.horizon_expected_radius_px + options.horizon_window_px + margin_px);
   c.rig.horizon = calibration::HorizonFromMeasurement(
       calibration::MeasureHorizonRadius(horizon_gray, centre, 720, horizon_edge),
       "render:band-at-viewpoint", centre);
@@ -257,6 +293,19 @@ RigCalibrationOnRenders CalibrateRigOnRenders(const RenderedRigTruth& truth,
     throw core::Error("CalibrateRigOnRenders: fewer than 20 distance-pixel pairs measured in " +
                       c.scene.name() + " (" + std::to_string(c.pair_ranges_meters.size()) + ")");
   }
+  // One pass of outlier rejection: a beam at an edge of the scene (a door frame, a pillar's
+  // silhouette) measures the edge of what is next to it.
+  const calibration::PolynomialFit first =
+      calibration::FitPolynomial(c.pair_ranges_meters, c.pair_radii_px);
+  std::vector<double> ranges, radii;
+  for (size_t k = 0; k < first.residuals.size(); ++k) {
+    if (std::abs(first.residuals[k]) <= options.distance_pixel_outlier_rms * first.residual_rms) {
+      ranges.push_back(c.pair_ranges_meters[k]);
+      radii.push_back(c.pair_radii_px[k]);
+    }
+  }
+  c.pair_ranges_meters = std::move(ranges);
+  c.pair_radii_px = std::move(radii);
   c.rig.distance_pixel = calibration::DistancePixelFromFit(
       calibration::FitPolynomial(c.pair_ranges_meters, c.pair_radii_px));
   c.seconds = stopwatch.ElapsedSeconds();

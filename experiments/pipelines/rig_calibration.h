@@ -9,7 +9,7 @@
 //   rotation        LRF corners (break and angular points) against the panorama's vertical lines
 //                   from several rig poses, paired automatically (Table 5.6,
 //                   calibration/angle_matching.h); the panorama unwrapped about the calibrated
-//                   centre
+//                   centre; by default in corridor-5f, whatever `scene` is
 //   horizon         the HPVCL radius (Fig. 5.15–5.16): every element dark up to the viewpoint's
 //                   height, the band edge's median radius about the calibrated centre; with the
 //                   mirror's a, b it gives the focal length f = R_HPVCL · 2bc / a² (Eq. 4.11)
@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -33,8 +34,10 @@
 #include "calibration/mirror_fit.h"
 #include "calibration/rig.h"
 #include "models/camera/hyperbolic_camera.h"
+#include "models/camera/image_ops.h"
 #include "models/camera/omni_renderer.h"
 #include "models/core/option_schema.h"
+#include "models/core/pose2.h"
 #include "models/people/image_confirmation.h"
 #include "models/sensors/laser_scan.h"
 #include "models/world/scene.h"
@@ -55,16 +58,22 @@ struct RigCalibrationOptions {
   double lrf_height_meters = 0.9;  // the thesis' LMS-100 at 90 cm
   // Walkers around the gray board (the centre search must survive feet on the board).
   int centre_walkers = 3;
-  // Rig poses of the rotation step: the scene's sensor pose and pose k moved along its heading
-  // by k · step and turned by k · turn (more poses, more corner/line pairs).
-  int rotation_views = 3;
-  double rotation_view_step_meters = 1.5;
-  double rotation_view_turn_degrees = 20.0;
+  // The rotation step's site: the pedestrian corridor, whose door recesses, pillars and ends give
+  // LRF corners and vertical lines at many azimuths (corridor-4f has too few; the 6F lab's chair
+  // backs, at the LRF's height, pair with the wrong lines); empty: `scene`.
+  std::string rotation_scene = "corridor-5f";
+  // Its rig poses, relative to that scene's sensor pose (x, y in m, heading): more poses, more
+  // corner/line pairs.
+  std::vector<core::Pose2> rotation_views = DefaultRotationViews();
   // The panorama of the vertical lines: the annulus between the camera's own reflection and the
   // mirror rim as a person picks it on the image (px about the calibrated centre; the defaults of
   // `omnilrf calibrate rotation`).
   double panorama_min_radius_px = 65.0;
   double panorama_max_radius_px = 375.0;
+  // Its columns over 360° (+1): 0.25° columns, half the thesis' 721, place the lines finer.
+  int panorama_width_px = 1441;
+  // The corner/line association (not key=value options).
+  calibration::AngleMatchOptions angle_match{.final_tolerance_degrees = 0.5};
   // The side view of the mirror: how far up the profile is photographed and its scale.
   double profile_height_mm = 18.0;
   double profile_px_per_mm = 25.0;
@@ -74,6 +83,9 @@ struct RigCalibrationOptions {
   // Beams whose range lies in this interval give distance → pixel pairs (m).
   double distance_pixel_min_range_meters = 2.0;
   double distance_pixel_max_range_meters = 11.0;
+  // Pairs farther from the first quartic than this many residual RMS are dropped and the quartic
+  // refitted.
+  double distance_pixel_outlier_rms = 3.0;
   // Render only the pixels a step reads (false: whole frames, for figures).
   bool mask_renders = true;
 
@@ -84,14 +96,13 @@ struct RigCalibrationOptions {
     v("lrf_height_m", lrf_height_meters, "m", "LRF plane above the floor", core::GreaterThan(0.0));
     v("centre_walkers", centre_walkers, "walkers", "walkers around the gray board",
       core::AtLeast(0));
-    v("rotation_views", rotation_views, "poses", "rig poses of the rotation step",
-      core::AtLeast(1));
-    v("rotation_view_step_m", rotation_view_step_meters, "m", "move between poses");
-    v("rotation_view_turn_deg", rotation_view_turn_degrees, "deg", "turn between poses");
+    v("rotation_scene", rotation_scene, "", "scene of the rotation step (empty: scene)");
     v("panorama_min_radius_px", panorama_min_radius_px, "px", "panorama inner radius",
       core::AtLeast(0.0));
     v("panorama_max_radius_px", panorama_max_radius_px, "px", "panorama outer radius",
       core::GreaterThan(0.0));
+    v("panorama_width_px", panorama_width_px, "px", "panorama columns over 360 deg (+1)",
+      core::AtLeast(2));
     v("profile_height_mm", profile_height_mm, "mm", "mirror profile photographed up to",
       core::GreaterThan(0.0));
     v("profile_px_per_mm", profile_px_per_mm, "px/mm", "scale of the mirror profile",
@@ -104,11 +115,34 @@ struct RigCalibrationOptions {
       "shortest range of a distance-pixel pair", core::GreaterThan(0.0));
     v("distance_pixel_max_range_m", distance_pixel_max_range_meters, "m",
       "longest range of a distance-pixel pair", core::GreaterThan(0.0));
+    v("distance_pixel_outlier_rms", distance_pixel_outlier_rms, "RMS",
+      "pairs farther from the first quartic are dropped", core::GreaterThan(0.0));
     v("mask_renders", mask_renders, "", "render only the pixels a step reads");
   }
   // Throws core::InvalidOptions naming the key.
   void Validate() const;
+  // Five poses within half a metre of the sensor pose, turned by up to 65°.
+  static std::vector<core::Pose2> DefaultRotationViews();
 };
+
+// One rig pose of the rotation step: a render without walkers, its panorama and vertical lines,
+// one LRF scan and its corners.
+struct RotationView {
+  camera::OmniRig rig;  // the true pose and offset rendered
+  cv::Mat image;        // BGR; only the panorama's annulus is traced when masked
+  cv::Mat panorama;
+  camera::VerticalLineResult lines;
+  sensors::LaserScan scan;
+  calibration::AngleFeatures features;  // LRF corners and line azimuths (degrees)
+};
+
+// The rotation step's views at `rig.pose` · each of `offsets`, unwrapped with `panorama` (whose
+// centre is the calibrated one); LRF corners with the spec's near-edge widening
+// (calibration::ScanCornerOptions). Seeds derive from `seed` and the view index.
+std::vector<RotationView> RenderRotationViews(
+    const world::Scene& scene, const camera::HyperbolicCamera& camera, const camera::OmniRig& rig,
+    std::span<const core::Pose2> offsets, const camera::PanoramaOptions& panorama,
+    double lrf_height_meters, std::uint64_t seed, bool mask_renders = true);
 
 struct RigCalibrationOnRenders {
   calibration::Rig rig;  // the rig file: centre, mirror, rotation, horizon, distance_pixel
@@ -118,11 +152,12 @@ struct RigCalibrationOnRenders {
   camera::OmniRenderOptions render_options;  // of the band renders (seeded)
   sensors::LaserScan scan;                   // the LMS-100 scan at the sensor pose
   calibration::MirrorFit mirror_fit;
-  // Per rig pose of the rotation step: its LRF corners and vertical lines (degrees), and the
-  // corner/line pairs matched among them.
+  // Per rig pose of the rotation step (in options.rotation_scene): its LRF corners and vertical
+  // lines (degrees), and the corner/line pairs matched among them.
   std::vector<calibration::AngleFeatures> rotation_features;
   calibration::AngleMatch rotation_match;
-  // The distance → pixel pairs the quartic was fitted to: beam range (m), edge radius (px).
+  // The distance → pixel pairs the quartic was fitted to (outliers dropped): beam range (m),
+  // edge radius (px).
   std::vector<double> pair_ranges_meters;
   std::vector<double> pair_radii_px;
   double seconds = 0.0;  // wall time of the whole chain
@@ -175,7 +210,7 @@ struct ConfirmationRigOptions {
   int image_width_px = 1024;
   int image_height_px = 768;
   // The frame panorama boxes are reported in (the thesis' 350 × 721).
-  int panorama_width_px = 721;
+  int panorama_width_px = 1441;
   int panorama_height_px = 350;
 
   template <typename Visitor>

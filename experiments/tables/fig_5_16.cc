@@ -33,8 +33,8 @@ io::ResultTable RunFig516(const RunContext& context) {
   const Eigen::Vector2d centre =
       calibration::SearchProjectionCentre(RenderCentreScene(truth, seed)).fit.circle.centre_px;
   const calibration::HorizonRadius horizon = calibration::MeasureHorizonRadius(
-      camera::RenderOmniImage(WithDarkBand(scene, rig.viewpoint_height_meters), {}, truth, rig,
-                              {.seed = seed}),
+      camera::RenderOmniImage(pipelines::WithDarkBand(scene, rig.viewpoint_height_meters), {},
+                              truth, rig, {.seed = seed}),
       centre, 720, {.expected_radius_px = truth.HorizonRadiusPx(), .window_px = 40.0});
   const std::vector<double>& radii = horizon.radii_px;
   const double pixel_radius = horizon.radius_px;

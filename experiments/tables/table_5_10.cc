@@ -31,11 +31,11 @@ constexpr double kTable510[17][3] = {{30.8, 1.85, 0.89},  {37.4, 2.35, 0.99},  {
                                      {174.2, 4.82, 1.72}, {187.9, 3.98, 1.38}};
 
 io::ResultTable RunTable510(const RunContext& context) {
-  const CalibratedRenderedRig c = CalibrateRenderedRig(context, "table-5.10");
+  const pipelines::RigCalibrationOnRenders c = CalibrateRenderedRig(context, "table-5.10");
   const sensors::LaserScan& scan = c.scan;
-  const camera::HyperbolicCamera& truth = c.truth;
-  const calibration::MirrorFit& mirror = c.mirror;
-  const calibration::LowerLineModel& model = c.model;
+  const camera::HyperbolicCamera& truth = c.truth.camera;
+  const calibration::MirrorFit& mirror = c.mirror_fit;
+  const calibration::LowerLineModel model = c.Model();
   const auto render_gray = [&](double height) { return c.RenderBand(height); };
   io::ResultTable r;
   r.table.columns = {"height (cm)",   "mean error (%)", "std error (%)",
@@ -61,8 +61,7 @@ io::ResultTable RunTable510(const RunContext& context) {
           predicted < truth.inner_radius_px + 5.0) {
         continue;
       }
-      const double azimuth =
-          scan.BeamAngle(i) - core::DegreesToRadians(model.rotation_offset_degrees);
+      const double azimuth = c.Azimuth(i);
       const double measured = calibration::MeasureBandEdgePx(
           gray, model.centre_px, azimuth, {.expected_radius_px = predicted, .window_px = 25.0});
       if (!std::isfinite(measured)) continue;
@@ -116,8 +115,12 @@ io::ResultTable RunTable510(const RunContext& context) {
           " mm, b = " + FormatFixed(mirror.b_mm, 4) + " mm from the profile fit, HPVCL radius " +
           FormatFixed(model.horizon_radius_px, 2) + " px (truth " +
           FormatFixed(truth.HorizonRadiusPx(), 2) +
-          ") as the median edge radius at the viewpoint's height; the rotation offset is the "
-          "rig's true 4.75 deg (its calibration on renders is not built yet).",
+          ") as the median edge radius at the viewpoint's height, rotation offset " +
+          FormatFixed(model.rotation_offset_degrees, 3) + " deg (truth " +
+          FormatFixed(c.truth.rotation_offset_degrees, 2) + ") from " +
+          std::to_string(c.rig.rotation->pairs) + " LRF-corner / vertical-line pairs over " +
+          std::to_string(c.rotation_features.size()) +
+          " rig poses (pipelines::CalibrateRigOnRenders).",
       "Worst mean error " + FormatFixed(worst_mean, 3) +
           " % over the heights (done-when: <= 1 %; thesis 1.85-5.30 %). What remains is the LRF's "
           "range noise (it matters most for low edges seen steeply) and the pixel grid.",

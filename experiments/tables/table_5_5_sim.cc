@@ -22,23 +22,13 @@ namespace fs = std::filesystem;
 // Table 5.5 / Fig. 5.19 on the rendered rig: LRF-range / image-radius pairs measured on a
 // render, the quartic fitted to them, and how far that quartic is from the mirror's true curve.
 io::ResultTable RunTable55Sim(const RunContext& context) {
-  const CalibratedRenderedRig c = CalibrateRenderedRig(context, "table-5.5-sim");
+  const pipelines::RigCalibrationOnRenders c = CalibrateRenderedRig(context, "table-5.5-sim");
   const double lrf_height = 0.9;
-  const cv::Mat gray = c.RenderBand(lrf_height);
-  // Every valid beam's pair: the range, and the band edge at the LRF's height along its azimuth
-  // (searched ±25 px around the calibrated lower-line model's radius, as in Table 5.10).
-  std::vector<double> range, radius;
-  for (size_t i = 0; i < c.scan.size(); ++i) {
-    if (!c.scan.IsValid(i) || c.scan.ranges[i] < 2.0 || c.scan.ranges[i] > 11.0) continue;
-    const double prior = c.model.RadiusPx(c.scan.ranges[i], lrf_height);
-    if (!std::isfinite(prior) || prior > c.truth.rim_radius_px - 5.0) continue;
-    const double measured = calibration::MeasureBandEdgePx(
-        gray, c.model.centre_px, c.Azimuth(i), {.expected_radius_px = prior, .window_px = 25.0});
-    if (!std::isfinite(measured)) continue;
-    range.push_back(c.scan.ranges[i]);
-    radius.push_back(measured);
-  }
-  if (range.size() < 20) throw core::DataError("table-5.5-sim", 0, "fewer than 20 pairs measured");
+  // Every valid beam's pair from the chain's distance-pixel step: the range, and the band edge at
+  // the LRF's height along its azimuth (searched ±25 px around the calibrated lower-line model's
+  // radius, as in Table 5.10).
+  const std::vector<double>& range = c.pair_ranges_meters;
+  const std::vector<double>& radius = c.pair_radii_px;
   // Twenty pairs as the thesis took them: the beams nearest 20 evenly spaced distances over its
   // 2.48–10.46 m.
   std::vector<double> x20, y20;
@@ -55,7 +45,8 @@ io::ResultTable RunTable55Sim(const RunContext& context) {
   const calibration::PolynomialFit fit_all = calibration::FitPolynomial(range, radius);
   // The true curve: the image radius of a point at the LRF's height, `d` from the mirror axis.
   const auto true_radius = [&](double d) {
-    return c.truth.RadiusAtElevationPx(std::atan2(lrf_height - c.rig.viewpoint_height_meters, d))
+    return c.truth.camera
+        .RadiusAtElevationPx(std::atan2(lrf_height - c.truth.viewpoint_height_meters, d))
         .value_or(std::nan(""));
   };
   const auto worst_against_truth = [&](const calibration::PolynomialFit& f) {
