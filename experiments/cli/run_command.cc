@@ -3,6 +3,7 @@
 // real recording.
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
@@ -117,10 +118,15 @@ void RunRecording(const Args& args) {
   if (args.pose == "truth") {
     throw core::InvalidOptions("--pose truth: a recording has no true poses (use --scenario)");
   }
-  if (args.pose == "estimated" && args.odom.empty()) {
+  // Odometry: --odom, else odom.txt beside the scans (as `omnilrf track`).
+  const fs::path folder = fs::path(args.scans).parent_path();
+  std::string odom_path = args.odom;
+  if (odom_path.empty() && fs::exists(folder / "odom.txt")) odom_path = (folder / "odom.txt").string();
+  if (args.pose == "estimated" && odom_path.empty()) {
     throw core::InvalidOptions(
-        "--pose estimated needs --odom FILE (odometry refined by scan matching); without it "
-        "the pose comes from scan matching alone (leave --pose out)");
+        "--pose estimated: " + args.scans +
+        " has no odometry (no --odom, no odom.txt beside it) to refine by scan matching; leave "
+        "--pose out for scan matching alone");
   }
   const std::vector<io::PeopleScan> scans = io::ReadPeopleScans(args.scans);
   const std::vector<io::PersonLabel> labels =
@@ -128,12 +134,17 @@ void RunRecording(const Args& args) {
   if (!args.truth.empty()) metrics::LabelsByScan(scans, labels, args.truth);
   pipelines::PeopleTrackingOptions options;
   io::OdometryTrack odometry;
-  if (!args.odom.empty()) {
-    odometry = io::ReadOdometryTrack(args.odom);
+  std::string pose_source = "scan-matching";
+  if (!odom_path.empty()) {
+    odometry = io::ReadOdometryTrack(odom_path);
     options.odometry = &odometry;
-    options.refine_ego_motion = true;
-    options.laser_mount = io::ReadLaserMount(
-        (fs::path(args.scans).parent_path() / "tf_static.txt").string(), scans.front().frame_id);
+    // Default: the wheel odometry as it is (what `omnilrf track` does; measured on the shared
+    // recordings, refining it by scan matching against their crowded scans tracks worse);
+    // --pose estimated refines it.
+    options.refine_ego_motion = args.pose == "estimated";
+    pose_source = options.refine_ego_motion ? "estimated" : "odometry";
+    options.laser_mount =
+        io::ReadLaserMount((folder / "tf_static.txt").string(), scans.front().frame_id);
   }
   // The dynamic map's trail: per cell the largest p(D) seen, and the last map.
   cv::Mat trail;
@@ -156,7 +167,7 @@ void RunRecording(const Args& args) {
   const double ms_per_frame = 1e3 * watch.ElapsedSeconds() / static_cast<double>(scans.size());
   progress.Finish();
   nlohmann::json summary = {{"scans", args.scans},
-                            {"pose_source", args.odom.empty() ? "scan-matching" : "estimated"},
+                            {"pose_source", pose_source},
                             {"frames", scans.size()},
                             {"ms_per_frame", ms_per_frame}};
   std::int64_t matched = 0, candidates = 0;
@@ -199,6 +210,30 @@ void RunRecording(const Args& args) {
         }
       }
       cv::resize(canvas, canvas, cv::Size(), 4, 4, cv::INTER_NEAREST);
+      if (dynamic) {
+        // The confirmed tracks' paths in the world, one colour per track.
+        const auto pixel = [&](const Eigen::Vector2d& p) {
+          const Eigen::Vector2d rel = (p - grid.origin()) / grid.resolution_meters();
+          return cv::Point(static_cast<int>(std::lround(rel.x() * 4)),
+                           static_cast<int>(std::lround((grid.height() - rel.y()) * 4)));
+        };
+        std::map<int, Eigen::Vector2d> last_seen;
+        for (const auto& f : frames) {
+          for (const auto& t : f.tracks) {
+            const Eigen::Vector2d w = f.ego.TransformPoint(t.position);
+            const auto it = last_seen.find(t.id);
+            if (it != last_seen.end() && (it->second - w).norm() < 1.0) {
+              const int hue = (t.id * 47) % 180;
+              cv::Mat bgr, hsv(1, 1, CV_8UC3, cv::Scalar(hue, 220, 200));
+              cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+              const cv::Vec3b c = bgr.at<cv::Vec3b>(0, 0);
+              cv::line(canvas, pixel(it->second), pixel(w), cv::Scalar(c[0], c[1], c[2]), 2,
+                       cv::LINE_AA);
+            }
+            last_seen[t.id] = w;
+          }
+        }
+      }
       return canvas;
     };
     figures::WritePng((dir / "static-map.png").string(), draw(false));
@@ -228,7 +263,8 @@ void AddRunCommand(CLI::App& app) {
                       "a real recording instead: scan file (t_sec frame_id angle_min "
                       "angle_increment range_min range_max n r1..rn; plain or .gz)");
   command->add_option("--odom", args->odom,
-                      "with --scans: wheel odometry (t_sec x y theta), refined by scan matching");
+                      "with --scans: wheel odometry (t_sec x y theta; default odom.txt beside the "
+                      "scans, with the laser's mount from tf_static.txt there)");
   command->add_option("--truth", args->truth,
                       "with --scans: labelled people (t_sec frame_id track_id x y) for CLEAR-MOT");
   command->add_option("--out", args->out,
@@ -238,8 +274,10 @@ void AddRunCommand(CLI::App& app) {
       ->required();
   command
       ->add_option("--pose", args->pose,
-                   "estimated: the localiser's pose (default); truth: the simulation's (an "
-                   "idealised run)")
+                   "estimated: the localiser's pose (the scenario default; with --scans, the "
+                   "odometry refined by scan matching); truth: the simulation's (an idealised "
+                   "run). With --scans the default is the odometry (--odom or odom.txt beside "
+                   "the scans) or, without any, scan matching alone")
       ->check(CLI::IsMember({"estimated", "truth"}));
   command
       ->add_option("--rig", args->rig,

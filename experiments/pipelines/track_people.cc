@@ -124,7 +124,8 @@ std::vector<PeopleFrame> TrackPeople(
           }
         }
       }
-      map->InsertScan(scans[k].scan, frame.ego,
+      // The people seen are a moving object in the dynamic map and never static (§4.3.4).
+      map->InsertScan(scans[k].scan, frame.ego, {},
                       people_seen.empty() ? std::vector<bool>{}
                                           : CandidateBeams(scans[k].scan.size(), people_seen));
       if (on_map) on_map(k, *map);

@@ -54,7 +54,8 @@ io::ResultTable RunFilterPeople(const RunContext& context) {
                       100.0 * run.dynamic_map.precision(), 100.0 * run.dynamic_map.recall(),
                       100.0 * run.people.tracking.Accuracy(),
                       1e3 * run.pipeline_seconds_per_frame});
-      context.progress(static_cast<double>(++done) / (2.0 * Families().size()));
+      context.progress(static_cast<double>(++done) /
+                       (2.0 * static_cast<double>(Families().size())));
     }
   }
   r.seeds = {pipelines::PedestrianCaseByName("crowded", context.seed).seed};

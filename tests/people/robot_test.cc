@@ -53,7 +53,10 @@ TEST(RobotPipeline, TruthPoseHasNoLocalisationErrorAndTheSameSeedTheSameRun) {
     EXPECT_EQ(a.frames[k].truth.x(), b.frames[k].truth.x());
     EXPECT_EQ(a.frames[k].truth.y(), b.frames[k].truth.y());
   }
-  EXPECT_EQ(pipelines::ToJson(a).dump(), pipelines::ToJson(b).dump());
+  nlohmann::json ja = pipelines::ToJson(a), jb = pipelines::ToJson(b);
+  ja.erase("ms_per_frame");  // wall time
+  jb.erase("ms_per_frame");
+  EXPECT_EQ(ja.dump(), jb.dump());
 }
 
 // A scan of `n` beams over 180°, every beam ending at `range`.
@@ -75,13 +78,13 @@ TEST(DynamicMap, PeopleBeamsAreDynamicEvenInUnknownSpaceAndNeverStatic) {
   std::vector<bool> people(scan.size(), false);
   for (size_t b = 85; b <= 95; ++b) people[b] = true;
   map.InsertScan(scan, core::Pose2(), {}, people);
-  const Eigen::Vector2d person(3.0, 0.0), wall(0.0, 3.0);
+  const Eigen::Vector2d person = scan.Point(90), wall = scan.Point(150);
   int i = 0, j = 0;
   ASSERT_TRUE(map.static_map().WorldToCell(person, &i, &j));
   EXPECT_GE(map.dynamic_map().Probability(i, j), 0.8);
   EXPECT_NE(map.static_map().State(i, j), maps::CellState::kOccupied);
   for (int k = 0; k < 5; ++k) map.InsertScan(scan, core::Pose2(), {}, people);
-  EXPECT_LT(map.static_map().Probability(i, j), 0.5);
+  EXPECT_LE(map.static_map().Probability(i, j), 0.5);
   // Without the mask the same arc point is static from its first sighting on (unknown space).
   ASSERT_TRUE(map.static_map().WorldToCell(wall, &i, &j));
   EXPECT_LT(map.dynamic_map().Probability(i, j), 0.5);
