@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "experiments/pipelines/pedestrian_cases.h"
+#include "experiments/pipelines/robot.h"
 #include "models/people/laser_people.h"
 
 namespace {
@@ -40,6 +41,22 @@ void BM_PedestrianPipelinePerFrame(benchmark::State& state) {
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
 }
 BENCHMARK(BM_PedestrianPipelinePerFrame)->Unit(benchmark::kMillisecond);
+
+// The robot end to end (experiments/pipelines/robot.h) on the first frames of Case I: per frame
+// the candidates, the map cue, confirmation, localisation, the static/dynamic map, tracking and
+// the controller — rendering excluded (manual time: the pipeline's own stopwatch per frame).
+void BM_RobotPipelinePerFrame(benchmark::State& state) {
+  const auto c = PedestrianCaseByName("case-1");
+  omnilrf::pipelines::RobotOptions options;
+  options.full_images = false;  // the boxes' pixels are what the confirmation reads
+  options.max_frames = kFrames;
+  for (auto _ : state) {
+    const auto run = omnilrf::pipelines::RunRobot(c, omnilrf::pipelines::PedestrianRig(), options);
+    state.SetIterationTime(run.pipeline_seconds_per_frame);
+    state.counters["ms_per_frame"] = 1e3 * run.pipeline_seconds_per_frame;
+  }
+}
+BENCHMARK(BM_RobotPipelinePerFrame)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
 
 // Baseline: laser detection alone, per frame.
 void BM_LaserDetectionPerFrame(benchmark::State& state) {

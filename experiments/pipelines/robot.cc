@@ -75,6 +75,12 @@ maps::DynamicMapOptions RobotOptions::DefaultMapOptions() {
   return options;
 }
 
+solvers::IncrementalLocalizerOptions RobotOptions::DefaultLocalizerOptions() {
+  solvers::IncrementalLocalizerOptions options;
+  options.odometry_sigma_per_meter = 0.05;
+  return options;
+}
+
 double DynamicMapScore::precision() const {
   return dynamic_cells > 0 ? static_cast<double>(on_walker_cells) / static_cast<double>(dynamic_cells) : 0.0;
 }
@@ -245,8 +251,23 @@ nlohmann::json ToJson(const RobotRun& run) {
   const auto share = [](std::int64_t part, std::int64_t all) {
     return all > 0 ? static_cast<double>(part) / static_cast<double>(all) : 0.0;
   };
-  std::int64_t matched = 0;
-  for (const RobotFrame& f : run.frames) matched += f.matched ? 1 : 0;
+  std::int64_t matched = 0, dropped_static = 0, on_dynamic = 0, missed = 0;
+  for (const RobotFrame& f : run.frames) {
+    matched += f.matched ? 1 : 0;
+    dropped_static += f.candidates_dropped_static;
+    on_dynamic += f.candidates_on_dynamic;
+  }
+  // Why candidates within the range gate were rejected, and the walkers no candidate found.
+  nlohmann::json rejected = nlohmann::json::object();
+  for (const FrameResult& f : run.people.frames) {
+    missed += f.missed_walkers;
+    for (const CandidateResult& c : f.candidates) {
+      if (c.detected) continue;
+      const std::string reason = people::ConfirmationReasonName(c.confirmation.reason);
+      const std::string key = reason + (c.walker >= 0 ? " (person)" : " (no person)");
+      rejected[key] = rejected.value(key, 0) + 1;
+    }
+  }
   const auto frames = static_cast<std::int64_t>(run.frames.size());
   return {{"scenario", run.scenario.name},
           {"pose_source", PoseSourceName(run.pose_source)},
@@ -260,6 +281,11 @@ nlohmann::json ToJson(const RobotRun& run) {
             {"max_error_m", run.localisation.max_meters},
             {"matched_share", share(matched, frames)}}},
           {"detection", counts(run.people.detection)},
+          {"candidates",
+           {{"dropped_by_static_map", dropped_static},
+            {"on_dynamic_cells", on_dynamic},
+            {"rejected", rejected},
+            {"walkers_without_candidate", missed}}},
           {"detection_per_frame",
            {{"acc", share(run.people.detection_frames_right, frames)}, {"frames", frames}}},
           {"tracking", counts(run.people.tracking)},

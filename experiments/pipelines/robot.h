@@ -54,7 +54,7 @@ struct RobotOptions {
   // and `fig-5.28-5.30` hold the PSO rows). Point-to-line costs follow the wall instead.
   std::string solver = "icp-line";
   std::string solver_options;
-  solvers::IncrementalLocalizerOptions localizer;
+  solvers::IncrementalLocalizerOptions localizer = DefaultLocalizerOptions();
   PedestrianPipelineOptions people;
   world::OdometryErrorOptions odometry = world::OdometryErrorOptions::Pioneer3DxMingDa4F();
   maps::DynamicMapOptions map = DefaultMapOptions();
@@ -68,6 +68,11 @@ struct RobotOptions {
   std::function<void(double)> progress = [](double) {};
 
   static maps::DynamicMapOptions DefaultMapOptions();
+  // The localiser's defaults plus fusion with the odometry: the simulated Pioneer's odometry
+  // (world::OdometryErrorOptions::Pioneer3DxMingDa4F) drifts sideways by a few cm per metre, so
+  // 5 cm/m. Without it one bad match in a crowd (a corridor is weak along its length) moves the
+  // estimate by 0.2 m and nothing undoes it.
+  static solvers::IncrementalLocalizerOptions DefaultLocalizerOptions();
 };
 
 struct RobotFrame {

@@ -36,23 +36,30 @@ core::Pose2 FollowStep(const core::Pose2& robot, const V& target, double dt,
   const V at(robot.x(), robot.y());
   const V to_target = target - at;
   const double distance = to_target.norm();
-  double theta = robot.theta();
+  // A differential drive: turn towards the target (rate limited), drive along the heading.
+  double turn = 0.0;
   if (distance > 1e-6) {
     const double wanted = std::atan2(to_target.y(), to_target.x());
     const double max_turn = core::DegreesToRadians(o.max_turn_rate_degrees_per_second) * dt;
-    theta += std::clamp(core::AngleDifference(wanted, theta), -max_turn, max_turn);
+    turn = std::clamp(core::AngleDifference(wanted, robot.theta()), -max_turn, max_turn);
   }
-  V next = at;
+  const double mid = robot.theta() + 0.5 * turn;
+  const V forward(std::cos(mid), std::sin(mid));
+  double step = 0.0;
   if (distance > o.min_distance_meters) {
-    const V goal = target - o.follow_distance_meters * to_target / distance;
-    const V step = goal - at;
-    const double max_step = o.max_speed_meters_per_second * dt;
-    if (step.norm() > 1e-9 && step.dot(to_target) > 0.0) {
-      next = at + step * std::min(1.0, max_step / step.norm());
-    }
+    // Towards the point follow_distance short of the target, as far as it lies ahead.
+    step = std::clamp((distance - o.follow_distance_meters) * forward.dot(to_target / distance),
+                      0.0, o.max_speed_meters_per_second * dt);
   }
-  next.y() = std::clamp(next.y(), o.lane_min_y_meters, o.lane_max_y_meters);
-  return core::Pose2(next.x(), next.y(), core::NormalizeAngle(theta));
+  // The lane: shorten the step where it would leave [lane_min_y, lane_max_y].
+  const double y = at.y() + step * forward.y();
+  if (y > o.lane_max_y_meters && forward.y() > 0.0) {
+    step = std::max(0.0, (o.lane_max_y_meters - at.y()) / forward.y());
+  } else if (y < o.lane_min_y_meters && forward.y() < 0.0) {
+    step = std::max(0.0, (o.lane_min_y_meters - at.y()) / forward.y());
+  }
+  const V next = at + step * forward;
+  return core::Pose2(next.x(), next.y(), core::NormalizeAngle(robot.theta() + turn));
 }
 
 }  // namespace omnilrf::world

@@ -4,10 +4,12 @@
 // A ScriptedWalker follows keyframes (time, position): linear in between, standing still where
 // two keyframes share a position, absent before the first and after the last keyframe.
 //
-// FollowStep drives the robot towards the point `follow_distance_meters` short of the target at
-// up to `max_speed_meters_per_second`, facing it (turn rate limited), standing still while closer
-// than `min_distance_meters`, and keeps it inside a lane (y range: clear of the pillars and the
-// walls of a corridor along x). Where the target comes from is the caller's: the true position
+// FollowStep is a differential drive's step: it turns towards the target (turn rate limited) and
+// drives along its heading towards the point `follow_distance_meters` short of the target (as far
+// as that point lies ahead) at up to `max_speed_meters_per_second`, standing still while closer
+// than `min_distance_meters`; a step that would leave the lane (a y range clear of the pillars
+// and the walls of a corridor along x) is shortened to its edge. No sideways motion, so wheel
+// odometry can integrate it as an arc. Where the target comes from is the caller's: the true position
 // (the idealised runs) or the tracker's estimate (the robot end to end).
 #pragma once
 

@@ -59,6 +59,30 @@ TEST(RobotPipeline, TruthPoseHasNoLocalisationErrorAndTheSameSeedTheSameRun) {
   EXPECT_EQ(ja.dump(), jb.dump());
 }
 
+TEST(PedestrianWorld, BoxRendersGiveTheDetectionsOfWholeFrames) {
+  // The tables render only the candidates' boxes: the confirmation must read no other pixel.
+  const auto c = PedestrianCaseByName("case-2-2");
+  pipelines::PedestrianWorld full(c, {.full_images = true}), boxes(c, {.full_images = false});
+  const pipelines::PedestrianPipeline pipeline(c, PedestrianRig());
+  core::Pose2 robot = c.robot_start;
+  int confirmed = 0;
+  for (int k = 0; k < 60; k += 12) {
+    robot = core::Pose2(robot.x() + 0.6, robot.y(), robot.theta());
+    const auto a = full.Frame(k, robot), b = boxes.Frame(k, robot);
+    const auto candidates = people::DetectPeople(a.scan);
+    const auto ra = pipeline.Detect(a, candidates), rb = pipeline.Detect(b, candidates);
+    ASSERT_EQ(ra.candidates.size(), rb.candidates.size());
+    for (size_t i = 0; i < ra.candidates.size(); ++i) {
+      EXPECT_EQ(ra.candidates[i].detected, rb.candidates[i].detected) << "frame " << k;
+      EXPECT_EQ(ra.candidates[i].confirmation.reason, rb.candidates[i].confirmation.reason);
+      EXPECT_EQ(ra.candidates[i].confirmation.skin_fraction,
+                rb.candidates[i].confirmation.skin_fraction);
+      confirmed += ra.candidates[i].detected ? 1 : 0;
+    }
+  }
+  EXPECT_GT(confirmed, 3);
+}
+
 // A scan of `n` beams over 180°, every beam ending at `range`.
 sensors::LaserScan Arc(int n, double range) {
   sensors::LaserScan scan;
