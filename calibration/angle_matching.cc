@@ -1,12 +1,9 @@
 #include "calibration/angle_matching.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <optional>
 #include <string>
-#include <utility>
 
 #include "models/core/angles.h"
 #include "models/core/error.h"
@@ -33,49 +30,6 @@ void AngleMatchOptions::Validate() const {
         "AngleMatchOptions: search, bin and tolerances must be > 0 (window >= 0, min_pairs >= 1)");
   }
 }
-
-namespace {
-
-// The total-least-squares line through scan points [from, to]: a point on it and its direction.
-std::pair<Eigen::Vector2d, Eigen::Vector2d> FitScanLine(const sensors::LaserScan& scan, int from,
-                                                        int to) {
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  std::vector<Eigen::Vector2d> points;
-  for (int i = from; i <= to; ++i) {
-    points.emplace_back(scan.ranges[i] * std::cos(scan.BeamAngle(i)),
-                        scan.ranges[i] * std::sin(scan.BeamAngle(i)));
-    mean += points.back();
-  }
-  mean /= static_cast<double>(points.size());
-  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
-  for (const Eigen::Vector2d& p : points) scatter += (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter);
-  return {mean, solver.eigenvectors().col(1)};  // the larger eigenvalue's vector
-}
-
-// The bearing of an angular point at beam `corner` of segment [first, last]: where the lines
-// fitted to the faces on either side meet (the beams next to the corner left out: their
-// footprints straddle both faces), when both faces have enough points and the meeting point's
-// bearing is within one beam of the corner beam; the corner beam's own bearing otherwise.
-double RefinedCornerAngle(const sensors::LaserScan& scan, int first, int corner, int last) {
-  constexpr int kGap = 2, kFacePoints = 8, kMinFacePoints = 3;
-  const int left_to = corner - kGap, left_from = std::max(first, corner - kGap - kFacePoints + 1);
-  const int right_from = corner + kGap, right_to = std::min(last, corner + kGap + kFacePoints - 1);
-  const double beam = scan.BeamAngle(corner);
-  if (left_to - left_from + 1 < kMinFacePoints || right_to - right_from + 1 < kMinFacePoints) {
-    return beam;
-  }
-  const auto [p, u] = FitScanLine(scan, left_from, left_to);
-  const auto [q, w] = FitScanLine(scan, right_from, right_to);
-  const double cross = u.x() * w.y() - u.y() * w.x();
-  if (std::abs(cross) < std::sin(core::DegreesToRadians(10.0))) return beam;  // nearly parallel
-  const Eigen::Vector2d d = q - p;
-  const Eigen::Vector2d meet = p + u * ((d.x() * w.y() - d.y() * w.x()) / cross);
-  const double bearing = std::atan2(meet.y(), meet.x());
-  return std::abs(bearing - beam) <= std::abs(scan.angle_increment) ? bearing : beam;
-}
-
-}  // namespace
 
 std::vector<double> ScanCornerDegrees(const sensors::LaserScan& scan,
                                       const ScanCornerOptions& options) {
@@ -110,9 +64,7 @@ std::vector<double> ScanCornerDegrees(const sensors::LaserScan& scan,
     }
     if (best < 0) return;
     if (scan.ranges[best] <= options.max_range_meters) {
-      corners.push_back(core::RadiansToDegrees(options.refine_angular_points
-                                                   ? RefinedCornerAngle(scan, first, best, last)
-                                                   : scan.BeamAngle(best)));
+      corners.push_back(core::RadiansToDegrees(scan.BeamAngle(best)));
     }
     split(first, best);
     split(best, last);
@@ -149,28 +101,21 @@ AngleMatch MatchAngles(std::span<const AngleFeatures> views, const AngleMatchOpt
       -options.search_degrees +
       options.bin_degrees *
           static_cast<double>(std::max_element(votes.begin(), votes.end()) - votes.begin());
-  // Each corner with its nearest line within `tolerance` of `offset`, kept only when the corner
-  // is also that line's nearest corner (two corners a beam apart would both take one line).
   const auto pair_up = [&](double offset, double tolerance) {
     std::vector<AnglePair> pairs;
-    const auto nearest = [&](double from, const std::vector<double>& to, double sign) {
-      double best = tolerance;
-      std::optional<double> found;
-      for (double x : to) {
-        const double residual = std::abs(WrapDegrees(sign * (from - x) - offset));
-        if (residual <= best) {
-          best = residual;
-          found = x;
-        }
-      }
-      return found;
-    };
     for (const AngleFeatures& view : views) {
       for (double c : view.lrf_degrees) {
-        const std::optional<double> line = nearest(c, view.camera_degrees, 1.0);
-        if (!line) continue;
-        if (options.one_to_one && nearest(*line, view.lrf_degrees, -1.0) != c) continue;
-        pairs.push_back({c, *line});
+        double best = tolerance, best_line = 0.0;
+        bool found = false;
+        for (double l : view.camera_degrees) {
+          const double residual = std::abs(WrapDegrees(c - l - offset));
+          if (residual <= best) {
+            best = residual;
+            best_line = l;
+            found = true;
+          }
+        }
+        if (found) pairs.push_back({c, best_line});
       }
     }
     if (static_cast<int>(pairs.size()) < options.min_pairs) {

@@ -5,8 +5,7 @@
 // LRF corners: break points (Eq. 4.4–4.5, sensors::SegmentScan; the edge is placed halfway between
 // the two beams of the jump, where it lies on average) and angular points (Jia et al. 2010: the
 // point of a segment farthest from its chord, when farther than δ, split recursively).
-// With refine_angular_points an angular point lies where the lines fitted to its two faces
-// meet. With near_edge_widening_degrees the break point is moved towards the near beam by the
+// With near_edge_widening_degrees the break point is moved towards the near beam by the
 // footprint's widening of the near surface (measured on renders: the plain midpoint of the
 // LMS-100 lies about a third of a degree out towards the far side).
 // Association: every corner/line difference of one view votes for the offsets within a window
@@ -37,9 +36,6 @@ struct ScanCornerOptions {
   // point is moved this far back towards the near beam (degrees; half the spec's divergence for
   // such a sensor, 0 for the plain midpoint).
   double near_edge_widening_degrees = 0.0;
-  // Place an angular point where lines fitted to its two faces meet (sub-beam) instead of at
-  // its beam (quantised to the beam spacing).
-  bool refine_angular_points = false;
 
   void Validate() const;
 };
@@ -63,9 +59,6 @@ struct AngleMatchOptions {
   // Pairing tolerance around the voted offset, then around the first fit (degrees).
   double first_tolerance_degrees = 1.5;
   double final_tolerance_degrees = 0.75;
-  // Keep a corner/line pair only when each is the other's nearest (two corners a beam apart
-  // both pair with one line otherwise).
-  bool one_to_one = true;
   // Fewer pairs than this are no evidence of an offset (one line can pair with anything).
   int min_pairs = 3;
 

@@ -121,16 +121,17 @@ std::vector<core::Pose2> RigCalibrationOptions::DefaultRotationViews() {
           pose(-0.3, 0.4, -65.0)};
 }
 
+calibration::ScanCornerOptions Lms100CornerOptions() {
+  const double divergence = sensors::LrfSpec::ByName("lms100").beam_divergence_radians;
+  return {.near_edge_widening_degrees = 0.5 * core::RadiansToDegrees(divergence)};
+}
+
 std::vector<RotationView> RenderRotationViews(
     const world::Scene& scene, const camera::HyperbolicCamera& camera, const camera::OmniRig& rig,
     std::span<const core::Pose2> offsets, const camera::PanoramaOptions& panorama,
-    double lrf_height_meters, std::uint64_t seed, bool mask_renders) {
+    double lrf_height_meters, std::uint64_t seed, const calibration::ScanCornerOptions& corners,
+    bool mask_renders) {
   const sensors::LrfSimulator lrf(sensors::LrfSpec::ByName("lms100"));
-  // The near-edge widening of a first-echo LRF: half its beam divergence (a datasheet value).
-  const calibration::ScanCornerOptions corners{
-      .near_edge_widening_degrees =
-          0.5 * core::RadiansToDegrees(lrf.spec().beam_divergence_radians),
-      .refine_angular_points = true};
   std::vector<RotationView> views;
   for (size_t k = 0; k < offsets.size(); ++k) {
     RotationView view{.rig = rig};
@@ -232,7 +233,7 @@ RigCalibrationOnRenders CalibrateRigOnRenders(const RenderedRigTruth& truth,
   for (RotationView& view :
        RenderRotationViews(rotation_scene, camera, rotation_rig, options.rotation_views, panorama,
                            options.lrf_height_meters, core::DeriveSeed(seed, "rig/rotation"),
-                           options.mask_renders)) {
+                           Lms100CornerOptions(), options.mask_renders)) {
     c.rotation_features.push_back(std::move(view.features));
     ++c.renders;
   }

@@ -137,12 +137,18 @@ struct RotationView {
 };
 
 // The rotation step's views at `rig.pose` · each of `offsets`, unwrapped with `panorama` (whose
-// centre is the calibrated one); LRF corners with the spec's near-edge widening
-// (calibration::ScanCornerOptions). Seeds derive from `seed` and the view index.
+// centre is the calibrated one), LMS-100 corners found with `corners`. Seeds derive from `seed`
+// and the view index.
 std::vector<RotationView> RenderRotationViews(
     const world::Scene& scene, const camera::HyperbolicCamera& camera, const camera::OmniRig& rig,
     std::span<const core::Pose2> offsets, const camera::PanoramaOptions& panorama,
-    double lrf_height_meters, std::uint64_t seed, bool mask_renders = true);
+    double lrf_height_meters, std::uint64_t seed, const calibration::ScanCornerOptions& corners,
+    bool mask_renders = true);
+
+// The LMS-100's corner options of the chain: break points moved by half the spec's beam
+// divergence (a datasheet value; measured on renders of corridor-5f, the plain midpoint lies
+// that far out towards the far side of each jump).
+calibration::ScanCornerOptions Lms100CornerOptions();
 
 struct RigCalibrationOnRenders {
   calibration::Rig rig;  // the rig file: centre, mirror, rotation, horizon, distance_pixel

@@ -40,38 +40,21 @@ io::ResultTable RunFig517(const RunContext& context) {
   const camera::PanoramaOptions panorama{.centre_px = centre.fit.circle.centre_px,
                                          .min_radius_px = truth.inner_radius_px + 5.0,
                                          .max_radius_px = truth.rim_radius_px - 5.0};
-  const sensors::LrfSimulator lrf(sensors::LrfSpec::ByName("lms100"));
-  struct View {
-    camera::OmniRig rig;
-    cv::Mat image, pano;
-    camera::VerticalLineResult lines;
-    calibration::AngleFeatures features;
+  const auto pose = [](double x, double y, double degrees) {
+    return core::Pose2(x, y, core::DegreesToRadians(degrees));
   };
-  std::vector<View> views;
-  const double offsets[4][3] = {{0, 0, 0}, {0.4, 0.3, 25}, {-0.4, -0.3, -30}, {0.3, -0.4, 60}};
+  const std::vector<core::Pose2> offsets = {pose(0, 0, 0), pose(0.4, 0.3, 25),
+                                            pose(-0.4, -0.3, -30), pose(0.3, -0.4, 60)};
   const int pose_count = context.quick ? 2 : 4;
-  std::vector<sensors::SurfaceHit> hits;
-  for (int k = 0; k < pose_count; ++k) {
-    View view;
-    view.rig.pose = scene.sensor_pose() * core::Pose2(offsets[k][0], offsets[k][1],
-                                                      core::DegreesToRadians(offsets[k][2]));
-    const camera::OmniRenderOptions options{.seed = core::DeriveSeed(seed, "view", k)};
-    view.image = camera::RenderOmniImage(scene, {}, truth, view.rig, options);
-    view.pano = camera::UnwrapPanorama(view.image, panorama);
-    view.lines = camera::DetectVerticalLines(view.pano, panorama, {.min_length_fraction = 0.08});
-    core::Rng lrf_rng(core::DeriveSeed(seed, "lrf", k));
-    view.features.lrf_degrees =
-        calibration::ScanCornerDegrees(lrf.Simulate(scene, view.rig.pose, 0.9, 0.0, lrf_rng));
-    for (const auto& line : view.lines.lines) {
-      view.features.camera_degrees.push_back(line.azimuth_degrees);
-    }
-    views.push_back(std::move(view));
-    context.progress(0.2 * (k + 1));
-  }
+  const std::vector<pipelines::RotationView> views =
+      pipelines::RenderRotationViews(scene, truth, camera::OmniRig{.pose = scene.sensor_pose()},
+                                     std::span(offsets).first(pose_count), panorama, 0.9, seed,
+                                     calibration::ScanCornerOptions{}, /*mask_renders=*/false);
+  context.progress(0.8);
   const camera::OmniRig& rig = views.front().rig;
   size_t corner_count = 0, line_count = 0;
   std::vector<calibration::AngleFeatures> features;
-  for (const View& view : views) {
+  for (const pipelines::RotationView& view : views) {
     corner_count += view.features.lrf_degrees.size();
     line_count += view.features.camera_degrees.size();
     features.push_back(view.features);
@@ -82,7 +65,7 @@ io::ResultTable RunFig517(const RunContext& context) {
   const std::vector<double>& corners = views.front().features.lrf_degrees;
   const camera::VerticalLineResult& lines = views.front().lines;
   const cv::Mat& image = views.front().image;
-  const cv::Mat& pano = views.front().pano;
+  const cv::Mat& pano = views.front().panorama;
   io::ResultTable r;
   r.table.columns = {"feature", "LRF angle (deg)", "camera angle (deg)", "difference (deg)",
                      "residual (deg)"};
@@ -110,9 +93,11 @@ io::ResultTable RunFig517(const RunContext& context) {
           "panorama 350x721 (0.5 deg columns) between the inner disc and the rim, histogram "
           "equalisation, Sobel vertical edges, area filter, vertical lines with their azimuths. "
           "LRF side: one simulated LMS-100 scan per pose; break points (Eq. 4.4-4.5, the edge "
-          "placed "
-          "between the two beams of the jump) and angular points (split at > 0.1 m from the "
-          "chord) within 8 m.",
+          "placed between the two beams of the jump) and angular points (split at > 0.1 m from "
+          "the chord) within 8 m. The views are the rig calibration's rotation step "
+          "(pipelines::RenderRotationViews), here without its near-edge correction of the break "
+          "points (the rig chain moves them by half the beam divergence, measured right in "
+          "corridor-5f; in this lab the plain midpoint pairs better).",
       "Association (automatic, where the thesis matched by hand): the offset most corner/line "
       "differences agree on, then each corner's nearest line within 1.5 deg, refitted and "
       "re-paired within 0.75 deg. " +
@@ -125,7 +110,7 @@ io::ResultTable RunFig517(const RunContext& context) {
       "(fig-5.17-vertical-lines.png): its equalised panorama's vertical edges with the detected "
       "lines (red) and "
       "the LRF corners moved by the fitted offset (green ticks)."};
-  r.config = {{"scene", "corridor-4f"},
+  r.config = {{"scene", "ncslab"},
               {"panorama", "350x721"},
               {"corner_max_range_meters", 8.0},
               {"angular_delta_meters", 0.1},
