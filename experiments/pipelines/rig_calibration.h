@@ -59,8 +59,9 @@ struct RigCalibrationOptions {
   // Walkers around the gray board (the centre search must survive feet on the board).
   int centre_walkers = 3;
   // The rotation step's site: the pedestrian corridor, whose door recesses, pillars and ends give
-  // LRF corners and vertical lines at many azimuths (corridor-4f has too few; the 6F lab's chair
-  // backs, at the LRF's height, pair with the wrong lines); empty: `scene`.
+  // LRF corners and vertical lines at many azimuths (measured: corridor-4f has too few pairs for
+  // an offset; in ncslab, the thesis' 6F lab, the offset came out a few tenths of a degree low
+  // with the LMS-100 corner correction); empty: `scene`.
   std::string rotation_scene = "corridor-5f";
   // Its rig poses, relative to that scene's sensor pose (x, y in m, heading): more poses, more
   // corner/line pairs.
