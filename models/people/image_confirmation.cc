@@ -238,8 +238,14 @@ Confirmation ImageConfirmer::Confirm(const cv::Mat& omni_bgr,
   // The walker's axis lies behind the surface the LRF sees.
   const double distance = candidate.range_meters + 0.1;
   const auto head_polar = ImagePolar(rig_, distance, bearing, 1.6);
+  // A person close to the robot reaches past the mirror's annulus (the 2 m line above the rim, the
+  // floor inside the camera's own reflection): the box is cut to the annulus; only a head outside
+  // it cannot be tested.
+  out.box.radius_top_px = std::min(out.box.radius_top_px, cam.rim_radius_px);
+  out.box.radius_bottom_px = std::max(out.box.radius_bottom_px, cam.inner_radius_px);
   if (out.box.azimuth_span_degrees <= 0.0 || !head_polar ||
-      out.box.radius_bottom_px < cam.inner_radius_px || out.box.radius_top_px > cam.rim_radius_px) {
+      head_polar->radius_px < cam.inner_radius_px || head_polar->radius_px > cam.rim_radius_px ||
+      out.box.radius_bottom_px >= out.box.radius_top_px) {
     out.reason = ConfirmationReason::kOutsideImage;
     return out;
   }
