@@ -110,13 +110,6 @@ PedestrianCase CaseTwoTwo() {
   return c;
 }
 
-// A walker that stands at `p` at `t` (the renderer and the LRF take world::Walker).
-world::Walker Snapshot(const V& p, double t) {
-  return world::Walker{.waypoints_meters = {p, p + V(1e-4, 0.0)},
-                       .speed_meters_per_second = 1.0,
-                       .start_time_seconds = t};
-}
-
 }  // namespace
 
 std::vector<std::string> PedestrianCaseNames() {
@@ -162,9 +155,9 @@ nlohmann::json PedestrianCaseToJson(const PedestrianCase& c) {
 }
 
 people::ConfirmationRig PedestrianRig() {
-  people::ConfirmationRig rig;
-  rig.panorama.width_px = 1441;  // 0.25° per column
-  return rig;
+  // The thesis' 350 × 721 frame panorama (camera::PanoramaOptions' default): it only places the
+  // boxes in figures; the confirmer unwraps each candidate's crop at its own scale.
+  return people::ConfirmationRig{};
 }
 
 std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
@@ -196,12 +189,14 @@ std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
     // Absent walkers are parked far outside the corridor so indices (clothing) stay fixed.
     std::vector<world::Walker> snapshot;
     for (const auto& w : c.walkers) {
-      const auto p = w.PositionAt(t);
+      // The walker's body at t: heading and gait phase from its keyframes.
+      const world::WalkerPose pose =
+          w.PoseAt(t).value_or(world::WalkerPose{.position = V(-1000.0, -1000.0)});
       WalkerTruth truth;
-      truth.present = p.has_value();
-      truth.position = p.value_or(V(-1000.0, -1000.0));
+      truth.present = w.PositionAt(t).has_value();
+      truth.position = pose.position;
       f.walkers.push_back(truth);
-      snapshot.push_back(Snapshot(truth.position, t));
+      snapshot.push_back(world::Walker::Still(pose));
     }
     const world::WalkersInScene world(scene, snapshot, t);
     f.scan = lrf.Simulate(world, robot, 0.9, t, rng);
@@ -210,7 +205,7 @@ std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
       const V end = robot.TransformPoint(f.scan.Point(i));
       for (size_t w = 0; w < f.walkers.size(); ++w) {
         if (f.walkers[w].present &&
-            (end - f.walkers[w].position).norm() <= snapshot[w].radius_meters + 0.1) {
+            (end - f.walkers[w].position).norm() <= snapshot[w].ReachMeters() + 0.05) {
           ++f.walkers[w].beams;
         }
       }
@@ -221,7 +216,8 @@ std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
     }
     camera::OmniRenderOptions render{
         .time_seconds = t,
-        .seed = core::DeriveSeed(c.seed, "pedestrian-image", static_cast<std::uint64_t>(k))};
+        .seed = core::DeriveSeed(c.seed, "pedestrian-image", static_cast<std::uint64_t>(k)),
+        .lighting_seed = core::DeriveSeed(c.seed, "pedestrian-lighting")};
     render.walker_clothing = clothing;
     if (!options.full_images) {
       cv::Mat mask = cv::Mat::zeros(rig.camera.height_px, rig.camera.width_px, CV_8UC1);

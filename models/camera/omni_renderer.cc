@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -136,6 +137,133 @@ Bgr Colour(const std::string& name) {
   return it != colours.end() ? it->second : colours.at("unknown");
 }
 
+// A walker as the renderer sees it: its body parts with their colours.
+struct BodyView {
+  Eigen::Vector2d centre;
+  double reach = 0.0;
+  Eigen::Vector2d forward;
+  double hair_line_meters = 0.0;  // hair above this on the back of the head
+  double head_top_meters = 0.0;
+  std::vector<world::BodyPart> parts;
+  std::vector<Bgr> colours;
+  Bgr hair;
+};
+
+struct BodyHit {
+  double distance_meters = std::numeric_limits<double>::infinity();  // horizontal
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Bgr colour{};
+};
+
+// The nearest body surface along the ray (origin at `height`, horizontal unit direction d,
+// `slope` = height gained per metre) nearer than `limit`: cylinder sides and the top (bottom)
+// caps a falling (rising) ray reaches inside the footprint.
+BodyHit TraceBodies(const std::vector<BodyView>& bodies, const Eigen::Vector2d& origin,
+                    double height, const Eigen::Vector2d& d, double slope, double limit) {
+  BodyHit best;
+  best.distance_meters = limit;
+  bool found = false;
+  const auto span = [&](const Eigen::Vector2d& centre, double radius, double* t0, double* t1) {
+    const Eigen::Vector2d oc = origin - centre;
+    const double b = oc.dot(d);
+    const double disc = b * b - (oc.squaredNorm() - radius * radius);
+    if (disc < 0.0) return false;
+    const double root = std::sqrt(disc);
+    *t0 = std::max(0.0, -b - root);
+    *t1 = -b + root;
+    return *t1 >= 0.0 && *t0 < best.distance_meters;
+  };
+  for (const BodyView& body : bodies) {
+    double t0 = 0.0, t1 = 0.0;
+    if (!span(body.centre, body.reach, &t0, &t1)) continue;
+    for (size_t p = 0; p < body.parts.size(); ++p) {
+      const world::BodyPart& part = body.parts[p];
+      if (!span(part.center_meters, part.radius_meters, &t0, &t1)) continue;
+      const double z0 = height + slope * t0;
+      double t = -1.0;
+      Eigen::Vector3d normal;
+      bool cap = false;
+      if (z0 >= part.bottom_meters && z0 <= part.top_meters) {
+        t = t0;
+        const Eigen::Vector2d n = (origin + t0 * d - part.center_meters) / part.radius_meters;
+        normal = Eigen::Vector3d(n.x(), n.y(), 0.0);
+      } else if (slope < 0.0 && z0 > part.top_meters) {
+        t = (part.top_meters - height) / slope;
+        normal = Eigen::Vector3d::UnitZ();
+        cap = true;
+      } else if (slope > 0.0 && z0 < part.bottom_meters) {
+        t = (part.bottom_meters - height) / slope;
+        normal = -Eigen::Vector3d::UnitZ();
+        cap = true;
+      }
+      if (t < t0 || t > t1 || t >= best.distance_meters) continue;
+      const Eigen::Vector2d at = origin + t * d;
+      const double z = height + slope * t;
+      Bgr colour = body.colours[p];
+      if (part.kind == world::BodyPartKind::kHead) {
+        // Hair: the crown, a fringe, and the back of the head above the hair line.
+        const double facing = normal.head<2>().dot(body.forward);
+        if (cap || z > body.head_top_meters - 0.04 || (z > body.hair_line_meters && facing < 0.1)) {
+          colour = body.hair;
+        }
+      }
+      best = BodyHit{.distance_meters = t,
+                     .normal = normal,
+                     .point = Eigen::Vector3d(at.x(), at.y(), z),
+                     .colour = colour};
+      found = true;
+    }
+  }
+  if (!found) best.distance_meters = std::numeric_limits<double>::infinity();
+  return best;
+}
+
+// Ceiling lamps (elements of material "lamp") as seeded point sources.
+struct Lamp {
+  Eigen::Vector3d position;
+  double output = 1.0;
+};
+
+std::vector<Lamp> SceneLamps(const world::Scene& scene, const OmniRenderOptions& options) {
+  std::vector<Lamp> lamps;
+  core::Rng rng(core::DeriveSeed(options.lighting_seed, "omni-lamps"));
+  for (const world::Element& e : scene.elements()) {
+    if (e.material != "lamp") continue;
+    Eigen::Vector2d centre = e.center_meters;
+    if (e.type == world::ElementType::kWall && !e.points_meters.empty()) {
+      centre = Eigen::Vector2d::Zero();
+      for (const auto& p : e.points_meters) centre += p;
+      centre /= static_cast<double>(e.points_meters.size());
+    }
+    // Draw both numbers for every lamp so one lamp's fate does not shift the others'.
+    const double off = rng.Uniform(0.0, 1.0);
+    const double spread = rng.Normal();
+    const double output =
+        off < options.lamp_off_probability
+            ? 0.0
+            : std::max(0.2, 1.0 + options.lamp_variation * std::clamp(spread, -2.5, 2.5));
+    lamps.push_back({Eigen::Vector3d(centre.x(), centre.y(), e.bottom_meters), output});
+  }
+  return lamps;
+}
+
+// Irradiance of a surface point with `normal`, relative to a surface 2 m straight below a lamp
+// of output 1 (≈ the brightness of the fixed light): ambient + direct (Lambert, inverse square).
+double LampLight(const std::vector<Lamp>& lamps, const Eigen::Vector3d& point,
+                 const Eigen::Vector3d& normal, double ambient) {
+  constexpr double kReferenceDistance2 = 4.0;
+  double direct = 0.0;
+  for (const Lamp& lamp : lamps) {
+    if (lamp.output <= 0.0) continue;
+    const Eigen::Vector3d to = lamp.position - point;
+    const double d2 = std::max(0.25, to.squaredNorm());
+    const double cosine = normal.dot(to) / std::sqrt(d2);
+    if (cosine > 0.0) direct += lamp.output * cosine * kReferenceDistance2 / d2;
+  }
+  return ambient + (1.0 - ambient) * direct;
+}
+
 }  // namespace
 
 const std::map<std::string, Bgr>& SurfaceColours() {
@@ -153,6 +281,12 @@ const std::map<std::string, Bgr>& SurfaceColours() {
       {"floor", {95, 125, 155}},  // beige terrazzo: warm, never equal channels
       {"ceiling", {225, 228, 228}},
       {"skin", {125, 160, 215}},
+      {"wood-light", {105, 160, 205}},  // pale oak: a skin-like hue (Cb ≈ 95, Cr ≈ 152)
+      {"paper-tan", {140, 180, 210}},   // beige poster paper: skin-like (Cb ≈ 101, Cr ≈ 148)
+      {"poster", {150, 90, 60}},        // a blue-dominated printed poster
+      {"cork", {90, 130, 180}},         // cork board: skin-like (Cb ≈ 93, Cr ≈ 163)
+      {"foliage", {50, 110, 45}},       // green leaves
+      {"lamp", {245, 250, 250}},        // a lit diffuser (drawn unshaded)
       {"unknown", {160, 160, 160}},
   };
   return colours;
@@ -191,21 +325,52 @@ void OmniRenderOptions::Validate() const {
     fail("ceiling_height_meters", ceiling_height_meters, "must be > 0");
   }
   if (!(max_range_meters > 0.0)) fail("max_range_meters", max_range_meters, "must be > 0");
-  if (!(walker_hip_meters > 0.0 && walker_shoulder_meters > walker_hip_meters &&
-        walker_head_radius_meters > 0.0)) {
-    fail("walker_shoulder_meters", walker_shoulder_meters,
-         "needs 0 < walker_hip_meters < walker_shoulder_meters and a head radius > 0");
+  if (!(lamp_variation >= 0.0 && lamp_variation <= 1.0)) {
+    fail("lamp_variation", lamp_variation, "must be in [0, 1]");
+  }
+  if (!(lamp_off_probability >= 0.0 && lamp_off_probability < 1.0)) {
+    fail("lamp_off_probability", lamp_off_probability, "must be in [0, 1)");
+  }
+  if (!(ambient_light >= 0.0 && ambient_light <= 1.0)) {
+    fail("ambient_light", ambient_light, "must be in [0, 1]");
   }
   if (!std::isfinite(time_seconds)) fail("time_seconds", time_seconds, "must be finite");
 }
 
 std::pair<Bgr, Bgr> WalkerClothing(size_t walker_index) {
   // Shirts the thesis' walkers wore in Figs. 5.36–5.40 (red, blue, green, yellow, white, black,
-  // orange, purple), trousers dark blue, black, khaki alternating.
-  static const Bgr shirts[8] = {{40, 40, 200},   {190, 90, 30}, {60, 160, 50},  {40, 210, 220},
-                                {235, 235, 235}, {30, 30, 30},  {20, 120, 235}, {150, 50, 120}};
-  static const Bgr trousers[3] = {{90, 45, 30}, {25, 25, 25}, {110, 160, 180}};
-  return {shirts[walker_index % 8], trousers[walker_index % 3]};
+  // orange, purple), then: navy, gray marl, beige, pink, teal, maroon, olive, light blue; trousers dark blue,
+  // black, khaki, gray, denim, brown.
+  static const Bgr shirts[16] = {{40, 40, 200},   {190, 90, 30},   {60, 160, 50},  {40, 210, 220},
+                                 {235, 235, 235}, {30, 30, 30},    {20, 120, 235}, {150, 50, 120},
+                                 {80, 30, 20},    {140, 140, 135}, {150, 190, 210}, {180, 150, 235},
+                                 {140, 140, 20},  {40, 30, 110},   {50, 110, 110}, {230, 190, 150}};
+  static const Bgr trousers[6] = {{90, 45, 30},    {25, 25, 25},  {110, 160, 180},
+                                  {100, 100, 100}, {140, 90, 60}, {40, 60, 90}};
+  return {shirts[walker_index % 16], trousers[walker_index % 3 + 3 * (walker_index / 16 % 2)]};
+}
+
+Bgr MonkSkinTone(int monk_index) {
+  // sRGB swatches of the Monk Skin Tone Scale (skintone.google), stored B, G, R.
+  static const Bgr tones[10] = {{228, 237, 246}, {219, 231, 243}, {208, 234, 247}, {186, 218, 234},
+                                {150, 189, 215}, {86, 126, 160},  {67, 92, 130},   {52, 65, 96},
+                                {42, 49, 58},    {32, 36, 41}};
+  if (monk_index < 1 || monk_index > 10) {
+    throw core::InvalidOptions("MonkSkinTone: monk_index = " + std::to_string(monk_index) +
+                               "; must be in [1, 10]");
+  }
+  return tones[monk_index - 1];
+}
+
+Bgr WalkerSkin(size_t walker_index) {
+  static const int order[10] = {5, 6, 4, 7, 3, 8, 2, 9, 1, 10};
+  return MonkSkinTone(order[walker_index % 10]);
+}
+
+Bgr WalkerHair(size_t walker_index) {
+  static const Bgr hair[5] = {{15, 15, 18}, {20, 30, 45}, {30, 50, 80}, {140, 140, 145},
+                              {80, 150, 190}};
+  return hair[walker_index % 5];
 }
 
 cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker> walkers,
@@ -219,44 +384,52 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
         "OmniRig::viewpoint_height_meters = " + std::to_string(rig.viewpoint_height_meters) +
         "; must be between the floor and the ceiling");
   }
-  // The walkers join a copy of the scene as stacked pillars with their own colours.
-  world::Scene world = scene;
   std::vector<Bgr> colours;
   for (const world::Element& e : scene.elements()) colours.push_back(Colour(e.material));
+  std::vector<BodyView> bodies;
   for (size_t k = 0; k < walkers.size(); ++k) {
     walkers[k].Validate();
-    const auto centre = walkers[k].PositionAt(options.time_seconds);
-    if (!centre) continue;
+    const auto pose = walkers[k].PoseAt(options.time_seconds);
+    if (!pose) continue;
     const auto [shirt, trousers] =
         k < options.walker_clothing.size() ? options.walker_clothing[k] : WalkerClothing(k);
-    const std::string prefix = "walker-" + std::to_string(k) + "-";
-    const world::Material material{.name = prefix + "body",
-                                   .description = "a walker (colour from the renderer)",
-                                   .optics = walkers[k].optics};
-    world.AddMaterial(material);
-    const auto add_part = [&](double bottom, double top, double radius, const Bgr& colour) {
-      world.AddElement(world::Element{.type = world::ElementType::kPillar,
-                                      .name = prefix + "part",
-                                      .material = material.name,
-                                      .bottom_meters = bottom,
-                                      .height_meters = top - bottom,
-                                      .center_meters = *centre,
-                                      .radius_meters = radius});
-      colours.push_back(colour);
-    };
-    const double r = walkers[k].radius_meters;
-    add_part(0.0, options.walker_hip_meters, 0.8 * r, trousers);
-    add_part(options.walker_hip_meters, options.walker_shoulder_meters, r, shirt);
-    add_part(options.walker_shoulder_meters,
-             options.walker_shoulder_meters + 2.5 * options.walker_head_radius_meters,
-             options.walker_head_radius_meters, SurfaceColours().at("skin"));
+    const Bgr skin = k < options.walker_skin.size() ? options.walker_skin[k] : WalkerSkin(k);
+    BodyView body{.centre = pose->position,
+                  .reach = walkers[k].ReachMeters(),
+                  .forward = Eigen::Vector2d(std::cos(pose->heading_radians),
+                                             std::sin(pose->heading_radians)),
+                  .hair_line_meters = walkers[k].body.head_top_meters - 0.12,
+                  .head_top_meters = walkers[k].body.head_top_meters,
+                  .parts = world::BodyParts(*pose, walkers[k].body, walkers[k].radius_meters),
+                  .hair = WalkerHair(k)};
+    for (const world::BodyPart& part : body.parts) {
+      switch (part.kind) {
+        case world::BodyPartKind::kShoe:
+          body.colours.push_back({25, 25, 30});
+          break;
+        case world::BodyPartKind::kLeg:
+          body.colours.push_back(trousers);
+          break;
+        case world::BodyPartKind::kTorso:
+        case world::BodyPartKind::kArm:
+          body.colours.push_back(shirt);
+          break;
+        case world::BodyPartKind::kHand:
+        case world::BodyPartKind::kHead:
+          body.colours.push_back(skin);
+          break;
+      }
+    }
+    bodies.push_back(std::move(body));
   }
+  const std::vector<Lamp> lamps = SceneLamps(scene, options);
+  const world::Scene& world = scene;
   const Bgr floor = SurfaceColours().at("floor");
   const Bgr ceiling = SurfaceColours().at("ceiling");
   const Bgr far = {20, 20, 20};
 
-  Tracer tracer(world, Eigen::Vector2d(rig.pose.x(), rig.pose.y()), rig.viewpoint_height_meters,
-                options);
+  const Eigen::Vector2d origin(rig.pose.x(), rig.pose.y());
+  Tracer tracer(world, origin, rig.viewpoint_height_meters, options);
   core::Rng rng(core::DeriveSeed(options.seed, "omni-render"));
   cv::Mat image(camera.height_px, camera.width_px, CV_8UC3);
   const int n = options.supersample;
@@ -293,23 +466,60 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
           } else {
             const Eigen::Vector3d direction = rig.MirrorToWorld(*camera.BackProject(pixel));
             const Hit hit = tracer.Trace(direction);
-            double shade = 1.0;
-            switch (hit.element_index) {
-              case kFloor:
-                colour = floor;
-                // Ceiling lamps above the robot light the near floor best.
-                shade = 1.0 / (1.0 + std::pow(hit.distance_meters / 12.0, 2));
-                break;
-              case kCeiling:
-                colour = ceiling;
-                break;
-              case kNothing:
-                colour = far;
-                break;
-              default:
-                colour = colours[hit.element_index];
-                shade = 0.55 + 0.45 * std::abs(hit.normal.dot(kLight));
+            const double horizontal = direction.head<2>().norm();
+            BodyHit body;
+            if (!bodies.empty() && horizontal > 1e-12) {
+              const double limit =
+                  hit.element_index == kNothing ? options.max_range_meters : hit.distance_meters;
+              body = TraceBodies(bodies, origin, rig.viewpoint_height_meters,
+                                 direction.head<2>() / horizontal, direction.z() / horizontal,
+                                 limit);
             }
+            double shade = 1.0;
+            bool emissive = false;
+            Eigen::Vector3d point, normal;
+            if (std::isfinite(body.distance_meters)) {
+              colour = body.colour;
+              point = body.point;
+              normal = body.normal;
+              shade = 0.55 + 0.45 * std::abs(normal.dot(kLight));
+            } else {
+              const double t = hit.distance_meters;
+              const Eigen::Vector2d at =
+                  horizontal > 1e-12 ? Eigen::Vector2d(origin + t * direction.head<2>() / horizontal)
+                                     : origin;
+              point = Eigen::Vector3d(at.x(), at.y(),
+                                      rig.viewpoint_height_meters +
+                                          (horizontal > 1e-12 ? t * direction.z() / horizontal
+                                                              : 0.0));
+              normal = hit.normal;
+              switch (hit.element_index) {
+                case kFloor:
+                  colour = floor;
+                  // Ceiling lamps above the robot light the near floor best.
+                  shade = 1.0 / (1.0 + std::pow(hit.distance_meters / 12.0, 2));
+                  break;
+                case kCeiling:
+                  colour = ceiling;
+                  break;
+                case kNothing:
+                  colour = far;
+                  break;
+                default:
+                  colour = colours[hit.element_index];
+                  emissive = world.elements()[hit.element_index].material == "lamp";
+                  shade = 0.55 + 0.45 * std::abs(hit.normal.dot(kLight));
+              }
+            }
+            const bool on_body = std::isfinite(body.distance_meters);
+            if (!lamps.empty() && (on_body || hit.element_index != kNothing)) {
+              // Lit by the scene's lamps instead of the fixed light; the ceiling only by what
+              // the floor and walls send back up.
+              shade = !on_body && hit.element_index == kCeiling
+                          ? options.ambient_light + 0.2
+                          : LampLight(lamps, point, normal, options.ambient_light);
+            }
+            if (emissive && !on_body) shade = 1.0 / options.exposure;
             const double gain =
                 options.exposure * shade * (1.0 - options.vignetting * r * r / rim2);
             for (double& channel : colour) channel *= gain;

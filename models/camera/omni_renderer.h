@@ -11,10 +11,20 @@
 // (world::Scene::TraceCrossings — the LRF's geometry, not a copy) and stops at the first element
 // side whose [bottom, top] contains its height there, at the top (or bottom) face of a box or
 // pillar it is above (below) when it reaches that face's height, at the floor, or at the
-// ceiling. Walkers are added to a copy of the scene as stacked pillars (trousers, shirt, head).
-// Surfaces are Lambertian under a fixed diffuse light; colours come from the element's material
-// name (SurfaceColours()). Simplifications: glass is an opaque tinted surface (no view through
-// it), there are no shadows, reflections or ceiling lamps, and the mirror has no blur.
+// ceiling. Walkers are their world::BodyParts (legs and arms swinging with the gait, torso,
+// hands, head — the cylinders the LRF sees), traced after a bounding-circle test and kept when
+// nearer than the scene: shoes dark, legs in the trousers' colour, torso and sleeves in the
+// shirt's, hands and face in the walker's skin tone, hair on the top and the back of the head.
+//
+// Light. A scene without lamps keeps a fixed diffuse light (walls facing different ways get
+// different shades; the near floor brightest). A scene with elements of material "lamp"
+// (ceiling panels) is lit by them: each panel is a point source at its centre, just below the
+// ceiling, whose output is seeded (`lighting_seed`: tubes age unevenly, some are off), and a
+// surface gets ambient + Σ output · cos(incidence) / distance² (Lambert, inverse square), so
+// the corridor has brighter and darker zones that move through the image as the robot drives.
+// Surfaces are Lambertian; colours come from the element's material name (SurfaceColours()).
+// Simplifications: glass is an opaque tinted surface (no view through it), there are no shadows
+// or reflections, and the mirror has no blur.
 //
 // Deterministic for a fixed seed. Thread-safe (pure function of its inputs).
 #pragma once
@@ -78,13 +88,20 @@ struct OmniRenderOptions {
   double ceiling_height_meters = 3.0;
   // Rays end here (m along the horizontal): beyond, the image shows the far background.
   double max_range_meters = 80.0;
-  // Walker body: trousers up to 0.85 m, shirt up to 1.45 m, head (radius 0.1 m) to 1.7 m.
-  double walker_hip_meters = 0.85;
-  double walker_shoulder_meters = 1.45;
-  double walker_head_radius_meters = 0.1;
   // Clothing (shirt, trousers) of walker k when k < walker_clothing.size(); WalkerClothing(k)
   // otherwise. Lets a scenario dress two walkers alike.
   std::vector<std::pair<Bgr, Bgr>> walker_clothing;
+  // Skin tone of walker k when k < walker_skin.size(); WalkerSkin(k) otherwise.
+  std::vector<Bgr> walker_skin;
+  // The lamps' outputs (scenes with "lamp" elements): fixed for a site, unlike `seed`, which a
+  // sequence changes per frame.
+  std::uint64_t lighting_seed = 1;
+  // Relative 1σ spread of the lamps' outputs (aged fluorescent tubes differ by tens of %).
+  double lamp_variation = 0.3;
+  // Probability that a lamp is off (a dead tube): a dark zone of the corridor.
+  double lamp_off_probability = 0.15;
+  // Share of the light that reaches a surface indirectly (walls and ceiling re-emit it).
+  double ambient_light = 0.35;
   // When not empty (8-bit, camera size): only pixels where it is non-zero are ray-traced; the
   // rest are left black (0). Noise is drawn for every pixel either way, so a traced pixel has
   // the value it has in the full image. For pipelines that look only at a few regions.
@@ -93,8 +110,17 @@ struct OmniRenderOptions {
   void Validate() const;
 };
 
-// Clothing colours of walker k (shirt, trousers): distinct for the first 8 walkers, then cycling.
+// Clothing colours of walker k (shirt, trousers): 16 shirts and 6 trousers, so the first 48
+// walkers are dressed differently; the first 8 shirts are the thesis' (Figs. 5.36–5.40).
 std::pair<Bgr, Bgr> WalkerClothing(size_t walker_index);
+
+// A skin tone of the Monk Skin Tone Scale (Monk 2019; Google 2022: ten swatches from the
+// lightest to the darkest skin), walker k taking MonkSkinTone(kWalkerSkinOrder[k % 10]): the
+// first tones are the mid tones common at the thesis' site (Taiwan), then the others.
+Bgr MonkSkinTone(int monk_index);  // 1..10; throws core::InvalidOptions otherwise
+Bgr WalkerSkin(size_t walker_index);
+// Hair colour of walker k (black, dark brown, brown, gray, blond, ...).
+Bgr WalkerHair(size_t walker_index);
 
 // Renders a BGR 8-bit image of camera.width_px × camera.height_px. Throws core::InvalidOptions
 // for broken options or camera.

@@ -22,7 +22,8 @@ struct Material {
 };
 
 // The built-in catalogue: matte, white, gray, dark, wood, fabric, screen, metal, painted-metal,
-// glass.
+// wood-light, paper-tan, poster, cork, foliage, lamp, glass. (The omnidirectional renderer's
+// colours of them: camera::SurfaceColours; "lamp" is its light source.)
 const std::vector<Material>& BuiltinMaterials();
 bool IsBuiltinMaterial(std::string_view name);
 

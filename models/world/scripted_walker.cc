@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "models/core/angles.h"
 
@@ -19,6 +20,41 @@ std::optional<V> ScriptedWalker::PositionAt(double t) const {
     if (t <= t1) return t1 > t0 ? V(p0 + (p1 - p0) * ((t - t0) / (t1 - t0))) : p1;
   }
   return keyframes.back().second;
+}
+
+std::optional<WalkerPose> ScriptedWalker::PoseAt(double t, double stride,
+                                                 double full_swing_speed) const {
+  const auto position = PositionAt(t);
+  if (!position) return std::nullopt;
+  double walked = 0.0;
+  std::optional<double> heading, heading_after;
+  double speed = 0.0;
+  for (size_t k = 1; k < keyframes.size(); ++k) {
+    const auto& [t0, p0] = keyframes[k - 1];
+    const auto& [t1, p1] = keyframes[k];
+    const V step = p1 - p0;
+    const double length = step.norm();
+    if (t0 > t) {
+      if (!heading && length > 1e-9) {
+        heading_after = std::atan2(step.y(), step.x());
+        break;
+      }
+      continue;
+    }
+    const double share = t1 > t0 ? std::min(1.0, (t - t0) / (t1 - t0)) : 1.0;
+    walked += length * share;
+    if (length > 1e-9) heading = std::atan2(step.y(), step.x());
+    if (t <= t1) {
+      speed = t1 > t0 ? length / (t1 - t0) : 0.0;
+      if (!heading) continue;  // look for the first step ahead
+      break;
+    }
+  }
+  return WalkerPose{
+      .position = *position,
+      .heading_radians = heading.value_or(heading_after.value_or(0.0)),
+      .gait_phase_radians = 2.0 * std::numbers::pi * walked / stride,
+      .gait_amplitude = std::clamp(speed / full_swing_speed, 0.0, 1.0)};
 }
 
 void ScriptedWalker::WalkTo(const V& to, double speed) {

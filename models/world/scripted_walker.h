@@ -2,7 +2,10 @@
 // cases (thesis §5.5.3, §5.6, Fig. 5.35) and the robot that follows one of them.
 //
 // A ScriptedWalker follows keyframes (time, position): linear in between, standing still where
-// two keyframes share a position, absent before the first and after the last keyframe.
+// two keyframes share a position, absent before the first and after the last keyframe. Its
+// PoseAt adds what the body model (models/world/walkers.h) needs: the heading of the motion
+// (kept while standing), the gait phase from the distance walked and a gait amplitude that is 0
+// while standing and ramps with speed up to 1 at `full_swing_speed_meters_per_second`.
 //
 // FollowStep drives the robot towards the point `follow_distance_meters` short of the target at
 // up to `max_speed_meters_per_second`, facing it (turn rate limited), standing still while closer
@@ -19,6 +22,7 @@
 #include <vector>
 
 #include "models/core/pose2.h"
+#include "models/world/walkers.h"
 
 namespace omnilrf::world {
 
@@ -28,6 +32,13 @@ struct ScriptedWalker {
   std::array<double, 3> shirt{}, trousers{};                  // clothing, B, G, R in [0, 255]
   // The position at `time_seconds`; nullopt before the first or after the last keyframe.
   std::optional<Eigen::Vector2d> PositionAt(double time_seconds) const;
+  // Position, heading, gait phase (2π per `stride_length_meters` walked since the first
+  // keyframe) and gait amplitude at `time_seconds`; nullopt as PositionAt. The heading is the
+  // direction of the current keyframe interval, or while standing of the last one walked (the
+  // next one before the first step).
+  std::optional<WalkerPose> PoseAt(double time_seconds,
+                                   double stride_length_meters = WalkerBody{}.stride_length_meters,
+                                   double full_swing_speed_meters_per_second = 0.6) const;
   // Appends a leg walked at `speed_meters_per_second` from the last keyframe to `to`.
   void WalkTo(const Eigen::Vector2d& to, double speed_meters_per_second = 1.0);
   // Appends a stop at the last keyframe's position until `time_seconds`.

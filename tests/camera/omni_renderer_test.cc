@@ -46,6 +46,64 @@ TEST(OmniRenderer, AWalkersHeadIsSkinColouredWhereTheRigProjectsIt) {
   EXPECT_GT(shirt[2], 2 * shirt[1]);
 }
 
+TEST(OmniRenderer, DrawsSwingingLegsAndSkinColouredHands) {
+  // A walker 2.5 m ahead, seen from its left side (heading +y), mid-stride: its left shoe is a
+  // third of a metre ahead of where the feet of a standing walker are, its left hand behind.
+  const world::Scene scene = world::LoadScene("corridor-4f");
+  const HyperbolicCamera mirror;
+  const OmniRig rig;
+  const auto render = [&](double amplitude) {
+    const std::vector<world::Walker> walkers = {world::Walker::Still(
+        {.position = {2.5, 0.0}, .heading_radians = M_PI / 2.0,
+         .gait_phase_radians = M_PI / 2.0, .gait_amplitude = amplitude})};
+    return RenderOmniImage(scene, walkers, mirror, rig, {.exposure = 1.0, .noise_stddev = 0.0});
+  };
+  const cv::Mat walking = render(1.0), standing = render(0.0);
+  const world::WalkerBody body;
+  const double foot = body.foot_swing_meters * (body.hip_height_meters - 0.04) /
+                      body.hip_height_meters;
+  const auto pixel = [&](double x, double y, double z) {
+    return *rig.ProjectWorldPoint(mirror, {x, y, z});
+  };
+  const Eigen::Vector2d shoe_ahead = pixel(2.5 - 0.1 - 0.07, foot, 0.04);
+  const Eigen::Vector2d shoe_under = pixel(2.5 - 0.1 - 0.07, 0.0, 0.04);
+  const auto dark = [](const cv::Vec3b& c) { return c[0] + c[1] + c[2] < 120; };
+  EXPECT_TRUE(dark(At(walking, shoe_ahead)));
+  EXPECT_FALSE(dark(At(walking, shoe_under)));
+  EXPECT_FALSE(dark(At(standing, shoe_ahead)));
+  EXPECT_TRUE(dark(At(standing, shoe_under)));
+  // The left hand, swung back, in the walker's skin tone (red > green > blue).
+  const double hand = -body.hand_swing_meters *
+                      (body.shoulder_height_meters - (body.shoulder_height_meters -
+                                                      body.arm_length_meters +
+                                                      0.5 * body.hand_length_meters)) /
+                      body.arm_length_meters;
+  const cv::Vec3b skin = At(walking, pixel(2.5 - 0.245 - 0.04, hand, 0.82));
+  EXPECT_GT(skin[2], skin[1]);
+  EXPECT_GT(skin[1], skin[0]);
+}
+
+TEST(OmniRenderer, LampsFollowTheLightingSeedNotTheNoiseSeed) {
+  // corridor-5f has ceiling lamps: their outputs are drawn from lighting_seed alone, so a
+  // sequence (a new noise seed per frame) keeps its bright and dark zones.
+  const world::Scene scene = world::LoadScene("corridor-5f");
+  const HyperbolicCamera mirror;
+  const OmniRig rig{.pose = core::Pose2(8.0, 0.0, 0.0)};
+  const auto render = [&](std::uint64_t seed, std::uint64_t lighting) {
+    return RenderOmniImage(scene, {}, mirror, rig,
+                           {.noise_stddev = 0.0, .seed = seed, .lighting_seed = lighting});
+  };
+  const cv::Mat a = render(1, 1);
+  EXPECT_EQ(cv::norm(a, render(2, 1), cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(a, render(1, 1), cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(a, render(1, 2), cv::NORM_L1) / static_cast<double>(a.total()), 1.0);
+  // A scene without lamps keeps the fixed light.
+  const world::Scene no_lamps = world::LoadScene("corridor-4f");
+  EXPECT_EQ(cv::norm(RenderOmniImage(no_lamps, {}, mirror, {}, {.lighting_seed = 1}),
+                     RenderOmniImage(no_lamps, {}, mirror, {}, {.lighting_seed = 9}), cv::NORM_INF),
+            0.0);
+}
+
 TEST(OmniRenderer, TheRotationOffsetTurnsTheImageAboutTheCentre) {
   // A wall corner straight ahead of the LRF (azimuth 0) appears at image azimuth −offset.
   const world::Scene scene = world::LoadScene("corridor-4f");

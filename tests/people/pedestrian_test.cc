@@ -110,6 +110,66 @@ TEST(ImageConfirmer, AcceptsRenderedWalkersAndRejectsPillarsAndThePlant) {
   EXPECT_GE(confirmed_people, 0.9 * people) << confirmed_people << " of " << people;
 }
 
+// The skin test of the confirmer (brightness-normalised Cb/Cr in the default box) on the faces
+// the renderer draws for each tone of the Monk scale, under the corridor's lamps: a walker 2.5 m
+// ahead facing the robot. Returns the share of face pixels that pass and the mean Cb, Cr.
+struct FaceSkin {
+  double passing = 0.0, cb = 0.0, cr = 0.0;
+};
+FaceSkin RenderedFaceSkin(const camera::Bgr& tone, std::uint64_t seed) {
+  const world::Scene scene = world::LoadScene("corridor-5f");
+  const people::ConfirmationRig rig = PedestrianRig();
+  const core::Pose2 robot(6.0, -0.3, 0.0);
+  const world::Walker walker = world::Walker::Still(
+      {.position = Eigen::Vector2d(8.5, -0.3), .heading_radians = M_PI, .gait_amplitude = 0.0});
+  camera::OmniRenderOptions options{.seed = seed};
+  options.walker_skin = {tone};
+  const std::vector<world::Walker> walkers = {walker};
+  const cv::Mat image =
+      camera::RenderOmniImage(scene, walkers, rig.camera, camera::OmniRig{.pose = robot}, options);
+  const people::SkinOptions skin = people::ImageConfirmationOptions{}.skin;
+  FaceSkin out;
+  int n = 0;
+  for (double z = 1.47; z <= 1.60; z += 0.01) {
+    for (double lateral = -0.05; lateral <= 0.05; lateral += 0.01) {
+      const auto pixel = camera::OmniRig{.pose = robot}.ProjectWorldPoint(
+          rig.camera, Eigen::Vector3d(8.5 - 0.099, -0.3 + lateral, z));
+      if (!pixel) continue;
+      const cv::Vec3b bgr = image.at<cv::Vec3b>(static_cast<int>(std::lround(pixel->y())),
+                                                static_cast<int>(std::lround(pixel->x())));
+      const double m = std::max({bgr[0], bgr[1], bgr[2]});
+      const auto q = [m](double v) {
+        return static_cast<std::uint8_t>(std::lround(std::clamp(v * 255.0 / m, 0.0, 255.0)));
+      };
+      const people::YCbCr c = people::ToYCbCr(q(bgr[2]), q(bgr[1]), q(bgr[0]));
+      out.passing += people::IsSkin(c, skin) ? 1.0 : 0.0;
+      out.cb += c.cb;
+      out.cr += c.cr;
+      ++n;
+    }
+  }
+  out.passing /= n;
+  out.cb /= n;
+  out.cr /= n;
+  return out;
+}
+
+TEST(OmniRenderer, MidAndDarkSkinTonesRenderInsideTheSkinBoxPaleOnesBelowItsCr) {
+  const people::SkinOptions box = people::ImageConfirmationOptions{}.skin;
+  for (const int monk : {6, 7, 8}) {
+    const FaceSkin face = RenderedFaceSkin(camera::MonkSkinTone(monk), 7);
+    EXPECT_GE(face.passing, 0.6) << "Monk " << monk << ": Cb " << face.cb << " Cr " << face.cr;
+  }
+  // A measured limit of the detector, reported and not tuned away: the default box's
+  // Cr >= 145 (Chai & Ngan's 133 raised to reject the off-white walls) leaves out the pale
+  // tones (Monk 1-4) that Chai & Ngan's own range keeps. Should the box change, this says so.
+  for (const int monk : {1, 2, 3, 4}) {
+    const FaceSkin face = RenderedFaceSkin(camera::MonkSkinTone(monk), 7);
+    EXPECT_LT(face.cr, box.cr_min) << "Monk " << monk;
+    EXPECT_GT(face.cr, 133.0) << "Monk " << monk;
+  }
+}
+
 TEST(PedestrianCases, SimulationIsDeterministic) {
   auto c = PedestrianCaseByName("case-1");
   c.frames = 3;

@@ -12,6 +12,7 @@
 #include "models/world/scenario.h"
 #include "models/world/scene.h"
 #include "models/world/scene_io.h"
+#include "models/world/scripted_walker.h"
 #include "models/world/walkers.h"
 
 namespace omnilrf::world {
@@ -95,6 +96,131 @@ TEST(Walker, WalksItsPolylineAtItsSpeedThenLeaves) {
   EXPECT_TRUE(walker.PositionAt(2.0)->isApprox(Eigen::Vector2d(1, 0)));
   EXPECT_TRUE(walker.PositionAt(4.0)->isApprox(Eigen::Vector2d(2, 1)));
   EXPECT_FALSE(walker.PositionAt(5.5));
+}
+
+// The walker's surface points a fan of LRF rays at `height` sees from `sensor` (towards +y),
+// sorted along x; and the clusters they form (a gap > 3 cm splits).
+std::vector<Eigen::Vector2d> WalkerHits(const std::vector<Walker>& walkers, double time,
+                                        const Eigen::Vector2d& sensor, double height) {
+  const Scene empty;
+  const WalkersInScene world(empty, walkers, time);
+  std::vector<Eigen::Vector2d> points;
+  std::vector<sensors::SurfaceHit> hits;
+  for (double a = -0.4; a <= 0.4; a += 0.001) {
+    const Eigen::Vector2d d(std::sin(a), std::cos(a));
+    world.TraceRay(sensor, d, height, 20.0, &hits);
+    if (!hits.empty() && hits.front().surface_id >= WalkersInScene::kWalkerSurfaceIdBase) {
+      points.push_back(sensor + hits.front().distance_meters * d);
+    }
+  }
+  return points;
+}
+
+std::vector<double> ClusterCentresX(const std::vector<Eigen::Vector2d>& points) {
+  std::vector<double> centres;
+  double sum = 0.0;
+  int n = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (i > 0 && (points[i] - points[i - 1]).norm() > 0.03) {
+      centres.push_back(sum / n);
+      sum = 0.0;
+      n = 0;
+    }
+    sum += points[i].x();
+    ++n;
+  }
+  if (n > 0) centres.push_back(sum / n);
+  return centres;
+}
+
+TEST(WalkerBody, LegsSwingApartAndTogetherWithTheDistanceWalked) {
+  // Seen from the side at leg height (0.3 m): two leg clusters a stride quarter into the walk,
+  // one (the legs passing) at half a step; the separation follows the gait, not the clock.
+  for (const double speed : {0.7, 1.4}) {
+    const std::vector<Walker> walkers = {
+        {.waypoints_meters = {{0, 0}, {20, 0}}, .speed_meters_per_second = speed}};
+    const double stride = walkers[0].body.stride_length_meters;
+    double widest = 0.0, narrowest = 1e9;
+    for (double walked = 0.0; walked <= 2.0 * stride; walked += stride / 16.0) {
+      const double t = walked / speed;
+      const auto centres = ClusterCentresX(WalkerHits(walkers, t, {walked, -3.0}, 0.3));
+      ASSERT_GE(centres.size(), 1u);
+      ASSERT_LE(centres.size(), 2u);
+      const double separation = centres.size() == 2 ? centres[1] - centres[0] : 0.0;
+      widest = std::max(widest, separation);
+      narrowest = std::min(narrowest, separation);
+      const double phase = 2.0 * M_PI * walked / stride;
+      if (std::abs(std::sin(phase)) > 0.99) {
+        EXPECT_EQ(centres.size(), 2u) << "legs apart at " << walked << " m";
+        EXPECT_GT(separation, 0.3) << walked;
+      }
+      if (std::abs(std::sin(phase)) < 0.01) {
+        EXPECT_EQ(centres.size(), 1u) << "legs passing at " << walked << " m";
+      }
+    }
+    EXPECT_GT(widest, 0.35);
+    EXPECT_LT(narrowest, 0.01);
+  }
+}
+
+TEST(WalkerBody, TheLaserAtChestHeightSeesTorsoAndArms) {
+  // From behind, at the LMS-100's 0.9 m: wider than the 0.4 m torso by the arms; at 0.3 m
+  // only the two legs.
+  const std::vector<Walker> walkers = {{.waypoints_meters = {{0, 3}, {0, 20}}}};
+  const auto width = [&](double height) {
+    const auto points = WalkerHits(walkers, 0.0, {0.0, 0.0}, height);
+    double lo = 1e9, hi = -1e9;
+    for (const auto& p : points) {
+      lo = std::min(lo, p.x());
+      hi = std::max(hi, p.x());
+    }
+    return points.empty() ? 0.0 : hi - lo;
+  };
+  EXPECT_GT(width(0.9), 0.5);
+  EXPECT_GT(width(1.2), 0.5);
+  EXPECT_LT(width(0.3), 0.36);
+  EXPECT_EQ(width(1.75), 0.0);  // above the head
+}
+
+TEST(WalkerBody, AStandingWalkerDoesNotSwingAndKeepsItsHeading) {
+  ScriptedWalker w{.name = "w", .keyframes = {{0.0, {0.0, 0.0}}}};
+  w.WalkTo({3.0, 3.0});
+  const double arrived = w.keyframes.back().first;
+  w.WaitUntil(arrived + 5.0);
+  const auto walking = w.PoseAt(0.5 * arrived);
+  ASSERT_TRUE(walking);
+  EXPECT_NEAR(walking->heading_radians, M_PI / 4.0, 1e-9);
+  EXPECT_NEAR(walking->gait_phase_radians,
+              2.0 * M_PI * 0.5 * std::sqrt(18.0) / WalkerBody{}.stride_length_meters, 1e-9);
+  EXPECT_DOUBLE_EQ(walking->gait_amplitude, 1.0);
+  const auto a = w.PoseAt(arrived + 1.0), b = w.PoseAt(arrived + 3.7);
+  ASSERT_TRUE(a && b);
+  EXPECT_DOUBLE_EQ(a->gait_amplitude, 0.0);
+  EXPECT_NEAR(a->heading_radians, M_PI / 4.0, 1e-9);
+  const auto parts_a = BodyParts(*a, WalkerBody{}, 0.2), parts_b = BodyParts(*b, WalkerBody{}, 0.2);
+  ASSERT_EQ(parts_a.size(), parts_b.size());
+  for (size_t k = 0; k < parts_a.size(); ++k) {
+    EXPECT_TRUE(parts_a[k].center_meters.isApprox(parts_b[k].center_meters)) << k;
+  }
+  // Legs together from the side, whatever the phase the walk stopped at.
+  for (const double phase : {0.0, 1.0, M_PI / 2.0, 4.0}) {
+    const std::vector<Walker> still = {Walker::Still(
+        {.position = {0.0, 0.0}, .heading_radians = 0.0, .gait_phase_radians = phase,
+         .gait_amplitude = 0.0})};
+    EXPECT_EQ(ClusterCentresX(WalkerHits(still, 0.0, {0.0, -3.0}, 0.3)).size(), 1u) << phase;
+  }
+}
+
+TEST(WalkerBody, ReachHoldsEveryPartInEveryPose) {
+  const Walker walker{.waypoints_meters = {{0, 0}, {1, 0}}};
+  for (double phase = 0.0; phase < 2.0 * M_PI; phase += 0.1) {
+    for (const auto& part : BodyParts({.gait_phase_radians = phase}, walker.body, 0.2)) {
+      EXPECT_LE(part.center_meters.norm() + part.radius_meters, walker.ReachMeters() + 1e-9);
+    }
+  }
+  Walker broken = walker;
+  broken.body.arm_length_meters = 2.0;
+  EXPECT_THROW(broken.Validate(), core::InvalidInput);
 }
 
 TEST(WalkersInScene, AddsTheWalkerInFrontOfTheWallAndMasksItsBeams) {
