@@ -4,10 +4,14 @@
 // tracking (appearance histograms, Bhattacharyya, Kalman fusion) — rendering excluded: the
 // frames of Case I are rendered once before timing. Reports ms per frame as the mean over the
 // case's frames; the laser-only detection is measured alone as the baseline in the same run.
+// Rendering one whole 1024 × 768 frame of Case I (three walkers' bodies, the corridor's clutter
+// and lamps) is timed apart, against the same frame without walkers as its baseline.
 #include <benchmark/benchmark.h>
 
 #include "experiments/pipelines/pedestrian_cases.h"
+#include "models/camera/omni_renderer.h"
 #include "models/people/laser_people.h"
+#include "models/world/scene_io.h"
 
 namespace {
 
@@ -51,6 +55,30 @@ void BM_LaserDetectionPerFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LaserDetectionPerFrame)->Unit(benchmark::kMicrosecond);
+
+// One whole frame of Case I at t = 6 s (all three walkers in view), rendered.
+void RenderFrame(benchmark::State& state, bool with_walkers) {
+  const auto c = PedestrianCaseByName("case-1");
+  const omnilrf::world::Scene scene = omnilrf::world::LoadScene(c.scene);
+  const auto rig = omnilrf::pipelines::PedestrianRig();
+  const double t = 6.0;
+  std::vector<omnilrf::world::Walker> walkers;
+  if (with_walkers) {
+    for (const auto& w : c.walkers) {
+      if (const auto pose = w.PoseAt(t)) walkers.push_back(omnilrf::world::Walker::Still(*pose));
+    }
+  }
+  const omnilrf::camera::OmniRig at{.pose = omnilrf::core::Pose2(4.0, -0.2, 0.0)};
+  for (auto _ : state) {
+    auto image =
+        omnilrf::camera::RenderOmniImage(scene, walkers, rig.camera, at, {.time_seconds = t});
+    benchmark::DoNotOptimize(image);
+  }
+}
+void BM_RenderFullFrame(benchmark::State& state) { RenderFrame(state, true); }
+BENCHMARK(BM_RenderFullFrame)->Unit(benchmark::kMillisecond);
+void BM_RenderFullFrameNoWalkers(benchmark::State& state) { RenderFrame(state, false); }
+BENCHMARK(BM_RenderFullFrameNoWalkers)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -204,8 +204,11 @@ std::vector<PedestrianFrame> SimulatePedestrianCase(const PedestrianCase& c,
       if (!f.scan.IsValid(i)) continue;
       const V end = robot.TransformPoint(f.scan.Point(i));
       for (size_t w = 0; w < f.walkers.size(); ++w) {
-        if (f.walkers[w].present &&
-            (end - f.walkers[w].position).norm() <= snapshot[w].ReachMeters() + 0.05) {
+        // On the torso at the scan height (not on a wall just behind it, nor on a hand that
+        // sticks out beside a pillar: the person counts as in view when its body is).
+        constexpr world::BodyPartKind kTorso[] = {world::BodyPartKind::kTorso};
+        const auto on = snapshot[w].SurfaceDistance(t, end, 0.9, kTorso);
+        if (f.walkers[w].present && on && *on <= 0.1) {
           ++f.walkers[w].beams;
         }
       }

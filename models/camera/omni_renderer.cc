@@ -339,12 +339,13 @@ void OmniRenderOptions::Validate() const {
 
 std::pair<Bgr, Bgr> WalkerClothing(size_t walker_index) {
   // Shirts the thesis' walkers wore in Figs. 5.36–5.40 (red, blue, green, yellow, white, black,
-  // orange, purple), then: navy, gray marl, beige, pink, teal, maroon, olive, light blue; trousers dark blue,
-  // black, khaki, gray, denim, brown.
-  static const Bgr shirts[16] = {{40, 40, 200},   {190, 90, 30},   {60, 160, 50},  {40, 210, 220},
-                                 {235, 235, 235}, {30, 30, 30},    {20, 120, 235}, {150, 50, 120},
-                                 {80, 30, 20},    {140, 140, 135}, {150, 190, 210}, {180, 150, 235},
-                                 {140, 140, 20},  {40, 30, 110},   {50, 110, 110}, {230, 190, 150}};
+  // orange, purple), then: navy, gray marl, beige, pink, teal, maroon, olive, light blue; trousers
+  // dark blue, black, khaki, gray, denim, brown.
+  static const Bgr shirts[16] = {
+      {40, 40, 200},   {190, 90, 30},   {60, 160, 50},   {40, 210, 220},
+      {235, 235, 235}, {30, 30, 30},    {20, 120, 235},  {150, 50, 120},
+      {80, 30, 20},    {140, 140, 135}, {150, 190, 210}, {180, 150, 235},
+      {140, 140, 20},  {40, 30, 110},   {50, 110, 110},  {230, 190, 150}};
   static const Bgr trousers[6] = {{90, 45, 30},    {25, 25, 25},  {110, 160, 180},
                                   {100, 100, 100}, {140, 90, 60}, {40, 60, 90}};
   return {shirts[walker_index % 16], trousers[walker_index % 3 + 3 * (walker_index / 16 % 2)]};
@@ -368,8 +369,8 @@ Bgr WalkerSkin(size_t walker_index) {
 }
 
 Bgr WalkerHair(size_t walker_index) {
-  static const Bgr hair[5] = {{15, 15, 18}, {20, 30, 45}, {30, 50, 80}, {140, 140, 145},
-                              {80, 150, 190}};
+  static const Bgr hair[5] = {
+      {15, 15, 18}, {20, 30, 45}, {30, 50, 80}, {140, 140, 145}, {80, 150, 190}};
   return hair[walker_index % 5];
 }
 
@@ -471,9 +472,9 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
             if (!bodies.empty() && horizontal > 1e-12) {
               const double limit =
                   hit.element_index == kNothing ? options.max_range_meters : hit.distance_meters;
-              body = TraceBodies(bodies, origin, rig.viewpoint_height_meters,
-                                 direction.head<2>() / horizontal, direction.z() / horizontal,
-                                 limit);
+              body =
+                  TraceBodies(bodies, origin, rig.viewpoint_height_meters,
+                              direction.head<2>() / horizontal, direction.z() / horizontal, limit);
             }
             double shade = 1.0;
             bool emissive = false;
@@ -486,12 +487,13 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
             } else {
               const double t = hit.distance_meters;
               const Eigen::Vector2d at =
-                  horizontal > 1e-12 ? Eigen::Vector2d(origin + t * direction.head<2>() / horizontal)
-                                     : origin;
-              point = Eigen::Vector3d(at.x(), at.y(),
-                                      rig.viewpoint_height_meters +
-                                          (horizontal > 1e-12 ? t * direction.z() / horizontal
-                                                              : 0.0));
+                  horizontal > 1e-12
+                      ? Eigen::Vector2d(origin + t * direction.head<2>() / horizontal)
+                      : origin;
+              point =
+                  Eigen::Vector3d(at.x(), at.y(),
+                                  rig.viewpoint_height_meters +
+                                      (horizontal > 1e-12 ? t * direction.z() / horizontal : 0.0));
               normal = hit.normal;
               switch (hit.element_index) {
                 case kFloor:

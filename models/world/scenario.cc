@@ -58,7 +58,8 @@ ScenarioRun RunScenario(const sensors::RayTracer& scene, const ScenarioOptions& 
       const WalkersInScene with_walkers(scene, walkers, time);
       frame.scan =
           lrf.Simulate(with_walkers, frame.truth, options.sensor_height_meters, time, lrf_rng);
-      frame.walker_beams = WalkerBeamMask(frame.scan, frame.truth, walkers);
+      frame.walker_beams =
+          WalkerBeamMask(frame.scan, frame.truth, walkers, 0.1, options.sensor_height_meters);
     }
     run.frames.push_back(std::move(frame));
   }

@@ -50,11 +50,10 @@ std::optional<WalkerPose> ScriptedWalker::PoseAt(double t, double stride,
       break;
     }
   }
-  return WalkerPose{
-      .position = *position,
-      .heading_radians = heading.value_or(heading_after.value_or(0.0)),
-      .gait_phase_radians = 2.0 * std::numbers::pi * walked / stride,
-      .gait_amplitude = std::clamp(speed / full_swing_speed, 0.0, 1.0)};
+  return WalkerPose{.position = *position,
+                    .heading_radians = heading.value_or(heading_after.value_or(0.0)),
+                    .gait_phase_radians = 2.0 * std::numbers::pi * walked / stride,
+                    .gait_amplitude = std::clamp(speed / full_swing_speed, 0.0, 1.0)};
 }
 
 void ScriptedWalker::WalkTo(const V& to, double speed) {

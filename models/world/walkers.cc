@@ -109,10 +109,26 @@ Walker Walker::Still(const WalkerPose& pose) {
 double Walker::ReachMeters() const {
   const double legs = std::hypot(body.hip_half_width_meters, body.foot_swing_meters) +
                       body.leg_radius_meters + 0.01;
-  const double arms =
-      std::hypot(radius_meters + body.arm_radius_meters, body.hand_swing_meters) +
-      body.arm_radius_meters;
+  const double arms = std::hypot(radius_meters + body.arm_radius_meters, body.hand_swing_meters) +
+                      body.arm_radius_meters;
   return std::max({radius_meters, legs, arms, body.head_radius_meters});
+}
+
+std::optional<double> Walker::SurfaceDistance(double time_seconds, const Eigen::Vector2d& point,
+                                              double height_meters,
+                                              std::span<const BodyPartKind> kinds) const {
+  const auto pose = PoseAt(time_seconds);
+  if (!pose) return std::nullopt;
+  std::optional<double> nearest;
+  for (const BodyPart& part : BodyParts(*pose, body, radius_meters)) {
+    if (height_meters < part.bottom_meters || height_meters > part.top_meters) continue;
+    if (!kinds.empty() && std::find(kinds.begin(), kinds.end(), part.kind) == kinds.end()) {
+      continue;
+    }
+    const double d = std::max(0.0, (point - part.center_meters).norm() - part.radius_meters);
+    if (!nearest || d < *nearest) nearest = d;
+  }
+  return nearest;
 }
 
 void Walker::Validate() const {
@@ -142,7 +158,8 @@ void Walker::Validate() const {
                              "; must be > 0");
   }
   if (!std::isfinite(start_time_seconds) || !std::isfinite(gait_phase_offset_radians)) {
-    throw core::InvalidInput("Walker: start_time_seconds or gait_phase_offset_radians is not finite");
+    throw core::InvalidInput(
+        "Walker: start_time_seconds or gait_phase_offset_radians is not finite");
   }
 }
 
@@ -165,10 +182,9 @@ std::optional<WalkerPose> Walker::PoseAt(double time_seconds) const {
     const double length = leg.norm();
     if (length > 0.0) heading = std::atan2(leg.y(), leg.x());
     if (distance <= length) {
-      const Eigen::Vector2d at = length > 0.0
-                                     ? Eigen::Vector2d(waypoints_meters[k - 1] +
-                                                       leg * (distance / length))
-                                     : waypoints_meters[k];
+      const Eigen::Vector2d at =
+          length > 0.0 ? Eigen::Vector2d(waypoints_meters[k - 1] + leg * (distance / length))
+                       : waypoints_meters[k];
       return WalkerPose{.position = at,
                         .heading_radians = heading,
                         .gait_phase_radians = phase,
@@ -239,20 +255,20 @@ void WalkersInScene::TraceRay(const Eigen::Vector2d& origin, const Eigen::Vector
 }
 
 std::vector<bool> WalkerBeamMask(const sensors::LaserScan& scan, const core::Pose2& sensor_pose,
-                                 std::span<const Walker> walkers, double tolerance_meters) {
+                                 std::span<const Walker> walkers, double tolerance_meters,
+                                 double height_meters) {
   std::vector<bool> mask(scan.size(), false);
-  std::vector<std::pair<Eigen::Vector2d, double>> present;
+  std::vector<const Walker*> present;
   for (const Walker& walker : walkers) {
-    if (const auto center = walker.PositionAt(scan.time)) {
-      present.emplace_back(*center, walker.ReachMeters() + tolerance_meters);
-    }
+    if (walker.PositionAt(scan.time)) present.push_back(&walker);
   }
   if (present.empty()) return mask;
   for (size_t i = 0; i < scan.size(); ++i) {
     if (!scan.IsValid(i)) continue;
     const Eigen::Vector2d p = sensor_pose.TransformPoint(scan.Point(i));
-    for (const auto& [center, reach] : present) {
-      if ((p - center).norm() <= reach) {
+    for (const Walker* walker : present) {
+      const auto d = walker->SurfaceDistance(scan.time, p, height_meters);
+      if (d && *d <= tolerance_meters) {
         mask[i] = true;
         break;
       }

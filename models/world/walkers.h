@@ -103,6 +103,13 @@ struct Walker {
   std::optional<WalkerPose> PoseAt(double time_seconds) const;
   // The radius about the centre that holds the whole body in any pose (swinging limbs).
   double ReachMeters() const;
+  // Horizontal distance from `point` to the body's surface at `height_meters` (0 inside a
+  // part) at `time_seconds`, over the parts of `kinds` (empty: all); nullopt when the walker is
+  // absent or no such part spans that height. Tells the beams that end on the walker from those
+  // that end on a wall behind it (and, with kTorso, a person in view from a hand beside a pillar).
+  std::optional<double> SurfaceDistance(double time_seconds, const Eigen::Vector2d& point,
+                                        double height_meters,
+                                        std::span<const BodyPartKind> kinds = {}) const;
   // Throws core::InvalidInput naming the problem (fewer than 2 waypoints, non-positive speed or
   // radius, non-finite numbers, a broken body).
   void Validate() const;
@@ -131,9 +138,10 @@ class WalkersInScene final : public sensors::RayTracer {
 };
 
 // Per beam of `scan` taken at `sensor_pose`: true when its end point lies on a walker present at
-// the scan's time (within the walker's reach + `tolerance_meters` of its centre). The truth mask
-// that stands in for the pedestrian detector (thesis §4.3.4).
+// the scan's time (within `tolerance_meters` of its body at the scan height `height_meters`). The
+// truth mask that stands in for the pedestrian detector (thesis §4.3.4).
 std::vector<bool> WalkerBeamMask(const sensors::LaserScan& scan, const core::Pose2& sensor_pose,
-                                 std::span<const Walker> walkers, double tolerance_meters = 0.1);
+                                 std::span<const Walker> walkers, double tolerance_meters = 0.1,
+                                 double height_meters = 0.9);
 
 }  // namespace omnilrf::world

@@ -53,15 +53,17 @@ TEST(OmniRenderer, DrawsSwingingLegsAndSkinColouredHands) {
   const HyperbolicCamera mirror;
   const OmniRig rig;
   const auto render = [&](double amplitude) {
-    const std::vector<world::Walker> walkers = {world::Walker::Still(
-        {.position = {2.5, 0.0}, .heading_radians = M_PI / 2.0,
-         .gait_phase_radians = M_PI / 2.0, .gait_amplitude = amplitude})};
+    const std::vector<world::Walker> walkers = {
+        world::Walker::Still({.position = {2.5, 0.0},
+                              .heading_radians = M_PI / 2.0,
+                              .gait_phase_radians = M_PI / 2.0,
+                              .gait_amplitude = amplitude})};
     return RenderOmniImage(scene, walkers, mirror, rig, {.exposure = 1.0, .noise_stddev = 0.0});
   };
   const cv::Mat walking = render(1.0), standing = render(0.0);
   const world::WalkerBody body;
-  const double foot = body.foot_swing_meters * (body.hip_height_meters - 0.04) /
-                      body.hip_height_meters;
+  const double foot =
+      body.foot_swing_meters * (body.hip_height_meters - 0.04) / body.hip_height_meters;
   const auto pixel = [&](double x, double y, double z) {
     return *rig.ProjectWorldPoint(mirror, {x, y, z});
   };
@@ -73,11 +75,11 @@ TEST(OmniRenderer, DrawsSwingingLegsAndSkinColouredHands) {
   EXPECT_FALSE(dark(At(standing, shoe_ahead)));
   EXPECT_TRUE(dark(At(standing, shoe_under)));
   // The left hand, swung back, in the walker's skin tone (red > green > blue).
-  const double hand = -body.hand_swing_meters *
-                      (body.shoulder_height_meters - (body.shoulder_height_meters -
-                                                      body.arm_length_meters +
-                                                      0.5 * body.hand_length_meters)) /
-                      body.arm_length_meters;
+  const double hand =
+      -body.hand_swing_meters *
+      (body.shoulder_height_meters -
+       (body.shoulder_height_meters - body.arm_length_meters + 0.5 * body.hand_length_meters)) /
+      body.arm_length_meters;
   const cv::Vec3b skin = At(walking, pixel(2.5 - 0.245 - 0.04, hand, 0.82));
   EXPECT_GT(skin[2], skin[1]);
   EXPECT_GT(skin[1], skin[0]);

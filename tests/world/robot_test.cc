@@ -204,9 +204,10 @@ TEST(WalkerBody, AStandingWalkerDoesNotSwingAndKeepsItsHeading) {
   }
   // Legs together from the side, whatever the phase the walk stopped at.
   for (const double phase : {0.0, 1.0, M_PI / 2.0, 4.0}) {
-    const std::vector<Walker> still = {Walker::Still(
-        {.position = {0.0, 0.0}, .heading_radians = 0.0, .gait_phase_radians = phase,
-         .gait_amplitude = 0.0})};
+    const std::vector<Walker> still = {Walker::Still({.position = {0.0, 0.0},
+                                                      .heading_radians = 0.0,
+                                                      .gait_phase_radians = phase,
+                                                      .gait_amplitude = 0.0})};
     EXPECT_EQ(ClusterCentresX(WalkerHits(still, 0.0, {0.0, -3.0}, 0.3)).size(), 1u) << phase;
   }
 }
