@@ -110,13 +110,6 @@ PedestrianCase CaseTwoTwo() {
   return c;
 }
 
-// A walker that stands at `p` at `t` (the renderer and the LRF take world::Walker).
-world::Walker Snapshot(const V& p, double t) {
-  return world::Walker{.waypoints_meters = {p, p + V(1e-4, 0.0)},
-                       .speed_meters_per_second = 1.0,
-                       .start_time_seconds = t};
-}
-
 PedestrianCase Crowded() {
   PedestrianCase c{.name = "crowded",
                    .description =
@@ -195,9 +188,9 @@ nlohmann::json PedestrianCaseToJson(const PedestrianCase& c) {
 }
 
 people::ConfirmationRig PedestrianRig() {
-  people::ConfirmationRig rig;
-  rig.panorama.width_px = 1441;  // 0.25° per column
-  return rig;
+  // The thesis' 350 × 721 frame panorama (camera::PanoramaOptions' default): it only places the
+  // boxes in figures; the confirmer unwraps each candidate's crop at its own scale.
+  return people::ConfirmationRig{};
 }
 
 PedestrianWorld::PedestrianWorld(const PedestrianCase& c, const SimulationOptions& options)
@@ -224,11 +217,13 @@ PedestrianFrame PedestrianWorld::Frame(int k, const core::Pose2& robot) {
   // Absent walkers are parked far outside the corridor so indices (clothing) stay fixed.
   std::vector<world::Walker> snapshot;
   for (const auto& w : c.walkers) {
-    const auto p = w.PositionAt(t);
+    // The walker's body at t: heading and gait phase from its keyframes.
+    const world::WalkerPose pose =
+        w.PoseAt(t).value_or(world::WalkerPose{.position = V(-1000.0, -1000.0)});
     WalkerTruth truth;
-    truth.present = p.has_value();
-    truth.position = p.value_or(V(-1000.0, -1000.0));
-    snapshot.push_back(Snapshot(truth.position, t));
+    truth.present = w.PositionAt(t).has_value();
+    truth.position = pose.position;
+    snapshot.push_back(world::Walker::Still(pose));
     truth.radius_meters = snapshot.back().radius_meters;
     f.walkers.push_back(truth);
   }
@@ -238,8 +233,11 @@ PedestrianFrame PedestrianWorld::Frame(int k, const core::Pose2& robot) {
     if (!f.scan.IsValid(i)) continue;
     const V end = robot.TransformPoint(f.scan.Point(i));
     for (size_t w = 0; w < f.walkers.size(); ++w) {
-      if (f.walkers[w].present &&
-          (end - f.walkers[w].position).norm() <= snapshot[w].radius_meters + 0.1) {
+      // On the torso at the scan height (not on a wall just behind it, nor on a hand that
+      // sticks out beside a pillar: the person counts as in view when its body is).
+      constexpr world::BodyPartKind kTorso[] = {world::BodyPartKind::kTorso};
+      const auto on = snapshot[w].SurfaceDistance(t, end, 0.9, kTorso);
+      if (f.walkers[w].present && on && *on <= 0.1) {
         ++f.walkers[w].beams;
       }
     }
@@ -250,7 +248,8 @@ PedestrianFrame PedestrianWorld::Frame(int k, const core::Pose2& robot) {
   }
   camera::OmniRenderOptions render{
       .time_seconds = t,
-      .seed = core::DeriveSeed(c.seed, "pedestrian-image", static_cast<std::uint64_t>(k))};
+      .seed = core::DeriveSeed(c.seed, "pedestrian-image", static_cast<std::uint64_t>(k)),
+      .lighting_seed = core::DeriveSeed(c.seed, "pedestrian-lighting")};
   render.walker_clothing = clothing_;
   if (!options_.full_images) {
     cv::Mat mask = cv::Mat::zeros(rig.camera.height_px, rig.camera.width_px, CV_8UC1);
