@@ -52,8 +52,10 @@ struct RenderedRigTruth {
 };
 
 struct RigCalibrationOptions {
-  // The scene the rig stands in (data/scenes); the rig at its sensor pose.
-  std::string scene = "corridor-5f";
+  // The scene the rig stands in for the centre, horizon and quartic steps (data/scenes); the rig
+  // at its sensor pose. corridor-4f: in the lamp-lit corridor-5f the gray board's outline merges
+  // with the floor and walls around it and the centre search finds no circle.
+  std::string scene = "corridor-4f";
   std::uint64_t seed = 1;
   double lrf_height_meters = 0.9;  // the thesis' LMS-100 at 90 cm
   // Walkers around the gray board (the centre search must survive feet on the board).
