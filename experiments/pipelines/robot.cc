@@ -243,6 +243,16 @@ RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
   return run;
 }
 
+namespace {
+
+nlohmann::json Median(std::vector<double> values) {
+  if (values.empty()) return nullptr;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+}  // namespace
+
 nlohmann::json ToJson(const RobotRun& run) {
   const auto counts = [](const metrics::ConfusionCounts& k) {
     return nlohmann::json{
@@ -259,10 +269,14 @@ nlohmann::json ToJson(const RobotRun& run) {
   }
   // Why candidates within the range gate were rejected, and the walkers no candidate found.
   nlohmann::json rejected = nlohmann::json::object();
+  std::vector<double> person_skin;  // skin fractions of the people the skin test rejected
   for (const FrameResult& f : run.people.frames) {
     missed += f.missed_walkers;
     for (const CandidateResult& c : f.candidates) {
       if (c.detected) continue;
+      if (c.walker >= 0 && c.confirmation.reason == people::ConfirmationReason::kNoSkin) {
+        person_skin.push_back(c.confirmation.skin_fraction);
+      }
       const std::string reason = people::ConfirmationReasonName(c.confirmation.reason);
       const std::string key = reason + (c.walker >= 0 ? " (person)" : " (no person)");
       rejected[key] = rejected.value(key, 0) + 1;
@@ -285,7 +299,8 @@ nlohmann::json ToJson(const RobotRun& run) {
            {{"dropped_by_static_map", dropped_static},
             {"on_dynamic_cells", on_dynamic},
             {"rejected", rejected},
-            {"walkers_without_candidate", missed}}},
+            {"walkers_without_candidate", missed},
+            {"rejected_people_median_skin_fraction", Median(person_skin)}}},
           {"detection_per_frame",
            {{"acc", share(run.people.detection_frames_right, frames)}, {"frames", frames}}},
           {"tracking", counts(run.people.tracking)},

@@ -2,6 +2,9 @@
 // left out of scan matching and of the static map, for each solver family, end to end
 // (experiments/pipelines/robot.h); and fig-5.23-5.24: the static and dynamic maps of that walk.
 #include <filesystem>
+#include <map>
+#include <mutex>
+#include <tuple>
 
 #include "experiments/figures/plot.h"
 #include "experiments/tables/pedestrian_tables.h"
@@ -12,16 +15,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One solver per family: local point-to-line, local on the distance field, the thesis' global
-// PSO hybrid, the exhaustive lattice.
+// One solver per family: local point-to-line, the thesis' global PSO hybrid on the distance
+// field, the exhaustive lattice.
 const std::vector<std::string>& Families() {
-  static const std::vector<std::string> families = {"icp-line", "field-lm", "pso+field-lm",
-                                                    "correlative"};
+  static const std::vector<std::string> families = {"icp-line", "pso+field-lm", "correlative"};
   return families;
 }
 
-pipelines::RobotRun RunCrowded(const RunContext& context, const std::string& solver,
-                               bool filter) {
+// Once per process per (solver, filtering, seed, quick): fig-5.23-5.24 reuses filter-people's.
+const pipelines::RobotRun& RunCrowded(const RunContext& context, const std::string& solver,
+                                      bool filter) {
+  static std::mutex mutex;
+  static std::map<std::tuple<std::string, bool, std::uint64_t, bool>, pipelines::RobotRun> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto key = std::make_tuple(solver, filter, context.seed, context.quick);
+  if (const auto it = cache.find(key); it != cache.end()) return it->second;
   pipelines::RobotOptions options;
   options.solver = solver;
   options.filter_people = filter;
@@ -30,7 +38,8 @@ pipelines::RobotRun RunCrowded(const RunContext& context, const std::string& sol
   const auto c = pipelines::PedestrianCaseByName("crowded", context.seed);
   // The truth rig: this experiment is about matching and mapping; the calibrated rig's part is
   // in table-5.11 … table-5.14.
-  return pipelines::RunRobot(c, pipelines::PedestrianRig(), options);
+  return cache.emplace(key, pipelines::RunRobot(c, pipelines::PedestrianRig(), options))
+      .first->second;
 }
 
 io::ResultTable RunFilterPeople(const RunContext& context) {
@@ -48,7 +57,7 @@ io::ResultTable RunFilterPeople(const RunContext& context) {
   size_t done = 0;
   for (const std::string& solver : Families()) {
     for (const bool filter : {true, false}) {
-      const pipelines::RobotRun run = RunCrowded(context, solver, filter);
+      const pipelines::RobotRun& run = RunCrowded(context, solver, filter);
       r.table.AddRow({solver, std::string(filter ? "yes" : "no"), run.localisation.mean_meters,
                       run.localisation.max_meters, 100.0 * run.walker_cell_share(),
                       100.0 * run.dynamic_map.precision(), 100.0 * run.dynamic_map.recall(),
@@ -81,7 +90,7 @@ io::ResultTable RunFig523(const RunContext& context) {
                      "dynamic map precision (%)", "dynamic map recall (%)",
                      "localisation mean error (m)"};
   for (const bool filter : {false, true}) {
-    const pipelines::RobotRun run = RunCrowded(context, pipelines::RobotOptions{}.solver, filter);
+    const pipelines::RobotRun& run = RunCrowded(context, pipelines::RobotOptions{}.solver, filter);
     r.table.AddRow({std::string(filter ? "yes" : "no"), 100.0 * run.walker_cell_share(),
                     100.0 * run.dynamic_map.precision(), 100.0 * run.dynamic_map.recall(),
                     run.localisation.mean_meters});
