@@ -1,6 +1,7 @@
 #include "solvers/incremental_localizer.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -12,30 +13,44 @@
 #include "models/core/error.h"
 #include "models/core/rng.h"
 #include "models/core/timer.h"
+#include "solvers/registry.h"
 
 namespace omnilrf::solvers {
 namespace {
 
 std::vector<Eigen::Vector2d> ScanPoints(const sensors::LaserScan& scan,
                                         const std::vector<bool>& skip, double max_range,
-                                        double max_spacing) {
+                                        double max_spacing, double max_incidence_degrees) {
   std::vector<Eigen::Vector2d> points;
+  std::vector<double> ranges, angles;
   points.reserve(scan.size());
   for (size_t i = 0; i < scan.size(); ++i) {
     if (!scan.IsValid(i) || (!skip.empty() && skip[i])) continue;
     if (max_range > 0.0 && scan.ranges[i] > max_range) continue;
     points.push_back(scan.Point(i));
+    ranges.push_back(scan.ranges[i]);
+    angles.push_back(scan.BeamAngle(i));
   }
-  if (max_spacing <= 0.0 || points.size() < 2) return points;
+  const bool incidence = max_incidence_degrees > 0.0 && max_incidence_degrees < 90.0;
+  if ((max_spacing <= 0.0 && !incidence) || points.size() < 2) return points;
+  // A surface at incidence φ is sampled r·Δα/cos φ apart: a point whose nearer neighbour is
+  // farther lies on a surface seen more obliquely than max_incidence (or on none).
+  const double secant = incidence ? 1.0 / std::cos(core::DegreesToRadians(max_incidence_degrees))
+                                  : 0.0;
+  const auto near = [&](size_t i, size_t j) {
+    const double squared = (points[i] - points[j]).squaredNorm();
+    if (max_spacing > 0.0 && squared > max_spacing * max_spacing) return false;
+    if (!incidence) return true;
+    const double limit = ranges[i] * std::abs(angles[i] - angles[j]) * secant;
+    return squared <= limit * limit;
+  };
   // Neighbours in the kept order (a no-return beam between two readings does not separate them).
-  const double max_squared = max_spacing * max_spacing;
   std::vector<Eigen::Vector2d> dense;
   dense.reserve(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
-    const bool near_previous = i > 0 && (points[i] - points[i - 1]).squaredNorm() <= max_squared;
-    const bool near_next =
-        i + 1 < points.size() && (points[i] - points[i + 1]).squaredNorm() <= max_squared;
-    if (near_previous || near_next) dense.push_back(points[i]);
+    if ((i > 0 && near(i, i - 1)) || (i + 1 < points.size() && near(i, i + 1))) {
+      dense.push_back(points[i]);
+    }
   }
   return dense;
 }
@@ -94,6 +109,26 @@ core::Pose2 FuseWithOdometry(const core::Pose2& corrected, const core::Pose2& gu
                      guess.theta() + fused.z() / radius);
 }
 
+// The odometry variance model's floors: a standing robot's increment still carries the
+// variance of 5 cm of travel and ~1° of turn (below that a match's own noise dominates), and a
+// metre of travel adds as much heading variance as 0.1 rad of turning (wheel slip on straights).
+constexpr double kTravelFloorMeters = 0.05;
+constexpr double kTurnFloorRadians = 0.02;
+constexpr double kTurnPerMeterRadians = 0.1;
+// Learned rates stay within these (m² per metre, rad² per radian).
+constexpr double kMinRate = 1e-6;
+constexpr double kMaxRate = 1.0;
+// A match's residual σ floor (m), as in FuseWithOdometry.
+constexpr double kResidualFloorMeters = 0.005;
+
+double TravelMeasure(const core::Pose2& increment) {
+  return increment.TranslationDistance({}) + kTravelFloorMeters;
+}
+double TurnMeasure(const core::Pose2& increment) {
+  return std::abs(increment.theta()) + kTurnPerMeterRadians * increment.TranslationDistance({}) +
+         kTurnFloorRadians;
+}
+
 }  // namespace
 
 const char* ToString(LocalizerMode mode) {
@@ -119,7 +154,21 @@ LocalizerMode LocalizerModeFromString(std::string_view name) {
                              "'; known: " + KnownValues(mode));
 }
 
-void IncrementalLocalizerOptions::Validate() const { core::CheckRules(*this, "localizer"); }
+void IncrementalLocalizerOptions::Validate() const {
+  core::CheckRules(*this, "localizer");
+  if (retry_window_min_meters > retry_window_max_meters) {
+    throw core::InvalidOptions("localizer: retry_window_min_m = " +
+                               std::to_string(retry_window_min_meters) +
+                               " m; must be <= retry_window_max_m = " +
+                               std::to_string(retry_window_max_meters) + " m");
+  }
+  if (retry_window_min_degrees > retry_window_max_degrees) {
+    throw core::InvalidOptions("localizer: retry_window_min_deg = " +
+                               std::to_string(retry_window_min_degrees) +
+                               " deg; must be <= retry_window_max_deg = " +
+                               std::to_string(retry_window_max_degrees) + " deg");
+  }
+}
 
 IncrementalLocalizer::IncrementalLocalizer(std::unique_ptr<ScanMatcher> matcher,
                                            const IncrementalLocalizerOptions& options,
@@ -127,6 +176,68 @@ IncrementalLocalizer::IncrementalLocalizer(std::unique_ptr<ScanMatcher> matcher,
     : matcher_(std::move(matcher)), options_(options), start_(start) {
   if (!matcher_) throw core::InvalidInput("IncrementalLocalizer: no scan matcher");
   options_.Validate();
+  if (!options_.retry_solver.empty()) {
+    retry_matcher_ = CreateScanMatcher(options_.retry_solver);
+    // The retry matches against the same prepared reference, so it scores on the same field.
+    retry_matcher_->set_scoring_options(matcher_->scoring_options());
+  }
+  translation_rate_ = options_.odometry_noise_m_per_sqrt_m * options_.odometry_noise_m_per_sqrt_m;
+  // σ_deg over 1° → rad² per rad: (σ·π/180)² / (π/180).
+  rotation_rate_ = core::DegreesToRadians(options_.odometry_noise_deg_per_sqrt_deg *
+                                          options_.odometry_noise_deg_per_sqrt_deg);
+}
+
+Eigen::Vector2d IncrementalLocalizer::OdometryVariance(const core::Pose2& increment) const {
+  return {translation_rate_ * TravelMeasure(increment), rotation_rate_ * TurnMeasure(increment)};
+}
+
+double IncrementalLocalizer::Innovation(const core::Pose2& corrected, const core::Pose2& guess,
+                                        const MatchResult& match) const {
+  const double radius = match.degeneracy ? match.degeneracy->radius_meters : 1.0;
+  const Eigen::Vector3d delta(corrected.x() - guess.x(), corrected.y() - guess.y(),
+                              core::AngleDifference(corrected.theta(), guess.theta()) * radius);
+  const Eigen::Vector3d odometry_variance(accumulated_variance_.x(), accumulated_variance_.x(),
+                                          accumulated_variance_.y() * radius * radius);
+  if (!match.degeneracy) return delta.cwiseQuotient(odometry_variance).dot(delta);
+  // (Σ_o + Ω⁻¹)⁻¹ = Ω (Σ_o Ω + I)⁻¹ needs no inverse of a possibly singular Ω.
+  const Eigen::Matrix3d information =
+      match.degeneracy->information /
+      std::max(match.cost, kResidualFloorMeters * kResidualFloorMeters);
+  const Eigen::Matrix3d m =
+      odometry_variance.asDiagonal() * information + Eigen::Matrix3d::Identity();
+  return delta.dot(information * m.lu().solve(delta));
+}
+
+double IncrementalLocalizer::Overlap(const core::Pose2& pose,
+                                     std::span<const Eigen::Vector2d> source) const {
+  if (source.empty() || !reference_.prepared) return 0.0;
+  const KdTree2& tree = reference_.prepared->Tree();
+  const double max_squared = options_.inlier_distance_meters * options_.inlier_distance_meters;
+  size_t inliers = 0;
+  for (const Eigen::Vector2d& p : source) {
+    if (tree.Nearest(pose.TransformPoint(p), max_squared).index >= 0) ++inliers;
+  }
+  return static_cast<double>(inliers) / static_cast<double>(source.size());
+}
+
+void IncrementalLocalizer::LearnOdometryNoise(const core::Pose2& corrected,
+                                              const core::Pose2& guess,
+                                              const core::Pose2& increment) {
+  const double alpha = options_.odometry_noise_learn_rate;
+  if (alpha <= 0.0) return;
+  const core::Pose2 correction = core::Pose2::Between(guess, corrected);
+  // Winsorised at 3σ (9 × the variance), so one bad match moves a rate by at most 8α of itself.
+  const double translation_sample = std::min(
+      0.5 * correction.TranslationDistance({}) * correction.TranslationDistance({}) /
+          TravelMeasure(increment),
+      9.0 * translation_rate_);
+  const double rotation_sample =
+      std::min(correction.theta() * correction.theta() / TurnMeasure(increment),
+               9.0 * rotation_rate_);
+  translation_rate_ = std::clamp((1.0 - alpha) * translation_rate_ + alpha * translation_sample,
+                                 kMinRate, kMaxRate);
+  rotation_rate_ =
+      std::clamp((1.0 - alpha) * rotation_rate_ + alpha * rotation_sample, kMinRate, kMaxRate);
 }
 
 std::vector<std::uint64_t> IncrementalLocalizer::ChooseKeyframes(
@@ -198,7 +309,8 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
                              std::to_string(scan.size()) + " beams");
   }
   std::vector<Eigen::Vector2d> points =
-      ScanPoints(scan, skip, options_.max_range_meters, options_.max_point_spacing_meters);
+      ScanPoints(scan, skip, options_.max_range_meters, options_.max_point_spacing_meters,
+                 options_.max_incidence_degrees);
   LocalizedPose result;
   result.time_seconds = scan.time;
   const size_t index = trajectory_.size();
@@ -218,6 +330,7 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
   const core::Pose2 increment = core::Pose2::Between(previous_odometry_, odometry);
   const core::Pose2 prediction = trajectory_.back().pose * increment;
   previous_odometry_ = odometry;
+  accumulated_variance_ += OdometryVariance(increment);
   result.pose = prediction;
   if (keyframes_.empty()) {
     // Nothing to match against yet (the scans so far had no points): odometry, and this scan
@@ -245,7 +358,43 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
       if (!have_reference) {
         throw core::InvalidInput("IncrementalLocalizer: fewer than two reference points");
       }
-      const MatchResult match = matcher_->Match(*reference_.prepared, source, guess);
+      MatchResult match = matcher_->Match(*reference_.prepared, source, guess);
+      // The judge: an implausible correction or too little overlap → retry globally.
+      result.mahalanobis = std::sqrt(std::max(0.0, Innovation(match.pose, guess, match)));
+      result.overlap = Overlap(match.pose, source);
+      const bool implausible =
+          options_.judge_sigmas > 0.0 && result.mahalanobis > options_.judge_sigmas;
+      const bool thin = result.overlap < options_.min_overlap;
+      bool keep_match = true;
+      if (implausible || thin) {
+        result.doubtful = true;
+        ++stats_.doubtful;
+        keep_match = false;
+        if (retry_matcher_) {
+          const double k = options_.retry_window_sigmas;
+          const SearchWindow window{
+              .xy_meters = std::clamp(k * std::sqrt(accumulated_variance_.x()),
+                                      options_.retry_window_min_meters,
+                                      options_.retry_window_max_meters),
+              .theta_degrees = std::clamp(
+                  core::RadiansToDegrees(k * std::sqrt(accumulated_variance_.y())),
+                  options_.retry_window_min_degrees, options_.retry_window_max_degrees)};
+          retry_matcher_->set_search_window(window);
+          retry_matcher_->set_seed(core::DeriveSeed(options_.seed, "localizer/retry", index));
+          MatchResult retry = retry_matcher_->Match(*reference_.prepared, source, guess);
+          const double retry_overlap = Overlap(retry.pose, source);
+          // The window bounds the lattice, not the refinement: on intel, whose odometry errs by
+          // up to half a metre and 10° at once (heavier tails than the learned σ), the right
+          // pose lies outside it, and rejecting such retries triples the relation error.
+          if (retry_overlap >= options_.min_overlap) {
+            match = std::move(retry);
+            result.overlap = retry_overlap;
+            result.retried = true;
+            ++stats_.retried;
+            keep_match = true;
+          }
+        }
+      }
       stats_.match_seconds += stopwatch.ElapsedSeconds();
       const double max_cost = options_.max_cost_fraction *
                               matcher_->scoring_options().truncation_meters *
@@ -271,13 +420,15 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
       const bool jump_ok = corrected.TranslationDistance(guess) <= max_jump &&
                            corrected.RotationDistance(guess) <=
                                core::DegreesToRadians(options_.max_correction_degrees);
-      if (cost_ok && jump_ok) {
+      if (keep_match && cost_ok && jump_ok) {
         result.pose = reference_.anchor * corrected;
         result.matched = true;
         result.cost = match.cost;
         ++stats_.matched;
+        if (!degenerate) LearnOdometryNoise(corrected, guess, increment);
+        accumulated_variance_.setZero();
       } else {
-        ++stats_.fallbacks;
+        ++stats_.fallbacks;  // doubtful and not recovered, too costly, or a jump
       }
     } catch (const core::InvalidInput&) {
       stats_.match_seconds += stopwatch.ElapsedSeconds();
@@ -300,6 +451,9 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
                                                       : keyframes_.size();
     while (keyframes_.size() > keep) keyframes_.pop_front();
   }
+  stats_.odometry_noise_m_per_sqrt_m = std::sqrt(translation_rate_);
+  stats_.odometry_noise_deg_per_sqrt_deg =
+      std::sqrt(core::RadiansToDegrees(rotation_rate_));
   trajectory_.push_back(result);
   return trajectory_.back();
 }

@@ -31,6 +31,22 @@
 //    scan says nothing (a corridor's length) and the match where it is sure (its width, the
 //    heading), with every direction in between weighed instead of a yes/no degeneracy test.
 //
+// Judging each match (a doubtful match is retried by a global matcher, then kept or dropped):
+//  - the odometry's noise is learned from the log: every accepted, well-conditioned match's
+//    correction of the prediction is a sample of the odometry's error over that increment, and
+//    the variance rates (m² per metre travelled, rad² per radian turned) follow their running
+//    mean from a prior (`odometry_noise_*`), each sample winsorised at 3σ so one bad match
+//    cannot inflate them; the variance accumulates over scans without an accepted match;
+//  - a match is doubtful when its correction c is implausible for the odometry,
+//    cᵀ (Σ_odometry + Ω_match⁻¹)⁻¹ c > judge_sigmas² (the innovation test of a Kalman filter;
+//    Ω_match the match's information, so a corridor's free direction is not held against it),
+//    or fewer than `min_overlap` of its points lie within `inlier_distance_meters` of the map;
+//  - a doubtful match is retried by `retry_solver` (a global matcher of the registry) over a
+//    window of retry_window_sigmas σ of the accumulated odometry uncertainty around the
+//    prediction (Olson 2009's correlative search, sized as Cartographer's real-time correlative
+//    matcher is, by what odometry cannot rule out); the retry is kept when its overlap passes,
+//    otherwise the prediction is (and the uncertainty keeps growing until a match is accepted).
+//
 // Poses are of the sensor; with the LRF at the robot centre (the simulator, the benchmark logs)
 // they are the robot's. Deterministic for deterministic solvers; stochastic solvers are
 // re-seeded per scan from (seed, scan index). Not thread-safe.
@@ -39,6 +55,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -123,8 +140,37 @@ struct IncrementalLocalizerOptions {
   // corridor drive is lost scan by scan (table-5.8: every solver kept 0-1 cm of each 4.5 cm
   // step). Depth edges keep their near side, whose neighbour is close.
   double max_point_spacing_meters = 0.0;
+  // The same rule scaled by the beam spacing: a point whose nearer scan neighbour is farther
+  // than r·Δα / cos(max_incidence) lies on a surface seen more obliquely than this (0 = off).
+  // Unlike the fixed spacing it keeps far walls of a 1° scan and drops near grazing ones of a
+  // 0.5° scan alike.
+  double max_incidence_degrees = 0.0;
   // Source points per match (evenly strided; 0 = all): bounds the cost of 0.25° scans.
   int max_source_points = 0;
+  // The odometry noise prior (σ over one metre travelled, over one radian turned, and the
+  // heading's σ per metre of travel): generous, since a too-small prior judges good matches
+  // doubtful until the rates are learned; learn_rate the running mean's weight (0 = keep the
+  // prior). The floor terms keep a standing robot's σ above the matches' own noise.
+  double odometry_noise_m_per_sqrt_m = 0.1;
+  double odometry_noise_deg_per_sqrt_deg = 1.0;
+  double odometry_noise_learn_rate = 0.05;
+  // Innovation gate: a correction beyond this Mahalanobis distance is doubtful (4: χ²(3) 0.1 %).
+  double judge_sigmas = 4.0;
+  // Overlap gate: the fraction of a match's source points within inlier_distance of the map.
+  // 0 = off.
+  // 0.5: a good match of intel's scans, 0.55 m apart, keeps ≥ 0.6 of its points within 0.1 m
+  // (median 0.94); a match slid 0.7 m along fr079's corridor keeps 0.37.
+  double min_overlap = 0.5;
+  double inlier_distance_meters = 0.1;
+  // The global matcher retrying a doubtful match ("" = none: a doubtful match falls back to the
+  // prediction). Created from the registry with its defaults.
+  std::string retry_solver = "correlative";
+  // The retry's window: this many σ of the accumulated odometry uncertainty, within the bounds.
+  double retry_window_sigmas = 4.0;
+  double retry_window_min_meters = 0.1;
+  double retry_window_max_meters = 2.0;
+  double retry_window_min_degrees = 2.0;
+  double retry_window_max_degrees = 45.0;
   // Base seed of stochastic solvers; scan k uses core::DeriveSeed(seed, "localizer", k).
   std::uint64_t seed = 1;
   template <typename Visitor>
@@ -165,8 +211,36 @@ struct IncrementalLocalizerOptions {
       core::AtLeast(0.0));
     v({"max_point_spacing_m", "max_point_spacing"}, max_point_spacing_meters, "m",
       "ignore readings this far from both scan neighbours (0 = none)", core::AtLeast(0.0));
+    v("max_incidence_deg", max_incidence_degrees, "deg",
+      "ignore readings on surfaces seen more obliquely than this (0 = none)",
+      core::InRange(0.0, 90.0));
     v("max_source_points", max_source_points, "points", "source points per match (0 = all)",
       core::AtLeast(0));
+    v("odometry_noise_m_per_sqrt_m", odometry_noise_m_per_sqrt_m, "m/sqrt(m)",
+      "judge: prior odometry translation sigma over 1 m", core::GreaterThan(0.0));
+    v("odometry_noise_deg_per_sqrt_deg", odometry_noise_deg_per_sqrt_deg, "deg/sqrt(deg)",
+      "judge: prior odometry heading sigma over 1 deg", core::GreaterThan(0.0));
+    v("odometry_noise_learn_rate", odometry_noise_learn_rate, "",
+      "judge: weight of each match in the learned odometry noise (0 = prior)",
+      core::InRange(0.0, 1.0));
+    v("judge_sigmas", judge_sigmas, "sigma",
+      "judge: a correction beyond this Mahalanobis distance is doubtful (0 = never)",
+      core::AtLeast(0.0));
+    v("min_overlap", min_overlap, "", "judge: doubtful below this fraction of inliers (0 = off)",
+      core::InRange(0.0, 1.0));
+    v("inlier_distance_m", inlier_distance_meters, "m", "judge: an inlier is this near the map",
+      core::GreaterThan(0.0));
+    v("retry_solver", retry_solver, "", "global matcher retrying a doubtful match (\"\" = none)");
+    v("retry_window_sigmas", retry_window_sigmas, "sigma",
+      "retry window: odometry sigmas since the last accepted match", core::GreaterThan(0.0));
+    v("retry_window_min_m", retry_window_min_meters, "m", "retry window: x/y half-width floor",
+      core::GreaterThan(0.0));
+    v("retry_window_max_m", retry_window_max_meters, "m", "retry window: x/y half-width cap",
+      core::GreaterThan(0.0));
+    v("retry_window_min_deg", retry_window_min_degrees, "deg",
+      "retry window: heading half-width floor", core::InRange(0.0, 180.0));
+    v("retry_window_max_deg", retry_window_max_degrees, "deg",
+      "retry window: heading half-width cap", core::InRange(0.0, 180.0));
     v("seed", seed, "", "base seed of stochastic solvers");
   }
   // Throws core::InvalidOptions naming the key, value, unit and rule.
@@ -180,6 +254,10 @@ struct LocalizedPose {
   bool degenerate = false;  // the match was degenerate (projected with project_degenerate)
   bool keyframe = false;
   double cost = 0.0;  // the match's shared-objective cost (m²), 0 when not matched
+  bool doubtful = false;  // the first match failed the judge (see the class comment)
+  bool retried = false;   // ... and the retry solver's match was kept
+  double overlap = 0.0;   // the kept (or last tried) match's inlier fraction
+  double mahalanobis = 0.0;  // the first match's correction, in odometry σ (innovation test)
 };
 
 struct LocalizerStats {
@@ -189,6 +267,11 @@ struct LocalizerStats {
   int degenerate = 0;
   int keyframes = 0;
   int reference_builds = 0;  // references (fields) built
+  int doubtful = 0;          // matches the judge doubted (retried when a retry solver is set)
+  int retried = 0;           // doubtful matches replaced by the retry solver's
+  // The learned odometry noise at the end (σ over 1 m travelled, σ over 1° turned).
+  double odometry_noise_m_per_sqrt_m = 0.0;
+  double odometry_noise_deg_per_sqrt_deg = 0.0;
   double match_seconds = 0.0;
 };
 
@@ -229,8 +312,23 @@ class IncrementalLocalizer {
   bool UpdateReference(const core::Pose2& prediction);
   void AddKeyframe(const core::Pose2& pose, std::vector<Eigen::Vector2d> points);
 
+  // The odometry's variance over `increment`: translation per axis (m²) and heading (rad²).
+  Eigen::Vector2d OdometryVariance(const core::Pose2& increment) const;
+  // Innovation test statistic (squared Mahalanobis distance) of a match's correction.
+  double Innovation(const core::Pose2& corrected, const core::Pose2& guess,
+                    const MatchResult& match) const;
+  double Overlap(const core::Pose2& pose, std::span<const Eigen::Vector2d> source) const;
+  void LearnOdometryNoise(const core::Pose2& corrected, const core::Pose2& guess,
+                          const core::Pose2& increment);
+
   std::unique_ptr<ScanMatcher> matcher_;
+  std::unique_ptr<ScanMatcher> retry_matcher_;  // null without a retry solver
   IncrementalLocalizerOptions options_;
+  // Learned variance rates: m² per metre (per axis), rad² per radian.
+  double translation_rate_ = 0.0;
+  double rotation_rate_ = 0.0;
+  // The odometry's variance since the last accepted match (m² per axis, rad²).
+  Eigen::Vector2d accumulated_variance_ = Eigen::Vector2d::Zero();
   core::Pose2 start_;
   core::Pose2 previous_odometry_;
   std::deque<Keyframe> keyframes_;  // oldest first

@@ -65,7 +65,10 @@ void AddLocalizeCommand(CLI::App& app) {
     io::WriteTrajectory(args->out, run.trajectory);
     std::cout << args->out << ": " << run.trajectory.size() << " poses (" << run.stats.matched
               << " matched, " << run.stats.fallbacks << " odometry fallbacks, "
-              << run.stats.degenerate << " degenerate, " << run.stats.keyframes << " keyframes) in "
+              << run.stats.degenerate << " degenerate, " << run.stats.doubtful << " doubtful, "
+              << run.stats.retried << " retried, " << run.stats.keyframes << " keyframes; odometry "
+              << run.stats.odometry_noise_m_per_sqrt_m << " m/sqrt(m), "
+              << run.stats.odometry_noise_deg_per_sqrt_deg << " deg/sqrt(deg)) in "
               << run.wall_time_seconds << " s\n";
   });
 }

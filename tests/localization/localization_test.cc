@@ -4,7 +4,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
+#include <memory>
 
 #include "experiments/io/trajectory.h"
 #include "experiments/pipelines/localize_log.h"
@@ -102,6 +104,113 @@ TEST(IncrementalLocalizer, RebuildsTheMapReferenceOnlyWhenEnoughKeyframesAreNew)
   EXPECT_GT(a.stats.reference_builds, b.stats.reference_builds);
   EXPECT_GE(a.stats.reference_builds, a.stats.keyframes - 1);
   EXPECT_LT(MeanError(b, run), 0.1);
+}
+
+// A matcher that returns its inner matcher's pose, except on one call, where it adds an offset
+// (a wrong match of the kind a corridor or a glass wall produces).
+class OneBadMatch : public solvers::ScanMatcher {
+ public:
+  OneBadMatch(std::unique_ptr<solvers::ScanMatcher> inner, int bad_call, core::Pose2 offset)
+      : inner_(std::move(inner)), bad_call_(bad_call), offset_(offset) {}
+  std::string name() const override { return "one-bad-match"; }
+  solvers::SolverBudget budget() const override { return {}; }
+
+ protected:
+  solvers::SearchOutcome DoMatch(const solvers::MatchProblem& problem,
+                                 const core::Pose2& start) override {
+    solvers::SearchOutcome outcome = inner_->Search(problem, start);
+    if (calls_++ == bad_call_) outcome.pose = outcome.pose * offset_;
+    return outcome;
+  }
+
+ private:
+  std::unique_ptr<solvers::ScanMatcher> inner_;
+  int bad_call_;
+  core::Pose2 offset_;
+  int calls_ = 0;
+};
+
+pipelines::LocalizationRun LocalizeWithOneBadMatch(const world::ScenarioRun& run,
+                                                   const solvers::IncrementalLocalizerOptions& o) {
+  solvers::IncrementalLocalizer localizer(
+      std::make_unique<OneBadMatch>(solvers::CreateScanMatcher("ceres"), 20,
+                                    core::Pose2(0.6, -0.4, 0.3)),
+      o, run.frames.front().truth);
+  pipelines::LocalizationRun localized;
+  for (const world::ScenarioFrame& frame : run.frames) {
+    const auto& r = localizer.AddScan(frame.scan, frame.odometry);
+    localized.trajectory.push_back({frame.time_seconds, r.pose});
+  }
+  localized.stats = localizer.stats();
+  return localized;
+}
+
+// One match 0.7 m / 17° off, while odometry says the robot moved a few centimetres: the judge
+// doubts it (its correction and its overlap), the correlative retry over the odometry's window
+// finds the right pose, and the trajectory does not bend; without the judge the error stays in
+// the map for good.
+TEST(IncrementalLocalizer, RetriesAMatchTheOdometryRulesOut) {
+  const world::Scene scene = world::LoadScene("ming-da-2f");
+  world::ScenarioOptions options;
+  options.path = world::ScenarioPathKind::kSquare;
+  const world::ScenarioRun run = world::RunScenario(scene, options, 7);
+  ASSERT_GT(run.frames.size(), 40u);
+  const auto judged = LocalizeWithOneBadMatch(run, {});
+  solvers::IncrementalLocalizerOptions unjudged;
+  unjudged.judge_sigmas = 0.0;
+  unjudged.min_overlap = 0.0;
+  const auto bent = LocalizeWithOneBadMatch(run, unjudged);
+  EXPECT_GE(judged.stats.doubtful, 1);
+  EXPECT_GE(judged.stats.retried, 1);
+  EXPECT_LT(MeanError(judged, run), 0.05);
+  EXPECT_GT(MeanError(bent, run), 0.2);
+}
+
+// Logs nobody tuned on: the defaults on a square drive through another floor with odometry that
+// slips three times as much as the thesis' Pioneer (and a wheel-base error), against the
+// unjudged localiser and the odometry itself.
+TEST(IncrementalLocalizer, DefaultsHoldOnAnUntunedFloorWithSlippingOdometry) {
+  const world::Scene scene = world::LoadScene("ming-da-2f");
+  world::ScenarioOptions options;
+  options.path = world::ScenarioPathKind::kSquare;
+  options.odometry = world::OdometryErrorOptions::Pioneer3DxMingDa4F();
+  options.odometry.wheel_base_scale = 0.97;
+  options.odometry.wheel_slip_sigma_per_sqrt_meter = 0.01;
+  options.odometry.heading_slip_sigma_per_sqrt_radian = 0.03;
+  double odometry_error = 0.0, judged_error = 0.0, unjudged_error = 0.0;
+  solvers::IncrementalLocalizerOptions unjudged;
+  unjudged.judge_sigmas = 0.0;
+  unjudged.min_overlap = 0.0;
+  for (std::uint64_t seed = 0; seed < 2; ++seed) {
+    const world::ScenarioRun run = world::RunScenario(scene, options, 300 + seed);
+    std::vector<core::Pose2> odometry, truth;
+    for (const auto& f : run.frames) {
+      odometry.push_back(f.odometry);
+      truth.push_back(f.truth);
+    }
+    odometry_error += world::SummarizeErrors(world::PositionErrors(odometry, truth)).mean_meters;
+    judged_error += MeanError(pipelines::LocalizeScenario(run, "ceres", "", {}), run);
+    unjudged_error += MeanError(pipelines::LocalizeScenario(run, "ceres", "", unjudged), run);
+  }
+  std::printf("odometry %.4f judged %.4f unjudged %.4f\n", odometry_error / 2, judged_error / 2,
+              unjudged_error / 2);
+  EXPECT_LT(judged_error, 0.5 * odometry_error);
+  EXPECT_LE(judged_error, unjudged_error + 0.01);
+}
+
+TEST(IncrementalLocalizerOptions, RejectsAnUnknownRetrySolverAndAnInvertedWindow) {
+  solvers::IncrementalLocalizerOptions unknown;
+  unknown.retry_solver = "no-such-solver";
+  EXPECT_THROW(solvers::IncrementalLocalizer(solvers::CreateScanMatcher("ceres"), unknown),
+               core::InvalidOptions);
+  solvers::IncrementalLocalizerOptions inverted;
+  inverted.retry_window_min_meters = 3.0;
+  try {
+    inverted.Validate();
+    FAIL() << "no exception";
+  } catch (const core::InvalidOptions& e) {
+    EXPECT_THAT(e.what(), HasSubstr("retry_window_min_m"));
+  }
 }
 
 TEST(IncrementalLocalizer, FallsBackToOdometryWhenThereIsNothingToMatch) {
