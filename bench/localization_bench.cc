@@ -3,8 +3,9 @@
 // nearest keyframes) → occupancy grid of the trajectory, on one thread. Reported as scans per
 // second and as the ratio to real time (log duration / CPU time of one pass). Two variants in
 // the same run: the localiser's defaults with the map's fields rebuilt for every scan (the
-// baseline, map_rebuild_keyframes=0) and the dense-log settings of the real-relations experiment
-// (fields rebuilt when 3 of the nearest keyframes are new, grazing samples dropped).
+// baseline, map_rebuild_keyframes=0) and the defaults (fields rebuilt when the nearest keyframes
+// change, each match judged and a doubtful one retried by the correlative matcher) — the
+// settings of the real-relations experiment, the same for every log.
 // Skips with a message when the data is absent ($OMNILRF_DATA, else ../shared/data beside the
 // project root). The log is read once, outside the timing.
 #include <benchmark/benchmark.h>
@@ -70,11 +71,9 @@ void BM_Fr079LocalizeAndMapRebuildEveryScan(benchmark::State& state) {
 }
 BENCHMARK(BM_Fr079LocalizeAndMapRebuildEveryScan)->Iterations(1)->Unit(benchmark::kSecond);
 
-// The dense-log settings of real-relations (experiments/tables/real_relations.cc).
-void BM_Fr079LocalizeAndMapDenseLogSettings(benchmark::State& state) {
-  RunPipeline(state, "max_point_spacing=0.2,map_rebuild_keyframes=3");
-}
-BENCHMARK(BM_Fr079LocalizeAndMapDenseLogSettings)->Iterations(1)->Unit(benchmark::kSecond);
+// The defaults, as real-relations runs them (experiments/tables/real_relations.cc).
+void BM_Fr079LocalizeAndMapDefaults(benchmark::State& state) { RunPipeline(state, ""); }
+BENCHMARK(BM_Fr079LocalizeAndMapDefaults)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

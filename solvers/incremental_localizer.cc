@@ -35,8 +35,8 @@ std::vector<Eigen::Vector2d> ScanPoints(const sensors::LaserScan& scan,
   if ((max_spacing <= 0.0 && !incidence) || points.size() < 2) return points;
   // A surface at incidence φ is sampled r·Δα/cos φ apart: a point whose nearer neighbour is
   // farther lies on a surface seen more obliquely than max_incidence (or on none).
-  const double secant = incidence ? 1.0 / std::cos(core::DegreesToRadians(max_incidence_degrees))
-                                  : 0.0;
+  const double secant =
+      incidence ? 1.0 / std::cos(core::DegreesToRadians(max_incidence_degrees)) : 0.0;
   const auto near = [&](size_t i, size_t j) {
     const double squared = (points[i] - points[j]).squaredNorm();
     if (max_spacing > 0.0 && squared > max_spacing * max_spacing) return false;
@@ -157,16 +157,15 @@ LocalizerMode LocalizerModeFromString(std::string_view name) {
 void IncrementalLocalizerOptions::Validate() const {
   core::CheckRules(*this, "localizer");
   if (retry_window_min_meters > retry_window_max_meters) {
-    throw core::InvalidOptions("localizer: retry_window_min_m = " +
-                               std::to_string(retry_window_min_meters) +
-                               " m; must be <= retry_window_max_m = " +
-                               std::to_string(retry_window_max_meters) + " m");
+    throw core::InvalidOptions(
+        "localizer: retry_window_min_m = " + std::to_string(retry_window_min_meters) +
+        " m; must be <= retry_window_max_m = " + std::to_string(retry_window_max_meters) + " m");
   }
   if (retry_window_min_degrees > retry_window_max_degrees) {
-    throw core::InvalidOptions("localizer: retry_window_min_deg = " +
-                               std::to_string(retry_window_min_degrees) +
-                               " deg; must be <= retry_window_max_deg = " +
-                               std::to_string(retry_window_max_degrees) + " deg");
+    throw core::InvalidOptions(
+        "localizer: retry_window_min_deg = " + std::to_string(retry_window_min_degrees) +
+        " deg; must be <= retry_window_max_deg = " + std::to_string(retry_window_max_degrees) +
+        " deg");
   }
 }
 
@@ -227,13 +226,12 @@ void IncrementalLocalizer::LearnOdometryNoise(const core::Pose2& corrected,
   if (alpha <= 0.0) return;
   const core::Pose2 correction = core::Pose2::Between(guess, corrected);
   // Winsorised at 3σ (9 × the variance), so one bad match moves a rate by at most 8α of itself.
-  const double translation_sample = std::min(
-      0.5 * correction.TranslationDistance({}) * correction.TranslationDistance({}) /
-          TravelMeasure(increment),
-      9.0 * translation_rate_);
-  const double rotation_sample =
-      std::min(correction.theta() * correction.theta() / TurnMeasure(increment),
-               9.0 * rotation_rate_);
+  const double translation_sample =
+      std::min(0.5 * correction.TranslationDistance({}) * correction.TranslationDistance({}) /
+                   TravelMeasure(increment),
+               9.0 * translation_rate_);
+  const double rotation_sample = std::min(
+      correction.theta() * correction.theta() / TurnMeasure(increment), 9.0 * rotation_rate_);
   translation_rate_ = std::clamp((1.0 - alpha) * translation_rate_ + alpha * translation_sample,
                                  kMinRate, kMaxRate);
   rotation_rate_ =
@@ -373,12 +371,12 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
         if (retry_matcher_) {
           const double k = options_.retry_window_sigmas;
           const SearchWindow window{
-              .xy_meters = std::clamp(k * std::sqrt(accumulated_variance_.x()),
-                                      options_.retry_window_min_meters,
-                                      options_.retry_window_max_meters),
-              .theta_degrees = std::clamp(
-                  core::RadiansToDegrees(k * std::sqrt(accumulated_variance_.y())),
-                  options_.retry_window_min_degrees, options_.retry_window_max_degrees)};
+              .xy_meters =
+                  std::clamp(k * std::sqrt(accumulated_variance_.x()),
+                             options_.retry_window_min_meters, options_.retry_window_max_meters),
+              .theta_degrees =
+                  std::clamp(core::RadiansToDegrees(k * std::sqrt(accumulated_variance_.y())),
+                             options_.retry_window_min_degrees, options_.retry_window_max_degrees)};
           retry_matcher_->set_search_window(window);
           retry_matcher_->set_seed(core::DeriveSeed(options_.seed, "localizer/retry", index));
           MatchResult retry = retry_matcher_->Match(*reference_.prepared, source, guess);
@@ -452,8 +450,7 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
     while (keyframes_.size() > keep) keyframes_.pop_front();
   }
   stats_.odometry_noise_m_per_sqrt_m = std::sqrt(translation_rate_);
-  stats_.odometry_noise_deg_per_sqrt_deg =
-      std::sqrt(core::RadiansToDegrees(rotation_rate_));
+  stats_.odometry_noise_deg_per_sqrt_deg = std::sqrt(core::RadiansToDegrees(rotation_rate_));
   trajectory_.push_back(result);
   return trajectory_.back();
 }

@@ -253,10 +253,10 @@ struct LocalizedPose {
   bool matched = false;     // false: the odometry prediction was kept
   bool degenerate = false;  // the match was degenerate (projected with project_degenerate)
   bool keyframe = false;
-  double cost = 0.0;  // the match's shared-objective cost (m²), 0 when not matched
-  bool doubtful = false;  // the first match failed the judge (see the class comment)
-  bool retried = false;   // ... and the retry solver's match was kept
-  double overlap = 0.0;   // the kept (or last tried) match's inlier fraction
+  double cost = 0.0;         // the match's shared-objective cost (m²), 0 when not matched
+  bool doubtful = false;     // the first match failed the judge (see the class comment)
+  bool retried = false;      // ... and the retry solver's match was kept
+  double overlap = 0.0;      // the kept (or last tried) match's inlier fraction
   double mahalanobis = 0.0;  // the first match's correction, in odometry σ (innovation test)
 };
 

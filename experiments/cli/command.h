@@ -40,6 +40,7 @@ void AddSweepCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddTrackCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
+void AddGraphCommand(CLI::App& app);
 
 // What `omnilrf merge DIRS --out OUT_DIR` does (also the end of an unsplit `omnilrf sweep`):
 // checks every task is present once, prints a summary of failures, writes the tables.

@@ -21,6 +21,10 @@ namespace {
 // Relation end points may lie this far outside the trajectory's time span (the pose is then
 // moved along the odometry, or held).
 constexpr double kSpanToleranceSeconds = 1.0;
+// With the log's odometry (--log) an end point may lie this far outside when the odometry covers
+// it: its pose is the nearest scan's moved along the odometry, the data README's rule (ACES's
+// last relation ends 1.6 s after its last scan, while its ODOM lines run on).
+constexpr double kOdometryToleranceSeconds = 5.0;
 
 std::string Seconds(double value) {
   char text[64];
@@ -63,7 +67,8 @@ void AddEvaluateCommand(CLI::App& app) {
       ->each([args](const std::string&) { args->offset_given = true; });
   command->add_option("--log", args->log,
                       "the CARMEN log the trajectory came from: its raw odometry moves poses from "
-                      "the nearest scan to the relation time");
+                      "the nearest scan to the relation time, and relation times up to 5 s outside "
+                      "the trajectory count when the odometry covers them");
   command->add_option("--json", args->json,
                       "write the result as JSON here (mean and std of the errors and of their "
                       "squares, as Cartographer's metrics tool prints them)");
@@ -92,8 +97,14 @@ void AddEvaluateCommand(CLI::App& app) {
       begin = std::min(begin, p.time_seconds);
       end = std::max(end, p.time_seconds);
     }
-    const double low = begin + offset - kSpanToleranceSeconds;
-    const double high = end + offset + kSpanToleranceSeconds;
+    double low = begin + offset - kSpanToleranceSeconds;
+    double high = end + offset + kSpanToleranceSeconds;
+    if (!odometry.empty()) {
+      low = std::min(
+          low, std::max(begin - kOdometryToleranceSeconds, odometry.begin_time_seconds()) + offset);
+      high = std::max(
+          high, std::min(end + kOdometryToleranceSeconds, odometry.end_time_seconds()) + offset);
+    }
     std::vector<io::Relation> inside;
     const io::Relation* first_outside = nullptr;
     for (const io::Relation& r : relations) {

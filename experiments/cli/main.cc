@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   cli::AddMergeCommand(app);
   cli::AddTrackCommand(app);
   cli::AddRenderCommand(app);
+  cli::AddGraphCommand(app);
 
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

@@ -5,10 +5,10 @@
 // README); the published rows (scan matching, RBPF, graph mapping, Cartographer) are the typed-in
 // side table, labelled as published.
 //
-// Default set: the fastest good solver (ceres) on each log — on intel and aces with the default
-// localiser, on fr079 (0.5° beams, dense corridors) with the dense-log settings below — plus an
-// occupancy map of each trajectory. `omnilrf reproduce --full`: every solver family on every
-// log, with the default settings and (fr079) the dense-log settings.
+// One set of localiser defaults for every log (no per-log settings: a user's own log gets the
+// same). Default set: the fastest good solver (ceres) on each log, plus an occupancy map of each
+// trajectory. `omnilrf reproduce --full`: every solver family on every log, and ceres without
+// the match judge (judge_sigmas=0, min_overlap=0: the localiser before it) for comparison.
 #include <algorithm>
 #include <filesystem>
 #include <string>
@@ -28,7 +28,7 @@ struct RelationLog {
   std::string log_file;        // under data_dir
   std::string relations_file;  // under data_dir
   double offset_seconds;       // the data README's offsets
-  bool dense;                  // 0.5° beams: the dense-log settings apply
+  bool slow;                   // fr079's 4791 scans: not in --quick
 };
 
 const std::vector<RelationLog>& Logs() {
@@ -41,14 +41,8 @@ const std::vector<RelationLog>& Logs() {
   return logs;
 }
 
-// fr079's scans are 0.5° apart and its corridors are seen at grazing incidence: readings more
-// than 0.2 m from both scan neighbours are dropped (they pin a match to the reference's pose,
-// see IncrementalLocalizerOptions::max_point_spacing_meters), and the map's fields are rebuilt
-// only when 3 of the 15 nearest keyframes are new. Measured on fr079 with ceres: 0.639 m at
-// 29× real time with the defaults, 0.058 m at ~50× with these; intel's 1° scans, 0.55 m
-// apart, lose too many points to the spacing filter (0.68 m), so intel and aces keep the
-// defaults.
-constexpr const char* kDenseLogSettings = "max_point_spacing=0.2,map_rebuild_keyframes=3";
+// The localiser before the match judge (doubtful matches kept as they were), for --full.
+constexpr const char* kUnjudgedSettings = "judge_sigmas=0,min_overlap=0";
 
 const std::vector<std::string>& EverySolver() {
   static const std::vector<std::string> solvers = {
@@ -61,15 +55,13 @@ struct Run {
   std::string settings;  // localiser options ("" = defaults)
 };
 
-std::vector<Run> RunsFor(const RelationLog& log, const RunContext& context) {
+std::vector<Run> RunsFor(const RunContext& context) {
   std::vector<Run> runs;
   if (context.full) {
     for (const std::string& s : EverySolver()) runs.push_back({s, ""});
-    if (log.dense) {
-      for (const std::string& s : EverySolver()) runs.push_back({s, kDenseLogSettings});
-    }
+    runs.push_back({"ceres", kUnjudgedSettings});
   } else {
-    runs.push_back({"ceres", log.dense ? kDenseLogSettings : ""});
+    runs.push_back({"ceres", ""});
   }
   return runs;
 }
@@ -108,7 +100,7 @@ io::Table PublishedTable() {
 io::ResultTable RunRealRelations(const RunContext& context) {
   std::vector<const RelationLog*> present;
   for (const RelationLog& log : Logs()) {
-    if (context.quick && log.dense) continue;  // fr079's 4791 scans: not a smoke test
+    if (context.quick && log.slow) continue;  // fr079's 4791 scans: not a smoke test
     if (RealDataPresent(context, log.log_file) && RealDataPresent(context, log.relations_file)) {
       present.push_back(&log);
     }
@@ -130,14 +122,14 @@ io::ResultTable RunRealRelations(const RunContext& context) {
   result.timing_columns = {"time per scan (ms)", "real time factor (x)"};
   std::vector<std::string> missing;
   for (const RelationLog& log : Logs()) {
-    if (!(context.quick && log.dense) &&
+    if (!(context.quick && log.slow) &&
         std::find(present.begin(), present.end(), &log) == present.end()) {
       missing.push_back(log.name);
     }
   }
 
-  size_t total_runs = 0, done = 0;
-  for (const RelationLog* log : present) total_runs += RunsFor(*log, context).size() + 1;
+  const size_t total_runs = present.size() * (RunsFor(context).size() + 1);
+  size_t done = 0;
   nlohmann::json runs_config = nlohmann::json::array();
   for (const RelationLog* log : present) {
     const std::filesystem::path data(context.data_dir);
@@ -163,7 +155,7 @@ io::ResultTable RunRealRelations(const RunContext& context) {
     context.progress(static_cast<double>(++done) / static_cast<double>(total_runs));
 
     bool mapped = false;
-    for (const Run& run : RunsFor(*log, context)) {
+    for (const Run& run : RunsFor(context)) {
       const pipelines::LocalizationRun localized = pipelines::LocalizeLog(
           carmen, run.solver, "", pipelines::ParseLocalizerOptions(run.settings));
       const double seconds = localized.wall_time_seconds;
@@ -203,7 +195,7 @@ io::ResultTable RunRealRelations(const RunContext& context) {
   result.config = {{"logs", nlohmann::json::array()},
                    {"runs", runs_config},
                    {"full", context.full},
-                   {"dense_log_settings", kDenseLogSettings}};
+                   {"unjudged_settings", kUnjudgedSettings}};
   for (const RelationLog* log : present) {
     result.config["logs"].push_back(
         {{"name", log->name}, {"file", log->log_file}, {"offset_seconds", log->offset_seconds}});
@@ -218,14 +210,16 @@ io::ResultTable RunRealRelations(const RunContext& context) {
       "raw odometry is re-chained across the log's anchor lines; tests/io/io_real_data_test.cc).",
       "omnilrf rows: the incremental localiser (scan-to-map over the 15 nearest keyframes of a "
       "growing keyframe map, odometry increment as the initial guess, no loop closure), from "
-      "the first scan's odometry pose, with the default solver options. The published 'scan "
-      "matching only' row is the comparable one; RBPF, graph mapping and Cartographer close "
+      "the first scan's odometry pose, with the default solver options; each match is judged "
+      "(its correction against the odometry's learned noise, its overlap) and a doubtful one "
+      "retried by the correlative matcher. The published 'scan matching only' row is the "
+      "comparable one; RBPF, graph mapping and Cartographer close "
       "loops.",
       "Time per scan and the real-time factor (log duration / wall time of the localiser, one "
       "thread) are timings, not reproducible numbers.",
-      "Default set: ceres on each log (fr079 with the dense-log settings of the config; "
-      "--quick leaves fr079 out). `omnilrf reproduce --full` runs every solver "
-      "family on every log."};
+      "Default set: ceres on each log with the localiser's defaults, the same for every log "
+      "(--quick leaves fr079 out). `omnilrf reproduce --full` runs every solver family on "
+      "every log, and ceres without the match judge (the config's unjudged_settings)."};
   if (!missing.empty()) {
     std::string names;
     for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
