@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   cli::AddTrackCommand(app);
   cli::AddRenderCommand(app);
   cli::AddRunCommand(app);
+  cli::AddGraphCommand(app);
 
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
