@@ -68,9 +68,9 @@ void RunScenario(const Args& args) {
   options.full_images = !args.box_renders;
   // The rig first: a bad rig file fails before any work.
   Progress progress(ShowProgress());
-  const pipelines::RigChoice rig = pipelines::ChooseRig(
-      args.rig_file.empty() ? args.rig : "file", args.rig_file, c.seed,
-      [&](double f) { progress.Set("calibrate", f); });
+  const pipelines::RigChoice rig =
+      pipelines::ChooseRig(args.rig_file.empty() ? args.rig : "file", args.rig_file, c.seed,
+                           [&](double f) { progress.Set("calibrate", f); });
   options.progress = [&](double f) { progress.Set(c.name, f); };
   const pipelines::RobotRun run = pipelines::RunRobot(c, rig.confirmation, options);
   progress.Finish();
@@ -103,15 +103,13 @@ void RunScenario(const Args& args) {
   }
   io::WriteFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
   std::cout << c.name << " (" << summary["pose_source"].get<std::string>() << " pose, "
-            << rig.source << " rig, filtering " << (options.filter_people ? "on" : "off")
-            << ", " << run.frames.size() << " frames): localisation mean "
-            << run.localisation.mean_meters << " m; detection ACC "
-            << run.people.detection.Accuracy() << "; tracking ACC "
+            << rig.source << " rig, filtering " << (options.filter_people ? "on" : "off") << ", "
+            << run.frames.size() << " frames): localisation mean " << run.localisation.mean_meters
+            << " m; detection ACC " << run.people.detection.Accuracy() << "; tracking ACC "
             << run.people.tracking.Accuracy() << "; dynamic map precision "
             << run.dynamic_map.precision() << " recall " << run.dynamic_map.recall()
             << "; walker cells in the static map " << run.walker_cell_share() << "; "
-            << 1e3 * run.pipeline_seconds_per_frame << " ms per frame; wrote " << args.out
-            << "\n";
+            << 1e3 * run.pipeline_seconds_per_frame << " ms per frame; wrote " << args.out << "\n";
 }
 
 void RunRecording(const Args& args) {
@@ -121,7 +119,8 @@ void RunRecording(const Args& args) {
   // Odometry: --odom, else odom.txt beside the scans (as `omnilrf track`).
   const fs::path folder = fs::path(args.scans).parent_path();
   std::string odom_path = args.odom;
-  if (odom_path.empty() && fs::exists(folder / "odom.txt")) odom_path = (folder / "odom.txt").string();
+  if (odom_path.empty() && fs::exists(folder / "odom.txt"))
+    odom_path = (folder / "odom.txt").string();
   if (args.pose == "estimated" && odom_path.empty()) {
     throw core::InvalidOptions(
         "--pose estimated: " + args.scans +
@@ -151,8 +150,8 @@ void RunRecording(const Args& args) {
   std::optional<maps::DynamicMap> last;
   Progress progress(ShowProgress());
   const core::Stopwatch watch;
-  const std::vector<pipelines::PeopleFrame> frames = pipelines::TrackPeople(
-      scans, options, [&](size_t k, const maps::DynamicMap& map) {
+  const std::vector<pipelines::PeopleFrame> frames =
+      pipelines::TrackPeople(scans, options, [&](size_t k, const maps::DynamicMap& map) {
         const maps::OccupancyGrid& d = map.dynamic_map();
         if (trail.empty()) trail = cv::Mat::zeros(d.height(), d.width(), CV_8UC1);
         const double threshold = d.options().occupied_threshold;
@@ -175,8 +174,8 @@ void RunRecording(const Args& args) {
     matched += f.ego_matched ? 1 : 0;
     candidates += static_cast<std::int64_t>(f.candidates.size());
   }
-  summary["localisation"] = {{"matched_share", static_cast<double>(matched) /
-                                                   static_cast<double>(frames.size())}};
+  summary["localisation"] = {
+      {"matched_share", static_cast<double>(matched) / static_cast<double>(frames.size())}};
   summary["people"] = {{"candidates", candidates}};
   if (!labels.empty()) {
     summary["clear_mot"] = metrics::ToJson(
@@ -267,10 +266,12 @@ void AddRunCommand(CLI::App& app) {
                       "scans, with the laser's mount from tf_static.txt there)");
   command->add_option("--truth", args->truth,
                       "with --scans: labelled people (t_sec frame_id track_id x y) for CLEAR-MOT");
-  command->add_option("--out", args->out,
-                      "folder for summary.json, trajectory.txt, static-map.png, dynamic-map.png "
-                      "(and, for a scenario, truth.txt, odometry.txt, scenario.json, contact-sheet.png and, "
-                      "calibrated, the rig file rig.json)")
+  command
+      ->add_option(
+          "--out", args->out,
+          "folder for summary.json, trajectory.txt, static-map.png, dynamic-map.png "
+          "(and, for a scenario, truth.txt, odometry.txt, scenario.json, contact-sheet.png and, "
+          "calibrated, the rig file rig.json)")
       ->required();
   command
       ->add_option("--pose", args->pose,

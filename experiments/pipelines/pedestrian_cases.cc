@@ -279,8 +279,8 @@ PedestrianFrame PedestrianWorld::Frame(int k, const core::Pose2& robot) {
     }
     render.render_mask = mask;
   }
-  f.image = camera::RenderOmniImage(scene, snapshot, rig.camera, camera::OmniRig{.pose = robot},
-                                    render);
+  f.image =
+      camera::RenderOmniImage(scene, snapshot, rig.camera, camera::OmniRig{.pose = robot}, render);
   return f;
 }
 
@@ -385,8 +385,8 @@ void PedestrianPipeline::Track(const PedestrianFrame& frame, const core::Pose2& 
     // The user points at the target: the detection on it in the first frame it is detected.
     const auto& truth = frame.walkers[c.target];
     for (size_t i = 0; i < observations.size(); ++i) {
-      const V truth_world = frame.robot.TransformPoint(
-          fr.candidates[observation_candidate[i]].candidate.position);
+      const V truth_world =
+          frame.robot.TransformPoint(fr.candidates[observation_candidate[i]].candidate.position);
       if (truth.present && (truth_world - truth.position).norm() <= options.match_radius_meters) {
         tracker_.Initialise(frame.time_seconds, observations, i);
         decision.observation = i;

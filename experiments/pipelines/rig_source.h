@@ -23,7 +23,8 @@ struct RigChoice {
 // `kind`: "calibrated" (calibrates on renders of PedestrianRig(), seeded by `seed`), "truth", or
 // "file" (reads `file`; core::DataError naming the file and line for a missing or non-numeric
 // key). Throws core::InvalidOptions for another kind.
-RigChoice ChooseRig(const std::string& kind, const std::string& file, std::uint64_t seed,
-                    const std::function<void(double)>& progress = [](double) {});
+RigChoice ChooseRig(
+    const std::string& kind, const std::string& file, std::uint64_t seed,
+    const std::function<void(double)>& progress = [](double) {});
 
 }  // namespace omnilrf::pipelines

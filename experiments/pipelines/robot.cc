@@ -82,10 +82,14 @@ solvers::IncrementalLocalizerOptions RobotOptions::DefaultLocalizerOptions() {
 }
 
 double DynamicMapScore::precision() const {
-  return dynamic_cells > 0 ? static_cast<double>(on_walker_cells) / static_cast<double>(dynamic_cells) : 0.0;
+  return dynamic_cells > 0
+             ? static_cast<double>(on_walker_cells) / static_cast<double>(dynamic_cells)
+             : 0.0;
 }
 double DynamicMapScore::recall() const {
-  return walkers_in_view > 0 ? static_cast<double>(walkers_found) / static_cast<double>(walkers_in_view) : 0.0;
+  return walkers_in_view > 0
+             ? static_cast<double>(walkers_found) / static_cast<double>(walkers_in_view)
+             : 0.0;
 }
 double RobotRun::walker_cell_share() const {
   return static_occupied_cells > 0
@@ -126,10 +130,9 @@ RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
     // Control: the robot computes its step in its own (estimated) frame; the true robot executes
     // the same motion, and the wheels report it with their errors.
     if (k > 0 && target) {
-      const core::Pose2 belief =
-          options.pose_source == PoseSource::kEstimated ? estimate : truth;
-      const core::Pose2 command = world::FollowStep(belief, *target, c.frame_period_seconds,
-                                                    c.follow);
+      const core::Pose2 belief = options.pose_source == PoseSource::kEstimated ? estimate : truth;
+      const core::Pose2 command =
+          world::FollowStep(belief, *target, c.frame_period_seconds, c.follow);
       const core::Pose2 next = truth * (belief.Inverse() * command);
       odometry.Step(truth, next);
       truth = next;
@@ -140,20 +143,21 @@ RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
     // The prediction the localiser will start from: the last estimate moved by the odometry.
     const core::Pose2 predicted =
         options.pose_source == PoseSource::kEstimated
-            ? (run.frames.empty() ? c.robot_start
-                                  : estimate * (run.frames.back().odometry.Inverse() *
-                                                odometry_pose))
+            ? (run.frames.empty()
+                   ? c.robot_start
+                   : estimate * (run.frames.back().odometry.Inverse() * odometry_pose))
             : truth;
     RobotFrame rf{.time_seconds = frame.time_seconds, .truth = truth, .odometry = odometry_pose};
 
     // Laser candidates: segmentation + size + range gate, then the static-map cue.
     std::vector<people::PersonCandidate> candidates;
-    for (const people::PersonCandidate& cand : people::DetectPeople(frame.scan, options.people.laser)) {
+    for (const people::PersonCandidate& cand :
+         people::DetectPeople(frame.scan, options.people.laser)) {
       const V at = predicted.TransformPoint(cand.position);
       const bool on_target = target && (at - *target).norm() <= options.target_exempt_radius_m;
       if (NearProbability(dynamic, at, options.static_cue_radius_m, occupied)) {
         ++rf.candidates_on_dynamic;
-      } else if (!on_target &&
+      } else if (options.filter_people && !on_target &&
                  NearProbability(map.static_map(), at, options.static_cue_radius_m, occupied)) {
         ++rf.candidates_dropped_static;
         continue;
@@ -339,8 +343,8 @@ cv::Mat MapCanvas(const RobotRun& run, bool dynamic_overlay) {
     cv::Mat faded;
     gray.convertTo(faded, -1, 0.35, 160.0);
     cv::cvtColor(faded, canvas, cv::COLOR_GRAY2BGR);
-    const auto threshold = static_cast<std::uint8_t>(
-        std::lround(255 * run.map->options().grid.occupied_threshold));
+    const auto threshold =
+        static_cast<std::uint8_t>(std::lround(255 * run.map->options().grid.occupied_threshold));
     for (int j = 0; j < grid.height(); ++j) {
       for (int i = 0; i < grid.width(); ++i) {
         if (run.dynamic_trail.at<std::uint8_t>(j, i) >= threshold) {

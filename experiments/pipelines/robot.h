@@ -45,7 +45,10 @@ const char* PoseSourceName(PoseSource source);
 
 struct RobotOptions {
   PoseSource pose_source = PoseSource::kEstimated;
-  // Leave the confirmed pedestrians out of matching and out of the static map (§4.3.4).
+  // Leave the confirmed pedestrians out of matching and out of the static map (§4.3.4). Without
+  // it the people enter the static map, where the static-map cue would then reject them as
+  // structure (the robot loses its target at once): the cue is off too, so that the two runs
+  // differ in matching and mapping only.
   bool filter_people = true;
   // Point-to-line ICP. The thesis' choice, PSO (and every solver on the distance field), is
   // biased along this corridor: beyond ~10 m the wall samples at grazing incidence are farther
@@ -84,10 +87,10 @@ struct RobotFrame {
 };
 
 struct DynamicMapScore {
-  std::int64_t dynamic_cells = 0;      // dynamic end cells counted over all frames
-  std::int64_t on_walker_cells = 0;    // ... within 0.2 m of a walker's body
-  std::int64_t walkers_in_view = 0;    // (walker, frame) pairs in view
-  std::int64_t walkers_found = 0;      // ... with a dynamic end cell within 0.3 m
+  std::int64_t dynamic_cells = 0;    // dynamic end cells counted over all frames
+  std::int64_t on_walker_cells = 0;  // ... within 0.2 m of a walker's body
+  std::int64_t walkers_in_view = 0;  // (walker, frame) pairs in view
+  std::int64_t walkers_found = 0;    // ... with a dynamic end cell within 0.3 m
   double precision() const;
   double recall() const;
 };
@@ -98,7 +101,7 @@ struct RobotRun {
   bool filter_people = true;
   std::string solver;
   std::vector<RobotFrame> frames;
-  PipelineResult people;           // detection and tracking, per candidate and per frame
+  PipelineResult people;             // detection and tracking, per candidate and per frame
   world::ErrorSummary localisation;  // Eq. 5.5 over the frames
   DynamicMapScore dynamic_map;
   std::int64_t static_occupied_cells = 0;

@@ -80,7 +80,8 @@ io::ResultTable RunFilterPeople(const RunContext& context) {
       "at some frame, over all its occupied cells. Dynamic map: precision = this frame's "
       "dynamic end cells within 0.2 m of a walker's body; recall = walkers in view (<= 8 m, >= 3 "
       "beams) with a dynamic end cell within 0.3 m, over all frames."};
-  r.config = {{"scenario", "crowded"}, {"solvers", Families()}, {"frames", context.quick ? 30 : 126}};
+  r.config = {
+      {"scenario", "crowded"}, {"solvers", Families()}, {"frames", context.quick ? 30 : 126}};
   return r;
 }
 

@@ -19,7 +19,8 @@
 // The model's known failure, reproduced on purpose (thesis Fig. 3.5 and 5.24): an object first
 // seen where the static map is still unknown — a pedestrian ahead of a robot entering a new
 // corridor — is taken as static. The remedy (§4.3.4) comes from the detector: the `people` mask
-// of InsertScan (or the `skip` mask, which drops the beams altogether). Value type; not thread-safe for writes.
+// of InsertScan (or the `skip` mask, which drops the beams altogether). Value type; not thread-safe
+// for writes.
 #pragma once
 
 #include <span>

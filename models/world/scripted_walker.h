@@ -12,8 +12,8 @@
 // as that point lies ahead) at up to `max_speed_meters_per_second`, standing still while closer
 // than `min_distance_meters`; a step that would leave the lane (a y range clear of the pillars
 // and the walls of a corridor along x) is shortened to its edge. No sideways motion, so wheel
-// odometry can integrate it as an arc. Where the target comes from is the caller's: the true position
-// (the idealised runs) or the tracker's estimate (the robot end to end).
+// odometry can integrate it as an arc. Where the target comes from is the caller's: the true
+// position (the idealised runs) or the tracker's estimate (the robot end to end).
 #pragma once
 
 #include <Eigen/Core>

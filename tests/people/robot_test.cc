@@ -154,13 +154,11 @@ TEST(RunCommand, BadInputsGiveOneLineAndWriteNothing) {
   const auto scratch = testing::ScratchDir("robot-run-bad");
   const std::string out = (scratch / "out").string();
   for (const std::string& args :
-       {"run --scenario case-3 --out '" + out + "'",
-        "run --out '" + out + "'",
+       {"run --scenario case-3 --out '" + out + "'", "run --out '" + out + "'",
         "run --scenario case-1 --pose sideways --out '" + out + "'",
         "run --scans '" + (scratch / "none.txt").string() + "' --pose estimated --out '" + out +
             "'",
-        "run --scans '" + (scratch / "none.txt").string() + "' --pose truth --out '" + out +
-            "'"}) {
+        "run --scans '" + (scratch / "none.txt").string() + "' --pose truth --out '" + out + "'"}) {
     const auto run = testing::RunOmnilrf(args, scratch);
     EXPECT_EQ(run.exit_code, 2) << args << ": " << run.err;
     EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << args << ": " << run.err;
