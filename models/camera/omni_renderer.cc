@@ -248,18 +248,19 @@ std::vector<Lamp> SceneLamps(const world::Scene& scene, const OmniRenderOptions&
   return lamps;
 }
 
-// Irradiance of a surface point with `normal`, relative to a surface 2 m straight below a lamp
-// of output 1 (≈ the brightness of the fixed light): ambient + direct (Lambert, inverse square).
+// Irradiance of a surface point with `normal`, relative to the floor straight below a lamp of
+// output 1 (the exposure is set for it, as the fixed light's near floor): ambient + direct
+// (Lambert, inverse square).
 double LampLight(const std::vector<Lamp>& lamps, const Eigen::Vector3d& point,
                  const Eigen::Vector3d& normal, double ambient) {
-  constexpr double kReferenceDistance2 = 4.0;
   double direct = 0.0;
   for (const Lamp& lamp : lamps) {
     if (lamp.output <= 0.0) continue;
     const Eigen::Vector3d to = lamp.position - point;
     const double d2 = std::max(0.25, to.squaredNorm());
     const double cosine = normal.dot(to) / std::sqrt(d2);
-    if (cosine > 0.0) direct += lamp.output * cosine * kReferenceDistance2 / d2;
+    const double reference2 = lamp.position.z() * lamp.position.z();
+    if (cosine > 0.0) direct += lamp.output * cosine * reference2 / d2;
   }
   return ambient + (1.0 - ambient) * direct;
 }
