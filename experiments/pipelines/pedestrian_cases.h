@@ -26,7 +26,7 @@
 // dilated by 8 px) are ray-traced unless `full_images` is set; the rest of the frame is black.
 //
 // Truth per frame: each walker's position, whether it is present, the number of LRF beams that
-// end on it and `visible` (>= 3 beams within 8 m — what the thesis' distance factor and cluster
+// end on its torso and `visible` (>= 3 beams within 8 m — what the thesis' distance factor and cluster
 // size could detect).
 #pragma once
 

@@ -1,45 +1,17 @@
 // filter-people (thesis §4.3.4): the crowded corridor with and without the detected pedestrians
 // left out of scan matching and of the static map, for each solver family, end to end
-// (experiments/pipelines/robot.h); and fig-5.23-5.24: the static and dynamic maps of that walk.
-#include <filesystem>
-#include <map>
-#include <mutex>
-#include <tuple>
-
-#include "experiments/figures/plot.h"
+// (experiments/pipelines/robot.h).
 #include "experiments/tables/pedestrian_tables.h"
 #include "experiments/tables/registry_entries.h"
 
 namespace omnilrf::experiments::tables {
 namespace {
 
-namespace fs = std::filesystem;
-
 // One solver per family: local point-to-line, the thesis' global PSO hybrid on the distance
 // field, the exhaustive lattice.
 const std::vector<std::string>& Families() {
   static const std::vector<std::string> families = {"icp-line", "pso+field-lm", "correlative"};
   return families;
-}
-
-// Once per process per (solver, filtering, seed, quick): fig-5.23-5.24 reuses filter-people's.
-const pipelines::RobotRun& RunCrowded(const RunContext& context, const std::string& solver,
-                                      bool filter) {
-  static std::mutex mutex;
-  static std::map<std::tuple<std::string, bool, std::uint64_t, bool>, pipelines::RobotRun> cache;
-  std::lock_guard<std::mutex> lock(mutex);
-  const auto key = std::make_tuple(solver, filter, context.seed, context.quick);
-  if (const auto it = cache.find(key); it != cache.end()) return it->second;
-  pipelines::RobotOptions options;
-  options.solver = solver;
-  options.filter_people = filter;
-  options.full_images = false;
-  options.max_frames = context.quick ? pedestrian::kQuickFrames : 0;
-  const auto c = pipelines::PedestrianCaseByName("crowded", context.seed);
-  // The truth rig: this experiment is about matching and mapping; the calibrated rig's part is
-  // in table-5.11 … table-5.14.
-  return cache.emplace(key, pipelines::RunRobot(c, pipelines::PedestrianRig(), options))
-      .first->second;
 }
 
 io::ResultTable RunFilterPeople(const RunContext& context) {
@@ -57,7 +29,7 @@ io::ResultTable RunFilterPeople(const RunContext& context) {
   size_t done = 0;
   for (const std::string& solver : Families()) {
     for (const bool filter : {true, false}) {
-      const pipelines::RobotRun& run = RunCrowded(context, solver, filter);
+      const pipelines::RobotRun& run = pedestrian::CachedCrowdedRun(context, solver, filter);
       r.table.AddRow({solver, std::string(filter ? "yes" : "no"), run.localisation.mean_meters,
                       run.localisation.max_meters, 100.0 * run.walker_cell_share(),
                       100.0 * run.dynamic_map.precision(), 100.0 * run.dynamic_map.recall(),
@@ -85,52 +57,12 @@ io::ResultTable RunFilterPeople(const RunContext& context) {
   return r;
 }
 
-io::ResultTable RunFig523(const RunContext& context) {
-  io::ResultTable r;
-  r.table.columns = {"people filtered", "walker cells in the static map (%)",
-                     "dynamic map precision (%)", "dynamic map recall (%)",
-                     "localisation mean error (m)"};
-  for (const bool filter : {false, true}) {
-    const pipelines::RobotRun& run = RunCrowded(context, pipelines::RobotOptions{}.solver, filter);
-    r.table.AddRow({std::string(filter ? "yes" : "no"), 100.0 * run.walker_cell_share(),
-                    100.0 * run.dynamic_map.precision(), 100.0 * run.dynamic_map.recall(),
-                    run.localisation.mean_meters});
-    const std::string tag = filter ? "filtered" : "unfiltered";
-    for (const auto& [kind, image] :
-         {std::pair{std::string("static"), pipelines::DrawStaticMap(run)},
-          std::pair{std::string("dynamic"), pipelines::DrawDynamicMap(run)}}) {
-      const std::string file = "fig-5.23-5.24-" + kind + "-" + tag + ".png";
-      figures::WritePng((fs::path(context.out_dir) / file).string(), image);
-      r.figures.push_back(file);
-      r.figure_captions.push_back(
-          "Like Fig. 5." + std::string(kind == "static" ? "23" : "24") + ": the " + kind +
-          " map of the crowded walk, people " + (filter ? "filtered (§4.3.4)" : "not filtered") +
-          "; walkers' true paths light blue, true trajectory green, estimate red" +
-          (kind == "dynamic" ? ", cells ever dynamic (p >= 0.8) red" : ""));
-    }
-    context.progress(filter ? 1.0 : 0.5);
-  }
-  r.notes = {
-      "The static map (Wolf & Sukhatme's complementary model) and the dynamic map (Table 3.2, "
-      "Eq. 3.7) of the crowded walk, end to end with the default solver. Unfiltered, a walker "
-      "first seen in unknown space - ahead of the robot - is taken as static (the model's known "
-      "failure, thesis Fig. 3.5/5.24); filtered, the detector's confirmed pedestrians never "
-      "become static and are dynamic."};
-  r.seeds = {pipelines::PedestrianCaseByName("crowded", context.seed).seed};
-  return r;
-}
-
 }  // namespace
 
 Experiment FilterPeople() {
   return {"filter-people",
           "Pedestrians left out of matching and mapping (§4.3.4), crowded corridor, per solver",
           RunFilterPeople};
-}
-
-Experiment Fig523() {
-  return {"fig-5.23-5.24", "Static and dynamic maps of a walk with people (crowded corridor)",
-          RunFig523};
 }
 
 }  // namespace omnilrf::experiments::tables

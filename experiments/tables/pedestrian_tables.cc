@@ -39,6 +39,26 @@ const pipelines::RobotRun& CachedRobotRun(const RunContext& context, const std::
   return it->second;
 }
 
+// Once per process per (solver, filtering, seed, quick): fig-5.23-5.24 reuses filter-people's.
+const pipelines::RobotRun& CachedCrowdedRun(const RunContext& context, const std::string& solver,
+                                            bool filter) {
+  static std::mutex mutex;
+  static std::map<std::tuple<std::string, bool, std::uint64_t, bool>, pipelines::RobotRun> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto key = std::make_tuple(solver, filter, context.seed, context.quick);
+  if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  pipelines::RobotOptions options;
+  options.solver = solver;
+  options.filter_people = filter;
+  options.full_images = false;
+  options.max_frames = context.quick ? kQuickFrames : 0;
+  const auto c = pipelines::PedestrianCaseByName("crowded", context.seed);
+  // The truth rig: this experiment is about matching and mapping; the calibrated rig's part is
+  // in table-5.11 … table-5.14.
+  return cache.emplace(key, pipelines::RunRobot(c, pipelines::PedestrianRig(), options))
+      .first->second;
+}
+
 CaseRun RunCase(const RunContext& context, const std::string& name,
                 const pipelines::PedestrianPipelineOptions& options, bool keep_crops) {
   const int max_frames = context.quick ? kQuickFrames : 0;

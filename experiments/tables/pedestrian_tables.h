@@ -59,6 +59,11 @@ inline constexpr const char* kSimulationNote =
 // The end-to-end run of a case with the calibrated rig (cached per process, like the frames).
 const pipelines::RobotRun& CachedRobotRun(const RunContext& context, const std::string& name);
 
+// The crowded corridor end to end with `solver`, people filtered or not, the renderer's rig
+// (filter-people and fig-5.23-5.24; cached per process).
+const pipelines::RobotRun& CachedCrowdedRun(const RunContext& context, const std::string& solver,
+                                            bool filter);
+
 // "Case I", "Case II-1", ... for a case name.
 std::string CaseLabel(const std::string& name);
 
