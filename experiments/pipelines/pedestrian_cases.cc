@@ -382,17 +382,24 @@ void PedestrianPipeline::Track(const PedestrianFrame& frame, const core::Pose2& 
   people::TargetDecision decision;
   const bool first = !tracker_.initialised();
   if (first) {
-    // The user points at the target: the detection on it in the first frame it is detected.
+    // The user points at the target: of the detections on it in the first frame it is detected,
+    // the one nearest its centre (an arm's own cluster lies beside the body).
     const auto& truth = frame.walkers[c.target];
-    for (size_t i = 0; i < observations.size(); ++i) {
+    std::optional<size_t> pointed;
+    double nearest = options.match_radius_meters;
+    for (size_t i = 0; i < observations.size() && truth.present; ++i) {
       const V truth_world =
           frame.robot.TransformPoint(fr.candidates[observation_candidate[i]].candidate.position);
-      if (truth.present && (truth_world - truth.position).norm() <= options.match_radius_meters) {
-        tracker_.Initialise(frame.time_seconds, observations, i);
-        decision.observation = i;
-        decision.estimate = observations[i].position;
-        break;
+      const double d = (truth_world - truth.position).norm();
+      if (d <= nearest) {
+        nearest = d;
+        pointed = i;
       }
+    }
+    if (pointed) {
+      tracker_.Initialise(frame.time_seconds, observations, *pointed);
+      decision.observation = *pointed;
+      decision.estimate = observations[*pointed].position;
     }
   } else {
     decision = tracker_.Step(frame.time_seconds, observations);
