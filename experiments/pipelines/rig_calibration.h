@@ -219,7 +219,7 @@ struct ConfirmationRigOptions {
   int image_width_px = 1024;
   int image_height_px = 768;
   // The frame panorama boxes are reported in (the thesis' 350 × 721).
-  int panorama_width_px = 1441;
+  int panorama_width_px = 721;
   int panorama_height_px = 350;
 
   template <typename Visitor>
