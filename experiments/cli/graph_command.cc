@@ -37,10 +37,10 @@ void AddGraphCommand(CLI::App& app) {
     for (const io::G2oVertex& v : file.vertices) pose_graph.SetNode(v.id, v.pose);
     for (const io::G2oEdge& e : file.edges) {
       pose_graph.AddEdge({.from = e.from,
-                     .to = e.to,
-                     .measurement = e.measurement,
-                     .information = e.information,
-                     .loop_closure = e.to - e.from > 1 || e.from - e.to > 1});
+                          .to = e.to,
+                          .measurement = e.measurement,
+                          .information = e.information,
+                          .loop_closure = e.to - e.from > 1 || e.from - e.to > 1});
     }
     const solvers::PoseGraphSummary summary = pose_graph.Optimize(options);
     for (io::G2oVertex& v : file.vertices) v.pose = pose_graph.nodes().at(v.id);

@@ -191,52 +191,26 @@ void RunRecording(const Args& args) {
   }
   io::WriteTrajectory((dir / "trajectory.txt").string(), Trajectory(times, poses));
   if (last) {
-    const auto draw = [&](bool dynamic) {
-      const maps::OccupancyGrid& grid = last->static_map();
-      const maps::GrayImage image = grid.ToImage();
-      cv::Mat gray(grid.height(), grid.width(), CV_8UC1);
-      std::copy(image.pixels.begin(), image.pixels.end(), gray.data);
-      cv::Mat canvas;
-      if (dynamic) gray.convertTo(gray, -1, 0.35, 160.0);
-      cv::cvtColor(gray, canvas, cv::COLOR_GRAY2BGR);
-      if (dynamic) {
-        for (int j = 0; j < grid.height(); ++j) {
-          for (int i = 0; i < grid.width(); ++i) {
-            if (trail.at<std::uint8_t>(j, i)) {
-              canvas.at<cv::Vec3b>(grid.height() - 1 - j, i) = cv::Vec3b(30, 30, 220);
-            }
-          }
+    const maps::OccupancyGrid& grid = last->static_map();
+    cv::Mat dynamic = pipelines::DrawMapImage(grid, trail, 0.5);
+    // The confirmed tracks' paths in the world, one colour per track.
+    std::map<int, Eigen::Vector2d> last_seen;
+    for (const auto& f : frames) {
+      for (const auto& t : f.tracks) {
+        const Eigen::Vector2d w = f.ego.TransformPoint(t.position);
+        const auto it = last_seen.find(t.id);
+        if (it != last_seen.end() && (it->second - w).norm() < 1.0) {
+          cv::Mat bgr, hsv(1, 1, CV_8UC3, cv::Scalar((t.id * 47) % 180, 220, 200));
+          cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+          const cv::Vec3b c = bgr.at<cv::Vec3b>(0, 0);
+          cv::line(dynamic, pipelines::MapImagePixel(grid, it->second),
+                   pipelines::MapImagePixel(grid, w), cv::Scalar(c[0], c[1], c[2]), 2, cv::LINE_AA);
         }
+        last_seen[t.id] = w;
       }
-      cv::resize(canvas, canvas, cv::Size(), 4, 4, cv::INTER_NEAREST);
-      if (dynamic) {
-        // The confirmed tracks' paths in the world, one colour per track.
-        const auto pixel = [&](const Eigen::Vector2d& p) {
-          const Eigen::Vector2d rel = (p - grid.origin()) / grid.resolution_meters();
-          return cv::Point(static_cast<int>(std::lround(rel.x() * 4)),
-                           static_cast<int>(std::lround((grid.height() - rel.y()) * 4)));
-        };
-        std::map<int, Eigen::Vector2d> last_seen;
-        for (const auto& f : frames) {
-          for (const auto& t : f.tracks) {
-            const Eigen::Vector2d w = f.ego.TransformPoint(t.position);
-            const auto it = last_seen.find(t.id);
-            if (it != last_seen.end() && (it->second - w).norm() < 1.0) {
-              const int hue = (t.id * 47) % 180;
-              cv::Mat bgr, hsv(1, 1, CV_8UC3, cv::Scalar(hue, 220, 200));
-              cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
-              const cv::Vec3b c = bgr.at<cv::Vec3b>(0, 0);
-              cv::line(canvas, pixel(it->second), pixel(w), cv::Scalar(c[0], c[1], c[2]), 2,
-                       cv::LINE_AA);
-            }
-            last_seen[t.id] = w;
-          }
-        }
-      }
-      return canvas;
-    };
-    figures::WritePng((dir / "static-map.png").string(), draw(false));
-    figures::WritePng((dir / "dynamic-map.png").string(), draw(true));
+    }
+    figures::WritePng((dir / "static-map.png").string(), pipelines::DrawMapImage(grid));
+    figures::WritePng((dir / "dynamic-map.png").string(), dynamic);
   }
   io::WriteFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
   std::cout << args.scans << ": " << scans.size() << " scans";

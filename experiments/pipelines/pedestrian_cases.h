@@ -26,8 +26,8 @@
 // dilated by 8 px) are ray-traced unless `full_images` is set; the rest of the frame is black.
 //
 // Truth per frame: each walker's position, whether it is present, the number of LRF beams that
-// end on its torso and `visible` (>= 3 beams within 8 m — what the thesis' distance factor and cluster
-// size could detect).
+// end on its torso and `visible` (>= 3 beams within 8 m — what the thesis' distance factor and
+// cluster size could detect).
 #pragma once
 
 #include <Eigen/Core>

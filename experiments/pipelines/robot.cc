@@ -20,30 +20,13 @@ double BodyDistance(const V& point, const WalkerTruth& w) {
   return std::max(0.0, (point - w.position).norm() - w.radius_meters);
 }
 
-// True when a cell within `radius` of `point` has p ≥ `threshold` in `grid`.
-bool NearProbability(const maps::OccupancyGrid& grid, const V& point, double radius,
-                     double threshold) {
-  int ci = 0, cj = 0;
-  if (!grid.WorldToCell(point, &ci, &cj)) return false;
-  const int reach = static_cast<int>(std::ceil(radius / grid.resolution_meters()));
-  for (int j = cj - reach; j <= cj + reach; ++j) {
-    for (int i = ci - reach; i <= ci + reach; ++i) {
-      if (!grid.Contains(i, j) || (grid.CellCenter(i, j) - point).norm() > radius) continue;
-      if (grid.Probability(i, j) >= threshold) return true;
-    }
-  }
-  return false;
-}
-
-std::vector<bool> BeamsOf(size_t beams, const FrameResult& fr, bool detected_only) {
-  std::vector<bool> mask(beams, false);
+// The beams of the detections of `fr` (the confirmed pedestrians).
+std::vector<bool> DetectedBeams(size_t beams, const FrameResult& fr) {
+  std::vector<people::PersonCandidate> detected;
   for (const CandidateResult& cr : fr.candidates) {
-    if (detected_only && !cr.detected) continue;
-    for (int i = cr.candidate.first_beam; i <= cr.candidate.last_beam; ++i) {
-      mask[static_cast<size_t>(i)] = true;
-    }
+    if (cr.detected) detected.push_back(cr.candidate);
   }
-  return mask;
+  return people::CandidateBeamMask(beams, detected);
 }
 
 // The corridor's grid: the scene's elements plus a margin, at the options' resolution.
@@ -155,10 +138,10 @@ RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
          people::DetectPeople(frame.scan, options.people.laser)) {
       const V at = predicted.TransformPoint(cand.position);
       const bool on_target = target && (at - *target).norm() <= options.target_exempt_radius_m;
-      if (NearProbability(dynamic, at, options.static_cue_radius_m, occupied)) {
+      if (dynamic.AnyProbabilityWithin(at, options.static_cue_radius_m, occupied)) {
         ++rf.candidates_on_dynamic;
       } else if (options.filter_people && !on_target &&
-                 NearProbability(map.static_map(), at, options.static_cue_radius_m, occupied)) {
+                 map.static_map().AnyProbabilityWithin(at, options.static_cue_radius_m, occupied)) {
         ++rf.candidates_dropped_static;
         continue;
       }
@@ -166,7 +149,7 @@ RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
     }
     FrameResult fr = pipeline.Detect(frame, candidates);
     const std::vector<bool> people_beams =
-        options.filter_people ? BeamsOf(frame.scan.size(), fr, true) : std::vector<bool>{};
+        options.filter_people ? DetectedBeams(frame.scan.size(), fr) : std::vector<bool>{};
 
     if (options.pose_source == PoseSource::kEstimated) {
       const solvers::LocalizedPose& p = localizer.AddScan(frame.scan, odometry_pose, people_beams);
@@ -213,17 +196,10 @@ RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
         ++run.dynamic_map.walkers_in_view;
         if (found[w]) ++run.dynamic_map.walkers_found;
       }
-      const double reach = wt.radius_meters + 0.1;
-      const int r = static_cast<int>(std::ceil(reach / dynamic.resolution_meters()));
-      int ci = 0, cj = 0;
-      dynamic.WorldToCell(wt.position, &ci, &cj);
-      for (int j = cj - r; j <= cj + r; ++j) {
-        for (int i = ci - r; i <= ci + r; ++i) {
-          if (dynamic.Contains(i, j) && (dynamic.CellCenter(i, j) - wt.position).norm() <= reach) {
-            walked.at<std::uint8_t>(j, i) = 255;
-          }
-        }
-      }
+      dynamic.AnyCellWithin(wt.position, wt.radius_meters + 0.1, [&](int i, int j) {
+        walked.at<std::uint8_t>(j, i) = 255;
+        return false;
+      });
     }
     if (k % sheet_every == 0 && run.contact_panoramas.size() < 8) {
       run.contact_frames.push_back(k);
@@ -322,32 +298,26 @@ nlohmann::json ToJson(const RobotRun& run) {
           {"ms_per_frame", 1e3 * run.pipeline_seconds_per_frame}};
 }
 
-namespace {
-
-// Grid cell (i, j) → image pixel (x right = +x world, y down = −y world), `scale` px per cell.
-cv::Point CellPixel(const maps::OccupancyGrid& grid, const V& p, int scale) {
+cv::Point MapImagePixel(const maps::OccupancyGrid& grid, const V& p) {
   const V rel = (p - grid.origin()) / grid.resolution_meters();
-  return cv::Point(static_cast<int>(std::lround(rel.x() * scale)),
-                   static_cast<int>(std::lround((grid.height() - rel.y()) * scale)));
+  return cv::Point(static_cast<int>(std::lround(rel.x() * kMapImageScale)),
+                   static_cast<int>(std::lround((grid.height() - rel.y()) * kMapImageScale)));
 }
 
-cv::Mat MapCanvas(const RobotRun& run, bool dynamic_overlay) {
-  const maps::OccupancyGrid& grid = run.map->static_map();
-  const int scale = 4;
+cv::Mat DrawMapImage(const maps::OccupancyGrid& grid, const cv::Mat& dynamic_trail,
+                     double dynamic_threshold) {
   cv::Mat gray(grid.height(), grid.width(), CV_8UC1);
   const maps::GrayImage image = grid.ToImage();
   std::copy(image.pixels.begin(), image.pixels.end(), gray.data);
   cv::Mat canvas;
-  if (dynamic_overlay) {
+  if (!dynamic_trail.empty()) {
     // Light background: the static map faded, the dynamic trail in red.
-    cv::Mat faded;
-    gray.convertTo(faded, -1, 0.35, 160.0);
-    cv::cvtColor(faded, canvas, cv::COLOR_GRAY2BGR);
-    const auto threshold =
-        static_cast<std::uint8_t>(std::lround(255 * run.map->options().grid.occupied_threshold));
+    gray.convertTo(gray, -1, 0.35, 160.0);
+    cv::cvtColor(gray, canvas, cv::COLOR_GRAY2BGR);
+    const auto threshold = static_cast<std::uint8_t>(std::lround(255 * dynamic_threshold));
     for (int j = 0; j < grid.height(); ++j) {
       for (int i = 0; i < grid.width(); ++i) {
-        if (run.dynamic_trail.at<std::uint8_t>(j, i) >= threshold) {
+        if (dynamic_trail.at<std::uint8_t>(j, i) >= threshold) {
           canvas.at<cv::Vec3b>(grid.height() - 1 - j, i) = cv::Vec3b(30, 30, 220);
         }
       }
@@ -355,11 +325,20 @@ cv::Mat MapCanvas(const RobotRun& run, bool dynamic_overlay) {
   } else {
     cv::cvtColor(gray, canvas, cv::COLOR_GRAY2BGR);
   }
-  cv::resize(canvas, canvas, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  cv::resize(canvas, canvas, cv::Size(), kMapImageScale, kMapImageScale, cv::INTER_NEAREST);
+  return canvas;
+}
+
+namespace {
+
+cv::Mat MapCanvas(const RobotRun& run, bool dynamic_overlay) {
+  const maps::OccupancyGrid& grid = run.map->static_map();
+  cv::Mat canvas = DrawMapImage(grid, dynamic_overlay ? run.dynamic_trail : cv::Mat(),
+                                run.map->options().grid.occupied_threshold);
   const auto line = [&](const std::vector<V>& points, const cv::Scalar& colour) {
     for (size_t k = 1; k < points.size(); ++k) {
-      cv::line(canvas, CellPixel(grid, points[k - 1], scale), CellPixel(grid, points[k], scale),
-               colour, 1, cv::LINE_AA);
+      cv::line(canvas, MapImagePixel(grid, points[k - 1]), MapImagePixel(grid, points[k]), colour,
+               1, cv::LINE_AA);
     }
   };
   for (const world::ScriptedWalker& w : run.scenario.walkers) {

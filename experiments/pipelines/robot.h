@@ -126,6 +126,15 @@ RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
 // {walker_cell_share, occupied_cells}, ms_per_frame (the pipeline, rendering excluded).
 nlohmann::json ToJson(const RobotRun& run);
 
+// A map picture, kMapImageScale pixels per cell, north up: the static map (free white, occupied
+// black, unknown gray) or, with `dynamic_trail` (8-bit p(D) per cell, the map's geometry), the
+// static map faded and the cells whose trail reached `dynamic_threshold` in red.
+inline constexpr int kMapImageScale = 4;
+cv::Mat DrawMapImage(const maps::OccupancyGrid& static_map, const cv::Mat& dynamic_trail = {},
+                     double dynamic_threshold = 0.8);
+// The pixel of a world point in DrawMapImage's picture.
+cv::Point MapImagePixel(const maps::OccupancyGrid& grid, const Eigen::Vector2d& point);
+
 // The static map (free white, occupied black, unknown gray) with the walkers' true paths in
 // light blue, the true trajectory green and the estimate red; the dynamic map's trail (p(D) ≥
 // occupied threshold in red over the static map in light gray) with the same trajectories.

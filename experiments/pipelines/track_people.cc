@@ -13,32 +13,7 @@
 
 namespace omnilrf::pipelines {
 
-namespace {
-
-// True when a cell within `radius` of `point` is occupied in `grid`.
-bool NearOccupied(const maps::OccupancyGrid& grid, const Eigen::Vector2d& point, double radius,
-                  double threshold) {
-  int ci = 0, cj = 0;
-  if (!grid.WorldToCell(point, &ci, &cj)) return false;
-  const int reach = static_cast<int>(std::ceil(radius / grid.resolution_meters()));
-  for (int j = cj - reach; j <= cj + reach; ++j) {
-    for (int i = ci - reach; i <= ci + reach; ++i) {
-      if (!grid.Contains(i, j) || (grid.CellCenter(i, j) - point).norm() > radius) continue;
-      if (grid.Probability(i, j) >= threshold) return true;
-    }
-  }
-  return false;
-}
-
-std::vector<bool> CandidateBeams(size_t beams, const std::vector<people::PersonCandidate>& c) {
-  std::vector<bool> skip(beams, false);
-  for (const people::PersonCandidate& p : c) {
-    for (int i = p.first_beam; i <= p.last_beam; ++i) skip[static_cast<size_t>(i)] = true;
-  }
-  return skip;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::vector<PeopleFrame> TrackPeople(
     const std::vector<io::PeopleScan>& scans, const PeopleTrackingOptions& options,
@@ -67,8 +42,9 @@ std::vector<PeopleFrame> TrackPeople(
             : core::Pose2();
     frame.ego = predicted;
     if (localizer) {
-      const solvers::LocalizedPose& pose = localizer->AddScan(
-          scans[k].scan, predicted, CandidateBeams(scans[k].scan.size(), frame.candidates));
+      const solvers::LocalizedPose& pose =
+          localizer->AddScan(scans[k].scan, predicted,
+                             people::CandidateBeamMask(scans[k].scan.size(), frame.candidates));
       frame.ego = pose.pose;
       frame.ego_matched = pose.matched;
     }
@@ -102,8 +78,8 @@ std::vector<PeopleFrame> TrackPeople(
           (options.leg_pairs_bypass_static_cue && c.legs == 2) ||
           (options.keep_people_out_of_map && near_confirmed(p, dt, options.keep_radius_meters));
       if (map && !exempt &&
-          NearOccupied(map->static_map(), p, options.static_radius_meters,
-                       options.static_probability)) {
+          map->static_map().AnyProbabilityWithin(p, options.static_radius_meters,
+                                                 options.static_probability)) {
         ++frame.static_rejected;
         continue;
       }
@@ -126,8 +102,9 @@ std::vector<PeopleFrame> TrackPeople(
       }
       // The people seen are a moving object in the dynamic map and never static (§4.3.4).
       map->InsertScan(scans[k].scan, frame.ego, {},
-                      people_seen.empty() ? std::vector<bool>{}
-                                          : CandidateBeams(scans[k].scan.size(), people_seen));
+                      people_seen.empty()
+                          ? std::vector<bool>{}
+                          : people::CandidateBeamMask(scans[k].scan.size(), people_seen));
       if (on_map) on_map(k, *map);
     }
     const core::Pose2 to_laser = frame.ego.Inverse();

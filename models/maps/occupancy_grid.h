@@ -18,6 +18,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -99,6 +100,25 @@ class OccupancyGrid {
   // The cell containing `point`; false when outside the grid.
   bool WorldToCell(const Eigen::Vector2d& point, int* i, int* j) const;
   Eigen::Vector2d CellCenter(int i, int j) const;
+  // Calls f(i, j) for every cell of the grid whose centre lies within `radius` of `point`, until
+  // f returns true; returns whether it did.
+  template <typename F>
+  bool AnyCellWithin(const Eigen::Vector2d& point, double radius, F&& f) const {
+    int ci = 0, cj = 0;
+    if (!WorldToCell(point, &ci, &cj)) return false;
+    const int reach = static_cast<int>(std::ceil(radius / resolution_meters()));
+    for (int j = cj - reach; j <= cj + reach; ++j) {
+      for (int i = ci - reach; i <= ci + reach; ++i) {
+        if (Contains(i, j) && (CellCenter(i, j) - point).norm() <= radius && f(i, j)) return true;
+      }
+    }
+    return false;
+  }
+  // True when a cell within `radius` of `point` has a probability of at least `probability`.
+  bool AnyProbabilityWithin(const Eigen::Vector2d& point, double radius, double probability) const {
+    return AnyCellWithin(point, radius,
+                         [&](int i, int j) { return Probability(i, j) >= probability; });
+  }
 
   float LogOdds(int i, int j) const { return log_odds_[Index(i, j)]; }
   double Probability(int i, int j) const;

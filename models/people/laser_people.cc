@@ -111,4 +111,12 @@ std::vector<PersonCandidate> DetectPeople(const sensors::LaserScan& scan,
   return people;
 }
 
+std::vector<bool> CandidateBeamMask(size_t beams, const std::vector<PersonCandidate>& candidates) {
+  std::vector<bool> mask(beams, false);
+  for (const PersonCandidate& c : candidates) {
+    for (int i = c.first_beam; i <= c.last_beam; ++i) mask[static_cast<size_t>(i)] = true;
+  }
+  return mask;
+}
+
 }  // namespace omnilrf::people

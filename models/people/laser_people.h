@@ -73,6 +73,10 @@ struct PersonCandidate {
 // needs 0.4 m of free space around it (a person stands clear of walls and other objects).
 LaserPeopleOptions LegHeightOptions();
 
+// Per beam of a scan of `beams` beams: true on the beams of any of `candidates` (the mask that
+// leaves people out of matching and mapping, thesis §4.3.4).
+std::vector<bool> CandidateBeamMask(size_t beams, const std::vector<PersonCandidate>& candidates);
+
 // Person candidates of a scan, in beam order of their first beam.
 std::vector<PersonCandidate> DetectPeople(const sensors::LaserScan& scan,
                                           const LaserPeopleOptions& options = {});
