@@ -336,8 +336,10 @@ PedestrianPipeline::PedestrianPipeline(const PedestrianCase& c, const people::Co
       options_(options),
       confirmer_(rig, options.confirmation),
       tracker_(TrackerOptions(options)),
+      candidate_tracks_(options.candidate_tracks),
       keep_crops_(keep_crops) {
   options_.laser.Validate();
+  options_.candidate_tracks.Validate();
 }
 
 FrameResult PedestrianPipeline::Detect(
@@ -357,6 +359,34 @@ FrameResult PedestrianPipeline::Detect(
   }
   fr.seconds = watch.ElapsedSeconds();
   return fr;
+}
+
+void PedestrianPipeline::ConfirmByTracks(const PedestrianFrame& frame, const core::Pose2& pose,
+                                         FrameResult* fr) {
+  if (!options_.track_confirmation || !options_.image_confirmation) return;
+  core::Stopwatch watch;
+  std::vector<V> positions;
+  for (const CandidateResult& cr : fr->candidates) {
+    positions.push_back(pose.TransformPoint(cr.candidate.position));
+  }
+  candidate_tracks_.Step(frame.time_seconds, positions);
+  const std::vector<int>& ids = candidate_tracks_.candidate_tracks();
+  for (size_t i = 0; i < fr->candidates.size(); ++i) {
+    CandidateResult& cr = fr->candidates[i];
+    if (cr.detected) {
+      confirmed_tracks_.insert(ids[i]);
+    } else if (confirmed_tracks_.contains(ids[i]) && !cr.static_structure &&
+               cr.confirmation.reason == people::ConfirmationReason::kNoSkin) {
+      cr.detected = cr.track_confirmed = true;
+    }
+  }
+  // Forget the tracks that ended.
+  std::set<int> live;
+  for (const people::PersonTrack& t : candidate_tracks_.tracks()) {
+    if (confirmed_tracks_.contains(t.id)) live.insert(t.id);
+  }
+  confirmed_tracks_ = std::move(live);
+  fr->seconds += watch.ElapsedSeconds();
 }
 
 void PedestrianPipeline::Track(const PedestrianFrame& frame, const core::Pose2& pose,
@@ -459,8 +489,9 @@ PipelineResult RunPedestrianPipeline(const PedestrianCase& c,
                                      const PedestrianPipelineOptions& options, bool keep_crops) {
   PedestrianPipeline pipeline(c, PedestrianRig(), options, keep_crops);
   for (const PedestrianFrame& frame : frames) {
-    pipeline.Track(frame, frame.robot,
-                   pipeline.Detect(frame, people::DetectPeople(frame.scan, options.laser)));
+    FrameResult fr = pipeline.Detect(frame, people::DetectPeople(frame.scan, options.laser));
+    pipeline.ConfirmByTracks(frame, frame.robot, &fr);
+    pipeline.Track(frame, frame.robot, std::move(fr));
   }
   return std::move(pipeline.result());
 }

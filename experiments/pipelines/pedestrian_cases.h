@@ -35,6 +35,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -138,6 +139,14 @@ struct PedestrianPipelineOptions {
   people::ImageConfirmationOptions confirmation;
   people::TargetTrackerOptions tracker;  // fuse_laser_tracks: + Kalman fusion
   double match_radius_meters = 0.45;     // a candidate within this of a walker is that walker
+  // Beyond the thesis (whose rule is per frame): candidates join laser tracks, and a candidate
+  // on a track the image confirmed in an earlier frame is a person when this frame's image shows
+  // a head (a circle of the right size and head/body ratio) that fails only the skin test — a
+  // person walking away shows hair, not a face. A track that slid onto a pillar while its person
+  // hid behind it shows no head there, and is not carried on.
+  bool track_confirmation = true;
+  people::PeopleTrackerOptions candidate_tracks{
+      .confirm_hits = 1, .confirm_motion_meters = 0.0, .max_misses = 4};
 };
 
 struct CandidateResult {
@@ -145,7 +154,9 @@ struct CandidateResult {
   Eigen::Vector2d world = Eigen::Vector2d::Zero();
   people::Confirmation confirmation;  // crop/box (crop dropped unless keep_crops)
   bool detected = false;              // confirmed (or laser-only)
-  int walker = -1;                    // truth: the walker it lies on, or -1
+  bool track_confirmed = false;       // detected through its laser track, not this frame's image
+  bool static_structure = false;  // set by the caller: on the static map (never track-confirmed)
+  int walker = -1;                // truth: the walker it lies on, or -1
 };
 
 struct FrameResult {
@@ -182,6 +193,10 @@ class PedestrianPipeline {
   // Candidates (usually people::DetectPeople of frame.scan, maybe filtered) → confirmation.
   FrameResult Detect(const PedestrianFrame& frame,
                      const std::vector<people::PersonCandidate>& candidates) const;
+  // Track-level confirmation (options.track_confirmation; else nothing): the candidates, placed
+  // in the world at `pose` (the odometry's prediction suffices), join laser tracks; one on a
+  // track the image confirmed before is detected. Once per frame, between Detect and Track.
+  void ConfirmByTracks(const PedestrianFrame& frame, const core::Pose2& pose, FrameResult* fr);
   // The tracker's step at `pose` (world pose of the LRF), the frame's scores added to result().
   void Track(const PedestrianFrame& frame, const core::Pose2& pose, FrameResult fr);
   const PipelineResult& result() const { return result_; }
@@ -193,6 +208,8 @@ class PedestrianPipeline {
   PedestrianPipelineOptions options_;
   people::ImageConfirmer confirmer_;
   people::TargetTracker tracker_;
+  people::PeopleTracker candidate_tracks_;
+  std::set<int> confirmed_tracks_;  // ids of candidate tracks the image confirmed
   bool keep_crops_ = false;
   PipelineResult result_;
 };

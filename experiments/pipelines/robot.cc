@@ -134,20 +134,30 @@ RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
 
     // Laser candidates: segmentation + size + range gate, then the static-map cue.
     std::vector<people::PersonCandidate> candidates;
+    std::vector<bool> on_static;  // kept only for being near the target
     for (const people::PersonCandidate& cand :
          people::DetectPeople(frame.scan, options.people.laser)) {
       const V at = predicted.TransformPoint(cand.position);
       const bool on_target = target && (at - *target).norm() <= options.target_exempt_radius_m;
+      bool static_cells = false;
       if (dynamic.AnyProbabilityWithin(at, options.static_cue_radius_m, occupied)) {
         ++rf.candidates_on_dynamic;
-      } else if (options.filter_people && !on_target &&
+      } else if (options.filter_people &&
                  map.static_map().AnyProbabilityWithin(at, options.static_cue_radius_m, occupied)) {
-        ++rf.candidates_dropped_static;
-        continue;
+        if (!on_target) {
+          ++rf.candidates_dropped_static;
+          continue;
+        }
+        static_cells = true;
       }
       candidates.push_back(cand);
+      on_static.push_back(static_cells);
     }
     FrameResult fr = pipeline.Detect(frame, candidates);
+    // Structure the target passes (a pillar it hides behind) is confirmed by the image alone: the
+    // target's laser track slides onto it and would carry the label.
+    for (size_t i = 0; i < on_static.size(); ++i) fr.candidates[i].static_structure = on_static[i];
+    pipeline.ConfirmByTracks(frame, predicted, &fr);
     const std::vector<bool> people_beams =
         options.filter_people ? DetectedBeams(frame.scan.size(), fr) : std::vector<bool>{};
 

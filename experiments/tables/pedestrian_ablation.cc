@@ -14,6 +14,7 @@ io::ResultTable RunAblation(const RunContext& context) {
   };
   std::vector<Row> rows;
   pipelines::PedestrianPipelineOptions o;
+  o.track_confirmation = false;
   o.image_confirmation = false;
   o.colour_tracker = false;
   o.tracker.fuse_laser_tracks = true;
@@ -27,7 +28,9 @@ io::ResultTable RunAblation(const RunContext& context) {
   o.tracker.fuse_laser_tracks = false;
   rows.push_back({"+ colour tracker (thesis §4.4)", o});
   o.tracker.fuse_laser_tracks = true;
-  rows.push_back({"+ Kalman fusion (default)", o});
+  rows.push_back({"+ Kalman fusion", o});
+  o.track_confirmation = true;
+  rows.push_back({"+ confirmation kept by the candidate's laser track (default)", o});
 
   io::ResultTable r;
   r.table.columns = {"case",        "pipeline",    "detection ACC (%)",     "tracking ACC (%)",

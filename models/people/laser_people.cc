@@ -78,6 +78,24 @@ std::vector<PersonCandidate> DetectPeople(const sensors::LaserScan& scan,
   }
   std::vector<PersonCandidate> people;
   std::vector<bool> used(legs.size(), false);
+  // Arms join their torso: the nearest torso within reach takes a leg-sized cluster.
+  std::vector<std::pair<int, int>> torso_beams;
+  for (const sensors::LaserCluster& c : wide) torso_beams.emplace_back(c.first_beam, c.last_beam);
+  for (size_t i = 0; i < legs.size() && options.max_arm_distance_meters > 0.0; ++i) {
+    size_t torso = wide.size();
+    double best = options.max_arm_distance_meters;
+    for (size_t k = 0; k < wide.size(); ++k) {
+      const double d = (legs[i].centroid - wide[k].centroid).norm();
+      if (d <= best) {
+        best = d;
+        torso = k;
+      }
+    }
+    if (torso == wide.size()) continue;
+    used[i] = true;
+    torso_beams[torso].first = std::min(torso_beams[torso].first, legs[i].first_beam);
+    torso_beams[torso].second = std::max(torso_beams[torso].second, legs[i].last_beam);
+  }
   // Pair each leg with its nearest unused neighbour in beam order (legs are adjacent clusters or
   // separated by one occluder at most).
   for (size_t i = 0; i < legs.size(); ++i) {
@@ -99,7 +117,15 @@ std::vector<PersonCandidate> DetectPeople(const sensors::LaserScan& scan,
     }
     used[i] = true;
   }
-  for (const sensors::LaserCluster& c : wide) people.push_back(FromClusters(scan, c, nullptr, 0));
+  for (size_t k = 0; k < wide.size(); ++k) {
+    PersonCandidate p = FromClusters(scan, wide[k], nullptr, 0);
+    // The box spans the arms too; the position stays the torso's.
+    p.first_beam = torso_beams[k].first;
+    p.last_beam = torso_beams[k].second;
+    p.bearing_min_radians = scan.BeamAngle(static_cast<size_t>(p.first_beam));
+    p.bearing_max_radians = scan.BeamAngle(static_cast<size_t>(p.last_beam));
+    people.push_back(p);
+  }
   if (options.clearance_meters > 0.0) {
     std::erase_if(people, [&](const PersonCandidate& p) {
       return !InFreeSpace(scan, p, options.clearance_meters);

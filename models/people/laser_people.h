@@ -7,7 +7,12 @@
 // Candidates. A leg-sized cluster (width within [min_leg_width, max_leg_width], at least
 // min_points points) is a leg; two legs closer than max_leg_pair_distance are one person at
 // their midpoint; a wider cluster up to max_person_width (two legs side by side, a torso) is one
-// person; a lone leg is a person too (the other leg hidden). Clusters beyond max_range (the
+// person; a lone leg is a person too (the other leg hidden). With wide clusters (an LRF at chest
+// height) a leg-sized cluster whose centroid lies within max_arm_distance of a torso-sized one is
+// that person's arm, swinging beside the body at the laser's height: it joins the torso's
+// candidate (its beams, the torso's position) instead of standing as a person of its own — in the
+// simulated corridor 1.6–1.75 candidates per walker came from arms before. Clusters beyond
+// max_range (the
 // thesis' distance factor, 8 m) are dropped: too few points to tell a leg from a chair.
 #pragma once
 
@@ -32,6 +37,10 @@ struct LaserPeopleOptions {
   // chest height like the thesis' LMS-100 at 0.9 m. Off for a laser at leg height (the
   // leg_tracker recordings), where such clusters are furniture and wall pieces.
   bool wide_clusters = true;
+  // With wide clusters: a leg-sized cluster this near a torso's centroid is its arm (0 = never).
+  // 0.45 m: an arm's centroid lies ≤ 0.35 m from a 0.4 m torso's, while two people walking side
+  // by side are ≥ 0.6 m apart.
+  double max_arm_distance_meters = 0.45;
   // A person stands in free space: no scan point other than the candidate's own (and the two
   // beams beside it) may lie within this distance of its position. Rejects wall fragments and
   // furniture pieces next to other structure. 0 turns the test off.
@@ -49,6 +58,8 @@ struct LaserPeopleOptions {
     v("max_person_width_m", max_person_width_meters, "m", "widest one-cluster person",
       core::GreaterThan(0.0));
     v("wide_clusters", wide_clusters, "", "a cluster wider than a leg may be a person (torso)");
+    v("max_arm_distance_m", max_arm_distance_meters, "m",
+      "a leg-sized cluster this near a torso is its arm (0: never)", core::AtLeast(0.0));
     v("clearance_m", clearance_meters, "m", "free space around a person (0: no test)",
       core::AtLeast(0.0));
   }

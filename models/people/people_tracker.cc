@@ -50,11 +50,13 @@ void PeopleTracker::Step(double time_seconds, const std::vector<Eigen::Vector2d>
   }
   std::sort(pairs.begin(), pairs.end());
   std::vector<bool> track_used(tracks_.size(), false), candidate_used(candidates.size(), false);
+  candidate_tracks_.assign(candidates.size(), 0);
   const double r = options_.measurement_sigma_meters * options_.measurement_sigma_meters;
   for (const auto& [d, i, j] : pairs) {
     if (track_used[i] || candidate_used[j]) continue;
     track_used[i] = candidate_used[j] = true;
     PersonTrack& t = tracks_[i];
+    candidate_tracks_[j] = t.id;
     // Kalman update with a position measurement.
     Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();
     h(0, 0) = h(1, 1) = 1.0;
@@ -88,6 +90,7 @@ void PeopleTracker::Step(double time_seconds, const std::vector<Eigen::Vector2d>
     if (candidate_used[j]) continue;
     PersonTrack t;
     t.id = next_id_++;
+    candidate_tracks_[j] = t.id;
     t.position = t.birth = candidates[j];
     t.covariance.setZero();
     t.covariance(0, 0) = t.covariance(1, 1) = r;

@@ -77,10 +77,13 @@ class PeopleTracker {
   const std::vector<PersonTrack>& tracks() const { return tracks_; }
   // The tracks to report for the current frame (see the header comment).
   std::vector<PersonTrack> Reported() const;
+  // Per candidate of the last Step, the id of the track it updated or started.
+  const std::vector<int>& candidate_tracks() const { return candidate_tracks_; }
 
  private:
   PeopleTrackerOptions options_;
   std::vector<PersonTrack> tracks_;
+  std::vector<int> candidate_tracks_;
   double time_ = 0.0;
   bool started_ = false;
   int next_id_ = 1;

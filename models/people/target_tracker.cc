@@ -32,6 +32,9 @@ void TargetTrackerOptions::Validate() const {
                       "keep_min_similarity", keep_min_similarity, "in [0, 1]");
   core::RequireOption(update_min_similarity >= 0.0 && update_min_similarity <= 1.0, kOwner,
                       "update_min_similarity", update_min_similarity, "in [0, 1]");
+  core::RequireOption(reacquire_min_mean_similarity >= 0.0 && reacquire_min_mean_similarity <= 1.0,
+                      kOwner, "reacquire_min_mean_similarity", reacquire_min_mean_similarity,
+                      "in [0, 1]");
   core::RequireOption(reacquire_gate_meters > 0.0, kOwner, "reacquire_gate_meters",
                       reacquire_gate_meters, "> 0");
   core::RequireOption(reacquire_speed_meters_per_second >= 0.0, kOwner,
@@ -112,9 +115,13 @@ std::optional<size_t> TargetTracker::Reacquire(double time_seconds,
     double mean = -1.0;
     for (const Appearance* reference : {&database_.target().appearance, &anchor_}) {
       const auto bc = Similarity(*reference, observations[i].appearance);
-      bool pass = true;
-      for (size_t k = 0; k < 4; ++k) pass &= bc[k] >= options_.appearance.thresholds[k];
-      if (pass) mean = std::max(mean, (bc[0] + bc[1] + bc[2] + bc[3]) / 4.0);
+      const double m = (bc[0] + bc[1] + bc[2] + bc[3]) / 4.0;
+      bool pass = m >= options_.reacquire_min_mean_similarity;
+      if (!pass) {
+        pass = true;
+        for (size_t k = 0; k < 4; ++k) pass &= bc[k] >= options_.appearance.thresholds[k];
+      }
+      if (pass) mean = std::max(mean, m);
     }
     if (mean < 0.0) continue;
     // Appearance first; the distance only breaks near-ties (two people dressed alike).
@@ -152,7 +159,11 @@ TargetDecision TargetTracker::Step(double time_seconds,
   }
   if (track != nullptr && track->misses == 0) {
     if (const auto i = ObservationOfTrack(*track, observations)) {
-      const double s = MeanSimilarity(database_.target().appearance, observations[*i].appearance);
+      // Against the latest view and the first one: a view that drifted the database (taken
+      // while a passer-by swapped into the track) does not carry the label on.
+      const double s =
+          std::min(MeanSimilarity(database_.target().appearance, observations[*i].appearance),
+                   MeanSimilarity(anchor_, observations[*i].appearance));
       if (s >= options_.keep_min_similarity) {
         decision.observation = i;
         decision.similarity = s;

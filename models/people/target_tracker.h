@@ -11,7 +11,10 @@
 //  - when the track is lost, or its detection no longer looks like the target (the assignment
 //    swapped people), the target is re-identified among the frame's detections: the four
 //    coefficients at or above their thresholds and within a gate around the last estimate that
-//    grows at `reacquire_speed_meters_per_second` while the target is unseen; the best mean
+//    grows at `reacquire_speed_meters_per_second` while the target is unseen (or, beyond the
+//    thesis, a mean coefficient of at least `reacquire_min_mean_similarity`: the Y histogram of
+//    a target stepping from a dim bay into lamp light falls below its threshold while the other
+//    three hold); the best mean
 //    coefficient wins (ties broken towards the prediction), and its laser track becomes the
 //    target's. The thresholds are tried against the latest stored appearance and against the
 //    first one (the database takes a new view only when it is update_min_similarity alike, and
@@ -40,7 +43,8 @@ struct TargetTrackerOptions {
                                         // target (below: the track swapped people)
   double update_min_similarity = 0.75;  // the database takes a view only this much alike (a
                                         // partly hidden target would drift it)
-  double reacquire_gate_meters = 1.0;   // around the last estimate, at once
+  double reacquire_min_mean_similarity = 0.75;     // or every coefficient at its threshold
+  double reacquire_gate_meters = 1.0;              // around the last estimate, at once
   double reacquire_speed_meters_per_second = 1.2;  // the gate's growth while unseen
   double reacquire_max_gate_meters = 6.0;
 

@@ -207,6 +207,53 @@ TEST(TargetTracker, KeepsTheTargetThroughCaseTwoOne) {
   EXPECT_TRUE(result.frames.back().target_correct);
 }
 
+TEST(PedestrianPipeline, ATrackConfirmedOnceKeepsAHeadWithoutSkinButNotStructure) {
+  const auto c = PedestrianCaseByName("case-1");
+  pipelines::PedestrianPipeline pipeline(c, PedestrianRig());
+  const core::Pose2 pose(1.0, 0.5, 0.3);
+  // One candidate walking 0.1 m per frame; `reason` is what this frame's image test said.
+  const auto frame_with = [&](int k, people::ConfirmationReason reason, bool structure) {
+    pipelines::FrameResult fr;
+    pipelines::CandidateResult cr;
+    cr.candidate.position = Eigen::Vector2d(2.0 + 0.1 * k, 0.0);
+    cr.candidate.range_meters = cr.candidate.position.norm();
+    cr.confirmation.reason = reason;
+    cr.confirmation.confirmed = reason == people::ConfirmationReason::kConfirmed;
+    cr.detected = cr.confirmation.confirmed;
+    cr.static_structure = structure;
+    fr.candidates.push_back(cr);
+    pipelines::PedestrianFrame frame;
+    frame.time_seconds = 0.15 * k;
+    pipeline.ConfirmByTracks(frame, pose, &fr);
+    return fr.candidates[0];
+  };
+  using R = people::ConfirmationReason;
+  EXPECT_FALSE(frame_with(0, R::kNoSkin, false).detected);  // never confirmed: the thesis' rule
+  EXPECT_TRUE(frame_with(1, R::kConfirmed, false).detected);
+  const auto behind = frame_with(2, R::kNoSkin, false);  // walking away: hair, no face
+  EXPECT_TRUE(behind.detected);
+  EXPECT_TRUE(behind.track_confirmed);
+  EXPECT_FALSE(frame_with(3, R::kNoHead, false).detected);  // no head: not carried on
+  EXPECT_FALSE(frame_with(4, R::kNoSkin, true).detected);   // on the static map
+  EXPECT_TRUE(frame_with(5, R::kNoSkin, false).detected);   // still the same track
+  // Off: the per-frame rule.
+  pipelines::PedestrianPipelineOptions off;
+  off.track_confirmation = false;
+  pipelines::PedestrianPipeline thesis(c, PedestrianRig(), off);
+  for (int k = 0; k < 3; ++k) {
+    pipelines::FrameResult fr;
+    pipelines::CandidateResult cr;
+    cr.candidate.position = Eigen::Vector2d(2.0 + 0.1 * k, 0.0);
+    cr.confirmation.reason = k == 0 ? R::kConfirmed : R::kNoSkin;
+    cr.detected = k == 0;
+    fr.candidates.push_back(cr);
+    pipelines::PedestrianFrame frame;
+    frame.time_seconds = 0.15 * k;
+    thesis.ConfirmByTracks(frame, pose, &fr);
+    EXPECT_EQ(fr.candidates[0].detected, k == 0);
+  }
+}
+
 TEST(PedestrianBadInput, WrongImageSizeIsAClearError) {
   const people::ImageConfirmer confirmer(PedestrianRig());
   people::PersonCandidate candidate{.position = {2.0, 0.0},

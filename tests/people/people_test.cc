@@ -74,6 +74,27 @@ TEST(LaserPeople, SegmentsAtBreakPointsAndPairsTwoLegsIntoOnePerson) {
   EXPECT_LT(near[0].bearing_min_radians, near[0].bearing_max_radians);
 }
 
+TEST(LaserPeople, AnArmBesideATorsoJoinsItsCandidate) {
+  // A 0.4 m torso at 2 m with an arm (0.08 m) swinging 0.3 m beside it, and a second person's
+  // torso 0.9 m away: one candidate per person, at the torso, the first box spanning the arm.
+  const sensors::LaserScan scan =
+      WallWithDiscs({{{2.0, 0.0}, 0.2}, {{1.95, 0.3}, 0.04}, {{2.0, -0.9}, 0.2}});
+  std::vector<people::PersonCandidate> near;
+  for (const auto& c : people::DetectPeople(scan)) {
+    if (c.range_meters < 4.0) near.push_back(c);
+  }
+  ASSERT_EQ(near.size(), 2u);
+  const auto& first = near[0].position.y() > near[1].position.y() ? near[0] : near[1];
+  EXPECT_NEAR(first.position.y(), 0.0, 0.05);
+  EXPECT_GT(first.bearing_max_radians, std::atan2(0.28, 1.95));  // the box covers the arm
+  // Without the rule the arm is a person of its own.
+  people::LaserPeopleOptions off;
+  off.max_arm_distance_meters = 0.0;
+  int near_off = 0;
+  for (const auto& c : people::DetectPeople(scan, off)) near_off += c.range_meters < 4.0 ? 1 : 0;
+  EXPECT_EQ(near_off, 3);
+}
+
 TEST(LaserPeople, LegHeightRulesKeepLegsInFreeSpaceAndDropWallPieces) {
   // Legs in free space, legs 0.2 m in front of the wall, and a post as wide as a torso.
   std::vector<Disc> discs = Legs({2.0, 0.0});
