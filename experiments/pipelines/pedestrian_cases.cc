@@ -371,19 +371,29 @@ void PedestrianPipeline::ConfirmByTracks(const PedestrianFrame& frame, const cor
   }
   candidate_tracks_.Step(frame.time_seconds, positions);
   const std::vector<int>& ids = candidate_tracks_.candidate_tracks();
+  std::map<int, double> speed;
+  for (const people::PersonTrack& t : candidate_tracks_.tracks()) speed[t.id] = t.velocity.norm();
   for (size_t i = 0; i < fr->candidates.size(); ++i) {
     CandidateResult& cr = fr->candidates[i];
     if (cr.detected) {
-      confirmed_tracks_.insert(ids[i]);
-    } else if (confirmed_tracks_.contains(ids[i]) && !cr.static_structure &&
-               cr.confirmation.reason == people::ConfirmationReason::kNoSkin) {
-      cr.detected = cr.track_confirmed = true;
+      confirmed_tracks_[ids[i]] = frame.time_seconds;
+      continue;
     }
+    const auto it = confirmed_tracks_.find(ids[i]);
+    if (it == confirmed_tracks_.end() || cr.static_structure ||
+        cr.confirmation.reason != people::ConfirmationReason::kNoSkin) {
+      continue;
+    }
+    const bool recent = frame.time_seconds - it->second <= options_.track_confirmation_seconds;
+    const bool walking = speed[ids[i]] >= options_.track_confirmation_min_speed_meters_per_second;
+    if (recent || walking) cr.detected = cr.track_confirmed = true;
   }
   // Forget the tracks that ended.
-  std::set<int> live;
+  std::map<int, double> live;
   for (const people::PersonTrack& t : candidate_tracks_.tracks()) {
-    if (confirmed_tracks_.contains(t.id)) live.insert(t.id);
+    if (const auto it = confirmed_tracks_.find(t.id); it != confirmed_tracks_.end()) {
+      live.insert(*it);
+    }
   }
   confirmed_tracks_ = std::move(live);
   fr->seconds += watch.ElapsedSeconds();

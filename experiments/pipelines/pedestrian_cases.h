@@ -32,10 +32,10 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -143,8 +143,12 @@ struct PedestrianPipelineOptions {
   // on a track the image confirmed in an earlier frame is a person when this frame's image shows
   // a head (a circle of the right size and head/body ratio) that fails only the skin test — a
   // person walking away shows hair, not a face. A track that slid onto a pillar while its person
-  // hid behind it shows no head there, and is not carried on.
+  // hid behind it shows no head there, and is not carried on; nor is a track that stands still
+  // longer than track_confirmation_seconds after its last confirmation (a track that slid onto
+  // a pillar stops, a followed person walks).
   bool track_confirmation = true;
+  double track_confirmation_seconds = 2.0;
+  double track_confirmation_min_speed_meters_per_second = 0.3;
   people::PeopleTrackerOptions candidate_tracks{
       .confirm_hits = 1, .confirm_motion_meters = 0.0, .max_misses = 4};
 };
@@ -209,7 +213,8 @@ class PedestrianPipeline {
   people::ImageConfirmer confirmer_;
   people::TargetTracker tracker_;
   people::PeopleTracker candidate_tracks_;
-  std::set<int> confirmed_tracks_;  // ids of candidate tracks the image confirmed
+  // Candidate tracks the image confirmed: id → time of the last confirmation (s).
+  std::map<int, double> confirmed_tracks_;
   bool keep_crops_ = false;
   PipelineResult result_;
 };

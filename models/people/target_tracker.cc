@@ -110,19 +110,20 @@ std::optional<size_t> TargetTracker::Reacquire(double time_seconds,
   for (size_t i = 0; i < observations.size(); ++i) {
     const double d = (observations[i].position - last_estimate_).norm();
     if (d > gate) continue;
-    // Against the latest appearance or the first one (a partly hidden last view may have
-    // drifted the database).
-    double mean = -1.0;
+    // The thesis' rule against the latest appearance or the first one (a partly hidden last view
+    // may have drifted the database): every coefficient at its threshold. Or a mean coefficient
+    // of reacquire_min_mean_similarity against both (lighting moves one histogram alone; a
+    // passer-by who resembles the latest view still differs from the first).
+    double mean = -1.0, least = 1.0;
     for (const Appearance* reference : {&database_.target().appearance, &anchor_}) {
       const auto bc = Similarity(*reference, observations[i].appearance);
       const double m = (bc[0] + bc[1] + bc[2] + bc[3]) / 4.0;
-      bool pass = m >= options_.reacquire_min_mean_similarity;
-      if (!pass) {
-        pass = true;
-        for (size_t k = 0; k < 4; ++k) pass &= bc[k] >= options_.appearance.thresholds[k];
-      }
+      least = std::min(least, m);
+      bool pass = true;
+      for (size_t k = 0; k < 4; ++k) pass &= bc[k] >= options_.appearance.thresholds[k];
       if (pass) mean = std::max(mean, m);
     }
+    if (mean < 0.0 && least >= options_.reacquire_min_mean_similarity) mean = least;
     if (mean < 0.0) continue;
     // Appearance first; the distance only breaks near-ties (two people dressed alike).
     const double score = mean - 0.05 * d / gate;
@@ -200,7 +201,10 @@ TargetDecision TargetTracker::Step(double time_seconds,
     }
   }
   const auto& seen = observations[*decision.observation];
-  if (decision.similarity >= options_.update_min_similarity) {
+  // A view joins the database only when it resembles the first one too (no drift onto a
+  // passer-by the label was wrongly given to).
+  if (std::min(decision.similarity, MeanSimilarity(anchor_, seen.appearance)) >=
+      options_.update_min_similarity) {
     database_.Initialise({seen.appearance, seen.position}, time_seconds);
   }
   decision.estimate = seen.position;

@@ -12,13 +12,13 @@
 //    swapped people), the target is re-identified among the frame's detections: the four
 //    coefficients at or above their thresholds and within a gate around the last estimate that
 //    grows at `reacquire_speed_meters_per_second` while the target is unseen (or, beyond the
-//    thesis, a mean coefficient of at least `reacquire_min_mean_similarity`: the Y histogram of
-//    a target stepping from a dim bay into lamp light falls below its threshold while the other
-//    three hold); the best mean
+//    thesis, a mean coefficient of at least `reacquire_min_mean_similarity` against both the
+//    latest and the first view: the Y histogram of a target stepping from a dim bay into lamp
+//    light falls below its threshold while the others hold); the best mean
 //    coefficient wins (ties broken towards the prediction), and its laser track becomes the
 //    target's. The thresholds are tried against the latest stored appearance and against the
-//    first one (the database takes a new view only when it is update_min_similarity alike, and
-//    a partly hidden view still drifts it).
+//    first one (the database takes a new view only when it is update_min_similarity alike to
+//    the latest and the first, and a partly hidden view still drifts it).
 // With `fuse_laser_tracks = false` the tracker is the thesis' colour tracker alone
 // (TargetDatabase::Update on every frame).
 //

@@ -236,6 +236,20 @@ TEST(PedestrianPipeline, ATrackConfirmedOnceKeepsAHeadWithoutSkinButNotStructure
   EXPECT_FALSE(frame_with(3, R::kNoHead, false).detected);  // no head: not carried on
   EXPECT_FALSE(frame_with(4, R::kNoSkin, true).detected);   // on the static map
   EXPECT_TRUE(frame_with(5, R::kNoSkin, false).detected);   // still the same track
+  // A confirmed track that stands still (a track slid onto a pillar) keeps it only 2 s.
+  pipelines::PedestrianPipeline still(c, PedestrianRig());
+  for (int k = 0; k < 30; ++k) {
+    pipelines::FrameResult fr;
+    pipelines::CandidateResult cr;
+    cr.candidate.position = Eigen::Vector2d(3.0, 1.0);
+    cr.confirmation.reason = k == 0 ? R::kConfirmed : R::kNoSkin;
+    cr.detected = k == 0;
+    fr.candidates.push_back(cr);
+    pipelines::PedestrianFrame frame;
+    frame.time_seconds = 0.15 * k;
+    still.ConfirmByTracks(frame, pose, &fr);
+    EXPECT_EQ(fr.candidates[0].detected, frame.time_seconds <= 2.0 + 1e-9) << "frame " << k;
+  }
   // Off: the per-frame rule.
   pipelines::PedestrianPipelineOptions off;
   off.track_confirmation = false;
