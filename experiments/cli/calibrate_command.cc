@@ -35,6 +35,7 @@
 #include "experiments/io/corners_csv.h"
 #include "experiments/io/pairs_csv.h"
 #include "experiments/io/result_table.h"
+#include "experiments/io/ros_bag.h"
 #include "models/camera/image_io.h"
 #include "models/camera/image_ops.h"
 #include "models/core/error.h"
@@ -379,7 +380,7 @@ void AddRotationCommand(CLI::App& calibrate) {
       for (const auto& [a, b] : io::ReadPairsCsv(args->pairs)) pairs.push_back({a, b});
     } else if (!args->scan.empty() && !args->image.empty()) {
       const Eigen::Vector2d centre = CentreFrom(args->centre, rig, "calibrate rotation: --scan");
-      const io::CarmenLog log = io::ReadCarmenLog(args->scan);
+      const io::CarmenLog log = io::ReadLaserLog(args->scan);
       if (log.scans.empty()) throw core::DataError(args->scan, 0, "no laser scan in the log");
       const cv::Mat image = camera::LoadColorImage(args->image);
       const camera::PanoramaOptions panorama{.centre_px = centre,

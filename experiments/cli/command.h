@@ -14,6 +14,10 @@ namespace omnilrf::experiments::cli {
 void AddDataDirOption(CLI::App* command, std::string* data_dir);
 std::string DefaultDataDir();
 
+// Adds `--scan-topic TOPIC` (for a ROS1 .bag input: the sensor_msgs/LaserScan topic to read;
+// default: the bag's only one).
+void AddScanTopicOption(CLI::App* command, std::string* scan_topic);
+
 // Number checks for options, whose failure says the rule ("--resolution: must be > 0, got -1");
 // CLI11's own PositiveNumber prints its whole range up to the largest double instead.
 CLI::Validator Positive();

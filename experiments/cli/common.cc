@@ -24,6 +24,12 @@ void AddDataDirOption(CLI::App* command, std::string* data_dir) {
       ->capture_default_str();
 }
 
+void AddScanTopicOption(CLI::App* command, std::string* scan_topic) {
+  command->add_option("--scan-topic", *scan_topic,
+                      "for a ROS1 .bag: the sensor_msgs/LaserScan topic to read (default: the "
+                      "bag's only LaserScan topic)");
+}
+
 std::string& CommandLine() {
   static std::string line;
   return line;

@@ -11,6 +11,7 @@
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/line_reader.h"
 #include "experiments/io/relations.h"
+#include "experiments/io/ros_bag.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/metrics/relations.h"
 #include "models/core/error.h"
@@ -90,7 +91,7 @@ void AddEvaluateCommand(CLI::App& app) {
       offset = known.value_or(0.0);
     }
     io::OdometryTrack odometry;
-    if (!args->log.empty()) odometry = io::ReadCarmenLog(args->log).odometry_track;
+    if (!args->log.empty()) odometry = io::ReadLaserLog(args->log).odometry_track;
 
     double begin = trajectory.front().time_seconds, end = begin;
     for (const io::TrajectoryPose& p : trajectory) {

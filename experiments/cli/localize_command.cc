@@ -5,6 +5,7 @@
 #include "experiments/cli/command.h"
 #include "experiments/cli/progress.h"
 #include "experiments/io/carmen_log.h"
+#include "experiments/io/ros_bag.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/pipelines/localize_log.h"
 #include "models/core/option_schema.h"
@@ -15,6 +16,7 @@ namespace omnilrf::experiments::cli {
 void AddLocalizeCommand(CLI::App& app) {
   struct Args {
     std::string log;
+    std::string scan_topic;
     std::string solver = "ceres";
     std::string solver_options;
     std::string mode = "map";
@@ -27,7 +29,8 @@ void AddLocalizeCommand(CLI::App& app) {
       "localize",
       "Correct a CARMEN log's raw odometry by incremental scan matching (no loop closure) and "
       "write the trajectory (one pose per scan, in the format of --out's extension)");
-  command->add_option("--log", args->log, "CARMEN log (.log or .log.gz)")->required();
+  command->add_option("--log", args->log, "CARMEN log (.log or .log.gz) or ROS1 .bag")->required();
+  AddScanTopicOption(command, &args->scan_topic);
   command->add_option("--solver", args->solver, "registered solver (see `omnilrf solvers`)")
       ->capture_default_str();
   command->add_option("--solver-options", args->solver_options, "key=value,... for the solver");
@@ -52,7 +55,7 @@ void AddLocalizeCommand(CLI::App& app) {
   command->callback([args] {
     io::CarmenReadOptions read_options;
     if (args->max_range_meters > 0) read_options.max_range_meters = args->max_range_meters;
-    const io::CarmenLog log = io::ReadCarmenLog(args->log, read_options);
+    const io::CarmenLog log = io::ReadLaserLog(args->log, read_options, args->scan_topic);
     solvers::IncrementalLocalizerOptions defaults;
     defaults.mode = solvers::LocalizerModeFromString(args->mode);
     const solvers::IncrementalLocalizerOptions options =

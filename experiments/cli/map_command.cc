@@ -7,6 +7,7 @@
 #include "experiments/cli/progress.h"
 #include "experiments/figures/plot.h"
 #include "experiments/io/carmen_log.h"
+#include "experiments/io/ros_bag.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/pipelines/localize_log.h"
 #include "models/core/error.h"
@@ -16,6 +17,7 @@ namespace omnilrf::experiments::cli {
 void AddMapCommand(CLI::App& app) {
   struct Args {
     std::string log;
+    std::string scan_topic;
     std::string out;
     std::string trajectory;
     std::string solver = "ceres";
@@ -28,7 +30,8 @@ void AddMapCommand(CLI::App& app) {
       "map",
       "Build the occupancy grid of a CARMEN log and write it as PNG (white free, black "
       "occupied, gray unknown)");
-  command->add_option("--log", args->log, "CARMEN log (.log or .log.gz)")->required();
+  command->add_option("--log", args->log, "CARMEN log (.log or .log.gz) or ROS1 .bag")->required();
+  AddScanTopicOption(command, &args->scan_topic);
   command->add_option("--out", args->out, "PNG to write")->required();
   command
       ->add_option("--poses", args->poses,
@@ -48,7 +51,7 @@ void AddMapCommand(CLI::App& app) {
       ->check(Positive())
       ->capture_default_str();
   command->callback([args] {
-    const io::CarmenLog log = io::ReadCarmenLog(args->log);
+    const io::CarmenLog log = io::ReadLaserLog(args->log, {}, args->scan_topic);
     if (log.scans.empty()) throw core::DataError(args->log, 0, "no laser scans in the log");
     std::vector<core::Pose2> poses;
     if (!args->trajectory.empty()) {

@@ -11,6 +11,7 @@
 #include "experiments/cli/progress.h"
 #include "experiments/io/atomic_file.h"
 #include "experiments/io/carmen_log.h"
+#include "experiments/io/ros_bag.h"
 #include "experiments/metrics/basin.h"
 #include "experiments/metrics/basin_json.h"
 #include "models/core/error.h"
@@ -35,7 +36,7 @@ void RunBasinCommand(const std::string& log_path, int stride, std::vector<std::s
                      double max_range_meters) {
   io::CarmenReadOptions read_options;
   if (max_range_meters > 0.0) read_options.max_range_meters = max_range_meters;
-  const io::CarmenLog log = io::ReadCarmenLog(log_path, read_options);
+  const io::CarmenLog log = io::ReadLaserLog(log_path, read_options);
   const std::vector<metrics::PosedScan> scans = metrics::PosedScansOf(log);
   metrics::BasinProtocol protocol;
   protocol.stride = stride;

@@ -13,6 +13,7 @@
 #include "experiments/figures/plot.h"
 #include "experiments/io/atomic_file.h"
 #include "experiments/io/people_scans.h"
+#include "experiments/io/scan_recording.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/metrics/people_tracking.h"
 #include "experiments/pipelines/pedestrian_cases.h"
@@ -31,6 +32,7 @@ namespace fs = std::filesystem;
 struct Args {
   std::string scenario;
   std::string scans;
+  std::string scan_topic;
   std::string odom;
   std::string truth;
   std::string out;
@@ -116,34 +118,30 @@ void RunRecording(const Args& args) {
   if (args.pose == "truth") {
     throw core::InvalidOptions("--pose truth: a recording has no true poses (use --scenario)");
   }
-  // Odometry: --odom, else odom.txt beside the scans (as `omnilrf track`).
-  const fs::path folder = fs::path(args.scans).parent_path();
-  std::string odom_path = args.odom;
-  if (odom_path.empty() && fs::exists(folder / "odom.txt"))
-    odom_path = (folder / "odom.txt").string();
-  if (args.pose == "estimated" && odom_path.empty()) {
+  // Odometry: --odom, else the recording's own (odom.txt beside the scans, a bag's odometry), as
+  // `omnilrf track`.
+  io::ScanRecording recording = io::ReadScanRecording(
+      args.scans, {.odometry_path = args.odom, .scan_topic = args.scan_topic});
+  if (args.pose == "estimated" && recording.odometry.empty()) {
     throw core::InvalidOptions(
         "--pose estimated: " + args.scans +
-        " has no odometry (no --odom, no odom.txt beside it) to refine by scan matching; leave "
-        "--pose out for scan matching alone");
+        " has no odometry (no --odom, no odom.txt beside it, none in the bag) to refine by scan "
+        "matching; leave --pose out for scan matching alone");
   }
-  const std::vector<io::PeopleScan> scans = io::ReadPeopleScans(args.scans);
+  const std::vector<io::PeopleScan>& scans = recording.scans;
   const std::vector<io::PersonLabel> labels =
       args.truth.empty() ? std::vector<io::PersonLabel>{} : io::ReadPersonLabels(args.truth);
   if (!args.truth.empty()) metrics::LabelsByScan(scans, labels, args.truth);
   pipelines::PeopleTrackingOptions options;
-  io::OdometryTrack odometry;
   std::string pose_source = "scan-matching";
-  if (!odom_path.empty()) {
-    odometry = io::ReadOdometryTrack(odom_path);
-    options.odometry = &odometry;
+  if (!recording.odometry.empty()) {
+    options.odometry = &recording.odometry;
     // Default: the wheel odometry as it is (what `omnilrf track` does; measured on the shared
     // recordings, refining it by scan matching against their crowded scans tracks worse);
     // --pose estimated refines it.
     options.refine_ego_motion = args.pose == "estimated";
     pose_source = options.refine_ego_motion ? "estimated" : "odometry";
-    options.laser_mount =
-        io::ReadLaserMount((folder / "tf_static.txt").string(), scans.front().frame_id);
+    options.laser_mount = recording.laser_mount;
   }
   // The dynamic map's trail: per cell the largest p(D) seen, and the last map.
   cv::Mat trail;
@@ -234,7 +232,9 @@ void AddRunCommand(CLI::App& app) {
   command->add_option("--scenario", args->scenario, "a simulated mission: " + known);
   command->add_option("--scans", args->scans,
                       "a real recording instead: scan file (t_sec frame_id angle_min "
-                      "angle_increment range_min range_max n r1..rn; plain or .gz)");
+                      "angle_increment range_min range_max n r1..rn; plain or .gz) or a ROS1 "
+                      ".bag");
+  AddScanTopicOption(command, &args->scan_topic);
   command->add_option("--odom", args->odom,
                       "with --scans: wheel odometry (t_sec x y theta; default odom.txt beside the "
                       "scans, with the laser's mount from tf_static.txt there)");

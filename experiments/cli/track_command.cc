@@ -16,6 +16,7 @@
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/line_reader.h"
 #include "experiments/io/people_scans.h"
+#include "experiments/io/scan_recording.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/metrics/basin_json.h"
 #include "experiments/metrics/people_tracking.h"
@@ -134,6 +135,7 @@ void AddTrackCommand(CLI::App& app) {
     std::string frames;
     bool no_ego_motion = false;
     std::string odom;
+    std::string scan_topic;
     std::vector<double> laser_pose;
     bool refine = false;
     bool no_static_map = false;
@@ -157,7 +159,9 @@ void AddTrackCommand(CLI::App& app) {
       "CLEAR-MOT (0.75 m match radius, labels matched to scans by equal time)");
   command->add_option("--scans", args->scans,
                       "scan file, one scan per line: t_sec frame_id angle_min angle_increment "
-                      "range_min range_max n r1..rn (plain or .gz; ../shared/data/people)");
+                      "range_min range_max n r1..rn (plain or .gz; ../shared/data/people), or a "
+                      "ROS1 .bag (its LaserScan topic, odometry and /tf_static laser mount)");
+  AddScanTopicOption(command, &args->scan_topic);
   command->add_option(
       "--scenario", args->scenario, "a simulated target-following case instead of --scans: " + [] {
         std::string known;
@@ -243,33 +247,25 @@ void AddTrackCommand(CLI::App& app) {
     if (!args->json.empty() && args->truth.empty()) {
       throw core::InvalidOptions("--json needs --truth (the summary is a CLEAR-MOT score)");
     }
-    const std::vector<io::PeopleScan> scans = io::ReadPeopleScans(args->scans);
+    io::ScanRecording recording = io::ReadScanRecording(
+        args->scans, {.odometry_path = args->odom, .scan_topic = args->scan_topic});
+    const std::vector<io::PeopleScan>& scans = recording.scans;
     // Read the labels before the work, so a bad file fails at once.
     const std::vector<io::PersonLabel> labels =
         args->truth.empty() ? std::vector<io::PersonLabel>{} : io::ReadPersonLabels(args->truth);
     if (!args->truth.empty()) metrics::LabelsByScan(scans, labels, args->truth);
     pipelines::PeopleTrackingOptions options;
-    io::OdometryTrack odometry;
-    const std::filesystem::path folder = std::filesystem::path(args->scans).parent_path();
-    std::string odom_path = args->odom;
-    if (odom_path.empty() && std::filesystem::exists(folder / "odom.txt")) {
-      odom_path = (folder / "odom.txt").string();
-    }
-    if (!odom_path.empty() && !args->no_ego_motion) {
-      odometry = io::ReadOdometryTrack(odom_path);
-      options.odometry = &odometry;
+    if (!recording.odometry.empty() && !args->no_ego_motion) {
+      options.odometry = &recording.odometry;
       options.refine_ego_motion = args->refine;
-      if (args->laser_pose.size() == 3) {
-        options.laser_mount =
-            core::Pose2(args->laser_pose[0], args->laser_pose[1], args->laser_pose[2]);
-      } else {
-        options.laser_mount =
-            io::ReadLaserMount((folder / "tf_static.txt").string(), scans.front().frame_id);
-      }
-      std::cout << "ego-motion: odometry " << odom_path << ", laser at (" << options.laser_mount.x()
-                << ", " << options.laser_mount.y() << ", " << options.laser_mount.theta()
-                << ") in the base frame" << (args->refine ? ", refined by scan matching" : "")
-                << "\n";
+      options.laser_mount =
+          args->laser_pose.size() == 3
+              ? core::Pose2(args->laser_pose[0], args->laser_pose[1], args->laser_pose[2])
+              : recording.laser_mount;
+      std::cout << "ego-motion: odometry " << recording.odometry_source << ", laser at ("
+                << options.laser_mount.x() << ", " << options.laser_mount.y() << ", "
+                << options.laser_mount.theta() << ") in the base frame"
+                << (args->refine ? ", refined by scan matching" : "") << "\n";
     }
     options.ego_motion = !args->no_ego_motion;
     options.static_map_cue = !args->no_static_map;
