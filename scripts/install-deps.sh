@@ -11,6 +11,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libpagmo-dev
   clang-14 libclang-rt-14-dev clang-format parallel valgrind
   slurm-wlm munge
+  curl
+  librosbag-storage-dev libroscpp-core-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev
+  libgeometry-msgs-dev
+  pybind11-dev python3-dev python3-numpy
 )
 
 missing=()

@@ -10,17 +10,20 @@ namespace omnilrf::experiments::cli {
 
 std::string DefaultDataDir() {
   if (const char* env = std::getenv("OMNILRF_DATA"); env && *env) return env;
-  return (std::filesystem::path(OMNILRF_SOURCE_DIR) / ".." / "shared" / "data")
-      .lexically_normal()
-      .string();
+  const std::filesystem::path source(OMNILRF_SOURCE_DIR);
+  std::error_code ec;
+  if (std::filesystem::is_directory(source / "data" / "real", ec)) {
+    return (source / "data" / "real").string();
+  }
+  return (source / ".." / "shared" / "data").lexically_normal().string();
 }
 
 void AddDataDirOption(CLI::App* command, std::string* data_dir) {
   *data_dir = DefaultDataDir();
   command
       ->add_option("--data-dir", *data_dir,
-                   "real public data (default: $OMNILRF_DATA, else ../shared/data beside the "
-                   "project root)")
+                   "real public data (default: $OMNILRF_DATA, else data/real in the project if "
+                   "present, else ../shared/data beside it; scripts/fetch-data.sh gets it)")
       ->capture_default_str();
 }
 

@@ -15,10 +15,11 @@ io::ResultTable RealDataNotFound(const RunContext& context, const std::string& r
   r.status = "data not found";
   r.table.columns = {"status"};
   r.table.AddRow({std::string("data not found: ") +
-                  (std::filesystem::path(context.data_dir) / relative).string()});
-  r.notes = {
-      "Real data (../shared/data/README.md) is not present; pass --data-dir or set "
-      "OMNILRF_DATA."};
+                  (std::filesystem::path(context.data_dir) / relative).string() +
+                  "; get it with `scripts/fetch-data.sh " + context.data_dir + "`"});
+  r.notes = {"Real public data (data/README.md names every file and its origin) is not in " +
+             context.data_dir + ": `scripts/fetch-data.sh " + context.data_dir +
+             "` downloads what has a public address; or pass --data-dir / set OMNILRF_DATA."};
   return r;
 }
 

@@ -13,11 +13,15 @@
 
 namespace omnilrf::testing {
 
-// $OMNILRF_DATA, else ../shared/data beside the project root.
+// $OMNILRF_DATA, else data/real in the project if present, else ../shared/data beside it (the
+// rule of omnilrf's --data-dir).
 inline std::filesystem::path RealDataDir() {
   const char* env = std::getenv("OMNILRF_DATA");
   if (env != nullptr && *env != '\0') return std::filesystem::path(env);
-  return std::filesystem::path(OMNILRF_SOURCE_DIR) / ".." / "shared" / "data";
+  const std::filesystem::path source(OMNILRF_SOURCE_DIR);
+  std::error_code ec;
+  if (std::filesystem::is_directory(source / "data" / "real", ec)) return source / "data" / "real";
+  return source / ".." / "shared" / "data";
 }
 
 // An empty folder for one test, under $OMNILRF_TEST_TMP (set by CTest) or the system temp dir.
