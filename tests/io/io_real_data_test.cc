@@ -14,6 +14,9 @@
 
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/relations.h"
+#include "experiments/io/ros_bag.h"
+#include "experiments/io/ros_bag_messages.h"
+#include "experiments/io/scan_recording.h"
 #include "experiments/metrics/relations.h"
 #include "models/core/angles.h"
 
@@ -137,6 +140,44 @@ TEST(RealRelations, IntelCorrectedPosesScoreNearTheStatedError) {
   EXPECT_NEAR(errors.translation_std_meters, 0.077, 0.006);
   EXPECT_NEAR(errors.rotation_mean_degrees, 2.42, 0.2);
   EXPECT_LT(errors.rotation_std_degrees, 4.5);
+}
+
+// The two real bags against their text conversions beside them (people/*/README.md): the same
+// scans (times exactly, ranges to the conversion's 4 decimals), odometry and laser mount.
+TEST(RealRosBags, EqualTheirTextConversions) {
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("people");
+  if (!ros_bag_messages::Available()) GTEST_SKIP() << "built without rosbag_storage";
+  for (const char* name : {"general_tracking_moving_1", "demo_stationary_simple_environment"}) {
+    const fs::path folder = omnilrf::testing::RealDataDir() / "people" / name;
+    const ScanRecording bag = ReadScanRecording((folder / (std::string(name) + ".bag")).string());
+    const ScanRecording text = ReadScanRecording((folder / "scans.txt.gz").string());
+    ASSERT_EQ(bag.scans.size(), text.scans.size()) << name;
+    for (size_t k = 0; k < bag.scans.size(); ++k) {
+      const sensors::LaserScan& b = bag.scans[k].scan;
+      const sensors::LaserScan& t = text.scans[k].scan;
+      ASSERT_EQ(b.time, t.time) << name << " scan " << k;
+      ASSERT_EQ(b.size(), t.size());
+      for (size_t i = 0; i < b.size(); ++i) {
+        if (std::isfinite(b.ranges[i])) {
+          ASSERT_NEAR(b.ranges[i], t.ranges[i], 5.001e-5) << name << " scan " << k << " beam " << i;
+        } else {
+          ASSERT_TRUE(std::isnan(t.ranges[i])) << "the conversion writes inf and NaN as nan";
+        }
+      }
+    }
+    EXPECT_EQ(bag.odometry.empty(), text.odometry.empty()) << name;
+    if (bag.odometry.empty()) continue;
+    EXPECT_EQ(bag.odometry.size(), text.odometry.size());
+    for (size_t k = 0; k < bag.scans.size(); k += 50) {
+      const core::Pose2 b = bag.odometry.At(bag.scans[k].scan.time);
+      const core::Pose2 t = text.odometry.At(bag.scans[k].scan.time);
+      EXPECT_NEAR(b.x(), t.x(), 1e-6);
+      EXPECT_NEAR(b.y(), t.y(), 1e-6);
+      EXPECT_NEAR(b.theta(), t.theta(), 1e-6);
+    }
+    EXPECT_NEAR(bag.laser_mount.x(), text.laser_mount.x(), 1e-6);
+    EXPECT_NEAR(bag.laser_mount.theta(), text.laser_mount.theta(), 1e-6);
+  }
 }
 
 }  // namespace
