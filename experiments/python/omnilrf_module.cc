@@ -15,6 +15,8 @@
 #include "experiments/io/relations.h"
 #include "experiments/io/ros_bag.h"
 #include "experiments/io/trajectory.h"
+#include "experiments/metrics/basin.h"
+#include "experiments/metrics/basin_json.h"
 #include "experiments/metrics/relations.h"
 #include "experiments/metrics/trajectory_errors.h"
 #include "experiments/pipelines/localize_log.h"
@@ -235,6 +237,35 @@ PYBIND11_MODULE(omnilrf, m) {
       py::arg("localizer_options") = "", py::arg("scan_topic") = "",
       "Incremental scan matching of a CARMEN log or ROS1 bag (as `omnilrf localize`); an N x 4 "
       "array of t, x, y, theta.");
+
+  m.def(
+      "basin",
+      [](const std::string& log, const std::string& solver, const std::string& options, int stride,
+         std::uint64_t seed, int max_pairs) {
+        const io::CarmenLog carmen = io::ReadLaserLog(log);
+        metrics::BasinProtocol protocol;
+        protocol.stride = stride;
+        protocol.seed = seed;
+        protocol.max_pairs = max_pairs;
+        const std::vector<metrics::PosedScan> scans = metrics::PosedScansOf(carmen);
+        const auto pairs = metrics::MakeBasinPairs(scans, protocol);  // points into `scans`
+        if (pairs.empty()) {
+          throw core::DataError(log, 0, "fewer than two laser scans: no pair to match");
+        }
+        const auto matcher = solvers::CreateScanMatcher(solver, options);
+        const std::string spec = options.empty() ? solver : solver + "[" + options + "]";
+        std::string json;
+        {
+          py::gil_scoped_release release;
+          json =
+              metrics::BasinResultToJson(metrics::RunBasin(*matcher, pairs, protocol), spec).dump();
+        }
+        return py::module_::import("json").attr("loads")(json);
+      },
+      py::arg("log"), py::arg("solver"), py::arg("options") = "", py::arg("stride") = 1,
+      py::arg("seed") = 1, py::arg("max_pairs") = 0,
+      "The convergence basin of one solver on a log: the entry of `omnilrf match basin --json`'s "
+      "\"solvers\" list for the same log, stride, seed and pairs.");
 
   m.def(
       "read_trajectory", [](const std::string& path) { return ArrayOf(io::ReadTrajectory(path)); },

@@ -4,6 +4,14 @@ import math
 import os
 import sys
 import tempfile
+
+
+def scratch_base():
+    """$OMNILRF_TEST_TMP (set by CTest; created here) or the system temp folder."""
+    base = os.environ.get("OMNILRF_TEST_TMP")
+    if base:
+        os.makedirs(base, exist_ok=True)
+    return base
 import unittest
 
 import omnilrf
@@ -39,7 +47,7 @@ class Module(unittest.TestCase):
         ref = np.array([[0.0, 0, 0, 0], [1.0, 1, 0, 0], [2.0, 2, 0, 0]])
         est = ref.copy()
         est[:, 2] += [0.0, 0.3, 0.4]  # y errors 0, 0.3, 0.4
-        path = os.path.join(tempfile.mkdtemp(dir=os.environ.get("OMNILRF_TEST_TMP")), "e.tum")
+        path = os.path.join(tempfile.mkdtemp(dir=scratch_base()), "e.tum")
         omnilrf.write_trajectory(path, est)
         back = omnilrf.read_trajectory(path)
         self.assertTrue(np.allclose(back, est, atol=1e-9))
