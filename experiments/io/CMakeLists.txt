@@ -12,16 +12,16 @@ find_path(OMNILRF_LASERSCAN_INCLUDE_DIR sensor_msgs/LaserScan.h)
 find_path(OMNILRF_TF2_MSGS_INCLUDE_DIR tf2_msgs/TFMessage.h)
 find_path(OMNILRF_NAV_MSGS_INCLUDE_DIR nav_msgs/Odometry.h)
 set(omnilrf_ros_libraries)
-foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
+foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge roslz4 bz2)
   find_library(OMNILRF_ROS_${lib} ${lib})
   list(APPEND omnilrf_ros_libraries ${OMNILRF_ROS_${lib}})
 endforeach()
 if(OMNILRF_ROSBAG_INCLUDE_DIR AND OMNILRF_PLUGINLIB_INCLUDE_DIR AND OMNILRF_LASERSCAN_INCLUDE_DIR
    AND OMNILRF_TF2_MSGS_INCLUDE_DIR AND OMNILRF_NAV_MSGS_INCLUDE_DIR AND OMNILRF_ROS_rosbag_storage
    AND OMNILRF_ROS_roscpp_serialization AND OMNILRF_ROS_rostime AND OMNILRF_ROS_cpp_common
-   AND OMNILRF_ROS_console_bridge)
+   AND OMNILRF_ROS_console_bridge AND OMNILRF_ROS_roslz4 AND OMNILRF_ROS_bz2)
   set(OMNILRF_HAVE_ROSBAG ON CACHE INTERNAL "")
-  add_library(omnilrf_io_rosbag OBJECT rosbag/ros_bag_messages.cc)
+  add_library(omnilrf_io_rosbag OBJECT rosbag/ros_bag_messages.cc rosbag/ros_bag_records.cc)
   set_target_properties(omnilrf_io_rosbag PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
   target_include_directories(omnilrf_io_rosbag PRIVATE ${PROJECT_SOURCE_DIR})
   # The ROS2 pluginlib, class_loader, rcutils, rcpputils and ament_index_cpp of Debian 12 keep

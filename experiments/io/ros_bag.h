@@ -12,8 +12,12 @@
 //             (else /tf: first sample of each edge) from the base frame to the scans' frame_id.
 // Frame names are compared without a leading '/' (ROS1's tf accepted both).
 //
-// Errors (core::DataError, one line "<file>: <problem>"): a bag rosbag_storage cannot read (not
-// a bag, a truncated chunk or index, an unknown chunk compression), no LaserScan topic or several
+// The bag format (v2.0 only) is read by Debian's rosbag_storage, after a strict pass over every
+// record (rosbag/ros_bag_records.h), because rosbag_storage trusts the lengths in a file.
+//
+// Errors (core::DataError, one line "<file>: <problem>"): a bag that is not v2.0, a record cut
+// short or with a length past its container, a chunk with an unknown compression or that does not
+// decompress to its size, an index entry pointing into no record, no LaserScan topic or several
 // without --scan-topic, a scan whose beam geometry differs from the first one's, a non-finite
 // geometry, range_min >= range_max, header stamps that go backwards.
 #pragma once

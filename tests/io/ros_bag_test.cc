@@ -201,6 +201,22 @@ TEST_F(RosBagTest, AnUnknownChunkCompressionIsOneLine) {
   EXPECT_EQ(message.find('\n'), std::string::npos);
 }
 
+TEST_F(RosBagTest, AHeaderFieldLongerThanItsHeaderIsOneLineNotACrash) {
+  // rosbag_storage alone copies past its buffer on this (ros/header.cpp); the record check
+  // (rosbag/ros_bag_records.h) refuses it first.
+  RosBagWriteInput input;
+  input.scans = SomeScans(3);
+  const std::string path = Bag("fieldlength", input);
+  std::string bytes = testing::Slurp(path);
+  const size_t at = bytes.find("topic=/scan");
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_GE(at, 4u);
+  bytes.replace(at - 4, 4, std::string("\xff\xff\x0f\x00", 4));
+  Spit(path, bytes);
+  const std::string message = ErrorOf(path);
+  EXPECT_NE(message.find("runs past its"), std::string::npos) << message;
+}
+
 TEST_F(RosBagTest, NotABagIsOneLine) {
   const std::string path = (testing::ScratchDir("ros_bag_text") / "x.bag").string();
   Spit(path, "0 1 2\n");

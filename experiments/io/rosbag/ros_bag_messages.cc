@@ -1,6 +1,8 @@
 // Compiled as C++17 (see ros_bag_messages.h): the ROS1 message headers do not build as C++20.
 #include "experiments/io/ros_bag_messages.h"
+#include "experiments/io/rosbag/ros_bag_records.h"
 
+#include <console_bridge/console.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
@@ -11,6 +13,7 @@
 
 #include <algorithm>
 #include <map>
+#include <new>
 #include <stdexcept>
 
 namespace omnilrf::experiments::io::ros_bag_messages {
@@ -163,6 +166,10 @@ Messages ReadOpen(rosbag::Bag& bag, const std::string& wanted_scan_topic) {
 bool Available() { return true; }
 
 Messages Read(const std::string& path, const std::string& scan_topic) {
+  // rosbag_storage and cpp_common also print their complaints to stderr through console_bridge;
+  // the exception carries the same text, and omnilrf's errors are one line.
+  console_bridge::noOutputHandler();
+  CheckBagRecords(path);
   try {
     rosbag::Bag bag;
     bag.open(path, rosbag::bagmode::Read);
@@ -174,6 +181,9 @@ Messages Read(const std::string& path, const std::string& scan_topic) {
     throw std::runtime_error(std::string("a message is cut short: ") + e.what());
   } catch (const ros::Exception& e) {
     throw std::runtime_error(std::string("not a readable ROS1 bag: ") + e.what());
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error(
+        "a record or message claims more memory than there is (a corrupt length)");
   }
 }
 
