@@ -11,6 +11,7 @@ set(omnilrf_fuzzers
   pairs_csv_fuzzer|omnilrf::io
   rig_file_fuzzer|omnilrf::calibration
   people_scans_fuzzer|omnilrf::io
+  ros_bag_fuzzer|omnilrf::io
   scene_json_fuzzer|omnilrf::world
   option_map_fuzzer|omnilrf::core)
 set(omnilrf_fuzzer_names "")
