@@ -14,7 +14,7 @@ set_target_properties(omnilrf_python PROPERTIES OUTPUT_NAME omnilrf
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_include_directories(omnilrf_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(omnilrf_python PRIVATE omnilrf::pipelines omnilrf::metrics omnilrf::io
-                      omnilrf::solvers)
+                      omnilrf::solvers omnilrf::calibration omnilrf::camera)
 omnilrf_target_warnings(omnilrf_python)
 set(OMNILRF_PYTHON_INSTALL_DIR
     "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "calibration/rig.h"
+#include "calibration/rim_detector.h"
 #include "experiments/io/relations.h"
 #include "experiments/io/ros_bag.h"
 #include "experiments/io/trajectory.h"
@@ -20,6 +22,7 @@
 #include "experiments/metrics/relations.h"
 #include "experiments/metrics/trajectory_errors.h"
 #include "experiments/pipelines/localize_log.h"
+#include "models/camera/image_io.h"
 #include "models/core/error.h"
 #include "solvers/registry.h"
 #include "solvers/scan_matcher.h"
@@ -266,6 +269,35 @@ PYBIND11_MODULE(omnilrf, m) {
       py::arg("seed") = 1, py::arg("max_pairs") = 0,
       "The convergence basin of one solver on a log: the entry of `omnilrf match basin --json`'s "
       "\"solvers\" list for the same log, stride, seed and pairs.");
+
+  m.def(
+      "calibrate_centre",
+      [](const std::string& image, const std::string& feature) {
+        if (feature != "rim" && feature != "inner-disc") {
+          throw core::InvalidOptions("feature = '" + feature + "'; must be rim or inner-disc");
+        }
+        const calibration::RimDetectorOptions options =
+            feature == "rim" ? calibration::RimDetectorOptions{}
+                             : calibration::RimDetectorOptions::InnerDisc();
+        calibration::RimDetection detection;
+        try {
+          detection = calibration::DetectRim(camera::LoadColorImage(image), options);
+        } catch (const core::InvalidOptions&) {
+          throw;
+        } catch (const core::DataError&) {
+          throw;
+        } catch (const core::Error& e) {
+          throw core::DataError(image, 0, e.what());
+        }
+        calibration::RigCentreImage centre = calibration::CentreImageFromFit(image, detection.fit);
+        centre.rays_with_rim = detection.rays_with_rim;
+        const std::string json =
+            calibration::ToJson(calibration::RigCentre::Combine(feature, {centre})).dump();
+        return py::module_::import("json").attr("loads")(json);
+      },
+      py::arg("image"), py::arg("feature") = "rim",
+      "The projection centre of an omnidirectional image from its mirror rim or inner disc (as "
+      "`omnilrf calibrate centre --json`).");
 
   m.def(
       "read_trajectory", [](const std::string& path) { return ArrayOf(io::ReadTrajectory(path)); },
