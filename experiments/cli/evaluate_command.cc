@@ -13,6 +13,7 @@
 #include "experiments/io/relations.h"
 #include "experiments/io/ros_bag.h"
 #include "experiments/io/trajectory.h"
+#include "experiments/metrics/errors_json.h"
 #include "experiments/metrics/relations.h"
 #include "models/core/error.h"
 
@@ -141,23 +142,12 @@ void AddEvaluateCommand(CLI::App& app) {
     const metrics::RelationPoseLookup lookup(timed, odometry);
     const metrics::RelationErrors errors =
         metrics::EvaluateRelations(lookup, inside, {.time_offset_seconds = offset});
-    nlohmann::json json = {
-        {"translation_m",
-         {{"mean", errors.translation_mean_meters}, {"std", errors.translation_std_meters}}},
-        {"rotation_deg",
-         {{"mean", errors.rotation_mean_degrees}, {"std", errors.rotation_std_degrees}}},
-        {"squared_translation_m2",
-         {{"mean", errors.squared_translation_mean_meters2},
-          {"std", errors.squared_translation_std_meters2}}},
-        {"squared_rotation_deg2",
-         {{"mean", errors.squared_rotation_mean_degrees2},
-          {"std", errors.squared_rotation_std_degrees2}}},
-        {"relations_used", errors.count},
-        {"relations_total", relations.size()},
-        {"offset_seconds", offset},
-        {"trajectory", args->trajectory},
-        {"relations", args->relations},
-        {"odometry_from_log", !args->log.empty()}};
+    nlohmann::json json = metrics::RelationErrorsToJson(errors);
+    json.update({{"relations_total", relations.size()},
+                 {"offset_seconds", offset},
+                 {"trajectory", args->trajectory},
+                 {"relations", args->relations},
+                 {"odometry_from_log", !args->log.empty()}});
     std::string csv =
         "t1_s,t2_s,translation_error_m,rotation_error_deg,squared_translation_error_m2,"
         "squared_rotation_error_deg2\n";

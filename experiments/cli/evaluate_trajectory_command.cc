@@ -13,6 +13,7 @@
 #include "experiments/io/atomic_file.h"
 #include "experiments/io/line_reader.h"
 #include "experiments/io/trajectory.h"
+#include "experiments/metrics/errors_json.h"
 #include "experiments/metrics/trajectory_errors.h"
 #include "models/core/angles.h"
 #include "models/core/error.h"
@@ -34,11 +35,6 @@ struct TrajectoryErrorArgs {
   std::string json;
   std::string csv;
 };
-
-nlohmann::json StatisticsJson(const metrics::ErrorStatistics& s) {
-  return {{"rmse", s.rmse}, {"mean", s.mean}, {"median", s.median},
-          {"std", s.std},   {"min", s.min},   {"max", s.max}};
-}
 
 std::string StatisticsLine(const metrics::ErrorStatistics& s, int digits) {
   char text[256];
@@ -130,14 +126,8 @@ void Report(const std::string& metric, const TrajectoryErrorArgs& args,
             const std::vector<metrics::PosePair>& pairs, const metrics::TrajectoryErrors& errors,
             nlohmann::json json) {
   json["metric"] = metric;
-  json["translation_m"] = StatisticsJson(errors.translation_meters);
-  json["rotation_deg"] = StatisticsJson(errors.rotation_degrees);
-  json["pairs"] = errors.translation_meters.count;
+  json.update(metrics::TrajectoryErrorsToJson(errors));
   json["poses_associated"] = pairs.size();
-  json["align"] = std::string(metrics::ToString(errors.alignment));
-  json["alignment"] = {{"x_m", errors.alignment_pose.x()},
-                       {"y_m", errors.alignment_pose.y()},
-                       {"theta_deg", core::RadiansToDegrees(errors.alignment_pose.theta())}};
   json["max_time_diff_s"] = args.max_time_diff_seconds;
   json["time_offset_s"] = args.time_offset_seconds;
   json["reference"] = args.reference;

@@ -19,6 +19,7 @@
 #include "experiments/io/trajectory.h"
 #include "experiments/metrics/basin.h"
 #include "experiments/metrics/basin_json.h"
+#include "experiments/metrics/errors_json.h"
 #include "experiments/metrics/relations.h"
 #include "experiments/metrics/trajectory_errors.h"
 #include "experiments/pipelines/localize_log.h"
@@ -100,25 +101,9 @@ py::dict ResultDict(const solvers::MatchResult& r) {
   return d;
 }
 
-py::dict StatisticsDict(const metrics::ErrorStatistics& s) {
-  py::dict d;
-  d["rmse"] = s.rmse;
-  d["mean"] = s.mean;
-  d["median"] = s.median;
-  d["std"] = s.std;
-  d["min"] = s.min;
-  d["max"] = s.max;
-  return d;
-}
-
-// The JSON of `omnilrf evaluate ape|rpe`: statistics per kind and the number of pairs.
-py::dict ErrorsDict(const metrics::TrajectoryErrors& e) {
-  py::dict d;
-  d["translation_m"] = StatisticsDict(e.translation_meters);
-  d["rotation_deg"] = StatisticsDict(e.rotation_degrees);
-  d["pairs"] = e.translation_meters.count;
-  d["alignment"] = std::string(metrics::ToString(e.alignment));
-  return d;
+// A JSON value of omnilrf's (the --json of the CLI) as the Python value json.loads gives.
+py::object FromJson(const nlohmann::json& json) {
+  return py::module_::import("json").attr("loads")(json.dump());
 }
 
 metrics::TrajectoryAlignment Alignment(const std::string& name) {
@@ -257,13 +242,12 @@ PYBIND11_MODULE(omnilrf, m) {
         }
         const auto matcher = solvers::CreateScanMatcher(solver, options);
         const std::string spec = options.empty() ? solver : solver + "[" + options + "]";
-        std::string json;
+        nlohmann::json json;
         {
           py::gil_scoped_release release;
-          json =
-              metrics::BasinResultToJson(metrics::RunBasin(*matcher, pairs, protocol), spec).dump();
+          json = metrics::BasinResultToJson(metrics::RunBasin(*matcher, pairs, protocol), spec);
         }
-        return py::module_::import("json").attr("loads")(json);
+        return FromJson(json);
       },
       py::arg("log"), py::arg("solver"), py::arg("options") = "", py::arg("stride") = 1,
       py::arg("seed") = 1, py::arg("max_pairs") = 0,
@@ -291,9 +275,7 @@ PYBIND11_MODULE(omnilrf, m) {
         }
         calibration::RigCentreImage centre = calibration::CentreImageFromFit(image, detection.fit);
         centre.rays_with_rim = detection.rays_with_rim;
-        const std::string json =
-            calibration::ToJson(calibration::RigCentre::Combine(feature, {centre})).dump();
-        return py::module_::import("json").attr("loads")(json);
+        return FromJson(calibration::ToJson(calibration::RigCentre::Combine(feature, {centre})));
       },
       py::arg("image"), py::arg("feature") = "rim",
       "The projection centre of an omnidirectional image from its mirror rim or inner disc (as "
@@ -313,8 +295,8 @@ PYBIND11_MODULE(omnilrf, m) {
       "ape",
       [](const py::object& reference, const py::object& estimate, const std::string& align,
          double max_time_difference_seconds) {
-        return ErrorsDict(metrics::ComputeApe(
-            Associate(reference, estimate, max_time_difference_seconds), Alignment(align)));
+        return FromJson(metrics::TrajectoryErrorsToJson(metrics::ComputeApe(
+            Associate(reference, estimate, max_time_difference_seconds), Alignment(align))));
       },
       py::arg("reference"), py::arg("estimate"), py::arg("align") = "none",
       py::arg("max_time_difference_seconds") = 0.01,
@@ -332,8 +314,8 @@ PYBIND11_MODULE(omnilrf, m) {
         options.delta_unit = *unit;
         options.alignment = Alignment(align);
         options.all_pairs = all_pairs;
-        return ErrorsDict(metrics::ComputeRpe(
-            Associate(reference, estimate, max_time_difference_seconds), options));
+        return FromJson(metrics::TrajectoryErrorsToJson(metrics::ComputeRpe(
+            Associate(reference, estimate, max_time_difference_seconds), options)));
       },
       py::arg("reference"), py::arg("estimate"), py::arg("delta") = 1.0,
       py::arg("delta_unit") = "frames", py::arg("align") = "none", py::arg("all_pairs") = false,
@@ -349,15 +331,7 @@ PYBIND11_MODULE(omnilrf, m) {
                                   : metrics::KnownLogTimeOffsetSeconds(log).value_or(0.0);
         const metrics::RelationErrors e = pipelines::LogRelationErrors(
             carmen, TrajectoryOf(trajectory, "trajectory"), io::ReadRelations(relations), offset);
-        py::dict d;
-        d["count"] = e.count;
-        d["translation_mean_m"] = e.translation_mean_meters;
-        d["translation_std_m"] = e.translation_std_meters;
-        d["rotation_mean_deg"] = e.rotation_mean_degrees;
-        d["rotation_std_deg"] = e.rotation_std_degrees;
-        d["squared_translation_mean_m2"] = e.squared_translation_mean_meters2;
-        d["squared_rotation_mean_deg2"] = e.squared_rotation_mean_degrees2;
-        return d;
+        return FromJson(metrics::RelationErrorsToJson(e));
       },
       py::arg("trajectory"), py::arg("relations"), py::arg("log"),
       py::arg("offset_seconds") = py::none(),
