@@ -4,6 +4,13 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_
 if(rc)
   message(FATAL_ERROR "cmake --install failed (${rc})")
 endif()
+# The Python module, when this build has one, is installed with the rest.
+if(EXISTS ${BUILD_DIR}/python)
+  file(GLOB_RECURSE module ${WORK_DIR}/prefix/lib/*/omnilrf*.so)
+  if(NOT module)
+    message(FATAL_ERROR "cmake --install put no omnilrf*.so Python module under ${WORK_DIR}/prefix/lib")
+  endif()
+endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -G ${GENERATOR}
                         -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
                         "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}"
