@@ -4,14 +4,6 @@ import math
 import os
 import sys
 import tempfile
-
-
-def scratch_base():
-    """$OMNILRF_TEST_TMP (set by CTest; created here) or the system temp folder."""
-    base = os.environ.get("OMNILRF_TEST_TMP")
-    if base:
-        os.makedirs(base, exist_ok=True)
-    return base
 import unittest
 
 import omnilrf
@@ -20,6 +12,14 @@ try:
     import numpy as np
 except ImportError:  # the module itself needs numpy only for arrays
     np = None
+
+
+def scratch_base():
+    """$OMNILRF_TEST_TMP (set by CTest; created here) or the system temp folder."""
+    base = os.environ.get("OMNILRF_TEST_TMP")
+    if base:
+        os.makedirs(base, exist_ok=True)
+    return base
 
 
 class Module(unittest.TestCase):
