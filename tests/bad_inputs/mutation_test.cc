@@ -16,6 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "experiments/io/people_scans.h"
+#include "experiments/io/ros_bag.h"
+#include "experiments/io/ros_bag_messages.h"
 #include "models/core/rng.h"
 #include "tests/support/test_support.h"
 
@@ -137,13 +140,34 @@ std::string Replace(std::string text, const std::string& key, const std::string&
   return text;
 }
 
+// A ROS bag is binary, so its fixture is not committed: rosbag_storage's own writer makes it from
+// the people-scan fixture (with odometry and a mount, so every record kind is there).
+constexpr char kGeneratedBag[] = "people_scans.bag";
+
+std::string GeneratedBag(const fs::path& scratch) {
+  omnilrf::experiments::io::RosBagWriteInput input;
+  input.scans =
+      omnilrf::experiments::io::ReadPeopleScans((kFixtures / "people_scans.txt").string());
+  for (const auto& s : input.scans) {
+    input.odometry.push_back({s.scan.time, omnilrf::core::Pose2(0.01 * s.line, 0, 0)});
+  }
+  input.laser_mount = omnilrf::core::Pose2(0.2, 0.1, 0.3);
+  const fs::path path = scratch / kGeneratedBag;
+  omnilrf::experiments::io::WriteRosBag(path.string(), input);
+  return Slurp(path);
+}
+
 class DamagedInput : public ::testing::TestWithParam<Kind> {};
 
 TEST_P(DamagedInput, IsAcceptedOrRefusedInOneLineWithNothingWritten) {
   const Kind& kind = GetParam();
-  const std::string original = Slurp(kFixtures / kind.fixture);
-  ASSERT_FALSE(original.empty()) << kind.fixture;
   const fs::path scratch = omnilrf::testing::ScratchDir("damaged_input/" + kind.name);
+  if (kind.fixture == kGeneratedBag && !omnilrf::experiments::io::ros_bag_messages::Available()) {
+    GTEST_SKIP() << "built without rosbag_storage";
+  }
+  const std::string original =
+      kind.fixture == kGeneratedBag ? GeneratedBag(scratch) : Slurp(kFixtures / kind.fixture);
+  ASSERT_FALSE(original.empty()) << kind.fixture;
   omnilrf::core::Rng rng(std::hash<std::string>{}(kind.name) % 1000 + 1);
   int refused = 0;
   const int mutations = MutationsPerKind();
@@ -191,6 +215,7 @@ INSTANTIATE_TEST_SUITE_P(
         Kind{"Pairs", "good_pairs.csv",
              "calibrate distance-pixel --pairs {file} --json {out}/result.json"},
         Kind{"PeopleScans", "people_scans.txt", "track --scans {file} --frames {out}/frames.json"},
+        Kind{"RosBag", kGeneratedBag, "track --scans {file} --frames {out}/frames.json"},
         Kind{"Scene", "tiny_scene.json", "simulate --scene {file} --out {out}/sim --scans 1"}),
     KindName);
 
