@@ -1,5 +1,10 @@
 # The `omnilrf` Python module, built when pybind11 (Debian: pybind11-dev) and the Python
 # headers are found; installed into the prefix's Python site folder by cmake --install.
+# Not under the sanitizers: an uninstrumented python3 cannot load an ASan-built module.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  message(STATUS "omnilrf: sanitizer build; the Python module is not built")
+  return()
+endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 if(Python3_FOUND)
   find_package(pybind11 CONFIG QUIET)
