@@ -17,7 +17,8 @@
 //
 // Errors (core::DataError, one line "<file>: <problem>"): a bag that is not v2.0, a record cut
 // short or with a length past its container, a chunk with an unknown compression or that does not
-// decompress to its size, an index entry pointing into no record, no LaserScan topic or several
+// decompress to its size, an index entry pointing into no record, a message whose array counts
+// (LaserScan ranges, TFMessage transforms) exceed its bytes, no LaserScan topic or several
 // without --scan-topic, a scan whose beam geometry differs from the first one's, a non-finite
 // geometry, range_min >= range_max, header stamps that go backwards.
 #pragma once

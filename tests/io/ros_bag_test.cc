@@ -217,6 +217,22 @@ TEST_F(RosBagTest, AHeaderFieldLongerThanItsHeaderIsOneLineNotACrash) {
   EXPECT_NE(message.find("runs past its"), std::string::npos) << message;
 }
 
+TEST_F(RosBagTest, ACorruptArrayCountIsOneLineWithoutAllocatingIt) {
+  // roscpp sizes a vector by the count in the data before it checks the data holds it.
+  RosBagWriteInput input;
+  input.scans = SomeScans(2);
+  const std::string path = Bag("arraycount", input);
+  std::string bytes = testing::Slurp(path);
+  // The first scan's ranges count (300 = 0x12c) follows the 7 float limits; find it by value.
+  const std::string count("\x2c\x01\x00\x00", 4);
+  const size_t at = bytes.find(count);
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, 4, std::string("\x00\x00\x00\x40", 4));  // 2^30 beams
+  Spit(path, bytes);
+  const std::string message = ErrorOf(path);
+  EXPECT_NE(message.find("/scan message 1: ranges claims"), std::string::npos) << message;
+}
+
 TEST_F(RosBagTest, NotABagIsOneLine) {
   const std::string path = (testing::ScratchDir("ros_bag_text") / "x.bag").string();
   Spit(path, "0 1 2\n");

@@ -12,6 +12,8 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <algorithm>
+#include <boost/make_shared.hpp>
+#include <cstring>
 #include <map>
 #include <new>
 #include <stdexcept>
@@ -54,6 +56,72 @@ geometry_msgs::TransformStamped MessageOf(const Transform& t) {
   m.transform.rotation.z = t.qz;
   m.transform.rotation.w = t.qw;
   return m;
+}
+
+// The serialized bytes of one message, walked before roscpp deserialises them: roscpp sizes a
+// vector by the count in the data before it checks the data holds that many elements, so a corrupt
+// count in a LaserScan's ranges or a TFMessage's transforms made it allocate gigabytes.
+class Walk {
+ public:
+  Walk(const std::vector<std::uint8_t>& bytes, const std::string& what)
+      : bytes_(bytes), what_(what) {}
+  void Skip(std::uint64_t n, const char* field) {
+    if (n > bytes_.size() - at_) {
+      throw std::runtime_error(what_ + ": " + field + " claims " + std::to_string(n) +
+                               " bytes where " + std::to_string(bytes_.size() - at_) + " remain");
+    }
+    at_ += n;
+  }
+  std::uint32_t U32(const char* field) {
+    const std::uint64_t at = at_;
+    Skip(4, field);
+    std::uint32_t v = 0;
+    std::memcpy(&v, bytes_.data() + at, 4);
+    return v;
+  }
+  void String(const char* field) { Skip(U32(field), field); }
+  void Header() {
+    Skip(12, "header.seq/stamp");
+    String("header.frame_id");
+  }
+
+ private:
+  const std::vector<std::uint8_t>& bytes_;
+  std::string what_;
+  std::uint64_t at_ = 0;
+};
+
+void CheckScan(Walk& w) {
+  w.Header();
+  w.Skip(7 * 4, "the scan's angles and ranges limits");
+  w.Skip(4 * std::uint64_t{w.U32("ranges")}, "ranges");
+  w.Skip(4 * std::uint64_t{w.U32("intensities")}, "intensities");
+}
+
+void CheckTf(Walk& w) {
+  const std::uint32_t n = w.U32("transforms");
+  for (std::uint32_t k = 0; k < n; ++k) {
+    w.Header();
+    w.String("child_frame_id");
+    w.Skip(7 * 8, "transform");
+  }
+}
+
+// The message deserialised after `check` walked its bytes.
+template <class T>
+boost::shared_ptr<T> Instantiate(const rosbag::MessageInstance& m, void (*check)(Walk&),
+                                 size_t index) {
+  std::vector<std::uint8_t> bytes(m.size());
+  ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  m.write(out);
+  if (check != nullptr) {
+    Walk walk(bytes, m.getTopic() + " message " + std::to_string(index));
+    check(walk);
+  }
+  auto message = boost::make_shared<T>();
+  ros::serialization::IStream in(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  ros::serialization::deserialize(in, *message);
+  return message;
 }
 
 std::string Join(const std::vector<std::string>& names) {
@@ -118,10 +186,12 @@ Messages ReadOpen(rosbag::Bag& bag, const std::string& wanted_scan_topic) {
     if (it != topics.end() && it->second.type == kTfMessage) wanted.push_back(tf);
   }
   rosbag::View view(bag, rosbag::TopicQuery(wanted));
+  std::map<std::string, size_t> counts;
   for (const rosbag::MessageInstance& m : view) {
     const std::string& topic = m.getTopic();
+    const size_t index = ++counts[topic];
     if (topic == out.scan_topic) {
-      const auto s = m.instantiate<sensor_msgs::LaserScan>();
+      const auto s = Instantiate<sensor_msgs::LaserScan>(m, &CheckScan, index);
       if (!s) continue;
       Scan scan;
       scan.stamp = StampOf(s->header.stamp);
@@ -137,7 +207,7 @@ Messages ReadOpen(rosbag::Bag& bag, const std::string& wanted_scan_topic) {
       scan.intensities = s->intensities;
       out.scans.push_back(std::move(scan));
     } else if (topic == out.odometry_topic) {
-      const auto o = m.instantiate<nav_msgs::Odometry>();
+      const auto o = Instantiate<nav_msgs::Odometry>(m, nullptr, index);
       if (!o) continue;
       Transform t;
       t.stamp = StampOf(o->header.stamp);
@@ -152,7 +222,7 @@ Messages ReadOpen(rosbag::Bag& bag, const std::string& wanted_scan_topic) {
       t.qw = o->pose.pose.orientation.w;
       out.odometry.push_back(t);
     } else {
-      const auto tf = m.instantiate<tf2_msgs::TFMessage>();
+      const auto tf = Instantiate<tf2_msgs::TFMessage>(m, &CheckTf, index);
       if (!tf) continue;
       std::vector<Transform>& into = topic == "/tf" ? out.tf : out.tf_static;
       for (const auto& t : tf->transforms) into.push_back(TransformOf(t));
