@@ -412,7 +412,11 @@ void PedestrianPipeline::Track(const PedestrianFrame& frame, const core::Pose2& 
     if (cr.detected) {
       people::TargetObservation o{.position = cr.world};
       if (!cr.confirmation.crop.empty() && cr.confirmation.body_region.area() > 0) {
-        o.appearance = people::DescribeRegion(cr.confirmation.crop, cr.confirmation.body_region);
+        const cv::Mat& crop = cr.confirmation.crop;
+        const cv::Rect& body = cr.confirmation.body_region;
+        o.appearance = people::DescribeRegion(
+            options.normalise_appearance_gain ? people::NormaliseRegionGain(crop, body) : crop,
+            body);
       }
       observations.push_back(o);
       observation_candidate.push_back(i);

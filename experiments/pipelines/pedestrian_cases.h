@@ -139,6 +139,10 @@ struct PedestrianPipelineOptions {
   people::ImageConfirmationOptions confirmation;
   people::TargetTrackerOptions tracker;  // fuse_laser_tracks: + Kalman fusion
   double match_radius_meters = 0.45;     // a candidate within this of a walker is that walker
+  // The appearance histograms of a body region scaled to one mean brightness
+  // (people::NormaliseRegionGain): the corridor's lamps differ in output, and the thesis'
+  // thresholds on raw Y histograms lose a target that steps from a dim stretch into a bright one.
+  bool normalise_appearance_gain = true;
   // Beyond the thesis (whose rule is per frame): candidates join laser tracks, and a candidate
   // on a track the image confirmed in an earlier frame is a person when this frame's image shows
   // a head (a circle of the right size and head/body ratio) that fails only the skin test — a

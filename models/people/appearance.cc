@@ -158,6 +158,22 @@ Appearance DescribeRegion(const cv::Mat& bgr, const cv::Rect& region, const cv::
   return appearance;
 }
 
+cv::Mat NormaliseRegionGain(const cv::Mat& bgr, const cv::Rect& region) {
+  RequireImage(bgr, CV_8UC3, "the colour image must be 8-bit BGR");
+  const cv::Rect inside = region & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  double sum = 0.0;
+  for (int y = inside.y; y < inside.y + inside.height; ++y) {
+    const auto* row = bgr.ptr<cv::Vec3b>(y);
+    for (int x = inside.x; x < inside.x + inside.width; ++x) {
+      sum += std::max({row[x][0], row[x][1], row[x][2]});
+    }
+  }
+  cv::Mat out;
+  const double mean = inside.area() > 0 ? sum / inside.area() : 0.0;
+  bgr.convertTo(out, CV_8UC3, mean >= 1.0 ? 128.0 / mean : 1.0);
+  return out;
+}
+
 std::array<double, 4> Similarity(const Appearance& a, const Appearance& b) {
   return {BhattacharyyaCoefficient(a.y, b.y), BhattacharyyaCoefficient(a.cb, b.cb),
           BhattacharyyaCoefficient(a.cr, b.cr), BhattacharyyaCoefficient(a.lbp, b.lbp)};

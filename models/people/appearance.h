@@ -72,6 +72,11 @@ struct Appearance {
 // image), so a region touching the image border still has colour histograms.
 Appearance DescribeRegion(const cv::Mat& bgr, const cv::Rect& region, const cv::Mat& mask = {});
 
+// A copy of `bgr` scaled by one gain so that the mean of max(B, G, R) over `region` is 128
+// (saturating): a change of the lamps' output (one gain on every channel) leaves the region's
+// histograms where they were, while its colours and shading stay. A region that is black stays.
+cv::Mat NormaliseRegionGain(const cv::Mat& bgr, const cv::Rect& region);
+
 // The four coefficients between two appearances (Y, Cb, Cr, LBP).
 std::array<double, 4> Similarity(const Appearance& a, const Appearance& b);
 
