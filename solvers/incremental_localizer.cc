@@ -1,6 +1,7 @@
 #include "solvers/incremental_localizer.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -130,6 +131,20 @@ double TurnMeasure(const core::Pose2& increment) {
 }
 
 }  // namespace
+
+Eigen::Matrix3d PoseInformation(const MatchResult& match, const core::Pose2& anchor) {
+  if (!match.degeneracy) return Eigen::Matrix3d::Zero();
+  const Eigen::Matrix3d scaled = match.degeneracy->information /
+                                 std::max(match.cost, kResidualFloorMeters * kResidualFloorMeters);
+  // θ·radius → θ, then the reference's axes → the world's: Ω_w = R Ω_a Rᵀ.
+  const Eigen::Matrix3d to_theta =
+      Eigen::Vector3d(1.0, 1.0, match.degeneracy->radius_meters).asDiagonal();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  rotation.topLeftCorner<2, 2>() = Eigen::Rotation2Dd(anchor.theta()).toRotationMatrix();
+  const Eigen::Matrix3d information =
+      rotation * to_theta * scaled * to_theta * rotation.transpose();
+  return 0.5 * (information + information.transpose());
+}
 
 const char* ToString(LocalizerMode mode) {
   return mode == LocalizerMode::kScanToScan ? "scan" : "map";
@@ -292,6 +307,15 @@ bool IncrementalLocalizer::UpdateReference(const core::Pose2& prediction) {
   return true;
 }
 
+void IncrementalLocalizer::MoveKeyframes(const std::map<std::uint64_t, core::Pose2>& poses,
+                                         const core::Pose2& latest_pose) {
+  for (Keyframe& keyframe : keyframes_) {
+    if (const auto it = poses.find(keyframe.id); it != poses.end()) keyframe.pose = it->second;
+  }
+  if (!trajectory_.empty()) trajectory_.back().pose = latest_pose;
+  reference_ = Reference{};
+}
+
 void IncrementalLocalizer::AddKeyframe(const core::Pose2& pose,
                                        std::vector<Eigen::Vector2d> points) {
   keyframes_.push_back({pose, std::move(points), next_keyframe_id_++});
@@ -421,6 +445,7 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
       if (keep_match && cost_ok && jump_ok) {
         result.pose = reference_.anchor * corrected;
         result.matched = true;
+        if (match.degeneracy) result.information = PoseInformation(match, reference_.anchor);
         result.cost = match.cost;
         ++stats_.matched;
         if (!degenerate) LearnOdometryNoise(corrected, guess, increment);

@@ -54,6 +54,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -258,6 +259,10 @@ struct LocalizedPose {
   bool retried = false;      // ... and the retry solver's match was kept
   double overlap = 0.0;      // the kept (or last tried) match's inlier fraction
   double mahalanobis = 0.0;  // the first match's correction, in odometry σ (innovation test)
+  // The kept match's information of the pose's (x, y, θ) in the world frame (m⁻², m⁻¹rad⁻¹,
+  // rad⁻²): Degeneracy's Σ JᵢᵀJᵢ over the match's mean squared residual; zero when not matched.
+  // A pose graph weighs the keyframe edges with it (solvers/loop_closing_localizer.h).
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
 };
 
 struct LocalizerStats {
@@ -275,6 +280,12 @@ struct LocalizerStats {
   double match_seconds = 0.0;
 };
 
+// A match's information of the pose's (x, y, θ) (m⁻², m⁻¹rad⁻¹, rad⁻²), in the frame the
+// reference is expressed relative to `reference_frame` (the world, when the reference's points are
+// in `reference_frame`'s frame): Degeneracy's Σ JᵢᵀJᵢ over the match's mean squared residual
+// (floored at 5 mm). Zero without a degeneracy.
+Eigen::Matrix3d PoseInformation(const MatchResult& match, const core::Pose2& reference_frame);
+
 class IncrementalLocalizer {
  public:
   // `start` is the pose given to the first scan (usually its odometry or the known start).
@@ -291,12 +302,20 @@ class IncrementalLocalizer {
   const LocalizerStats& stats() const { return stats_; }
   const ScanMatcher& matcher() const { return *matcher_; }
 
- private:
   struct Keyframe {
     core::Pose2 pose;
     std::vector<Eigen::Vector2d> points;  // sensor frame
-    std::uint64_t id = 0;                 // in order of creation
+    std::uint64_t id = 0;                 // in order of creation, from 0
   };
+  // The kept keyframes, oldest first (the map).
+  const std::deque<Keyframe>& keyframes() const { return keyframes_; }
+  // Moves the map: every kept keyframe whose id is in `poses` takes that pose, and the latest
+  // scan's pose (from which the next scan is predicted) becomes `latest_pose`; the reference is
+  // rebuilt at the next scan. A pose graph calls this after an optimisation.
+  void MoveKeyframes(const std::map<std::uint64_t, core::Pose2>& poses,
+                     const core::Pose2& latest_pose);
+
+ private:
   // The reference: the chosen keyframes' points merged in the frame of `anchor` (the prediction
   // of the scan that built it) and their prepared reference, whose kd-tree serves the overlap
   // trim and any ICP matcher alike.

@@ -1,12 +1,16 @@
-// `omnilrf localize`: incremental scan matching over a CARMEN log → trajectory file.
+// `omnilrf localize`: incremental scan matching (optionally with loop closure) over a CARMEN log
+// → trajectory file (and the pose graph as g2o).
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "experiments/cli/command.h"
 #include "experiments/cli/progress.h"
 #include "experiments/io/carmen_log.h"
+#include "experiments/io/g2o.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/pipelines/localize_log.h"
+#include "models/core/error.h"
 #include "models/core/option_schema.h"
 #include "solvers/incremental_localizer.h"
 
@@ -21,12 +25,16 @@ void AddLocalizeCommand(CLI::App& app) {
     std::string localizer_options;
     std::string out;
     double max_range_meters = 0.0;
+    bool loop_closure = false;
+    std::string loop_closure_options;
+    std::string graph;
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = app.add_subcommand(
       "localize",
-      "Correct a CARMEN log's raw odometry by incremental scan matching (no loop closure) and "
-      "write the trajectory (one pose per scan, in the format of --out's extension)");
+      "Correct a CARMEN log's raw odometry by incremental scan matching (with --loop-closure: and "
+      "a pose graph of its keyframes closing loops) and write the trajectory (one pose per scan, "
+      "in the format of --out's extension)");
   command->add_option("--log", args->log, "CARMEN log (.log or .log.gz)")->required();
   command->add_option("--solver", args->solver, "registered solver (see `omnilrf solvers`)")
       ->capture_default_str();
@@ -36,9 +44,19 @@ void AddLocalizeCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--localizer-options", args->localizer_options,
                       "key=value,... for the localiser (listed below)");
+  command->add_flag("--loop-closure", args->loop_closure,
+                    "close loops: keyframes as pose-graph nodes, candidates verified by a global "
+                    "match, the graph optimised with Ceres (default off: incremental only)");
+  command->add_option("--loop-closure-options", args->loop_closure_options,
+                      "key=value,... for loop closure (listed below; needs --loop-closure)");
+  command->add_option("--graph", args->graph,
+                      "with --loop-closure: write the optimised pose graph as g2o (VERTEX_SE2 / "
+                      "EDGE_SE2)");
   command->footer(
       "Localiser options (key=default unit (rule): what it does):\n" +
-      core::FormatOptionDocs(core::DocumentOptions(solvers::IncrementalLocalizerOptions{})));
+      core::FormatOptionDocs(core::DocumentOptions(solvers::IncrementalLocalizerOptions{})) +
+      "\nLoop-closure options (key=default unit (rule): what it does):\n" +
+      core::FormatOptionDocs(core::DocumentOptions(solvers::LoopClosureOptions{})));
   command
       ->add_option("--out", args->out,
                    "trajectory file to write, format by extension: .tum → TUM/evo (t_s x_m y_m "
@@ -50,6 +68,13 @@ void AddLocalizeCommand(CLI::App& app) {
                    "treat readings at or above this (m) as no return (default: detect)")
       ->check(Positive());
   command->callback([args] {
+    if (!args->loop_closure && (!args->graph.empty() || !args->loop_closure_options.empty())) {
+      throw core::InvalidOptions("--graph and --loop-closure-options need --loop-closure");
+    }
+    std::optional<solvers::LoopClosureOptions> loop_closure;
+    if (args->loop_closure) {
+      loop_closure = pipelines::ParseLoopClosureOptions(args->loop_closure_options);
+    }
     io::CarmenReadOptions read_options;
     if (args->max_range_meters > 0) read_options.max_range_meters = args->max_range_meters;
     const io::CarmenLog log = io::ReadCarmenLog(args->log, read_options);
@@ -59,9 +84,10 @@ void AddLocalizeCommand(CLI::App& app) {
         pipelines::ParseLocalizerOptions(args->localizer_options, defaults);
     Progress progress(ShowProgress());
     const pipelines::LocalizationRun run =
-        pipelines::LocalizeLog(log, args->solver, args->solver_options, options,
+        pipelines::LocalizeLog(log, args->solver, args->solver_options, options, loop_closure,
                                [&](double fraction) { progress.Set("localize", fraction); });
     progress.Finish();
+    if (!args->graph.empty()) io::WriteG2o(args->graph, pipelines::ToG2o(*run.graph));
     io::WriteTrajectory(args->out, run.trajectory);
     std::cout << args->out << ": " << run.trajectory.size() << " poses (" << run.stats.matched
               << " matched, " << run.stats.fallbacks << " odometry fallbacks, "
@@ -70,6 +96,14 @@ void AddLocalizeCommand(CLI::App& app) {
               << run.stats.odometry_noise_m_per_sqrt_m << " m/sqrt(m), "
               << run.stats.odometry_noise_deg_per_sqrt_deg << " deg/sqrt(deg)) in "
               << run.wall_time_seconds << " s\n";
+    if (run.loop_closure) {
+      const solvers::LoopClosureStats& lc = *run.loop_closure;
+      std::cout << "loop closure: " << lc.nodes << " nodes, " << lc.closures << " closures of "
+                << lc.tries << " candidates, " << lc.optimizations << " optimisations ("
+                << lc.closure_seconds << " s verifying, " << lc.optimize_seconds
+                << " s optimising); last: " << lc.last.BriefReport() << "\n";
+      if (!args->graph.empty()) std::cout << args->graph << ": pose graph\n";
+    }
   });
 }
 

@@ -1,6 +1,8 @@
 #include "experiments/pipelines/localize_log.h"
 
 #include <algorithm>
+#include <memory>
+#include <optional>
 
 #include "models/core/error.h"
 #include "models/core/option_schema.h"
@@ -14,6 +16,55 @@ namespace {
 // along the odometry), as in `omnilrf evaluate relations`.
 constexpr double kSpanToleranceSeconds = 1.0;
 
+struct Step {
+  const sensors::LaserScan* scan;
+  core::Pose2 odometry;
+  const std::vector<bool>* skip;  // null: every beam
+  double time_seconds;
+};
+
+// Runs the incremental localiser, or the loop-closing one when `loop_closure` is set, over
+// `count` steps from `start`.
+LocalizationRun Localize(
+    size_t count, const core::Pose2& start, const std::string& solver,
+    const std::string& solver_options, const solvers::IncrementalLocalizerOptions& options,
+    const std::optional<solvers::LoopClosureOptions>& loop_closure,
+    const std::function<Step(size_t)>& step,
+    const std::function<void(double)>& progress = [](double) {}) {
+  std::unique_ptr<solvers::ScanMatcher> matcher =
+      solvers::CreateScanMatcher(solver, solver_options);
+  std::optional<solvers::IncrementalLocalizer> incremental;
+  std::optional<solvers::LoopClosingLocalizer> closing;
+  if (loop_closure) {
+    closing.emplace(std::move(matcher), options, *loop_closure, start);
+  } else {
+    incremental.emplace(std::move(matcher), options, start);
+  }
+  static const std::vector<bool> kEveryBeam;
+  LocalizationRun run;
+  const core::Stopwatch stopwatch;
+  run.trajectory.reserve(count);
+  for (size_t k = 0; k < count; ++k) {
+    const Step s = step(k);
+    const std::vector<bool>& skip = s.skip ? *s.skip : kEveryBeam;
+    const solvers::LocalizedPose& pose = closing ? closing->AddScan(*s.scan, s.odometry, skip)
+                                                 : incremental->AddScan(*s.scan, s.odometry, skip);
+    run.trajectory.push_back({s.time_seconds, pose.pose});
+    if (k % 64 == 0) progress(static_cast<double>(k) / static_cast<double>(count));
+  }
+  if (closing) {
+    closing->Finish();
+    const std::vector<core::Pose2> poses = closing->Poses();
+    for (size_t k = 0; k < poses.size(); ++k) run.trajectory[k].pose = poses[k];
+    run.loop_closure = closing->stats();
+    run.graph = closing->graph();
+  }
+  run.wall_time_seconds = stopwatch.ElapsedSeconds();
+  run.stats = closing ? closing->front_end().stats() : incremental->stats();
+  progress(1.0);
+  return run;
+}
+
 }  // namespace
 
 solvers::IncrementalLocalizerOptions ParseLocalizerOptions(
@@ -25,22 +76,37 @@ LocalizationRun LocalizeLog(const io::CarmenLog& log, const std::string& solver,
                             const std::string& solver_options,
                             const solvers::IncrementalLocalizerOptions& options,
                             const std::function<void(double)>& progress) {
+  return LocalizeLog(log, solver, solver_options, options, std::nullopt, progress);
+}
+
+LocalizationRun LocalizeLog(const io::CarmenLog& log, const std::string& solver,
+                            const std::string& solver_options,
+                            const solvers::IncrementalLocalizerOptions& options,
+                            const std::optional<solvers::LoopClosureOptions>& loop_closure,
+                            const std::function<void(double)>& progress) {
   if (log.scans.empty()) throw core::InvalidInput(log.path + ": the log has no laser scans");
-  solvers::IncrementalLocalizer localizer(solvers::CreateScanMatcher(solver, solver_options),
-                                          options, log.scans.front().odometry_pose);
-  LocalizationRun run;
-  const core::Stopwatch stopwatch;
-  run.trajectory.reserve(log.scans.size());
-  for (size_t k = 0; k < log.scans.size(); ++k) {
-    const io::CarmenLaserRecord& record = log.scans[k];
-    const solvers::LocalizedPose& pose = localizer.AddScan(record.scan, record.odometry_pose);
-    run.trajectory.push_back({record.scan.time, pose.pose});
-    if (k % 64 == 0) progress(static_cast<double>(k) / static_cast<double>(log.scans.size()));
+  return Localize(
+      log.scans.size(), log.scans.front().odometry_pose, solver, solver_options, options,
+      loop_closure,
+      [&](size_t k) {
+        const io::CarmenLaserRecord& record = log.scans[k];
+        return Step{&record.scan, record.odometry_pose, nullptr, record.scan.time};
+      },
+      progress);
+}
+
+solvers::LoopClosureOptions ParseLoopClosureOptions(const std::string& text) {
+  return core::ParseOptions(text, solvers::LoopClosureOptions{}, "loop closure");
+}
+
+io::G2oGraph ToG2o(const solvers::PoseGraph& graph) {
+  io::G2oGraph g2o;
+  for (const auto& [id, pose] : graph.nodes()) g2o.vertices.push_back({.id = id, .pose = pose});
+  for (const solvers::PoseGraphEdge& e : graph.edges()) {
+    g2o.edges.push_back(
+        {.from = e.from, .to = e.to, .measurement = e.measurement, .information = e.information});
   }
-  run.wall_time_seconds = stopwatch.ElapsedSeconds();
-  run.stats = localizer.stats();
-  progress(1.0);
-  return run;
+  return g2o;
 }
 
 metrics::RelationErrors LogRelationErrors(const io::CarmenLog& log,
@@ -71,20 +137,15 @@ metrics::RelationErrors LogRelationErrors(const io::CarmenLog& log,
 LocalizationRun LocalizeScenario(const world::ScenarioRun& scenario, const std::string& solver,
                                  const std::string& solver_options,
                                  const solvers::IncrementalLocalizerOptions& options,
-                                 bool drop_walkers) {
+                                 bool drop_walkers,
+                                 const std::optional<solvers::LoopClosureOptions>& loop_closure) {
   if (scenario.frames.empty()) throw core::InvalidInput("LocalizeScenario: no frames");
-  solvers::IncrementalLocalizer localizer(solvers::CreateScanMatcher(solver, solver_options),
-                                          options, scenario.frames.front().truth);
-  LocalizationRun run;
-  const core::Stopwatch stopwatch;
-  for (const world::ScenarioFrame& frame : scenario.frames) {
-    const solvers::LocalizedPose& pose = localizer.AddScan(
-        frame.scan, frame.odometry, drop_walkers ? frame.walker_beams : std::vector<bool>{});
-    run.trajectory.push_back({frame.time_seconds, pose.pose});
-  }
-  run.wall_time_seconds = stopwatch.ElapsedSeconds();
-  run.stats = localizer.stats();
-  return run;
+  return Localize(scenario.frames.size(), scenario.frames.front().truth, solver, solver_options,
+                  options, loop_closure, [&](size_t k) {
+                    const world::ScenarioFrame& frame = scenario.frames[k];
+                    return Step{&frame.scan, frame.odometry,
+                                drop_walkers ? &frame.walker_beams : nullptr, frame.time_seconds};
+                  });
 }
 
 maps::OccupancyGrid GridOfScans(std::span<const sensors::LaserScan> scans,

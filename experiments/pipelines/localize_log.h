@@ -5,17 +5,21 @@
 
 #include <functional>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "experiments/io/carmen_log.h"
+#include "experiments/io/g2o.h"
 #include "experiments/io/relations.h"
 #include "experiments/io/trajectory.h"
 #include "experiments/metrics/relations.h"
 #include "models/maps/occupancy_grid.h"
 #include "models/world/scenario.h"
 #include "solvers/incremental_localizer.h"
+#include "solvers/loop_closing_localizer.h"
+#include "solvers/pose_graph.h"
 
 namespace omnilrf::pipelines {
 
@@ -24,8 +28,11 @@ namespace metrics = experiments::metrics;
 
 struct LocalizationRun {
   std::vector<io::TrajectoryPose> trajectory;  // one pose per scan, the scan's time
-  solvers::LocalizerStats stats;
+  solvers::LocalizerStats stats;               // the (front end's) incremental localiser
   double wall_time_seconds = 0.0;
+  // With loop closure: its counts and the final pose graph (keyframes as nodes).
+  std::optional<solvers::LoopClosureStats> loop_closure;
+  std::optional<solvers::PoseGraph> graph;
 };
 
 // Localiser options from "key=value,..." (IncrementalLocalizerOptions::Visit keys) over
@@ -39,6 +46,19 @@ LocalizationRun LocalizeLog(
     const io::CarmenLog& log, const std::string& solver, const std::string& solver_options,
     const solvers::IncrementalLocalizerOptions& options,
     const std::function<void(double)>& progress = [](double) {});
+// The same with loop closure (solvers/loop_closing_localizer.h) when `loop_closure` is set; the
+// trajectory is the optimised one.
+LocalizationRun LocalizeLog(
+    const io::CarmenLog& log, const std::string& solver, const std::string& solver_options,
+    const solvers::IncrementalLocalizerOptions& options,
+    const std::optional<solvers::LoopClosureOptions>& loop_closure,
+    const std::function<void(double)>& progress = [](double) {});
+
+// Loop-closure options from "key=value,..." (LoopClosureOptions::Visit keys).
+solvers::LoopClosureOptions ParseLoopClosureOptions(const std::string& text);
+
+// The pose graph as g2o vertices and edges (ids kept).
+io::G2oGraph ToG2o(const solvers::PoseGraph& graph);
 
 // The relation errors (Kümmerle et al. 2009) of `trajectory` on `log`, with `offset_seconds`
 // added to the log's clock; relations whose end points fall outside the trajectory's time span
@@ -51,10 +71,10 @@ metrics::RelationErrors LogRelationErrors(const io::CarmenLog& log,
 
 // Localises a simulated run from its true start pose; `drop_walkers` leaves the walkers' beams
 // (the truth masks) out of matching.
-LocalizationRun LocalizeScenario(const world::ScenarioRun& run, const std::string& solver,
-                                 const std::string& solver_options,
-                                 const solvers::IncrementalLocalizerOptions& options,
-                                 bool drop_walkers = false);
+LocalizationRun LocalizeScenario(
+    const world::ScenarioRun& run, const std::string& solver, const std::string& solver_options,
+    const solvers::IncrementalLocalizerOptions& options, bool drop_walkers = false,
+    const std::optional<solvers::LoopClosureOptions>& loop_closure = std::nullopt);
 
 // The occupancy grid of `scans` inserted at `poses` (same count), sized to the data.
 maps::OccupancyGrid GridOfScans(std::span<const sensors::LaserScan> scans,

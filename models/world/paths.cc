@@ -68,6 +68,10 @@ void ScenarioPathOptions::Validate() const {
   RequirePositive("circle_radius_meters", circle_radius_meters);
   RequirePositive("square_side_meters", square_side_meters);
   RequirePositive("sample_period_seconds", sample_period_seconds);
+  if (laps < 1) {
+    throw core::InvalidOptions("ScenarioPathOptions::laps = " + std::to_string(laps) +
+                               "; must be >= 1");
+  }
 }
 
 std::vector<PathSample> MakeScenarioPath(ScenarioPathKind kind,
@@ -82,11 +86,11 @@ std::vector<PathSample> MakeScenarioPath(ScenarioPathKind kind,
       break;
     case ScenarioPathKind::kCircle: {
       const double radius = options.circle_radius_meters;
-      segments.push_back({2.0 * core::kPi * radius / v, v, v / radius});
+      segments.push_back({options.laps * 2.0 * core::kPi * radius / v, v, v / radius});
       break;
     }
     case ScenarioPathKind::kSquare:
-      for (int side = 0; side < 4; ++side) {
+      for (int side = 0; side < 4 * options.laps; ++side) {
         segments.push_back({options.square_side_meters / v, v, 0.0});
         segments.push_back({0.5 * core::kPi / w, 0.0, w});
       }

@@ -1,8 +1,8 @@
 // The robot paths of the thesis' localisation experiments (§5.3.1 Fig. 5.20, §5.4 Figs. 5.27 and
 // 5.29): a straight run, a circle and a square in the Ming-Da 4F corridor, driven by a
 // differential-drive robot at constant speed. Circle: one lap of constant curvature, started
-// tangentially, turning left. Square: four sides joined by point turns of +90° (the Pioneer
-// turning in place). The thesis gives no dimensions; ours fit the 2.4 m wide corridor scene
+// tangentially, turning left (`laps` times). Square: four sides joined by point turns of +90° (the
+// Pioneer turning in place). The thesis gives no dimensions; ours fit the 2.4 m wide corridor scene
 // (`corridor-4f`) with a 0.25 m robot radius to spare.
 #pragma once
 
@@ -39,6 +39,8 @@ struct ScenarioPathOptions {
   double circle_radius_meters = 0.7;
   // 1.4 m: the square spans the same band.
   double square_side_meters = 1.4;
+  // Circle and square: laps driven (a loop driven several times, for loop closure).
+  int laps = 1;
   // Truth and odometry are sampled this often (a P3-DX reports odometry at 10–50 Hz).
   double sample_period_seconds = 0.02;
   // Throws core::InvalidOptions naming the field.
