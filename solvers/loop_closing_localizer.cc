@@ -132,10 +132,21 @@ void LoopClosingLocalizer::TryClosures(int node) {
     const double distance = graph_.nodes().at(c).TranslationDistance(current);
     if (distance <= radius) candidates.push_back({distance, c});
   }
-  const size_t count = std::min<size_t>(candidates.size(), options_.max_candidates);
-  std::partial_sort(candidates.begin(), candidates.begin() + count, candidates.end());
-  for (size_t i = 0; i < count; ++i) {
-    if (Verify(node, candidates[i].second, radius, angle)) break;
+  // Nearest first; a candidate within a local map's reach of a chosen one (the same place seen
+  // on the same pass) is skipped, so several candidates are distinct passes.
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<int> chosen;
+  for (const auto& [distance, c] : candidates) {
+    if (static_cast<int>(chosen.size()) >= options_.max_candidates) break;
+    const bool near_chosen = std::any_of(chosen.begin(), chosen.end(), [&](int other) {
+      return std::abs(other - c) <= options_.local_map_half_keyframes;
+    });
+    if (!near_chosen) chosen.push_back(c);
+  }
+  int accepted = 0;
+  for (const int c : chosen) {
+    if (accepted >= options_.max_closures_per_try) break;
+    if (Verify(node, c, radius, angle)) ++accepted;
   }
 }
 

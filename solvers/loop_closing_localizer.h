@@ -52,8 +52,9 @@ struct LoopClosureOptions {
   double search_angle_degrees = 10.0;
   double search_angle_per_meter = 0.2;
   double search_angle_max_degrees = 30.0;
-  // Candidates verified per try, nearest first.
+  // Candidates verified per try, nearest first, and closures accepted per try.
   int max_candidates = 1;
+  int max_closures_per_try = 1;
   // The local map of a candidate: its keyframes within this many ids either side.
   int local_map_half_keyframes = 5;
   // Verification: fraction of the scan's points within inlier_distance of the local map.
@@ -95,6 +96,8 @@ struct LoopClosureOptions {
       core::InRange(0.0, 180.0));
     v("max_candidates", max_candidates, "keyframes", "candidates verified per try, nearest first",
       core::AtLeast(1));
+    v("max_closures_per_try", max_closures_per_try, "closures",
+      "closures accepted per try (the rest of the candidates are skipped)", core::AtLeast(1));
     v("local_map_half_keyframes", local_map_half_keyframes, "keyframes",
       "a candidate's local map: keyframes within this many ids", core::AtLeast(0));
     v("min_overlap", min_overlap, "", "accept a closure with this fraction of inliers",

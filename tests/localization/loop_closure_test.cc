@@ -1,6 +1,6 @@
-// The loop-closing localiser on a simulated loop: a ring corridor driven three times with
-// slipping odometry and a short-range LRF, so the incremental localiser drifts along the
-// straights and comes back off; the graph closes the loop.
+// The loop-closing localiser on a simulated loop: a ring corridor driven twice with odometry that
+// slips (and a wheel-base error), so the incremental localiser's map bends and it comes back off;
+// the graph closes the loop.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -17,10 +17,9 @@ namespace omnilrf {
 namespace {
 
 // A 2.4 m wide corridor around a 7.6 m block; the path is the 10 m square down its middle. A few
-// boxes and pillars along the walls, irregularly spaced, so the corners and some stretches can
-// be told apart while the rest of each straight is a featureless tube for a 4 m LRF.
+// boxes and pillars along the walls, irregularly spaced, so the corners can be told apart.
 constexpr const char* kRingCorridor = R"({
-  "name": "ring-corridor", "sensor": "urg04lx",
+  "name": "ring-corridor", "sensor": "lms100",
   "sensor_pose": {"x_meters": 0, "y_meters": 0, "theta_degrees": 0},
   "sensor_height_meters": 0.6,
   "elements": [
@@ -44,7 +43,7 @@ constexpr const char* kRingCorridor = R"({
      "radius_meters": 0.2}
   ]})";
 
-world::ScenarioRun ThreeLaps(std::uint64_t seed) {
+world::ScenarioRun Laps(std::uint64_t seed, int laps, double scan_period_seconds) {
   const world::Scene scene = world::ParseScene(kRingCorridor, "ring-corridor");
   world::ScenarioOptions options;
   options.path = world::ScenarioPathKind::kSquare;
@@ -53,10 +52,8 @@ world::ScenarioRun ThreeLaps(std::uint64_t seed) {
   options.path_options.square_side_meters = 10.0;
   options.path_options.speed_meters_per_second = 0.8;
   options.path_options.turn_rate_radians_per_second = 1.0;
-  options.path_options.laps = 3;
-  options.scan_period_seconds = 0.2;
-  options.lrf = sensors::LrfSpec::Urg04lx();
-  options.sensor_height_meters = 0.6;
+  options.path_options.laps = laps;
+  options.scan_period_seconds = scan_period_seconds;
   // Odometry that slips: three times the thesis Pioneer's, and a wheel-base error.
   options.odometry.wheel_base_scale = 0.97;
   options.odometry.wheel_slip_sigma_per_sqrt_meter = 0.01;
@@ -73,8 +70,8 @@ double MeanError(const pipelines::LocalizationRun& localized, const world::Scena
   return world::SummarizeErrors(world::PositionErrors(estimate, truth)).mean_meters;
 }
 
-TEST(LoopClosingLocalizer, ClosesARingCorridorDrivenThreeTimesAndBeatsIncremental) {
-  const world::ScenarioRun run = ThreeLaps(11);
+TEST(LoopClosingLocalizer, ClosesARingCorridorDrivenTwiceAndBeatsIncremental) {
+  const world::ScenarioRun run = Laps(11, 2, 0.25);
   const auto incremental = pipelines::LocalizeScenario(run, "ceres", "", {});
   const auto closed =
       pipelines::LocalizeScenario(run, "ceres", "", {}, false, solvers::LoopClosureOptions{});
@@ -86,11 +83,11 @@ TEST(LoopClosingLocalizer, ClosesARingCorridorDrivenThreeTimesAndBeatsIncrementa
               closed.loop_closure->tries, closed.loop_closure->nodes);
   EXPECT_GE(closed.loop_closure->closures, 3);
   EXPECT_GE(closed.loop_closure->optimizations, 1);
-  EXPECT_LT(closed_error, 0.7 * incremental_error);
+  EXPECT_LT(closed_error, 0.5 * incremental_error);
 }
 
 TEST(LoopClosingLocalizer, SameSeedGivesTheSameGraph) {
-  const world::ScenarioRun run = ThreeLaps(12);
+  const world::ScenarioRun run = Laps(12, 2, 0.5);
   const auto a =
       pipelines::LocalizeScenario(run, "ceres", "", {}, false, solvers::LoopClosureOptions{});
   const auto b =
@@ -123,7 +120,9 @@ TEST(LoopClosureOptions, NeedAMapThatKeepsEveryKeyframeAndRejectBadValues) {
   EXPECT_THROW(pipelines::ParseLoopClosureOptions("no_such_key=1"), core::InvalidOptions);
   EXPECT_THROW(pipelines::ParseLoopClosureOptions("search_radius_m=5,search_radius_max_m=3"),
                core::InvalidOptions);
-  EXPECT_THROW(pipelines::ParseLoopClosureOptions("closure_solver=no-such-solver").seed,
+  solvers::LoopClosureOptions unknown;
+  unknown.closure_solver = "no-such-solver";
+  EXPECT_THROW(solvers::LoopClosingLocalizer(solvers::CreateScanMatcher("ceres"), {}, unknown),
                core::InvalidOptions);
   EXPECT_EQ(pipelines::ParseLoopClosureOptions("min_overlap=0.8").min_overlap, 0.8);
 }
