@@ -1,16 +1,22 @@
-// real-relations: incremental localisation (no loop closure) on the three public benchmark logs
-// of ../shared/data, scored with the relations of Kümmerle et al. 2009 ("On measuring the
-// accuracy of SLAM algorithms"): the raw odometry, omnilrf's incremental trajectories, and the
+// real-relations: incremental localisation and localisation with loop closure on the three public
+// benchmark logs of ../shared/data, scored with the relations of Kümmerle et al. 2009 ("On
+// measuring the accuracy of SLAM algorithms"): the raw odometry, omnilrf's trajectories, and the
 // logs' own corrected poses as a check of the metric (intel: 0.068 ± 0.077 m in the data's
 // README); the published rows (scan matching, RBPF, graph mapping, Cartographer) are the typed-in
 // side table, labelled as published.
 //
 // One set of localiser defaults for every log (no per-log settings: a user's own log gets the
-// same). Default set: the fastest good solver (ceres) on each log, plus an occupancy map of each
-// trajectory. `omnilrf reproduce --full`: every solver family on every log, and ceres without
-// the match judge (judge_sigmas=0, min_overlap=0: the localiser before it) for comparison.
+// same). Default set: the fastest good solver (ceres) on each log without and with loop closure,
+// plus an occupancy map of each loop-closed trajectory. `omnilrf reproduce --full`: every solver
+// family on every log with and without loop closure, and ceres without the match judge
+// (judge_sigmas=0, min_overlap=0: the localiser before it) for comparison.
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -53,17 +59,26 @@ const std::vector<std::string>& EverySolver() {
 struct Run {
   std::string solver;
   std::string settings;  // localiser options ("" = defaults)
+  bool loop_closure = false;
 };
 
 std::vector<Run> RunsFor(const RunContext& context) {
   std::vector<Run> runs;
   if (context.full) {
-    for (const std::string& s : EverySolver()) runs.push_back({s, ""});
+    for (const std::string& s : EverySolver()) {
+      runs.push_back({s, ""});
+      runs.push_back({s, "", true});
+    }
     runs.push_back({"ceres", kUnjudgedSettings});
   } else {
     runs.push_back({"ceres", ""});
+    runs.push_back({"ceres", "", true});
   }
   return runs;
+}
+
+std::string MethodName(const Run& run) {
+  return "omnilrf " + run.solver + (run.loop_closure ? " + loop closure" : " (incremental)");
 }
 
 std::vector<io::Cell> ErrorRow(const std::string& log, const std::string& method,
@@ -80,6 +95,28 @@ std::vector<io::Cell> ErrorRow(const std::string& log, const std::string& method
           static_cast<std::int64_t>(total),
           seconds_per_scan,
           real_time};
+}
+
+// The median distance (s) of the relations' end times from the nearest scan: how far T(t) is
+// carried along the raw odometry.
+double MedianRelationGapSeconds(const io::CarmenLog& log, std::span<const io::Relation> relations,
+                                double offset_seconds) {
+  std::vector<double> times, gaps;
+  for (const io::CarmenLaserRecord& r : log.scans) times.push_back(r.scan.time);
+  std::sort(times.begin(), times.end());
+  for (const io::Relation& relation : relations) {
+    for (const double t :
+         {relation.t1_seconds - offset_seconds, relation.t2_seconds - offset_seconds}) {
+      const auto it = std::lower_bound(times.begin(), times.end(), t);
+      double gap = std::numeric_limits<double>::infinity();
+      if (it != times.end()) gap = *it - t;
+      if (it != times.begin()) gap = std::min(gap, t - *std::prev(it));
+      gaps.push_back(gap);
+    }
+  }
+  if (gaps.empty()) return 0.0;
+  std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+  return gaps[gaps.size() / 2];
 }
 
 io::Table PublishedTable() {
@@ -130,6 +167,7 @@ io::ResultTable RunRealRelations(const RunContext& context) {
 
   const size_t total_runs = present.size() * (RunsFor(context).size() + 1);
   size_t done = 0;
+  std::string gap_note;
   nlohmann::json runs_config = nlohmann::json::array();
   for (const RelationLog* log : present) {
     const std::filesystem::path data(context.data_dir);
@@ -137,6 +175,10 @@ io::ResultTable RunRealRelations(const RunContext& context) {
     const std::vector<io::Relation> relations =
         io::ReadRelations((data / log->relations_file).string());
     const double span_seconds = carmen.scans.back().scan.time - carmen.scans.front().scan.time;
+    char gap[64];
+    std::snprintf(gap, sizeof(gap), "%s%s %.2f s", gap_note.empty() ? "" : ", ", log->name.c_str(),
+                  MedianRelationGapSeconds(carmen, relations, log->offset_seconds));
+    gap_note += gap;
 
     std::vector<io::TrajectoryPose> odometry, corrected;
     for (const io::CarmenLaserRecord& r : carmen.scans) {
@@ -157,18 +199,21 @@ io::ResultTable RunRealRelations(const RunContext& context) {
     bool mapped = false;
     for (const Run& run : RunsFor(context)) {
       const pipelines::LocalizationRun localized = pipelines::LocalizeLog(
-          carmen, run.solver, "", pipelines::ParseLocalizerOptions(run.settings));
+          carmen, run.solver, "", pipelines::ParseLocalizerOptions(run.settings),
+          run.loop_closure ? std::optional(solvers::LoopClosureOptions{}) : std::nullopt);
       const double seconds = localized.wall_time_seconds;
-      result.table.AddRow(ErrorRow(log->name, "omnilrf " + run.solver, run.settings,
+      result.table.AddRow(ErrorRow(log->name, MethodName(run), run.settings,
                                    pipelines::LogRelationErrors(carmen, localized.trajectory,
                                                                 relations, log->offset_seconds),
                                    relations.size(),
                                    1000.0 * seconds / static_cast<double>(carmen.scans.size()),
                                    seconds > 0.0 ? span_seconds / seconds : 0.0));
-      runs_config.push_back(
-          {{"log", log->name}, {"solver", run.solver}, {"settings", run.settings}});
-      // The map of the first (the default set's) trajectory of each log.
-      if (!mapped) {
+      runs_config.push_back({{"log", log->name},
+                             {"solver", run.solver},
+                             {"settings", run.settings},
+                             {"loop_closure", run.loop_closure}});
+      // The map of the default set's loop-closed trajectory of each log.
+      if (!mapped && run.loop_closure) {
         std::vector<sensors::LaserScan> scans;
         std::vector<core::Pose2> poses;
         for (size_t k = 0; k < carmen.scans.size(); ++k) {
@@ -179,10 +224,9 @@ io::ResultTable RunRealRelations(const RunContext& context) {
         figures::WritePng((std::filesystem::path(context.out_dir) / figure).string(),
                           pipelines::ToMat(pipelines::GridOfScans(scans, poses).ToImage()));
         result.figures.push_back(figure);
-        result.figure_captions.push_back("Occupancy grid of " + log->name + " from omnilrf " +
-                                         run.solver +
-                                         "'s incremental trajectory (no loop "
-                                         "closure; white free, black occupied, gray unknown)");
+        result.figure_captions.push_back("Occupancy grid of " + log->name + " from " +
+                                         MethodName(run) +
+                                         " (white free, black occupied, gray unknown)");
         mapped = true;
       }
       context.progress(static_cast<double>(++done) / static_cast<double>(total_runs));
@@ -209,17 +253,27 @@ io::ResultTable RunRealRelations(const RunContext& context) {
       "corrected poses score 0.064 ± 0.074 m here against the README's 0.068 ± 0.077 m (the "
       "raw odometry is re-chained across the log's anchor lines; tests/io/io_real_data_test.cc).",
       "omnilrf rows: the incremental localiser (scan-to-map over the 15 nearest keyframes of a "
-      "growing keyframe map, odometry increment as the initial guess, no loop closure), from "
-      "the first scan's odometry pose, with the default solver options; each match is judged "
-      "(its correction against the odometry's learned noise, its overlap) and a doubtful one "
-      "retried by the correlative matcher. The published 'scan matching only' row is the "
-      "comparable one; RBPF, graph mapping and Cartographer close "
-      "loops.",
+      "growing keyframe map, odometry increment as the initial guess), from the first scan's "
+      "odometry pose, with the default solver options; each match is judged (its correction "
+      "against the odometry's learned noise, its overlap) and a doubtful one retried by the "
+      "correlative matcher. '+ loop closure' rows add the pose graph of "
+      "solvers/loop_closing_localizer.h with its defaults (keyframes as nodes, candidates from "
+      "5 m back along the path verified by a correlative match against their local map, Cauchy "
+      "loss on closures, Ceres every 5 closures and at the end). The published 'scan matching "
+      "only' row compares with the incremental rows; RBPF, graph mapping and Cartographer close "
+      "loops, like the loop-closure rows.",
+      "Relation times fall between the thinned logs' scans (median distance from the nearest "
+      "scan: " +
+          gap_note +
+          "), where T(t) follows the raw odometry, so every trajectory here, "
+          "the corrected poses included, carries that odometry's error on top of its own; the "
+          "published rows come from the full logs.",
       "Time per scan and the real-time factor (log duration / wall time of the localiser, one "
       "thread) are timings, not reproducible numbers.",
-      "Default set: ceres on each log with the localiser's defaults, the same for every log "
-      "(--quick leaves fr079 out). `omnilrf reproduce --full` runs every solver family on "
-      "every log, and ceres without the match judge (the config's unjudged_settings)."};
+      "Default set: ceres on each log with the localiser's defaults, without and with loop "
+      "closure, the same for every log (--quick leaves fr079 out). `omnilrf reproduce --full` "
+      "runs every solver family on every log with and without loop closure, and ceres without "
+      "the match judge (the config's unjudged_settings)."};
   if (!missing.empty()) {
     std::string names;
     for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
@@ -231,9 +285,11 @@ io::ResultTable RunRealRelations(const RunContext& context) {
 }  // namespace
 
 Experiment RealRelations() {
-  return {"real-relations",
-          "Incremental localisation on intel, aces and fr079: Kümmerle et al. 2009 relation errors",
-          RunRealRelations};
+  return {
+      "real-relations",
+      "Localisation with and without loop closure on intel, aces and fr079: Kümmerle et al. 2009 "
+      "relation errors",
+      RunRealRelations};
 }
 
 }  // namespace omnilrf::experiments::tables
