@@ -5,7 +5,8 @@
 // the same run: the localiser's defaults with the map's fields rebuilt for every scan (the
 // baseline, map_rebuild_keyframes=0) and the defaults (fields rebuilt when the nearest keyframes
 // change, each match judged and a doubtful one retried by the correlative matcher) — the
-// settings of the real-relations experiment, the same for every log.
+// settings of the real-relations experiment, the same for every log — and the defaults with loop
+// closure (the pose graph of solvers/loop_closing_localizer.h).
 // Skips with a message when the data is absent ($OMNILRF_DATA, else ../shared/data beside the
 // project root). The log is read once, outside the timing.
 #include <benchmark/benchmark.h>
@@ -38,7 +39,8 @@ const std::optional<CarmenLog>& Fr079() {
   return log;
 }
 
-void RunPipeline(benchmark::State& state, const std::string& localizer_options) {
+void RunPipeline(benchmark::State& state, const std::string& localizer_options,
+                 bool loop_closure = false) {
   const std::optional<CarmenLog>& log = Fr079();
   if (!log) {
     state.SkipWithError(("fr079 not found under " + DataDir().string()).c_str());
@@ -49,7 +51,9 @@ void RunPipeline(benchmark::State& state, const std::string& localizer_options) 
   std::vector<omnilrf::sensors::LaserScan> scans;
   for (const auto& record : log->scans) scans.push_back(record.scan);
   for (auto _ : state) {
-    const pipelines::LocalizationRun run = pipelines::LocalizeLog(*log, "ceres", "", options);
+    const pipelines::LocalizationRun run = pipelines::LocalizeLog(
+        *log, "ceres", "", options,
+        loop_closure ? std::optional(omnilrf::solvers::LoopClosureOptions{}) : std::nullopt);
     std::vector<omnilrf::core::Pose2> poses;
     poses.reserve(run.trajectory.size());
     for (const auto& p : run.trajectory) poses.push_back(p.pose);
@@ -74,6 +78,11 @@ BENCHMARK(BM_Fr079LocalizeAndMapRebuildEveryScan)->Iterations(1)->Unit(benchmark
 // The defaults, as real-relations runs them (experiments/tables/real_relations.cc).
 void BM_Fr079LocalizeAndMapDefaults(benchmark::State& state) { RunPipeline(state, ""); }
 BENCHMARK(BM_Fr079LocalizeAndMapDefaults)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The defaults with loop closure (`omnilrf localize --loop-closure`): the pose graph of the
+// keyframes, candidates verified by the correlative matcher, Ceres every 5 closures and at the end.
+void BM_Fr079LocalizeAndMapLoopClosure(benchmark::State& state) { RunPipeline(state, "", true); }
+BENCHMARK(BM_Fr079LocalizeAndMapLoopClosure)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 
