@@ -81,7 +81,11 @@ const LocalizedPose& LoopClosingLocalizer::AddScan(const sensors::LaserScan& sca
     AddNode(pose);
     scans_.push_back({static_cast<int>(travel_.size()) - 1, core::Pose2()});
     const int node = scans_.back().node;
-    if (node % options_.closure_every_keyframes == 0) TryClosures(node);
+    if (node % options_.closure_every_keyframes == 0 &&
+        (stats_.closures == 0 ||
+         travel_meters_ - travel_at_last_closure_ >= options_.closure_spacing_meters)) {
+      TryClosures(node);
+    }
   } else if (travel_.empty()) {
     scans_.push_back({-1, pose.pose});
   } else {
@@ -189,6 +193,13 @@ bool LoopClosingLocalizer::Verify(int node, int candidate, double radius_meters,
           WithCovarianceFloor(PoseInformation(match, core::Pose2()), options_.closure_sigma_meters,
                               options_.closure_sigma_degrees);
       if (IsPositiveDefiniteInformation(information)) {
+        const core::Pose2 disagreement = core::Pose2::Between(
+            core::Pose2::Between(anchor, graph_.nodes().at(node)), match.pose);
+        if (disagreement.TranslationDistance({}) > options_.optimize_disagreement_meters ||
+            std::abs(disagreement.theta()) >
+                core::DegreesToRadians(options_.optimize_disagreement_degrees)) {
+          disagreement_pending_ = true;
+        }
         graph_.AddEdge({.from = candidate,
                         .to = node,
                         .measurement = match.pose,
@@ -204,7 +215,10 @@ bool LoopClosingLocalizer::Verify(int node, int candidate, double radius_meters,
   if (!accepted) return false;
   ++stats_.closures;
   travel_at_last_closure_ = travel_meters_;
-  if (++closures_since_optimization_ >= options_.optimize_every_closures) Optimize();
+  if (++closures_since_optimization_ >= options_.optimize_every_closures &&
+      disagreement_pending_) {
+    Optimize();
+  }
   return true;
 }
 
@@ -213,6 +227,7 @@ void LoopClosingLocalizer::Optimize() {
   stats_.last = graph_.Optimize(options_.graph);
   ++stats_.optimizations;
   closures_since_optimization_ = 0;
+  disagreement_pending_ = false;
   std::map<std::uint64_t, core::Pose2> poses;
   for (const auto& [id, pose] : graph_.nodes()) poses[static_cast<std::uint64_t>(id)] = pose;
   const Attachment& latest = scans_.back();

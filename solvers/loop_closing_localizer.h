@@ -38,8 +38,11 @@ namespace omnilrf::solvers {
 struct LoopClosureOptions {
   // Global matcher verifying a candidate (a registry name, with its defaults).
   std::string closure_solver = "correlative";
-  // Try closing at every this many keyframes (1 = every keyframe).
+  // Try closing at every this many keyframes (1 = every keyframe), and not within this much
+  // travel after an accepted closure (a pass along a revisited corridor needs a closure every
+  // metre or so, not one per keyframe; each costs a global match and, every few, an optimisation).
   int closure_every_keyframes = 1;
+  double closure_spacing_meters = 0.0;
   // Candidates lie at least this far back along the path (the recent keyframes are the front
   // end's map already).
   double min_travel_meters = 5.0;
@@ -70,8 +73,12 @@ struct LoopClosureOptions {
   // A keyframe edge without a match (an odometry fallback): σ per metre of the step.
   double fallback_sigma_per_meter = 0.1;
   double fallback_sigma_degrees = 2.0;
-  // Optimise the graph after this many accepted closures (and once at the end).
+  // Optimise the graph after this many accepted closures (and once at the end), when one of them
+  // disagrees with the graph as it stands by more than these (closures that agree, as on a pass
+  // along an already corrected corridor, change nothing worth an optimisation now).
   int optimize_every_closures = 5;
+  double optimize_disagreement_meters = 0.05;
+  double optimize_disagreement_degrees = 1.0;
   PoseGraphOptions graph;
   std::uint64_t seed = 1;
 
@@ -80,6 +87,8 @@ struct LoopClosureOptions {
     v("closure_solver", closure_solver, "", "global matcher verifying a loop-closure candidate");
     v("closure_every_keyframes", closure_every_keyframes, "keyframes",
       "look for closures at every this many keyframes", core::AtLeast(1));
+    v("closure_spacing_m", closure_spacing_meters, "m",
+      "no closure tried within this travel after an accepted one", core::AtLeast(0.0));
     v("min_travel_m", min_travel_meters, "m", "candidates lie this far back along the path",
       core::GreaterThan(0.0));
     v("search_radius_m", search_radius_meters, "m", "search radius (and window) at a closure",
@@ -120,6 +129,10 @@ struct LoopClosureOptions {
       "keyframe edge without a match: heading sigma", core::GreaterThan(0.0));
     v("optimize_every_closures", optimize_every_closures, "closures",
       "optimise the graph after this many closures", core::AtLeast(1));
+    v("optimize_disagreement_m", optimize_disagreement_meters, "m",
+      "... when a closure disagrees with the graph by more than this", core::AtLeast(0.0));
+    v("optimize_disagreement_deg", optimize_disagreement_degrees, "deg",
+      "... or by more than this", core::AtLeast(0.0));
     v("loss_sigmas", graph.loop_closure_loss_sigmas, "sigma",
       "Cauchy loss scale of closure edges (whitened)", core::GreaterThan(0.0));
     v("graph_max_iterations", graph.max_iterations, "iterations", "optimiser iterations per stage",
@@ -186,6 +199,7 @@ class LoopClosingLocalizer {
   core::Pose2 last_pose_;
   bool have_last_pose_ = false;
   int closures_since_optimization_ = 0;
+  bool disagreement_pending_ = false;  // a closure since the last optimisation disagreed
   LoopClosureStats stats_;
 };
 
