@@ -81,9 +81,7 @@ const LocalizedPose& LoopClosingLocalizer::AddScan(const sensors::LaserScan& sca
     AddNode(pose);
     scans_.push_back({static_cast<int>(travel_.size()) - 1, core::Pose2()});
     const int node = scans_.back().node;
-    if (node % options_.closure_every_keyframes == 0 &&
-        (stats_.closures == 0 ||
-         travel_meters_ - travel_at_last_closure_ >= options_.closure_spacing_meters)) {
+    if (!tried_ || travel_meters_ - travel_at_last_try_ >= options_.try_spacing_meters) {
       TryClosures(node);
     }
   } else if (travel_.empty()) {
@@ -147,6 +145,9 @@ void LoopClosingLocalizer::TryClosures(int node) {
     });
     if (!near_chosen) chosen.push_back(c);
   }
+  if (chosen.empty()) return;  // nothing to verify: the next keyframe may look again
+  tried_ = true;
+  travel_at_last_try_ = travel_meters_;
   int accepted = 0;
   for (const int c : chosen) {
     if (accepted >= options_.max_closures_per_try) break;
@@ -193,8 +194,8 @@ bool LoopClosingLocalizer::Verify(int node, int candidate, double radius_meters,
           WithCovarianceFloor(PoseInformation(match, core::Pose2()), options_.closure_sigma_meters,
                               options_.closure_sigma_degrees);
       if (IsPositiveDefiniteInformation(information)) {
-        const core::Pose2 disagreement = core::Pose2::Between(
-            core::Pose2::Between(anchor, graph_.nodes().at(node)), match.pose);
+        const core::Pose2 disagreement =
+            core::Pose2::Between(core::Pose2::Between(anchor, graph_.nodes().at(node)), match.pose);
         if (disagreement.TranslationDistance({}) > options_.optimize_disagreement_meters ||
             std::abs(disagreement.theta()) >
                 core::DegreesToRadians(options_.optimize_disagreement_degrees)) {
@@ -215,8 +216,7 @@ bool LoopClosingLocalizer::Verify(int node, int candidate, double radius_meters,
   if (!accepted) return false;
   ++stats_.closures;
   travel_at_last_closure_ = travel_meters_;
-  if (++closures_since_optimization_ >= options_.optimize_every_closures &&
-      disagreement_pending_) {
+  if (++closures_since_optimization_ >= options_.optimize_every_closures && disagreement_pending_) {
     Optimize();
   }
   return true;

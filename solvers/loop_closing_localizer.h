@@ -6,7 +6,7 @@
 // Every keyframe of the front end is a node. Consecutive keyframes are joined by an edge with
 // their relative pose as the front end estimated it, weighed with the match's information
 // (LocalizedPose::information) plus a covariance floor, since consecutive matches against the
-// same map are not independent. At every `closure_every_keyframes`-th keyframe the older
+// same map are not independent. At keyframes `try_spacing_m` apart along the path the older
 // keyframes — at least `min_travel_meters` of path back, so not the recent ones — within the
 // search radius of the current estimate are candidates; the radius grows with the path
 // travelled since the last accepted closure (what the drift can have reached). The nearest
@@ -38,11 +38,10 @@ namespace omnilrf::solvers {
 struct LoopClosureOptions {
   // Global matcher verifying a candidate (a registry name, with its defaults).
   std::string closure_solver = "correlative";
-  // Try closing at every this many keyframes (1 = every keyframe), and not within this much
-  // travel after an accepted closure (a pass along a revisited corridor needs a closure every
-  // metre or so, not one per keyframe; each costs a global match and, every few, an optimisation).
-  int closure_every_keyframes = 1;
-  double closure_spacing_meters = 0.0;
+  // Try closing at a keyframe this far along the path from the previous try (0 = at every
+  // keyframe): a distance, so logs with sparse and dense keyframes are treated alike; each try
+  // costs a global match. 0: on the three benchmark logs any spacing cost accuracy.
+  double try_spacing_meters = 0.0;
   // Candidates lie at least this far back along the path (the recent keyframes are the front
   // end's map already).
   double min_travel_meters = 5.0;
@@ -85,10 +84,8 @@ struct LoopClosureOptions {
   template <typename Visitor>
   void Visit(Visitor& v) {
     v("closure_solver", closure_solver, "", "global matcher verifying a loop-closure candidate");
-    v("closure_every_keyframes", closure_every_keyframes, "keyframes",
-      "look for closures at every this many keyframes", core::AtLeast(1));
-    v("closure_spacing_m", closure_spacing_meters, "m",
-      "no closure tried within this travel after an accepted one", core::AtLeast(0.0));
+    v("try_spacing_m", try_spacing_meters, "m",
+      "look for closures at keyframes this far apart along the path", core::AtLeast(0.0));
     v("min_travel_m", min_travel_meters, "m", "candidates lie this far back along the path",
       core::GreaterThan(0.0));
     v("search_radius_m", search_radius_meters, "m", "search radius (and window) at a closure",
@@ -131,8 +128,8 @@ struct LoopClosureOptions {
       "optimise the graph after this many closures", core::AtLeast(1));
     v("optimize_disagreement_m", optimize_disagreement_meters, "m",
       "... when a closure disagrees with the graph by more than this", core::AtLeast(0.0));
-    v("optimize_disagreement_deg", optimize_disagreement_degrees, "deg",
-      "... or by more than this", core::AtLeast(0.0));
+    v("optimize_disagreement_deg", optimize_disagreement_degrees, "deg", "... or by more than this",
+      core::AtLeast(0.0));
     v("loss_sigmas", graph.loop_closure_loss_sigmas, "sigma",
       "Cauchy loss scale of closure edges (whitened)", core::GreaterThan(0.0));
     v("graph_max_iterations", graph.max_iterations, "iterations", "optimiser iterations per stage",
@@ -196,6 +193,8 @@ class LoopClosingLocalizer {
   std::vector<Attachment> scans_;  // one per scan
   double travel_meters_ = 0.0;
   double travel_at_last_closure_ = 0.0;
+  double travel_at_last_try_ = 0.0;
+  bool tried_ = false;
   core::Pose2 last_pose_;
   bool have_last_pose_ = false;
   int closures_since_optimization_ = 0;

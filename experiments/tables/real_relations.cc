@@ -25,6 +25,8 @@
 #include "experiments/pipelines/localize_log.h"
 #include "experiments/tables/real_data.h"
 #include "experiments/tables/registry_entries.h"
+#include "models/core/option_schema.h"
+#include "solvers/loop_closing_localizer.h"
 
 namespace omnilrf::experiments::tables {
 namespace {
@@ -117,6 +119,15 @@ double MedianRelationGapSeconds(const io::CarmenLog& log, std::span<const io::Re
   if (gaps.empty()) return 0.0;
   std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
   return gaps[gaps.size() / 2];
+}
+
+// The loop-closure defaults as key = value (the rows use them unchanged).
+nlohmann::json LoopClosureDefaults() {
+  nlohmann::json defaults = nlohmann::json::object();
+  for (const core::OptionDoc& doc : core::DocumentOptions(solvers::LoopClosureOptions{})) {
+    defaults[doc.key] = doc.default_value;
+  }
+  return defaults;
 }
 
 io::Table PublishedTable() {
@@ -239,7 +250,8 @@ io::ResultTable RunRealRelations(const RunContext& context) {
   result.config = {{"logs", nlohmann::json::array()},
                    {"runs", runs_config},
                    {"full", context.full},
-                   {"unjudged_settings", kUnjudgedSettings}};
+                   {"unjudged_settings", kUnjudgedSettings},
+                   {"loop_closure_options", LoopClosureDefaults()}};
   for (const RelationLog* log : present) {
     result.config["logs"].push_back(
         {{"name", log->name}, {"file", log->log_file}, {"offset_seconds", log->offset_seconds}});
@@ -258,8 +270,9 @@ io::ResultTable RunRealRelations(const RunContext& context) {
       "against the odometry's learned noise, its overlap) and a doubtful one retried by the "
       "correlative matcher. '+ loop closure' rows add the pose graph of "
       "solvers/loop_closing_localizer.h with its defaults (keyframes as nodes, candidates from "
-      "5 m back along the path verified by a correlative match against their local map, Cauchy "
-      "loss on closures, Ceres every 5 closures and at the end). The published 'scan matching "
+      "the older keyframes near the estimate verified by a correlative match against their local "
+      "map, Cauchy loss on closures, Ceres every few closures and at the end; the config's "
+      "loop_closure_options). The published 'scan matching "
       "only' row compares with the incremental rows; RBPF, graph mapping and Cartographer close "
       "loops, like the loop-closure rows.",
       "Relation times fall between the thinned logs' scans (median distance from the nearest "
