@@ -15,6 +15,7 @@
 #include "models/world/scene_io.h"
 #include "solvers/incremental_localizer.h"
 #include "solvers/registry.h"
+#include "tests/localization/scenario_errors.h"
 
 namespace omnilrf {
 namespace {
@@ -27,15 +28,6 @@ std::string TempPath(const std::string& name) {
       std::filesystem::path(root ? root : "/tmp") / "localization_test";
   std::filesystem::create_directories(dir);
   return (dir / name).string();
-}
-
-double MeanError(const pipelines::LocalizationRun& localized, const world::ScenarioRun& run) {
-  std::vector<core::Pose2> estimate, truth;
-  for (size_t k = 0; k < run.frames.size(); ++k) {
-    estimate.push_back(localized.trajectory[k].pose);
-    truth.push_back(run.frames[k].truth);
-  }
-  return world::SummarizeErrors(world::PositionErrors(estimate, truth)).mean_meters;
 }
 
 // Over the seeds of table-5.7 (not per seed: on some seeds the corridor's weak along-track

@@ -12,6 +12,7 @@
 #include "models/world/scene_io.h"
 #include "solvers/loop_closing_localizer.h"
 #include "solvers/registry.h"
+#include "tests/localization/scenario_errors.h"
 
 namespace omnilrf {
 namespace {
@@ -59,15 +60,6 @@ world::ScenarioRun Laps(std::uint64_t seed, int laps, double scan_period_seconds
   options.odometry.wheel_slip_sigma_per_sqrt_meter = 0.01;
   options.odometry.heading_slip_sigma_per_sqrt_radian = 0.03;
   return world::RunScenario(scene, options, seed);
-}
-
-double MeanError(const pipelines::LocalizationRun& localized, const world::ScenarioRun& run) {
-  std::vector<core::Pose2> estimate, truth;
-  for (size_t k = 0; k < run.frames.size(); ++k) {
-    estimate.push_back(localized.trajectory[k].pose);
-    truth.push_back(run.frames[k].truth);
-  }
-  return world::SummarizeErrors(world::PositionErrors(estimate, truth)).mean_meters;
 }
 
 TEST(LoopClosingLocalizer, ClosesARingCorridorDrivenTwiceAndBeatsIncremental) {
