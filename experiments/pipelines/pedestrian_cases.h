@@ -32,6 +32,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <optional>
@@ -138,6 +139,18 @@ struct PedestrianPipelineOptions {
   people::ImageConfirmationOptions confirmation;
   people::TargetTrackerOptions tracker;  // fuse_laser_tracks: + Kalman fusion
   double match_radius_meters = 0.45;     // a candidate within this of a walker is that walker
+  // Beyond the thesis (whose rule is per frame): candidates join laser tracks, and a candidate
+  // on a track the image confirmed in an earlier frame is a person when this frame's image shows
+  // a head (a circle of the right size and head/body ratio) that fails only the skin test — a
+  // person walking away shows hair, not a face. A track that slid onto a pillar while its person
+  // hid behind it shows no head there, and is not carried on; nor is a track that stands still
+  // longer than track_confirmation_seconds after its last confirmation (a track that slid onto
+  // a pillar stops, a followed person walks).
+  bool track_confirmation = true;
+  double track_confirmation_seconds = 2.0;
+  double track_confirmation_min_speed_meters_per_second = 0.3;
+  people::PeopleTrackerOptions candidate_tracks{
+      .confirm_hits = 1, .confirm_motion_meters = 0.0, .max_misses = 4};
 };
 
 struct CandidateResult {
@@ -145,7 +158,9 @@ struct CandidateResult {
   Eigen::Vector2d world = Eigen::Vector2d::Zero();
   people::Confirmation confirmation;  // crop/box (crop dropped unless keep_crops)
   bool detected = false;              // confirmed (or laser-only)
-  int walker = -1;                    // truth: the walker it lies on, or -1
+  bool track_confirmed = false;       // detected through its laser track, not this frame's image
+  bool static_structure = false;  // set by the caller: on the static map (never track-confirmed)
+  int walker = -1;                // truth: the walker it lies on, or -1
 };
 
 struct FrameResult {
@@ -182,6 +197,10 @@ class PedestrianPipeline {
   // Candidates (usually people::DetectPeople of frame.scan, maybe filtered) → confirmation.
   FrameResult Detect(const PedestrianFrame& frame,
                      const std::vector<people::PersonCandidate>& candidates) const;
+  // Track-level confirmation (options.track_confirmation; else nothing): the candidates, placed
+  // in the world at `pose` (the odometry's prediction suffices), join laser tracks; one on a
+  // track the image confirmed before is detected. Once per frame, between Detect and Track.
+  void ConfirmByTracks(const PedestrianFrame& frame, const core::Pose2& pose, FrameResult* fr);
   // The tracker's step at `pose` (world pose of the LRF), the frame's scores added to result().
   void Track(const PedestrianFrame& frame, const core::Pose2& pose, FrameResult fr);
   const PipelineResult& result() const { return result_; }
@@ -193,6 +212,9 @@ class PedestrianPipeline {
   PedestrianPipelineOptions options_;
   people::ImageConfirmer confirmer_;
   people::TargetTracker tracker_;
+  people::PeopleTracker candidate_tracks_;
+  // Candidate tracks the image confirmed: id → time of the last confirmation (s).
+  std::map<int, double> confirmed_tracks_;
   bool keep_crops_ = false;
   PipelineResult result_;
 };

@@ -32,6 +32,9 @@ void TargetTrackerOptions::Validate() const {
                       "keep_min_similarity", keep_min_similarity, "in [0, 1]");
   core::RequireOption(update_min_similarity >= 0.0 && update_min_similarity <= 1.0, kOwner,
                       "update_min_similarity", update_min_similarity, "in [0, 1]");
+  core::RequireOption(reacquire_min_mean_similarity >= 0.0 && reacquire_min_mean_similarity <= 1.0,
+                      kOwner, "reacquire_min_mean_similarity", reacquire_min_mean_similarity,
+                      "in [0, 1]");
   core::RequireOption(reacquire_gate_meters > 0.0, kOwner, "reacquire_gate_meters",
                       reacquire_gate_meters, "> 0");
   core::RequireOption(reacquire_speed_meters_per_second >= 0.0, kOwner,
@@ -107,15 +110,20 @@ std::optional<size_t> TargetTracker::Reacquire(double time_seconds,
   for (size_t i = 0; i < observations.size(); ++i) {
     const double d = (observations[i].position - last_estimate_).norm();
     if (d > gate) continue;
-    // Against the latest appearance or the first one (a partly hidden last view may have
-    // drifted the database).
-    double mean = -1.0;
+    // The thesis' rule against the latest appearance or the first one (a partly hidden last view
+    // may have drifted the database): every coefficient at its threshold. Or a mean coefficient
+    // of reacquire_min_mean_similarity against both (lighting moves one histogram alone; a
+    // passer-by who resembles the latest view still differs from the first).
+    double mean = -1.0, least = 1.0;
     for (const Appearance* reference : {&database_.target().appearance, &anchor_}) {
       const auto bc = Similarity(*reference, observations[i].appearance);
+      const double m = (bc[0] + bc[1] + bc[2] + bc[3]) / 4.0;
+      least = std::min(least, m);
       bool pass = true;
       for (size_t k = 0; k < 4; ++k) pass &= bc[k] >= options_.appearance.thresholds[k];
-      if (pass) mean = std::max(mean, (bc[0] + bc[1] + bc[2] + bc[3]) / 4.0);
+      if (pass) mean = std::max(mean, m);
     }
+    if (mean < 0.0 && least >= options_.reacquire_min_mean_similarity) mean = least;
     if (mean < 0.0) continue;
     // Appearance first; the distance only breaks near-ties (two people dressed alike).
     const double score = mean - 0.05 * d / gate;
@@ -152,7 +160,11 @@ TargetDecision TargetTracker::Step(double time_seconds,
   }
   if (track != nullptr && track->misses == 0) {
     if (const auto i = ObservationOfTrack(*track, observations)) {
-      const double s = MeanSimilarity(database_.target().appearance, observations[*i].appearance);
+      // Against the latest view and the first one: a view that drifted the database (taken
+      // while a passer-by swapped into the track) does not carry the label on.
+      const double s =
+          std::min(MeanSimilarity(database_.target().appearance, observations[*i].appearance),
+                   MeanSimilarity(anchor_, observations[*i].appearance));
       if (s >= options_.keep_min_similarity) {
         decision.observation = i;
         decision.similarity = s;
@@ -189,7 +201,10 @@ TargetDecision TargetTracker::Step(double time_seconds,
     }
   }
   const auto& seen = observations[*decision.observation];
-  if (decision.similarity >= options_.update_min_similarity) {
+  // A view joins the database only when it resembles the first one too (no drift onto a
+  // passer-by the label was wrongly given to).
+  if (std::min(decision.similarity, MeanSimilarity(anchor_, seen.appearance)) >=
+      options_.update_min_similarity) {
     database_.Initialise({seen.appearance, seen.position}, time_seconds);
   }
   decision.estimate = seen.position;
