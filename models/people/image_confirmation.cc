@@ -217,6 +217,58 @@ PanoramaBox ImageConfirmer::Box(const PersonCandidate& candidate) const {
   return box;
 }
 
+void ImageConfirmer::TestHeadCircles(const std::vector<cv::Vec3f>& circles, int band_left,
+                                     int columns, const camera::PanoramaOptions& local,
+                                     double distance, Confirmation* out) const {
+  const double centre_column = 0.5 * (columns - 1);
+  const double max_offset_px = options_.head_max_offset_meters * out->pixels_per_meter;
+  out->reason = ConfirmationReason::kNoHead;
+  int best_stage = 0;
+  const cv::Mat skin_mask = SkinMask(out->crop, options_.normalise_brightness, options_.skin);
+  int examined = 0;
+  for (const cv::Vec3f& c : circles) {
+    HeadCircle head{.column = c[0] + static_cast<float>(band_left), .row = c[1], .radius_px = c[2]};
+    head.diameter_meters = 2.0 * head.radius_px / out->pixels_per_meter;
+    {
+      const auto& pano = rig_.panorama;
+      const double azimuth = camera::PanoramaColumnAzimuthDegrees(head.column, local);
+      const double radius = camera::PanoramaRowRadiusPx(head.row, local);
+      const double cols_per_degree = (pano.width_px - 1) / 360.0;
+      head.panorama_column = Wrap360(azimuth - pano.start_azimuth_degrees) * cols_per_degree;
+      head.panorama_row = (pano.max_radius_px - radius) * (pano.height_px - 1) /
+                          (pano.max_radius_px - pano.min_radius_px);
+      head.panorama_radius_px = head.radius_px * (pano.width_px - 1.0) / (local.width_px - 1.0);
+    }
+    head.top_height_meters =
+        HeightAtRadius(rig_, local.max_radius_px - (head.row - head.radius_px), distance);
+    const double ratio = head.top_height_meters / head.diameter_meters;
+    // The head sits over the laser cluster, not beside it.
+    if (std::abs(head.column - centre_column) > max_offset_px) continue;
+    if (++examined > kMaxCircles) break;
+    int stage = 1;
+    ConfirmationReason reason = ConfirmationReason::kHeadBodyRatio;
+    double skin = 0.0, surround = 0.0;
+    if (ratio >= options_.head_body_ratio_min && ratio <= options_.head_body_ratio_max) {
+      stage = 2;
+      skin = SkinFractionInRing(skin_mask, head, 0.0, 0.85);
+      surround = SkinFractionInRing(skin_mask, head, 1.3, 1.8);
+      reason = ConfirmationReason::kNoSkin;
+      if (skin >= options_.min_skin_fraction && surround <= options_.max_surround_skin_fraction) {
+        stage = 3;
+        reason = ConfirmationReason::kConfirmed;
+      }
+    }
+    if (stage > best_stage) {
+      best_stage = stage;
+      out->head = head;
+      out->head_body_ratio = ratio;
+      out->skin_fraction = skin;
+      out->reason = reason;
+    }
+    if (stage == 3) break;
+  }
+}
+
 Confirmation ImageConfirmer::Confirm(const cv::Mat& omni_bgr,
                                      const PersonCandidate& candidate) const {
   const auto& cam = rig_.camera;
@@ -293,53 +345,7 @@ Confirmation ImageConfirmer::Confirm(const cv::Mat& omni_bgr,
   std::vector<cv::Vec3f> circles;
   cv::HoughCircles(blurred, circles, cv::HOUGH_GRADIENT, 1.0, 1.0, options_.canny_high_threshold,
                    options_.accumulator_threshold, min_r, max_r);
-  const double centre_column = 0.5 * (columns - 1);
-  const double max_offset_px = options_.head_max_offset_meters * out.pixels_per_meter;
-  out.reason = ConfirmationReason::kNoHead;
-  int best_stage = 0;
-  const cv::Mat skin_mask = SkinMask(out.crop, options_.normalise_brightness, options_.skin);
-  int examined = 0;
-  for (const cv::Vec3f& c : circles) {
-    HeadCircle head{.column = c[0] + static_cast<float>(band_left), .row = c[1], .radius_px = c[2]};
-    head.diameter_meters = 2.0 * head.radius_px / out.pixels_per_meter;
-    {
-      const auto& pano = rig_.panorama;
-      const double azimuth = camera::PanoramaColumnAzimuthDegrees(head.column, local);
-      const double radius = camera::PanoramaRowRadiusPx(head.row, local);
-      const double cols_per_degree = (pano.width_px - 1) / 360.0;
-      head.panorama_column = Wrap360(azimuth - pano.start_azimuth_degrees) * cols_per_degree;
-      head.panorama_row = (pano.max_radius_px - radius) * (pano.height_px - 1) /
-                          (pano.max_radius_px - pano.min_radius_px);
-      head.panorama_radius_px = head.radius_px * (pano.width_px - 1.0) / (local.width_px - 1.0);
-    }
-    head.top_height_meters =
-        HeightAtRadius(rig_, local.max_radius_px - (head.row - head.radius_px), distance);
-    const double ratio = head.top_height_meters / head.diameter_meters;
-    // The head sits over the laser cluster, not beside it.
-    if (std::abs(head.column - centre_column) > max_offset_px) continue;
-    if (++examined > kMaxCircles) break;
-    int stage = 1;
-    ConfirmationReason reason = ConfirmationReason::kHeadBodyRatio;
-    double skin = 0.0, surround = 0.0;
-    if (ratio >= options_.head_body_ratio_min && ratio <= options_.head_body_ratio_max) {
-      stage = 2;
-      skin = SkinFractionInRing(skin_mask, head, 0.0, 0.85);
-      surround = SkinFractionInRing(skin_mask, head, 1.3, 1.8);
-      reason = ConfirmationReason::kNoSkin;
-      if (skin >= options_.min_skin_fraction && surround <= options_.max_surround_skin_fraction) {
-        stage = 3;
-        reason = ConfirmationReason::kConfirmed;
-      }
-    }
-    if (stage > best_stage) {
-      best_stage = stage;
-      out.head = head;
-      out.head_body_ratio = ratio;
-      out.skin_fraction = skin;
-      out.reason = reason;
-    }
-    if (stage == 3) break;
-  }
+  TestHeadCircles(circles, band_left, columns, local, distance, &out);
   out.confirmed = out.reason == ConfirmationReason::kConfirmed;
   if (out.confirmed) {
     // The upper line moves down to the head's top.

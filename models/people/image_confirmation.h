@@ -48,6 +48,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "models/camera/hyperbolic_camera.h"
 #include "models/camera/image_ops.h"
@@ -147,6 +148,11 @@ class ImageConfirmer {
   const ImageConfirmationOptions& options() const { return options_; }
 
  private:
+  // The head, ratio and skin tests on the Hough circles of the crop's head band (band_left: the
+  // band's first column in the crop); the best stage reached goes into `out`.
+  void TestHeadCircles(const std::vector<cv::Vec3f>& circles, int band_left, int columns,
+                       const camera::PanoramaOptions& local, double distance,
+                       Confirmation* out) const;
   ConfirmationRig rig_;
   ImageConfirmationOptions options_;
 };
