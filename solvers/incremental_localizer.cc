@@ -322,6 +322,49 @@ void IncrementalLocalizer::AddKeyframe(const core::Pose2& pose,
   ++stats_.keyframes;
 }
 
+bool IncrementalLocalizer::Retry(std::span<const Eigen::Vector2d> source, const core::Pose2& guess,
+                                 size_t index, MatchResult* match, LocalizedPose* result) {
+  if (!retry_matcher_) return false;
+  const double k = options_.retry_window_sigmas;
+  const SearchWindow window{
+      .xy_meters = std::clamp(k * std::sqrt(accumulated_variance_.x()),
+                              options_.retry_window_min_meters, options_.retry_window_max_meters),
+      .theta_degrees =
+          std::clamp(core::RadiansToDegrees(k * std::sqrt(accumulated_variance_.y())),
+                     options_.retry_window_min_degrees, options_.retry_window_max_degrees)};
+  retry_matcher_->set_search_window(window);
+  retry_matcher_->set_seed(core::DeriveSeed(options_.seed, "localizer/retry", index));
+  MatchResult retry = retry_matcher_->Match(*reference_.prepared, source, guess);
+  const double retry_overlap = Overlap(retry.pose, source);
+  // The window bounds the lattice, not the refinement: on intel, whose odometry errs by up to
+  // half a metre and 10° at once (heavier tails than the learned σ), the right pose lies outside
+  // it, and rejecting such retries triples the relation error.
+  if (retry_overlap < options_.min_overlap) return false;
+  *match = std::move(retry);
+  result->overlap = retry_overlap;
+  result->retried = true;
+  ++stats_.retried;
+  return true;
+}
+
+void IncrementalLocalizer::MaybeAddKeyframe(LocalizedPose* result,
+                                            std::vector<Eigen::Vector2d> points) {
+  // Keyframe rule (on the estimate, against the newest keyframe).
+  const core::Pose2& last_key = keyframes_.back().pose;
+  if (points.size() < 2 ||
+      (result->pose.TranslationDistance(last_key) < options_.keyframe_distance_meters &&
+       result->pose.RotationDistance(last_key) <
+           core::DegreesToRadians(options_.keyframe_angle_degrees))) {
+    return;
+  }
+  result->keyframe = true;
+  AddKeyframe(result->pose, std::move(points));
+  const size_t keep = options_.mode == LocalizerMode::kScanToScan ? 1
+                      : options_.kept_keyframes > 0 ? static_cast<size_t>(options_.kept_keyframes)
+                                                    : keyframes_.size();
+  while (keyframes_.size() > keep) keyframes_.pop_front();
+}
+
 const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& scan,
                                                    const core::Pose2& odometry,
                                                    const std::vector<bool>& skip) {
@@ -391,31 +434,7 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
       if (implausible || thin) {
         result.doubtful = true;
         ++stats_.doubtful;
-        keep_match = false;
-        if (retry_matcher_) {
-          const double k = options_.retry_window_sigmas;
-          const SearchWindow window{
-              .xy_meters =
-                  std::clamp(k * std::sqrt(accumulated_variance_.x()),
-                             options_.retry_window_min_meters, options_.retry_window_max_meters),
-              .theta_degrees =
-                  std::clamp(core::RadiansToDegrees(k * std::sqrt(accumulated_variance_.y())),
-                             options_.retry_window_min_degrees, options_.retry_window_max_degrees)};
-          retry_matcher_->set_search_window(window);
-          retry_matcher_->set_seed(core::DeriveSeed(options_.seed, "localizer/retry", index));
-          MatchResult retry = retry_matcher_->Match(*reference_.prepared, source, guess);
-          const double retry_overlap = Overlap(retry.pose, source);
-          // The window bounds the lattice, not the refinement: on intel, whose odometry errs by
-          // up to half a metre and 10° at once (heavier tails than the learned σ), the right
-          // pose lies outside it, and rejecting such retries triples the relation error.
-          if (retry_overlap >= options_.min_overlap) {
-            match = std::move(retry);
-            result.overlap = retry_overlap;
-            result.retried = true;
-            ++stats_.retried;
-            keep_match = true;
-          }
-        }
+        keep_match = Retry(source, guess, index, &match, &result);
       }
       stats_.match_seconds += stopwatch.ElapsedSeconds();
       const double max_cost = options_.max_cost_fraction *
@@ -461,19 +480,7 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
     ++stats_.fallbacks;
   }
 
-  // Keyframe rule (on the estimate, against the newest keyframe).
-  const core::Pose2& last_key = keyframes_.back().pose;
-  if (points.size() >= 2 &&
-      (result.pose.TranslationDistance(last_key) >= options_.keyframe_distance_meters ||
-       result.pose.RotationDistance(last_key) >=
-           core::DegreesToRadians(options_.keyframe_angle_degrees))) {
-    result.keyframe = true;
-    AddKeyframe(result.pose, std::move(points));
-    const size_t keep = options_.mode == LocalizerMode::kScanToScan ? 1
-                        : options_.kept_keyframes > 0 ? static_cast<size_t>(options_.kept_keyframes)
-                                                      : keyframes_.size();
-    while (keyframes_.size() > keep) keyframes_.pop_front();
-  }
+  MaybeAddKeyframe(&result, std::move(points));
   stats_.odometry_noise_m_per_sqrt_m = std::sqrt(translation_rate_);
   stats_.odometry_noise_deg_per_sqrt_deg = std::sqrt(core::RadiansToDegrees(rotation_rate_));
   trajectory_.push_back(result);

@@ -330,6 +330,12 @@ class IncrementalLocalizer {
   // when the reference has fewer than two points.
   bool UpdateReference(const core::Pose2& prediction);
   void AddKeyframe(const core::Pose2& pose, std::vector<Eigen::Vector2d> points);
+  // A doubtful match retried by the retry solver over the odometry's uncertainty window; true
+  // (and `match`, `result` updated) when the retry's overlap passes.
+  bool Retry(std::span<const Eigen::Vector2d> source, const core::Pose2& guess, size_t index,
+             MatchResult* match, LocalizedPose* result);
+  // The keyframe rule on `result`'s estimate; keeps the newest keyframes the mode asks for.
+  void MaybeAddKeyframe(LocalizedPose* result, std::vector<Eigen::Vector2d> points);
 
   // The odometry's variance over `increment`: translation per axis (m²) and heading (rad²).
   Eigen::Vector2d OdometryVariance(const core::Pose2& increment) const;
