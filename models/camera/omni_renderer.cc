@@ -375,19 +375,11 @@ Bgr WalkerHair(size_t walker_index) {
   return hair[walker_index % 5];
 }
 
-cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker> walkers,
-                        const HyperbolicCamera& camera, const OmniRig& rig,
-                        const OmniRenderOptions& options) {
-  camera.Validate();
-  options.Validate();
-  if (!(rig.viewpoint_height_meters > 0.0 &&
-        rig.viewpoint_height_meters < options.ceiling_height_meters)) {
-    throw core::InvalidOptions(
-        "OmniRig::viewpoint_height_meters = " + std::to_string(rig.viewpoint_height_meters) +
-        "; must be between the floor and the ceiling");
-  }
-  std::vector<Bgr> colours;
-  for (const world::Element& e : scene.elements()) colours.push_back(Colour(e.material));
+namespace {
+
+// The walkers in view at options.time_seconds, as the tracer sees them: body parts and colours.
+std::vector<BodyView> DressWalkers(std::span<const world::Walker> walkers,
+                                   const OmniRenderOptions& options) {
   std::vector<BodyView> bodies;
   for (size_t k = 0; k < walkers.size(); ++k) {
     walkers[k].Validate();
@@ -424,6 +416,36 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
     }
     bodies.push_back(std::move(body));
   }
+  return bodies;
+}
+
+// Throws core::InvalidOptions when a render mask is given and is not 8-bit at the camera's size.
+void RequireRenderMask(const OmniRenderOptions& options, const HyperbolicCamera& camera) {
+  if (!options.render_mask.empty() &&
+      (options.render_mask.type() != CV_8UC1 || options.render_mask.rows != camera.height_px ||
+       options.render_mask.cols != camera.width_px)) {
+    throw core::InvalidOptions("OmniRenderOptions::render_mask must be 8-bit, " +
+                               std::to_string(camera.width_px) + "x" +
+                               std::to_string(camera.height_px));
+  }
+}
+
+}  // namespace
+
+cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker> walkers,
+                        const HyperbolicCamera& camera, const OmniRig& rig,
+                        const OmniRenderOptions& options) {
+  camera.Validate();
+  options.Validate();
+  if (!(rig.viewpoint_height_meters > 0.0 &&
+        rig.viewpoint_height_meters < options.ceiling_height_meters)) {
+    throw core::InvalidOptions(
+        "OmniRig::viewpoint_height_meters = " + std::to_string(rig.viewpoint_height_meters) +
+        "; must be between the floor and the ceiling");
+  }
+  std::vector<Bgr> colours;
+  for (const world::Element& e : scene.elements()) colours.push_back(Colour(e.material));
+  const std::vector<BodyView> bodies = DressWalkers(walkers, options);
   const std::vector<Lamp> lamps = SceneLamps(scene, options);
   const world::Scene& world = scene;
   const Bgr floor = SurfaceColours().at("floor");
@@ -437,13 +459,7 @@ cv::Mat RenderOmniImage(const world::Scene& scene, std::span<const world::Walker
   const int n = options.supersample;
   const double rim2 = camera.rim_radius_px * camera.rim_radius_px;
   const bool masked = !options.render_mask.empty();
-  if (masked &&
-      (options.render_mask.type() != CV_8UC1 || options.render_mask.rows != camera.height_px ||
-       options.render_mask.cols != camera.width_px)) {
-    throw core::InvalidOptions("OmniRenderOptions::render_mask must be 8-bit, " +
-                               std::to_string(camera.width_px) + "x" +
-                               std::to_string(camera.height_px));
-  }
+  RequireRenderMask(options, camera);
   for (int v = 0; v < camera.height_px; ++v) {
     auto* row = image.ptr<cv::Vec3b>(v);
     const std::uint8_t* mask_row = masked ? options.render_mask.ptr<std::uint8_t>(v) : nullptr;
