@@ -15,6 +15,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(OMNILRF_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(OMNILRF_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(OMNILRF_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The glue folders (experiments/*, the CLI, the tests) repeat the same heavy headers (CLI11,
+# nlohmann-json, OpenCV, GoogleTest) in dozens of small files: compiled as unity batches their
+# from-scratch build takes a fraction of the CPU (CI's presets turn it on; see cmake/omnilrf_helpers.cmake).
+option(OMNILRF_UNITY_BUILD "Compile the experiments, CLI and test folders as unity batches (CI)" OFF)
 option(OMNILRF_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; see the fuzz preset)" OFF)
 
 include(GNUInstallDirs)

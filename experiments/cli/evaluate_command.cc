@@ -46,6 +46,7 @@ void AddEvaluateCommand(CLI::App& app) {
     std::string json;
     std::string csv;
     bool skip_outside = false;
+    std::string interpolation = "nearest";
   };
   auto args = std::make_shared<Args>();
   CLI::App* evaluate = app.add_subcommand("evaluate", "Score a trajectory against ground truth");
@@ -79,6 +80,14 @@ void AddEvaluateCommand(CLI::App& app) {
                       "rotation_error_deg and their squares in m2 and deg2)");
   command->add_flag("--skip-outside", args->skip_outside,
                     "leave out relations outside the trajectory's time span instead of failing");
+  command
+      ->add_option("--interpolation", args->interpolation,
+                   "with --log, T(t) between scans: nearest = the nearest scan's pose moved along "
+                   "the odometry (the report's rule); bracket = both neighbours moved to t and "
+                   "blended by the time fraction, so the odometry's error over the gap is shared "
+                   "out (how much of the error is the gap's, on thinned logs)")
+      ->check(CLI::IsMember({"nearest", "bracket"}))
+      ->capture_default_str();
   command->callback([args] {
     const std::vector<io::TrajectoryPose> trajectory = io::ReadTrajectory(args->trajectory);
     const std::vector<io::Relation> relations = io::ReadRelations(args->relations);
@@ -139,7 +148,8 @@ void AddEvaluateCommand(CLI::App& app) {
     std::vector<metrics::TimedPose> timed;
     timed.reserve(trajectory.size());
     for (const io::TrajectoryPose& p : trajectory) timed.push_back({p.time_seconds, p.pose});
-    const metrics::RelationPoseLookup lookup(timed, odometry);
+    const metrics::RelationPoseLookup lookup(
+        timed, odometry, metrics::RelationInterpolationFromString(args->interpolation));
     const metrics::RelationErrors errors =
         metrics::EvaluateRelations(lookup, inside, {.time_offset_seconds = offset});
     nlohmann::json json = metrics::RelationErrorsToJson(errors);
@@ -147,7 +157,8 @@ void AddEvaluateCommand(CLI::App& app) {
                  {"offset_seconds", offset},
                  {"trajectory", args->trajectory},
                  {"relations", args->relations},
-                 {"odometry_from_log", !args->log.empty()}});
+                 {"odometry_from_log", !args->log.empty()},
+                 {"interpolation", args->interpolation}});
     std::string csv =
         "t1_s,t2_s,translation_error_m,rotation_error_deg,squared_translation_error_m2,"
         "squared_rotation_error_deg2\n";

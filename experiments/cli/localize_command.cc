@@ -6,6 +6,7 @@
 
 #include "experiments/cli/command.h"
 #include "experiments/cli/progress.h"
+#include "experiments/io/atomic_file.h"
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/g2o.h"
 #include "experiments/io/ros_bag.h"
@@ -30,6 +31,7 @@ void AddLocalizeCommand(CLI::App& app) {
     bool loop_closure = false;
     std::string loop_closure_options;
     std::string graph;
+    std::string scans;
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = app.add_subcommand(
@@ -55,6 +57,10 @@ void AddLocalizeCommand(CLI::App& app) {
   command->add_option("--graph", args->graph,
                       "with --loop-closure: write the optimised pose graph as g2o (VERTEX_SE2 / "
                       "EDGE_SE2)");
+  command->add_option("--scans", args->scans,
+                      "write the front end's record of every scan as CSV here (its estimate, "
+                      "matched, keyframe, degenerate, doubtful, retried, overlap, "
+                      "mahalanobis_sigma, cost_m2): where and why a match was doubted");
   command->footer(
       "Localiser options (key=default unit (rule): what it does):\n" +
       core::FormatOptionDocs(core::DocumentOptions(solvers::IncrementalLocalizerOptions{})) +
@@ -92,6 +98,7 @@ void AddLocalizeCommand(CLI::App& app) {
     progress.Finish();
     if (!args->graph.empty()) io::WriteG2o(args->graph, pipelines::ToG2o(*run.graph));
     io::WriteTrajectory(args->out, run.trajectory);
+    if (!args->scans.empty()) io::WriteFileAtomically(args->scans, pipelines::ScanRecordsCsv(run));
     std::cout << args->out << ": " << run.trajectory.size() << " poses (" << run.stats.matched
               << " matched, " << run.stats.fallbacks << " odometry fallbacks, "
               << run.stats.degenerate << " degenerate, " << run.stats.doubtful << " doubtful, "

@@ -22,9 +22,23 @@ void MeanAndStd(const std::vector<double>& values, double* mean, double* std_dev
 
 }  // namespace
 
+const char* ToString(RelationInterpolation interpolation) {
+  return interpolation == RelationInterpolation::kBracket ? "bracket" : "nearest";
+}
+
+RelationInterpolation RelationInterpolationFromString(std::string_view name) {
+  if (name == "nearest") return RelationInterpolation::kNearest;
+  if (name == "bracket") return RelationInterpolation::kBracket;
+  throw core::InvalidOptions("unknown relation interpolation '" + std::string(name) +
+                             "' (known: nearest, bracket)");
+}
+
 RelationPoseLookup::RelationPoseLookup(std::span<const TimedPose> trajectory,
-                                       io::OdometryTrack odometry)
-    : sorted_(trajectory.begin(), trajectory.end()), odometry_(std::move(odometry)) {
+                                       io::OdometryTrack odometry,
+                                       RelationInterpolation interpolation)
+    : sorted_(trajectory.begin(), trajectory.end()),
+      odometry_(std::move(odometry)),
+      interpolation_(interpolation) {
   if (sorted_.empty()) throw core::InvalidInput("RelationPoseLookup: empty trajectory");
   std::stable_sort(sorted_.begin(), sorted_.end(), [](const TimedPose& a, const TimedPose& b) {
     return a.time_seconds < b.time_seconds;
@@ -43,9 +57,21 @@ core::Pose2 RelationPoseLookup::At(double time_seconds) const {
     nearest = after - 1;
   }
   if (odometry_.empty()) return nearest->pose;
-  const core::Pose2 motion =
-      core::Pose2::Between(odometry_.At(nearest->time_seconds), odometry_.At(time_seconds));
-  return nearest->pose * motion;
+  if (interpolation_ == RelationInterpolation::kBracket && after != sorted_.end() &&
+      after != sorted_.begin() && after->time_seconds > (after - 1)->time_seconds) {
+    const TimedPose& a = *(after - 1);
+    const TimedPose& b = *after;
+    const core::Pose2 from_a = Carry(a.pose, a.time_seconds, time_seconds);
+    const core::Pose2 from_b = Carry(b.pose, b.time_seconds, time_seconds);
+    const double w = (time_seconds - a.time_seconds) / (b.time_seconds - a.time_seconds);
+    const core::Pose2 d = core::Pose2::Between(from_a, from_b);
+    return from_a * core::Pose2(w * d.x(), w * d.y(), w * d.theta());
+  }
+  return Carry(nearest->pose, nearest->time_seconds, time_seconds);
+}
+
+core::Pose2 RelationPoseLookup::Carry(const core::Pose2& pose, double from, double to) const {
+  return pose * core::Pose2::Between(odometry_.At(from), odometry_.At(to));
 }
 
 RelationErrors EvaluateRelations(const RelationPoseLookup& lookup,

@@ -51,17 +51,39 @@ struct RelationErrors {
   std::string BriefReport() const;
 };
 
+// How T(t) is read between two trajectory poses.
+enum class RelationInterpolation {
+  // The nearest pose moved along the raw odometry (the rule above; every number in the report).
+  kNearest,
+  // Both neighbours a (before t) and b (after) moved along the raw odometry to t, P_a and P_b,
+  // blended by the time fraction w = (t − t_a)/(t_b − t_a): P_a ∘ (w · (P_a⁻¹ P_b)), component
+  // by component. The odometry's error over the gap is then shared out as the trajectory's two
+  // poses say, instead of being carried whole from one side: on logs thinned to a scan every
+  // ~0.5 s it tells how much of a relation error is the gap's (the full logs' published rows
+  // have no gap). Outside the trajectory's span it is kNearest.
+  kBracket,
+};
+// "nearest", "bracket".
+const char* ToString(RelationInterpolation interpolation);
+// Throws core::InvalidOptions for another name.
+RelationInterpolation RelationInterpolationFromString(std::string_view name);
+
 // T(t) as described above. `trajectory` need not be sorted; with an empty `odometry` the nearest
 // trajectory pose is returned unmoved. Throws core::InvalidInput for an empty trajectory.
 class RelationPoseLookup {
  public:
-  RelationPoseLookup(std::span<const TimedPose> trajectory, io::OdometryTrack odometry);
+  RelationPoseLookup(std::span<const TimedPose> trajectory, io::OdometryTrack odometry,
+                     RelationInterpolation interpolation = RelationInterpolation::kNearest);
   core::Pose2 At(double time_seconds) const;
   const io::OdometryTrack& odometry() const { return odometry_; }
 
  private:
+  // `pose` moved along the odometry from `from` to `to` (seconds).
+  core::Pose2 Carry(const core::Pose2& pose, double from, double to) const;
+
   std::vector<TimedPose> sorted_;
   io::OdometryTrack odometry_;
+  RelationInterpolation interpolation_;
 };
 
 RelationErrors EvaluateRelations(const RelationPoseLookup& lookup,

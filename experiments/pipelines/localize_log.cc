@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <memory>
 #include <optional>
+#include <string>
 
+#include "experiments/io/line_reader.h"
 #include "models/core/error.h"
 #include "models/core/option_schema.h"
 #include "models/core/timer.h"
@@ -61,6 +63,7 @@ LocalizationRun Localize(
   }
   run.wall_time_seconds = stopwatch.ElapsedSeconds();
   run.stats = closing ? closing->front_end().stats() : incremental->stats();
+  run.scans = closing ? closing->front_end().trajectory() : incremental->trajectory();
   progress(1.0);
   return run;
 }
@@ -99,6 +102,23 @@ solvers::LoopClosureOptions ParseLoopClosureOptions(const std::string& text) {
   return core::ParseOptions(text, solvers::LoopClosureOptions{}, "loop closure");
 }
 
+std::string ScanRecordsCsv(const LocalizationRun& run) {
+  std::string csv =
+      "time_s,x_m,y_m,theta_rad,matched,keyframe,degenerate,doubtful,retried,overlap,"
+      "mahalanobis_sigma,cost_m2\n";
+  const auto flag = [](bool b) { return b ? std::string("1,") : std::string("0,"); };
+  for (size_t k = 0; k < run.scans.size(); ++k) {
+    const solvers::LocalizedPose& p = run.scans[k];
+    const double time = k < run.trajectory.size() ? run.trajectory[k].time_seconds : p.time_seconds;
+    csv += io::ShortestNumber(time) + "," + io::ShortestNumber(p.pose.x()) + "," +
+           io::ShortestNumber(p.pose.y()) + "," + io::ShortestNumber(p.pose.theta()) + "," +
+           flag(p.matched) + flag(p.keyframe) + flag(p.degenerate) + flag(p.doubtful) +
+           flag(p.retried) + io::ShortestNumber(p.overlap) + "," +
+           io::ShortestNumber(p.mahalanobis) + "," + io::ShortestNumber(p.cost) + "\n";
+  }
+  return csv;
+}
+
 io::G2oGraph ToG2o(const solvers::PoseGraph& graph) {
   io::G2oGraph g2o;
   for (const auto& [id, pose] : graph.nodes()) g2o.vertices.push_back({.id = id, .pose = pose});
@@ -112,7 +132,8 @@ io::G2oGraph ToG2o(const solvers::PoseGraph& graph) {
 metrics::RelationErrors LogRelationErrors(const io::CarmenLog& log,
                                           std::span<const io::TrajectoryPose> trajectory,
                                           std::span<const io::Relation> relations,
-                                          double offset_seconds) {
+                                          double offset_seconds,
+                                          metrics::RelationInterpolation interpolation) {
   if (trajectory.empty()) throw core::InvalidInput(log.path + ": empty trajectory");
   std::vector<metrics::TimedPose> timed;
   timed.reserve(trajectory.size());
@@ -130,7 +151,7 @@ metrics::RelationErrors LogRelationErrors(const io::CarmenLog& log,
       inside.push_back(r);
     }
   }
-  const metrics::RelationPoseLookup lookup(timed, log.odometry_track);
+  const metrics::RelationPoseLookup lookup(timed, log.odometry_track, interpolation);
   return metrics::EvaluateRelations(lookup, inside, {.time_offset_seconds = offset_seconds});
 }
 

@@ -29,6 +29,9 @@ namespace metrics = experiments::metrics;
 struct LocalizationRun {
   std::vector<io::TrajectoryPose> trajectory;  // one pose per scan, the scan's time
   solvers::LocalizerStats stats;               // the (front end's) incremental localiser
+  // The front end's record of every scan (its own estimate, before any pose-graph optimisation,
+  // and how the judge saw the match), in trajectory order.
+  std::vector<solvers::LocalizedPose> scans;
   double wall_time_seconds = 0.0;
   // With loop closure: its counts and the final pose graph (keyframes as nodes).
   std::optional<solvers::LoopClosureStats> loop_closure;
@@ -57,17 +60,23 @@ LocalizationRun LocalizeLog(
 // Loop-closure options from "key=value,..." (LoopClosureOptions::Visit keys).
 solvers::LoopClosureOptions ParseLoopClosureOptions(const std::string& text);
 
+// The front end's per-scan record as CSV, one row per scan: time_s, its estimate (x_m, y_m,
+// theta_rad), matched, keyframe, degenerate, doubtful, retried (0/1), overlap (the inlier
+// fraction), mahalanobis_sigma (the first match's correction in odometry σ) and cost_m2.
+std::string ScanRecordsCsv(const LocalizationRun& run);
+
 // The pose graph as g2o vertices and edges (ids kept).
 io::G2oGraph ToG2o(const solvers::PoseGraph& graph);
 
 // The relation errors (Kümmerle et al. 2009) of `trajectory` on `log`, with `offset_seconds`
 // added to the log's clock; relations whose end points fall outside the trajectory's time span
 // by more than 1 s are left out, as `omnilrf evaluate relations --skip-outside` does
-// (RelationErrors::count says how many were used).
-metrics::RelationErrors LogRelationErrors(const io::CarmenLog& log,
-                                          std::span<const io::TrajectoryPose> trajectory,
-                                          std::span<const io::Relation> relations,
-                                          double offset_seconds);
+// (RelationErrors::count says how many were used); `interpolation` reads T(t) between scans
+// (metrics/relations.h).
+metrics::RelationErrors LogRelationErrors(
+    const io::CarmenLog& log, std::span<const io::TrajectoryPose> trajectory,
+    std::span<const io::Relation> relations, double offset_seconds,
+    metrics::RelationInterpolation interpolation = metrics::RelationInterpolation::kNearest);
 
 // Localises a simulated run from its true start pose; `drop_walkers` leaves the walkers' beams
 // (the truth masks) out of matching.

@@ -83,9 +83,22 @@ std::string MethodName(const Run& run) {
   return "omnilrf " + run.solver + (run.loop_closure ? " + loop closure" : " (incremental)");
 }
 
+// A trajectory's relation errors under both interpolations (metrics/relations.h).
+struct RowErrors {
+  metrics::RelationErrors nearest, bracket;
+};
+
+RowErrors ErrorsOf(const io::CarmenLog& log, std::span<const io::TrajectoryPose> trajectory,
+                   std::span<const io::Relation> relations, double offset_seconds) {
+  return {pipelines::LogRelationErrors(log, trajectory, relations, offset_seconds),
+          pipelines::LogRelationErrors(log, trajectory, relations, offset_seconds,
+                                       metrics::RelationInterpolation::kBracket)};
+}
+
 std::vector<io::Cell> ErrorRow(const std::string& log, const std::string& method,
-                               const std::string& settings, const metrics::RelationErrors& e,
-                               size_t total, io::Cell seconds_per_scan, io::Cell real_time) {
+                               const std::string& settings, const RowErrors& errors, size_t total,
+                               io::Cell seconds_per_scan, io::Cell real_time) {
+  const metrics::RelationErrors& e = errors.nearest;
   return {log,
           method,
           settings.empty() ? std::string("-") : settings,
@@ -93,6 +106,8 @@ std::vector<io::Cell> ErrorRow(const std::string& log, const std::string& method
           e.translation_std_meters,
           e.rotation_mean_degrees,
           e.rotation_std_degrees,
+          errors.bracket.translation_mean_meters,
+          errors.bracket.rotation_mean_degrees,
           static_cast<std::int64_t>(e.count),
           static_cast<std::int64_t>(total),
           seconds_per_scan,
@@ -163,6 +178,8 @@ io::ResultTable RunRealRelations(const RunContext& context) {
                           "translation SD (m)",
                           "rotation mean (deg)",
                           "rotation SD (deg)",
+                          "translation mean, bracket (m)",
+                          "rotation mean, bracket (deg)",
                           "relations used",
                           "relations",
                           "time per scan (ms)",
@@ -197,14 +214,12 @@ io::ResultTable RunRealRelations(const RunContext& context) {
       corrected.push_back({r.scan.time, r.reported_pose});
     }
     const io::Cell none = std::monostate{};
-    result.table.AddRow(
-        ErrorRow(log->name, "raw odometry", "",
-                 pipelines::LogRelationErrors(carmen, odometry, relations, log->offset_seconds),
-                 relations.size(), none, none));
-    result.table.AddRow(
-        ErrorRow(log->name, "the log's corrected poses (GMapping; a check of the metric)", "",
-                 pipelines::LogRelationErrors(carmen, corrected, relations, log->offset_seconds),
-                 relations.size(), none, none));
+    result.table.AddRow(ErrorRow(log->name, "raw odometry", "",
+                                 ErrorsOf(carmen, odometry, relations, log->offset_seconds),
+                                 relations.size(), none, none));
+    result.table.AddRow(ErrorRow(
+        log->name, "the log's corrected poses (GMapping; a check of the metric)", "",
+        ErrorsOf(carmen, corrected, relations, log->offset_seconds), relations.size(), none, none));
     context.progress(static_cast<double>(++done) / static_cast<double>(total_runs));
 
     bool mapped = false;
@@ -213,12 +228,11 @@ io::ResultTable RunRealRelations(const RunContext& context) {
           carmen, run.solver, "", pipelines::ParseLocalizerOptions(run.settings),
           run.loop_closure ? std::optional(solvers::LoopClosureOptions{}) : std::nullopt);
       const double seconds = localized.wall_time_seconds;
-      result.table.AddRow(ErrorRow(log->name, MethodName(run), run.settings,
-                                   pipelines::LogRelationErrors(carmen, localized.trajectory,
-                                                                relations, log->offset_seconds),
-                                   relations.size(),
-                                   1000.0 * seconds / static_cast<double>(carmen.scans.size()),
-                                   seconds > 0.0 ? span_seconds / seconds : 0.0));
+      result.table.AddRow(
+          ErrorRow(log->name, MethodName(run), run.settings,
+                   ErrorsOf(carmen, localized.trajectory, relations, log->offset_seconds),
+                   relations.size(), 1000.0 * seconds / static_cast<double>(carmen.scans.size()),
+                   seconds > 0.0 ? span_seconds / seconds : 0.0));
       runs_config.push_back({{"log", log->name},
                              {"solver", run.solver},
                              {"settings", run.settings},
@@ -280,7 +294,11 @@ io::ResultTable RunRealRelations(const RunContext& context) {
           gap_note +
           "), where T(t) follows the raw odometry, so every trajectory here, "
           "the corrected poses included, carries that odometry's error on top of its own; the "
-          "published rows come from the full logs.",
+          "published rows come from the full logs. The 'bracket' columns read T(t) from both "
+          "neighbouring scans instead (each moved along the odometry to t, blended by the time "
+          "fraction; `omnilrf evaluate relations --interpolation bracket`): the drop from the "
+          "plain columns, alike for the corrected poses and omnilrf's, is the part of the error "
+          "the gap costs, not the trajectory.",
       "Time per scan and the real-time factor (log duration / wall time of the localiser, one "
       "thread) are timings, not reproducible numbers.",
       "Default set: ceres on each log with the localiser's defaults, without and with loop "

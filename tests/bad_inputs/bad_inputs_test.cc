@@ -23,6 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using omnilrf::testing::CliRun;
+using omnilrf::testing::ReplaceAll;
 using omnilrf::testing::RunOmnilrf;
 using omnilrf::testing::Slurp;
 using ::testing::HasSubstr;
@@ -49,12 +50,6 @@ std::string Trim(std::string s) {
   size_t i = 0;
   while (i < s.size() && blank(s[i])) ++i;
   return s.substr(i);
-}
-
-std::string Replace(std::string text, const std::string& key, const std::string& value) {
-  for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
-    text.replace(at, key.size(), value);
-  return text;
 }
 
 std::string SafeName(const std::string& text) {
@@ -140,10 +135,10 @@ TEST_P(BadInput, FailsWithOneLineNamingTheFileAndWritesNothing) {
   if (c.file != "-" && c.file.find("missing") == std::string::npos) {
     ASSERT_TRUE(fs::exists(file)) << file;
   }
-  std::string args = Replace(c.command, "{file}", "'" + file.string() + "'");
-  args = Replace(args, "{out}", (scratch / "out").string());
-  args = Replace(args, "{fixtures}", (kCatalogue / "fixtures").string());
-  const std::string fragment = Replace(c.fragment, "{file}", file.string());
+  std::string args = ReplaceAll(c.command, "{file}", "'" + file.string() + "'");
+  args = ReplaceAll(args, "{out}", (scratch / "out").string());
+  args = ReplaceAll(args, "{fixtures}", (kCatalogue / "fixtures").string());
+  const std::string fragment = ReplaceAll(c.fragment, "{file}", file.string());
 
   const CliRun run = RunOmnilrf(args, scratch);
   SCOPED_TRACE("cases.txt:" + std::to_string(c.manifest_line) + ": omnilrf " + args);

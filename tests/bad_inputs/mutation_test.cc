@@ -26,6 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using omnilrf::testing::CliRun;
+using omnilrf::testing::ReplaceAll;
 using omnilrf::testing::RunOmnilrf;
 using omnilrf::testing::Slurp;
 
@@ -134,12 +135,6 @@ void PrintTo(const Kind& kind, std::ostream* os) {
   *os << kind.name << " (" << kind.fixture << ")";
 }
 
-std::string Replace(std::string text, const std::string& key, const std::string& value) {
-  for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
-    text.replace(at, key.size(), value);
-  return text;
-}
-
 // A ROS bag is binary, so its fixture is not committed: rosbag_storage's own writer makes it from
 // the people-scan fixture (with odometry and a mount, so every record kind is there).
 constexpr char kGeneratedBag[] = "people_scans.bag";
@@ -177,9 +172,9 @@ TEST_P(DamagedInput, IsAcceptedOrRefusedInOneLineWithNothingWritten) {
     std::ofstream(file, std::ios::binary) << damaged;
     const fs::path out = scratch / ("out" + std::to_string(k));
     fs::create_directories(out);
-    std::string args = Replace(kind.command, "{file}", "'" + file.string() + "'");
-    args = Replace(args, "{out}", out.string());
-    args = Replace(args, "{fixtures}", kFixtures.string());
+    std::string args = ReplaceAll(kind.command, "{file}", "'" + file.string() + "'");
+    args = ReplaceAll(args, "{out}", out.string());
+    args = ReplaceAll(args, "{fixtures}", kFixtures.string());
     const CliRun run = RunOmnilrf(args, scratch);
     SCOPED_TRACE("mutation " + std::to_string(k) + ": omnilrf " + args);
     ASSERT_EQ(run.signal, 0) << "killed by signal " << run.signal << "\n" << run.err;

@@ -48,7 +48,7 @@ void Spit(const std::string& path, const std::string& bytes) {
 }
 
 // The one-line message a broken bag gives.
-std::string ErrorOf(const std::string& path) {
+std::string BagErrorOf(const std::string& path) {
   try {
     ReadRosBag(path);
   } catch (const core::DataError& e) {
@@ -156,7 +156,7 @@ TEST_F(RosBagTest, TextAndBagRecordingsGiveTheSameScansAndOdometry) {
 TEST_F(RosBagTest, ABagWithoutALaserTopicIsOneLine) {
   RosBagWriteInput input;
   input.odometry = {{1.0, core::Pose2(1, 2, 0.5)}};
-  const std::string message = ErrorOf(Bag("nolaser", input));
+  const std::string message = BagErrorOf(Bag("nolaser", input));
   EXPECT_NE(message.find("no sensor_msgs/LaserScan topic"), std::string::npos) << message;
   EXPECT_EQ(message.find('\n'), std::string::npos);
 }
@@ -180,7 +180,7 @@ TEST_F(RosBagTest, ATruncatedBagIsOneLine) {
   const std::string bytes = testing::Slurp(path);
   for (const double keep : {0.1, 0.5, 0.9, 0.999}) {
     Spit(path, bytes.substr(0, static_cast<size_t>(keep * static_cast<double>(bytes.size()))));
-    const std::string message = ErrorOf(path);
+    const std::string message = BagErrorOf(path);
     EXPECT_NE(message.find(path + ": "), std::string::npos) << keep << ": " << message;
     EXPECT_EQ(message.find('\n'), std::string::npos);
   }
@@ -196,7 +196,7 @@ TEST_F(RosBagTest, AnUnknownChunkCompressionIsOneLine) {
   ASSERT_NE(at, std::string::npos);
   bytes.replace(at, field.size(), "compression=zstd");
   Spit(path, bytes);
-  const std::string message = ErrorOf(path);
+  const std::string message = BagErrorOf(path);
   EXPECT_NE(message.find("zstd"), std::string::npos) << message;
   EXPECT_EQ(message.find('\n'), std::string::npos);
 }
@@ -213,7 +213,7 @@ TEST_F(RosBagTest, AHeaderFieldLongerThanItsHeaderIsOneLineNotACrash) {
   ASSERT_GE(at, 4u);
   bytes.replace(at - 4, 4, std::string("\xff\xff\x0f\x00", 4));
   Spit(path, bytes);
-  const std::string message = ErrorOf(path);
+  const std::string message = BagErrorOf(path);
   EXPECT_NE(message.find("runs past its"), std::string::npos) << message;
 }
 
@@ -229,14 +229,14 @@ TEST_F(RosBagTest, ACorruptArrayCountIsOneLineWithoutAllocatingIt) {
   ASSERT_NE(at, std::string::npos);
   bytes.replace(at, 4, std::string("\x00\x00\x00\x40", 4));  // 2^30 beams
   Spit(path, bytes);
-  const std::string message = ErrorOf(path);
+  const std::string message = BagErrorOf(path);
   EXPECT_NE(message.find("/scan message 1: ranges claims"), std::string::npos) << message;
 }
 
 TEST_F(RosBagTest, NotABagIsOneLine) {
   const std::string path = (testing::ScratchDir("ros_bag_text") / "x.bag").string();
   Spit(path, "0 1 2\n");
-  EXPECT_NE(ErrorOf(path).find(path + ": "), std::string::npos);
+  EXPECT_NE(BagErrorOf(path).find(path + ": "), std::string::npos);
 }
 
 }  // namespace

@@ -62,6 +62,33 @@ TEST(RelationPoseLookup, MovesTheNearestPoseAlongOdometry) {
   EXPECT_THROW(RelationPoseLookup({}, track), core::InvalidInput);
 }
 
+TEST(RelationPoseLookup, BracketSharesTheOdometrysErrorOverTheGapBetweenItsNeighbours) {
+  // Odometry drives straight along x at 1 m/s; the trajectory says the robot also slid 0.2 m in
+  // y and turned 0.1 rad between its poses at t = 2 and t = 4 that the odometry did not see.
+  const io::OdometryTrack track =
+      Track({{0.0, core::Pose2(0, 0, 0)}, {10.0, core::Pose2(10, 0, 0)}});
+  const std::vector<TimedPose> trajectory = {{2.0, core::Pose2(2, 0, 0)},
+                                             {4.0, core::Pose2(4, 0.2, 0.1)}};
+  const RelationPoseLookup nearest(trajectory, track);
+  const RelationPoseLookup bracket(trajectory, track, RelationInterpolation::kBracket);
+  // Nearest: t = 2.9 is carried from t = 2 alone, none of the slide.
+  EXPECT_TRUE(nearest.At(2.9).IsApprox(core::Pose2(2.9, 0, 0), 1e-9, 1e-9));
+  // Bracket at a quarter of the gap: a quarter of the disagreement between the two poses carried
+  // to t = 2.5 (from a: (2.5, 0, 0); from b: (4, 0.2, 0.1) moved 1.5 m back along its heading).
+  const core::Pose2 from_a(2.5, 0, 0);
+  const core::Pose2 from_b = core::Pose2(4, 0.2, 0.1) * core::Pose2(-1.5, 0, 0);
+  const core::Pose2 d = core::Pose2::Between(from_a, from_b);
+  EXPECT_TRUE(bracket.At(2.5).IsApprox(
+      from_a * core::Pose2(0.25 * d.x(), 0.25 * d.y(), 0.25 * d.theta()), 1e-9, 1e-9));
+  // At the poses' own times both rules give the poses; outside the span, bracket is nearest.
+  for (const double t : {2.0, 4.0, 1.0, 7.0}) {
+    EXPECT_TRUE(bracket.At(t).IsApprox(nearest.At(t), 1e-9, 1e-9)) << t;
+  }
+  EXPECT_EQ(RelationInterpolationFromString("bracket"), RelationInterpolation::kBracket);
+  EXPECT_STREQ(ToString(RelationInterpolation::kNearest), "nearest");
+  EXPECT_THROW(RelationInterpolationFromString("linear"), core::InvalidOptions);
+}
+
 TEST(EvaluateRelations, IsZeroForExactRelationsAndMeasuresAKnownError) {
   const io::OdometryTrack track =
       Track({{0.0, core::Pose2(0, 0, 0)}, {10.0, core::Pose2(10, 0, 0)}});

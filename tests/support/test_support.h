@@ -34,6 +34,13 @@ inline std::filesystem::path ScratchDir(const std::string& name) {
   return dir;
 }
 
+// `text` with every occurrence of `key` replaced by `value` (left to right, not rescanned).
+inline std::string ReplaceAll(std::string text, const std::string& key, const std::string& value) {
+  for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
+    text.replace(at, key.size(), value);
+  return text;
+}
+
 inline std::string Slurp(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream buffer;
