@@ -30,6 +30,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d feature
 add_subdirectory(models)
 find_package(Ceres 2.1 REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
+include(cmake/omnilrf_peers.cmake)
 add_subdirectory(solvers)
 add_subdirectory(calibration)
 add_subdirectory(experiments)

@@ -81,6 +81,9 @@ endfunction()
 # Installs the CMake package so that find_package(omnilrf) works after cmake --install.
 function(omnilrf_install_package)
   include(CMakePackageConfigHelpers)
+  # The peer libraries (solvers/peers) whose adapters are compiled into omnilrf_solvers.
+  get_property(peer_dependencies GLOBAL PROPERTY OMNILRF_PEER_DEPENDENCIES)
+  string(REPLACE ";" "\n" OMNILRF_PEER_DEPENDENCIES "${peer_dependencies}")
   install(EXPORT omnilrfTargets NAMESPACE omnilrf:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/omnilrf)
   configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/omnilrfConfig.cmake.in
       ${PROJECT_BINARY_DIR}/omnilrfConfig.cmake

@@ -15,6 +15,9 @@ packages=(
   librosbag-storage-dev libroscpp-core-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev
   libgeometry-msgs-dev
   pybind11-dev python3-dev python3-numpy
+  # The peers (solvers/peers): the field's own scan matchers behind ScanMatcher. MRPT's slam
+  # module (CICP) and what it needs, not the whole libmrpt-dev metapackage.
+  libpcl-dev libmrpt-slam-dev libopen3d-dev
 )
 
 missing=()

@@ -7,8 +7,10 @@
 
 namespace omnilrf::solvers {
 
-// Each solver file defines its entry function; solvers.def lists them.
+// Each solver file defines its entry function; solvers.def lists them, and the generated
+// peers.def the adapters of the peer libraries this build found (solvers/peers/CMakeLists.txt).
 #define OMNILRF_SOLVER(entry_function) SolverEntry entry_function();
+#include "solvers/peers.def"
 #include "solvers/solvers.def"
 #undef OMNILRF_SOLVER
 
@@ -23,7 +25,11 @@ Table& Solvers() {
   static Table* table = [] {
     auto* t = new Table;
 #define OMNILRF_SOLVER(entry_function) t->entries.push_back(entry_function());
+    // Listing order: omnilrf's own solvers, then the peers.
+    // clang-format off
 #include "solvers/solvers.def"
+#include "solvers/peers.def"
+    // clang-format on
 #undef OMNILRF_SOLVER
     return t;
   }();
@@ -125,6 +131,7 @@ SolverInfo DescribeSolver(std::string_view name) {
     const std::string prefix = stages.size() == 1 ? "" : stages[k] + ".";
     if (stages.size() == 1) {
       info.description = Describe(entry, variant);
+      info.not_applicable = entry.not_applicable;
     } else {
       info.description += (k ? ", then " : "hybrid: ") + stages[k];
     }

@@ -33,6 +33,14 @@ namespace omnilrf::solvers {
 // global-stage preset), or as a later stage (a local method then refines on the fine field only).
 enum class SolverRole { kAlone, kFirstStage, kLaterStage };
 
+// A property of the conformance suite (tests/conformance, by its test name, e.g.
+// "RecoversAKnownOffsetInARoom") that does not hold for a solver, and why. The suite reports it
+// as skipped with the reason; `omnilrf solvers NAME` lists it.
+struct NotApplicable {
+  std::string property;
+  std::string reason;
+};
+
 // One registry line: how to make and document a solver (or a family of them).
 struct SolverEntry {
   // "pso"; a family's name ends with ':' ("nlopt:") and takes any variant after it.
@@ -43,6 +51,8 @@ struct SolverEntry {
   std::vector<std::string> listed_variants;
   // Hybrids headed by this solver that the registry lists (e.g. "pso+icp-line").
   std::vector<std::string> listed_hybrids;
+  // Conformance properties that do not apply (a peer library's behaviour, stated, not hidden).
+  std::vector<NotApplicable> not_applicable;
   std::function<std::unique_ptr<ScanMatcher>(std::string_view variant, core::OptionMap* options,
                                              const std::string& prefix, SolverRole role)>
       make;
@@ -84,6 +94,7 @@ struct SolverInfo {
   std::string name;
   std::string description;
   std::vector<core::OptionDoc> options;
+  std::vector<NotApplicable> not_applicable;  // of a single solver (hybrids: none)
 };
 
 // The names the registry lists: every base solver, the listed variants of each family, and the

@@ -26,6 +26,10 @@ void AddSolversCommand(CLI::App& app) {
     for (const solvers::SolverInfo& info : infos) {
       std::printf("%s — %s\n", info.name.c_str(), info.description.c_str());
       std::fputs(core::FormatOptionDocs(info.options, "    ").c_str(), stdout);
+      for (const solvers::NotApplicable& na : info.not_applicable) {
+        std::printf("    conformance: %s does not apply: %s\n", na.property.c_str(),
+                    na.reason.c_str());
+      }
     }
     if (name->empty()) {
       std::printf(

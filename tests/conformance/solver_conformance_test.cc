@@ -15,6 +15,15 @@ namespace {
 
 class SolverConformance : public ::testing::TestWithParam<std::string> {
  protected:
+  // A property the solver's registry entry declares not applicable is skipped with its reason
+  // (shown by ctest and gtest), never silently.
+  void SetUp() override {
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const std::string property = test.substr(0, test.find('/'));
+    for (const NotApplicable& na : DescribeSolver(GetParam()).not_applicable) {
+      if (na.property == property) GTEST_SKIP() << GetParam() << ": " << na.reason;
+    }
+  }
   std::unique_ptr<ScanMatcher> Make() const { return CreateScanMatcher(GetParam()); }
   // A small offset every method (local ones included) must handle.
   sensors::synthetic::ScanPair pair_ = sensors::synthetic::MakePair(
