@@ -11,6 +11,9 @@ Cheap parts, always written (they need only the binary):
   README.md            the solver table block (the README beside the --out folder, if it has one)
 Expensive parts, written only when their input is given (otherwise left as committed):
   docs/results.md      from DIR/REPORT.md and DIR/manifest.json of `omnilrf reproduce --out DIR`
+  README.md            the basin-table block, from DIR/real-basin-intel.json of
+                       `omnilrf reproduce --only real-basin-intel --full --out DIR` (--basin DIR):
+                       omnilrf's solvers and the peers (PCL, MRPT, Open3D) from one run
   docs/performance.md  the block between GENERATED markers, from Google Benchmark JSON files
                        (`bench_X --benchmark_out=DIR/bench_X.json --benchmark_out_format=json`;
                        an optional DIR/run.txt saying how they were run is shown verbatim)
@@ -31,6 +34,7 @@ import sys
 CHEAP_COMMAND = "scripts/gen-docs.py --omnilrf build/ci/bin/omnilrf --out docs"
 RESULTS_COMMAND = ("scripts/gen-docs.py --omnilrf build/release/bin/omnilrf --results results "
                    "--out docs")
+BASIN_COMMAND = "scripts/gen-docs.py --omnilrf build/ci/bin/omnilrf --basin DIR --out docs"
 BENCH_COMMAND = ("scripts/gen-docs.py --omnilrf build/release/bin/omnilrf --bench-json DIR "
                  "--out docs")
 
@@ -259,6 +263,40 @@ STANDARD_KEYS = {"name", "family_index", "per_family_instance_index", "run_name"
                  "error_message", "label"}
 
 
+def basin_table(results_dir):
+    """The README's basin table: every row of one real-basin-intel run, with how it was run."""
+    path = results_dir / "real-basin-intel.json"
+    if not path.exists():
+        sys.exit("gen-docs: " + str(path) + " is missing (run `omnilrf reproduce --only "
+                 "real-basin-intel --full --out " + str(results_dir) + "`)")
+    data = json.loads(path.read_text(encoding="utf-8"))
+    manifest_path = results_dir / "manifest.json"
+    manifest = json.loads(manifest_path.read_text(encoding="utf-8")) if manifest_path.exists() \
+        else {}
+    columns = data["columns"]
+    keep = [0, 1, 2, 3, 4]
+    md = ("From one `" + " ".join(manifest.get("command_line", "omnilrf reproduce").split()) +
+          "` run" + (" (" + str(manifest.get("version")) + ", " +
+                     str(manifest.get("build_type", "?")) + ")" if manifest else "") +
+          ": " + md_cell(data.get("title", "")) + ", " + str(data["config"].get("pairs", "?")) +
+          " pairs, seed " + ", ".join(str(x) for x in data.get("seeds", [])) +
+          "; one thread; time includes preparing the reference (kd-tree, field, normals).\n\n")
+    md += "| " + " | ".join(md_cell(columns[k]) for k in keep) + " |\n"
+    md += "|" + " --- |" * len(keep) + "\n"
+    for row in data["rows"]:
+        cells = []
+        for k in keep:
+            value = row[k]
+            if k == 0:
+                cells.append("`" + md_cell(str(value)) + "`")
+            elif isinstance(value, (int, float)):
+                cells.append("%.3f" % value if k < 4 else "%.2f" % value)
+            else:
+                cells.append(md_cell(str(value)))
+        md += "| " + " | ".join(cells) + " |\n"
+    return md
+
+
 def fmt(value):
     if isinstance(value, float):
         if value != 0 and (abs(value) >= 1e6 or abs(value) < 1e-3):
@@ -318,6 +356,8 @@ def main():
     parser.add_argument("--omnilrf", required=True, help="the omnilrf binary to document")
     parser.add_argument("--results", help="an `omnilrf reproduce --out` folder (REPORT.md)")
     parser.add_argument("--bench-json", help="folder of Google Benchmark JSON files")
+    parser.add_argument("--basin", help="an `omnilrf reproduce --only real-basin-intel --full "
+                        "--out` folder (the README's basin table)")
     parser.add_argument("--out", default="docs", help="the docs folder to update")
     parser.add_argument("--readme", help="README.md with a solver-table block "
                         "(default: the README.md beside --out, if any)")
@@ -338,6 +378,9 @@ def main():
     if readme.exists() and "BEGIN GENERATED solver-table" in readme.read_text(encoding="utf-8"):
         replace_blocks(readme, {"solver-table": solver_table(binary, "docs/solvers.md")},
                        CHEAP_COMMAND)
+    if args.basin:
+        replace_blocks(readme, {"basin-table": basin_table(pathlib.Path(args.basin))},
+                       BASIN_COMMAND)
     if args.results:
         write(out / "results.md", gen_results(pathlib.Path(args.results)))
     if args.bench_json:

@@ -28,6 +28,10 @@ Table& Solvers() {
     // Listing order: omnilrf's own solvers, then the peers.
     // clang-format off
 #include "solvers/solvers.def"
+#undef OMNILRF_SOLVER
+#define OMNILRF_SOLVER(entry_function) \
+  t->entries.push_back(entry_function());  \
+  t->entries.back().peer = true;
 #include "solvers/peers.def"
     // clang-format on
 #undef OMNILRF_SOLVER
@@ -119,6 +123,14 @@ std::vector<std::string> RegisteredSolverNames() {
     hybrids.insert(hybrids.end(), entry.listed_hybrids.begin(), entry.listed_hybrids.end());
   }
   names.insert(names.end(), hybrids.begin(), hybrids.end());
+  return names;
+}
+
+std::vector<std::string> PeerSolverNames() {
+  std::vector<std::string> names;
+  for (const SolverEntry& entry : Entries()) {
+    if (entry.peer) names.push_back(entry.name);
+  }
   return names;
 }
 

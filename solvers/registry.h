@@ -53,6 +53,8 @@ struct SolverEntry {
   std::vector<std::string> listed_hybrids;
   // Conformance properties that do not apply (a peer library's behaviour, stated, not hidden).
   std::vector<NotApplicable> not_applicable;
+  // An adapter to another library's matcher (solvers/peers), set by the registry.
+  bool peer = false;
   std::function<std::unique_ptr<ScanMatcher>(std::string_view variant, core::OptionMap* options,
                                              const std::string& prefix, SolverRole role)>
       make;
@@ -100,6 +102,8 @@ struct SolverInfo {
 // The names the registry lists: every base solver, the listed variants of each family, and the
 // listed hybrids. These are what "every registered solver" means (conformance, basin).
 std::vector<std::string> RegisteredSolverNames();
+// The registered names of the peer adapters (solvers/peers: PCL, MRPT, Open3D) this build has.
+std::vector<std::string> PeerSolverNames();
 // Name, description and options (key, default, unit, rule, why) of each registered name.
 std::vector<SolverInfo> DescribeSolvers();
 SolverInfo DescribeSolver(std::string_view name);

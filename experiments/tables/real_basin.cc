@@ -115,7 +115,20 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
   const std::vector<metrics::BasinPair> pairs = metrics::MakeBasinPairs(scans, protocol);
 
   std::vector<metrics::BasinSolverResult> results;
-  const std::vector<SolverSpec>& specs = DefaultSolvers();
+  // --full: the field's own matchers too (solvers/peers, with their libraries' defaults, and
+  // the two configurations the issues quote measurements of), in the same run, on the same pairs
+  // and guesses.
+  std::vector<SolverSpec> specs = DefaultSolvers();
+  if (context.full) {
+    for (const std::string& peer : solvers::PeerSolverNames()) {
+      specs.push_back({peer, ""});
+      if (peer == "mrpt:icp-classic") {
+        specs.push_back({peer, "corresponding_points_decimation=1,max_iterations=100"});
+      } else if (peer == "pcl:icp") {
+        specs.push_back({peer, "max_correspondence_distance_m=0.5,maximum_iterations=50"});
+      }
+    }
+  }
   for (size_t k = 0; k < specs.size(); ++k) {
     std::unique_ptr<solvers::ScanMatcher> matcher =
         solvers::CreateScanMatcher(specs[k].name, specs[k].options);
@@ -124,6 +137,9 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
           (static_cast<double>(k) + static_cast<double>(done) / static_cast<double>(total)) /
           static_cast<double>(specs.size()));
     }));
+    if (!specs[k].options.empty()) {
+      results.back().name = specs[k].name + "[" + specs[k].options + "]";
+    }
   }
 
   io::ResultTable r;
@@ -177,13 +193,16 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
           "error <= 0.10 m and rotation error <= 2 deg.",
       "Time per pair: median wall time of one ScanMatcher::Match on one thread, including the "
       "preparation of the reference (distance field, kd-tree).",
-      "Solvers: a short default list to keep `omnilrf reproduce` quick; `omnilrf match basin "
-      "--log FILE --stride K` runs every registered solver, and --solver 'NAME[key=value,...]' "
-      "any other configuration.",
+      "Solvers: a short default list to keep `omnilrf reproduce` quick, and with --full the peer "
+      "adapters of this build (PCL, MRPT, Open3D with their libraries' defaults; "
+      "solvers/peers); `omnilrf match basin --log FILE --stride K` runs every registered solver, "
+      "and --solver 'NAME[key=value,...]' any other configuration.",
       "Published reference (measured by others with this protocol on this machine kind, as quoted "
-      "in issue 3 — not measured by omnilrf): MRPT icpClassic grid average 0.78, 0.42 at "
-      "(1.0 m, 30 deg), 0.71 ms per pair; CSM PLICP 0.70 and 0.47 at 1.7 ms (0.36 ms from a true "
-      "start); small_gicp GICP 0.66; PCL ICP 0.59 (grid average). Started at the truth only about "
+      "in issues 3 and 17 — not measured by omnilrf): CSM PLICP 0.70 and 0.47 at (1.0 m, 30 deg) "
+      "at 1.7 ms (0.36 ms from a true start); small_gicp GICP 0.66. MRPT, PCL and Open3D are "
+      "measured here by their adapters (--full rows mrpt:*, pcl:*, open3d:*, each library's "
+      "defaults; MRPT with corresponding_points_decimation=1,max_iterations=100 is the "
+      "configuration issue 3 quoted). Started at the truth only about "
       "0.96 (intel) and 0.94 (aces) of the pairs stay within the success bound (ambiguous pairs, "
       "truth good to 1-3 cm), which is the ceiling of every cell."};
   if (context.quick) {

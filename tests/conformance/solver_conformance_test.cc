@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
 #include "models/core/error.h"
 #include "models/sensors/synthetic_scans.h"
@@ -35,8 +37,8 @@ TEST_P(SolverConformance, HasItsRegisteredName) { EXPECT_EQ(Make()->name(), GetP
 
 TEST_P(SolverConformance, RecoversAKnownOffsetInARoom) {
   const MatchResult r = Make()->Match(pair_.reference, pair_.source, guess_);
-  EXPECT_LT(r.pose.TranslationDistance(pair_.truth), 0.03) << r.BriefReport();
-  EXPECT_LT(r.pose.RotationDistance(pair_.truth), 0.01) << r.BriefReport();
+  EXPECT_LT(r.pose.TranslationDistance(pair_.truth), 0.03) << r.BriefReport() << "; " << r.message;
+  EXPECT_LT(r.pose.RotationDistance(pair_.truth), 0.01) << r.BriefReport() << "; " << r.message;
   EXPECT_LE(r.cost, r.initial_cost) << r.BriefReport();
   EXPECT_GT(r.wall_time_seconds, 0.0);
 }
@@ -141,6 +143,27 @@ TEST_P(SolverConformance, DoesNotFlagARoomAsDegenerate) {
   const MatchResult r = Make()->Match(pair_.reference, pair_.source, guess_);
   ASSERT_TRUE(r.degeneracy.has_value());
   EXPECT_FALSE(r.degeneracy->degenerate) << "condition " << r.degeneracy->condition;
+}
+
+// A declared exception names a property of this suite and says why.
+TEST(SolverConformanceExceptions, NameAPropertyOfTheSuiteAndAReason) {
+  std::set<std::string> properties;
+  const ::testing::UnitTest& unit = *::testing::UnitTest::GetInstance();
+  for (int i = 0; i < unit.total_test_suite_count(); ++i) {
+    const ::testing::TestSuite& suite = *unit.GetTestSuite(i);
+    if (std::string(suite.name()) != "EveryRegisteredSolver/SolverConformance") continue;
+    for (int j = 0; j < suite.total_test_count(); ++j) {
+      const std::string test = suite.GetTestInfo(j)->name();
+      properties.insert(test.substr(0, test.find('/')));
+    }
+  }
+  ASSERT_FALSE(properties.empty());
+  for (const SolverInfo& info : DescribeSolvers()) {
+    for (const NotApplicable& na : info.not_applicable) {
+      EXPECT_TRUE(properties.count(na.property)) << info.name << ": " << na.property;
+      EXPECT_FALSE(na.reason.empty()) << info.name << ": " << na.property;
+    }
+  }
 }
 
 std::string TestName(const ::testing::TestParamInfo<std::string>& info) {

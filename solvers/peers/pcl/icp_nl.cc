@@ -26,10 +26,18 @@ SearchOutcome Align(const MatchProblem& problem, const core::Pose2& start,
 }  // namespace peers
 
 SolverEntry PclIcpNlSolver() {
-  return SolverEntryFor<peers::PeerScanMatcher<peers::PclIcpNlOptions>, peers::PclIcpNlOptions>(
-      peers::PclIcpNlOptions::kName, "[" + peers::PclVersion() +
-                                         "] pcl::IterativeClosestPointNonLinear, point-to-point, "
-                                         "Levenberg-Marquardt step (local)");
+  SolverEntry entry =
+      SolverEntryFor<peers::PeerScanMatcher<peers::PclIcpNlOptions>, peers::PclIcpNlOptions>(
+          peers::PclIcpNlOptions::kName,
+          "[" + peers::PclVersion() +
+              "] pcl::IterativeClosestPointNonLinear, point-to-point, Levenberg-Marquardt step "
+              "(local)");
+  entry.not_applicable = {
+      {"RecoversAKnownOffsetInARoom",
+       "with PCL's default 10 iterations its Levenberg-Marquardt step (TransformationEstimationLM, "
+       "6-DoF warp on float points) covers only part of the 0.15 m / 3.4 deg offset and PCL stops "
+       "at CONVERGENCE_CRITERIA_ITERATIONS"}};
+  return entry;
 }
 
 }  // namespace omnilrf::solvers

@@ -79,9 +79,17 @@ SearchOutcome Align(const MatchProblem& problem, const core::Pose2& start,
 }  // namespace peers
 
 SolverEntry PclNdt2dSolver() {
-  return SolverEntryFor<peers::PeerScanMatcher<peers::PclNdt2dOptions>, peers::PclNdt2dOptions>(
-      peers::PclNdt2dOptions::kName,
-      "[" + peers::PclVersion() + "] pcl::NormalDistributionsTransform2D on a grid (local)");
+  SolverEntry entry =
+      SolverEntryFor<peers::PeerScanMatcher<peers::PclNdt2dOptions>, peers::PclNdt2dOptions>(
+          peers::PclNdt2dOptions::kName,
+          "[" + peers::PclVersion() + "] pcl::NormalDistributionsTransform2D on a grid (local)");
+  const char* why =
+      "PCL's NDT 2D with its defaults (1 m cells, full Newton steps, 10 iterations) does not "
+      "recover small offsets on these scenes: its Newton steps leave the basin (issue 17: at best "
+      "0.07 grid average on intel over nine settings)";
+  entry.not_applicable = {{"RecoversAKnownOffsetInARoom", why},
+                          {"RecoversAnOffsetFromANoisyScan", why}};
+  return entry;
 }
 
 }  // namespace omnilrf::solvers
