@@ -10,12 +10,15 @@
 set(OMNILRF_PEER_DEFS "")
 set(OMNILRF_PEER_SUMMARY "")
 
-# omnilrf_add_peer(<library> VERSION <v> LIBRARIES <targets...>
-#                  DEPENDENCY <find_dependency(...) line for the installed package>)
+# omnilrf_add_peer(<library> VERSION <v> LIBRARIES <targets...> [TARGET <name>]
+#                  [DEPENDENCY <find_dependency(...) line for the installed package>])
 function(omnilrf_add_peer library)
-  cmake_parse_arguments(ARG "" "VERSION;DEPENDENCY" "LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "VERSION;DEPENDENCY;TARGET" "LIBRARIES" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${library}/*.cc)
   set(target omnilrf_peers_${library})
+  if(ARG_TARGET)
+    set(target ${ARG_TARGET})
+  endif()
   add_library(${target} OBJECT ${sources})
   target_link_libraries(${target} PRIVATE omnilrf::core omnilrf::sensors Eigen3::Eigen
                         ${ARG_LIBRARIES})
@@ -27,7 +30,9 @@ function(omnilrf_add_peer library)
   foreach(lib ${ARG_LIBRARIES})
     target_link_libraries(omnilrf_solvers PRIVATE $<LINK_ONLY:${lib}>)
   endforeach()
-  set_property(GLOBAL APPEND PROPERTY OMNILRF_PEER_DEPENDENCIES "${ARG_DEPENDENCY}")
+  if(ARG_DEPENDENCY)
+    set_property(GLOBAL APPEND PROPERTY OMNILRF_PEER_DEPENDENCIES "${ARG_DEPENDENCY}")
+  endif()
   set(OMNILRF_PEER_DEFS "${OMNILRF_PEER_DEFS}#include \"solvers/peers/${library}/${library}.def\"\n"
       PARENT_SCOPE)
   set(OMNILRF_PEER_SUMMARY "${OMNILRF_PEER_SUMMARY} ${library}" PARENT_SCOPE)
@@ -54,8 +59,21 @@ if(OMNILRF_PEER_PCL)
   endif()
 endif()
 if(OMNILRF_PEER_MRPT)
-  omnilrf_add_peer(mrpt VERSION ${mrpt-slam_VERSION} LIBRARIES mrpt::slam
-                   DEPENDENCY "find_dependency(mrpt-slam ${mrpt-slam_VERSION})")
+  # CICP itself is a module that the adapters load on first use (mrpt/cicp.h says why), the only
+  # target linked against MRPT; the adapters (omnilrf_peers_mrpt_adapters) go into omnilrf_solvers.
+  add_library(omnilrf_peers_mrpt MODULE mrpt/module/cicp_module.cc)
+  target_link_libraries(omnilrf_peers_mrpt PRIVATE omnilrf::core mrpt::slam)
+  omnilrf_target_warnings(omnilrf_peers_mrpt)
+  set_target_properties(omnilrf_peers_mrpt PROPERTIES
+      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+  install(TARGETS omnilrf_peers_mrpt LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/omnilrf)
+  omnilrf_add_peer(mrpt VERSION ${mrpt-slam_VERSION} TARGET omnilrf_peers_mrpt_adapters
+                   LIBRARIES ${CMAKE_DL_LIBS})
+  target_compile_definitions(omnilrf_peers_mrpt_adapters PRIVATE
+      OMNILRF_MRPT_VERSION="${mrpt-slam_VERSION}"
+      OMNILRF_MRPT_MODULE="$<TARGET_FILE:omnilrf_peers_mrpt>"
+      OMNILRF_MRPT_MODULE_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/omnilrf/$<TARGET_FILE_NAME:omnilrf_peers_mrpt>")
+  add_dependencies(omnilrf_solvers omnilrf_peers_mrpt)
 endif()
 if(OMNILRF_PEER_OPEN3D)
   omnilrf_add_peer(open3d VERSION ${Open3D_VERSION} LIBRARIES Open3D::Open3D OpenMP::OpenMP_CXX

@@ -3,11 +3,16 @@
 // suffixed) with MRPT's defaults, shared by mrpt:icp-classic (icpClassic: Martinez et al. 2006,
 // "Mobile robot motion estimation by 2D scan matching with genetic and iterative closest point
 // algorithms", J. Field Robotics 23(1)) and mrpt:icp-lm (icpLevenbergMarquardt). No MRPT type
-// here: MRPT is included by cicp.cc only.
+// here: MRPT is included by module/cicp_module.cc only, built as a module that AlignWithCicp
+// loads on first use — libmrpt-slam pulls in MRPT's vision and OpenCV's video stack, whose
+// loading and static initialisers cost a quarter of a CPU second in every process that links them
+// (every test, every `omnilrf` run), not only in those that match with MRPT.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <numbers>
+#include <span>
 #include <string>
 
 #include "models/core/option_schema.h"
@@ -76,12 +81,27 @@ struct CicpOptions {
 
 enum class CicpAlgorithm { kClassic, kLevenbergMarquardt };
 
+// What the module computes (module/cicp_module.cc): CICP's pose, iteration count and goodness, or
+// the error MRPT threw.
+struct CicpRun {
+  core::Pose2 pose;
+  int iterations = 0;
+  double goodness = 0.0;
+  bool failed = false;
+  std::string error;
+};
+// The module's entry point, looked up by this C name.
+using CicpRunFunction = void (*)(std::span<const Eigen::Vector2d> reference,
+                                 std::span<const Eigen::Vector2d> source, const core::Pose2& start,
+                                 const CicpOptions& options, CicpAlgorithm algorithm, CicpRun* run);
+inline constexpr const char* kCicpRunSymbol = "omnilrf_peers_mrpt_run_cicp";
+
 // Runs CICP::Align(reference map, source map, start) with the scans as CSimplePointsMap (z = 0)
 // and reads back the pose, MRPT's iteration count and its goodness.
 SearchOutcome AlignWithCicp(const MatchProblem& problem, const core::Pose2& start,
                             const CicpOptions& options, CicpAlgorithm algorithm);
 
-// "MRPT 2.5.8" (the version of the headers compiled against).
+// "MRPT 2.5.8" (the version found at configure time).
 std::string MrptVersion();
 
 }  // namespace omnilrf::solvers::peers

@@ -4,30 +4,11 @@
 #include "solvers/registry.h"
 
 namespace omnilrf::solvers {
-namespace peers {
-
-struct PclIcpOptions {
-  static constexpr const char* kName = "pcl:icp";
-  IcpRegistrationOptions icp;
-
-  template <typename Visitor>
-  void Visit(Visitor& v) {
-    icp.Visit(v);
-  }
-  void Validate() const { core::CheckRules(*this, kName); }
-  SolverBudget Budget() const { return icp.Budget(); }
-};
-
-SearchOutcome Align(const MatchProblem& problem, const core::Pose2& start,
-                    const PclIcpOptions& options) {
-  return AlignWithPclIcp(problem, start, options.icp, /*non_linear=*/false);
-}
-
-}  // namespace peers
 
 SolverEntry PclIcpSolver() {
-  return SolverEntryFor<peers::PeerScanMatcher<peers::PclIcpOptions>, peers::PclIcpOptions>(
-      peers::PclIcpOptions::kName,
+  using Options = peers::PclIcpFamilyOptions</*kNonLinear=*/false>;
+  return SolverEntryFor<peers::PeerScanMatcher<Options>, Options>(
+      Options::kName,
       "[" + peers::PclVersion() + "] pcl::IterativeClosestPoint, point-to-point, SVD step (local)");
 }
 

@@ -121,4 +121,24 @@ void QuietPcl();
 SearchOutcome AlignWithPclIcp(const MatchProblem& problem, const core::Pose2& start,
                               const IcpRegistrationOptions& options, bool non_linear);
 
+// The options of pcl:icp (kNonLinear false) and pcl:icp-nl: the same PCL options, another step.
+template <bool kNonLinear>
+struct PclIcpFamilyOptions {
+  static constexpr const char* kName = kNonLinear ? "pcl:icp-nl" : "pcl:icp";
+  IcpRegistrationOptions icp;
+
+  template <typename Visitor>
+  void Visit(Visitor& v) {
+    icp.Visit(v);
+  }
+  void Validate() const { core::CheckRules(*this, kName); }
+  SolverBudget Budget() const { return icp.Budget(); }
+};
+
+template <bool kNonLinear>
+SearchOutcome Align(const MatchProblem& problem, const core::Pose2& start,
+                    const PclIcpFamilyOptions<kNonLinear>& options) {
+  return AlignWithPclIcp(problem, start, options.icp, kNonLinear);
+}
+
 }  // namespace omnilrf::solvers::peers
