@@ -143,16 +143,34 @@ def solver_anchor(name):
     return "solver-" + re.sub(r"[^a-z0-9-]+", "-", name.lower()).strip("-")
 
 
-def solver_table(binary, page):
-    """The solver table, each name linking to its options in `page` (docs/solvers.md)."""
+def solver_table(binary, page, group_peers=False):
+    """The solver table, each name linking to its options in `page` (docs/solvers.md). With
+    group_peers, the peer adapters (descriptions opening with "[LIBRARY VERSION]") share one row
+    per library."""
     solvers, tail = parse_solvers(run(binary, "solvers"))
     md = "| name | what |\n| --- | --- |\n"
+    groups = {}
     for name, description, _ in solvers:
+        library = re.match(r"\[([^\]]+)\]", description)
+        if group_peers and library:
+            groups.setdefault(library.group(1), []).append(name)
+            continue
+        if groups:  # the peers are listed together, where the first of them stood
+            md += peer_rows(groups, page)
+            groups = {}
         md += ("| [`" + name + "`](" + page + "#" + solver_anchor(name) + ") | " +
                md_cell(description) + " |\n")
+    md += peer_rows(groups, page)
     if tail:
         md += "\n" + "\n\n".join(html_text(line) for line in tail.splitlines()) + "\n"
     return md
+
+
+def peer_rows(groups, page):
+    return "".join("| " + ", ".join("[`" + n + "`](" + page + "#" + solver_anchor(n) + ")"
+                                   for n in names) +
+                   " | " + md_cell(library) + "'s own matchers behind the same interface (local) |\n"
+                   for library, names in groups.items())
 
 
 def solver_reference(binary):
@@ -275,7 +293,9 @@ def basin_table(results_dir):
         else {}
     columns = data["columns"]
     keep = [0, 1, 2, 3, 4]
-    md = ("From one `" + " ".join(manifest.get("command_line", "omnilrf reproduce").split()) +
+    command = re.sub(r"--out \S+", "--out DIR",
+                     " ".join(manifest.get("command_line", "omnilrf reproduce").split()))
+    md = ("From one `" + command +
           "` run" + (" (" + str(manifest.get("version")) + ", " +
                      str(manifest.get("build_type", "?")) + ")" if manifest else "") +
           ": " + md_cell(data.get("title", "")) + ", " + str(data["config"].get("pairs", "?")) +
@@ -376,7 +396,8 @@ def main():
                    CHEAP_COMMAND)
     readme = pathlib.Path(args.readme) if args.readme else out.resolve().parent / "README.md"
     if readme.exists() and "BEGIN GENERATED solver-table" in readme.read_text(encoding="utf-8"):
-        replace_blocks(readme, {"solver-table": solver_table(binary, "docs/solvers.md")},
+        replace_blocks(readme, {"solver-table": solver_table(binary, "docs/solvers.md",
+                                                             group_peers=True)},
                        CHEAP_COMMAND)
     if args.basin:
         replace_blocks(readme, {"basin-table": basin_table(pathlib.Path(args.basin))},

@@ -27,7 +27,8 @@ void AddReproduceCommand(CLI::App& app) {
   command->add_option("--out", args->out, "output directory")->capture_default_str();
   command->add_flag("--quick", args->quick, "fewer trials (smoke test); same tables");
   command->add_flag("--full", args->full,
-                    "also the heavier variants (real-relations: every solver on every log)");
+                    "also the heavier variants (real-relations: every solver on every log; "
+                    "real-basin-*: the peer adapters PCL, MRPT, Open3D beside omnilrf's solvers)");
   command->add_option("--seed", args->seed, "base seed of every trial")->capture_default_str();
   command->add_flag("--list", args->list, "list the experiment ids and titles, run nothing");
   AddDataDirOption(command, &args->data_dir);

@@ -27,6 +27,7 @@
 #include "experiments/tables/registry_entries.h"
 #include "models/core/option_schema.h"
 #include "solvers/loop_closing_localizer.h"
+#include "solvers/registry.h"
 
 namespace omnilrf::experiments::tables {
 namespace {
@@ -72,6 +73,8 @@ std::vector<Run> RunsFor(const RunContext& context) {
       runs.push_back({s, "", true});
     }
     runs.push_back({"ceres", kUnjudgedSettings});
+    // The field's own matchers (solvers/peers) in the same localiser, incremental.
+    for (const std::string& peer : solvers::PeerSolverNames()) runs.push_back({peer, ""});
   } else {
     runs.push_back({"ceres", ""});
     runs.push_back({"ceres", "", true});
@@ -80,7 +83,10 @@ std::vector<Run> RunsFor(const RunContext& context) {
 }
 
 std::string MethodName(const Run& run) {
-  return "omnilrf " + run.solver + (run.loop_closure ? " + loop closure" : " (incremental)");
+  const std::vector<std::string> peers = solvers::PeerSolverNames();
+  const bool peer = std::find(peers.begin(), peers.end(), run.solver) != peers.end();
+  return (peer ? "" : "omnilrf ") + run.solver +
+         (run.loop_closure ? " + loop closure" : " (incremental)");
 }
 
 std::vector<io::Cell> ErrorRow(const std::string& log, const std::string& method,
