@@ -126,7 +126,7 @@ void RunPrepareField(benchmark::State& state, bool packed) {
   for (auto _ : state) {
     DistanceField field(pair.reference, ObjectiveOptions::Default());
     benchmark::DoNotOptimize(packed ? static_cast<const void*>(field.PackedCells().data())
-                                    : static_cast<const void*>(field.values().data()));
+                                    : static_cast<const void*>(field.tiles().data()));
   }
 }
 void BM_PrepareField(benchmark::State& state) { RunPrepareField(state, false); }

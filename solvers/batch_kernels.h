@@ -31,10 +31,10 @@ struct KernelInput {
   const float* pw;  // 1 for a point, 0 for padding
   size_t n;         // a multiple of kLanes
   // The packed field (DistanceField::PackedCells), or null: then the kernels build the same
-  // words on the fly from the node values (bit for bit the same costs, slower per pose, but no
+  // words on the fly from the field's nodes (bit for bit the same costs, slower per pose, but no
   // packing, which costs as much as a few hundred poses on a large field).
   const std::uint64_t* cells;
-  const float* values;  // the field's nodes, row-major, width × height
+  const DistanceField* field;  // its nodes (DistanceField::At), width × height
   int width;
   int height;
   float to_quanta;  // DistanceField::ToQuanta()
@@ -61,11 +61,17 @@ inline std::uint32_t Quantise(float value, float to_quanta) {
 inline std::uint64_t CellAt(const KernelInput& in, int c, int r) {
   if (in.cells) return in.cells[r * in.stride + c];
   if (c < 1 || r < 1 || c + 1 > in.width || r + 1 > in.height) return kFarCell;
-  const float* node = in.values + (r - 1) * in.width + (c - 1);
-  return static_cast<std::uint64_t>(Quantise(node[0], in.to_quanta)) |
-         static_cast<std::uint64_t>(Quantise(node[1], in.to_quanta)) << 16 |
-         static_cast<std::uint64_t>(Quantise(node[in.width], in.to_quanta)) << 32 |
-         static_cast<std::uint64_t>(Quantise(node[in.width + 1], in.to_quanta)) << 48;
+  const DistanceField& f = *in.field;
+  return static_cast<std::uint64_t>(Quantise(f.At(c - 1, r - 1), in.to_quanta)) |
+         static_cast<std::uint64_t>(Quantise(f.At(c, r - 1), in.to_quanta)) << 16 |
+         static_cast<std::uint64_t>(Quantise(f.At(c - 1, r), in.to_quanta)) << 32 |
+         static_cast<std::uint64_t>(Quantise(f.At(c, r), in.to_quanta)) << 48;
+}
+
+// CellAt for `count` lanes: the vector kernels' path without a packed field (a few poses only).
+inline void CellsAt(const KernelInput& in, const std::int32_t* c, const std::int32_t* r, int count,
+                    std::uint64_t* words) {
+  for (int k = 0; k < count; ++k) words[k] = CellAt(in, c[k], r[k]);
 }
 
 // One pose in packed-grid units: (u, v) = (a x − b y + tu, b x + a y + tv).

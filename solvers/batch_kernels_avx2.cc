@@ -16,37 +16,20 @@ namespace {
 struct Avx2Pose {
   __m256 a, b, tu, tv;
 };
-// Distance in quanta of the points (x, y) at one pose.
-// Quantise(node value at node + offset) for the valid lanes, kQuantum for the others.
-OMNILRF_AVX2 __m256i Avx2Quanta(__m256i node, int offset, __m256i valid, const KernelInput& in) {
-  const __m256 value = _mm256_mask_i32gather_ps(_mm256_setzero_ps(), in.values,
-                                                _mm256_add_epi32(node, _mm256_set1_epi32(offset)),
-                                                _mm256_castsi256_ps(valid), 4);
-  const __m256i q = _mm256_cvttps_epi32(
-      _mm256_min_ps(_mm256_mul_ps(value, _mm256_set1_ps(in.to_quanta)), _mm256_set1_ps(kQuantum)));
-  return _mm256_blendv_epi8(_mm256_set1_epi32(0xFFFF), q, valid);
-}
-
 // CellAt for 8 points without a packed field: the same words, in gather order.
 OMNILRF_AVX2 void Avx2NodeWords(__m256i c, __m256i r, const KernelInput& in, __m256i* g0,
                                 __m256i* g1) {
-  const __m256i none = _mm256_set1_epi32(-1);
-  const __m256i i = _mm256_add_epi32(c, none), j = _mm256_add_epi32(r, none);  // field cell
-  const __m256i valid =
-      _mm256_and_si256(_mm256_and_si256(_mm256_cmpgt_epi32(i, none),
-                                        _mm256_cmpgt_epi32(_mm256_set1_epi32(in.width - 1), i)),
-                       _mm256_and_si256(_mm256_cmpgt_epi32(j, none),
-                                        _mm256_cmpgt_epi32(_mm256_set1_epi32(in.height - 1), j)));
-  const __m256i node = _mm256_add_epi32(_mm256_mullo_epi32(j, _mm256_set1_epi32(in.width)), i);
-  const __m256i lo = _mm256_or_si256(Avx2Quanta(node, 0, valid, in),
-                                     _mm256_slli_epi32(Avx2Quanta(node, 1, valid, in), 16));
-  const __m256i hi =
-      _mm256_or_si256(Avx2Quanta(node, in.width, valid, in),
-                      _mm256_slli_epi32(Avx2Quanta(node, in.width + 1, valid, in), 16));
-  *g0 = _mm256_unpacklo_epi32(lo, hi);  // points 0 1 4 5
-  *g1 = _mm256_unpackhi_epi32(lo, hi);  // points 2 3 6 7
+  alignas(32) std::int32_t cs[8], rs[8];
+  alignas(32) std::uint64_t words[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(cs), c);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(rs), r);
+  CellsAt(in, cs, rs, 8, words);
+  const auto word = [&](int k) { return static_cast<long long>(words[k]); };
+  *g0 = _mm256_setr_epi64x(word(0), word(1), word(4), word(5));  // points 0 1 4 5
+  *g1 = _mm256_setr_epi64x(word(2), word(3), word(6), word(7));  // points 2 3 6 7
 }
 
+// Distance in quanta of the points (x, y) at one pose.
 template <bool kNearest>
 OMNILRF_AVX2 __m256 Avx2Distance(__m256 x, __m256 y, const Avx2Pose& p, const KernelInput& in) {
   const __m256 zero = _mm256_setzero_ps();

@@ -49,16 +49,6 @@ OMNILRF_AVX512 Avx512Lookup Avx512Locate(__m512 x, __m512 y, const Avx512Pose& p
   return l;
 }
 
-// Quantise(node value at node + offset) for the valid lanes, kQuantum for the others.
-OMNILRF_AVX512 __m512i Avx512Quanta(__m512i node, int offset, __mmask16 valid,
-                                    const KernelInput& in) {
-  const __m512 value = _mm512_mask_i32gather_ps(
-      _mm512_setzero_ps(), valid, _mm512_add_epi32(node, _mm512_set1_epi32(offset)), in.values, 4);
-  const __m512i q = _mm512_cvttps_epi32(
-      _mm512_min_ps(_mm512_mul_ps(value, _mm512_set1_ps(in.to_quanta)), _mm512_set1_ps(kQuantum)));
-  return _mm512_mask_mov_epi32(_mm512_set1_epi32(0xFFFF), valid, q);
-}
-
 // The 16 points' cell words, in point order: points 0–7 in g0, 8–15 in g1, each 64-bit word the
 // nodes (i, j), (i+1, j), (i, j+1), (i+1, j+1) as 16-bit quanta, lowest first (CellAt).
 struct Avx512Cells {
@@ -67,25 +57,12 @@ struct Avx512Cells {
 
 // CellAt for 16 points without a packed field.
 OMNILRF_AVX512 Avx512Cells Avx512NodeCells(const Avx512Lookup& l, const KernelInput& in) {
-  const __m512i one = _mm512_set1_epi32(1);
-  const __m512i i = _mm512_sub_epi32(_mm512_cvttps_epi32(l.fu), one);  // field cell
-  const __m512i j = _mm512_sub_epi32(_mm512_cvttps_epi32(l.fv), one);
-  const __mmask16 valid = _mm512_cmpge_epi32_mask(i, _mm512_setzero_si512()) &
-                          _mm512_cmplt_epi32_mask(i, _mm512_set1_epi32(in.width - 1)) &
-                          _mm512_cmpge_epi32_mask(j, _mm512_setzero_si512()) &
-                          _mm512_cmplt_epi32_mask(j, _mm512_set1_epi32(in.height - 1));
-  const __m512i node = _mm512_add_epi32(_mm512_mullo_epi32(j, _mm512_set1_epi32(in.width)), i);
-  // Per point: low = (i, j) | (i+1, j) << 16, high = (i, j+1) | (i+1, j+1) << 16; interleaved
-  // into 64-bit words low | high << 32.
-  const __m512i low = _mm512_or_si512(Avx512Quanta(node, 0, valid, in),
-                                      _mm512_slli_epi32(Avx512Quanta(node, 1, valid, in), 16));
-  const __m512i high =
-      _mm512_or_si512(Avx512Quanta(node, in.width, valid, in),
-                      _mm512_slli_epi32(Avx512Quanta(node, in.width + 1, valid, in), 16));
-  const __m512i first = _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
-  const __m512i second = _mm512_add_epi32(first, _mm512_set1_epi32(8));
-  return {_mm512_permutex2var_epi32(low, first, high),
-          _mm512_permutex2var_epi32(low, second, high)};
+  alignas(64) std::int32_t cs[16], rs[16];
+  alignas(64) std::uint64_t words[16];
+  _mm512_store_si512(cs, _mm512_cvttps_epi32(l.fu));
+  _mm512_store_si512(rs, _mm512_cvttps_epi32(l.fv));
+  CellsAt(in, cs, rs, 16, words);
+  return {_mm512_load_si512(words), _mm512_load_si512(words + 8)};
 }
 
 // Node `node` (0–3) of the 16 points' words as floats 2^23 + q, exactly: one word permute puts

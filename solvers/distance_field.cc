@@ -102,13 +102,15 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
   origin_y_ = low.y() - margin;
 
   const float tau2 = static_cast<float>(truncation_ * truncation_);
-  values_.assign(static_cast<size_t>(width_) * height_, tau2);
+  ResetTiles(tau2);
+  // A wall's band is about (2τ / tile side + 1) tiles wide; reserve for a few per point.
+  tiles_.reserve(static_cast<size_t>(kTileNodes) * (4 * points.size() + 16));
   const double inv_res = 1.0 / resolution_;
   const double gap2 = options.max_segment_gap_meters * options.max_segment_gap_meters;
 
   // Squared distance to segment a–b (a point when a == b) for the nodes within τ of it: per row,
   // only the x-interval the capsule can reach (a long diagonal wall would otherwise sweep its
-  // whole bounding box).
+  // whole bounding box), tile by tile.
   auto rasterise = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     const double tau = truncation_;
     const int j0 = std::max(
@@ -140,13 +142,17 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
           std::max(0, static_cast<int>(std::floor((std::min(xa, xb) - tau - origin_x_) * inv_res)));
       const int i1 = std::min(
           width_ - 1, static_cast<int>(std::ceil((std::max(xa, xb) + tau - origin_x_) * inv_res)));
-      float* row = values_.data() + static_cast<size_t>(j) * width_;
       const float qy = static_cast<float>(j) * res - ay;
-      for (int i = i0; i <= i1; ++i) {
-        const float qx = static_cast<float>(i) * res - ax;
-        const float t = std::clamp((qx * ex + qy * ey) * inv_e2, 0.0f, 1.0f);
-        const float dx = qx - t * ex, dy = qy - t * ey;
-        row[i] = std::min(row[i], dx * dx + dy * dy);
+      for (int i = i0; i <= i1;) {
+        float* row = TileFor(i, j, tau2) + ((j & kTileMask) << kTileShift);
+        const int first = i & ~kTileMask;
+        for (const int end = std::min(i1, i | kTileMask); i <= end; ++i) {
+          const float qx = static_cast<float>(i) * res - ax;
+          const float t = std::clamp((qx * ex + qy * ey) * inv_e2, 0.0f, 1.0f);
+          const float dx = qx - t * ex, dy = qy - t * ey;
+          float& node = row[i - first];
+          node = std::min(node, dx * dx + dy * dy);
+        }
       }
     }
   };
@@ -181,7 +187,34 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
     k = end;  // the next run starts at this run's end point
     if (k + 1 >= n || (points[k + 1] - points[k]).squaredNorm() > gap2) ++k;
   }
-  for (float& value : values_) value = std::sqrt(value);
+  for (float& value : tiles_) value = std::sqrt(value);  // the far tile too: τ² → τ
+}
+
+void DistanceField::ResetTiles(float far_value) {
+  tiles_x_ = (width_ + kTileMask) >> kTileShift;
+  tiles_y_ = (height_ + kTileMask) >> kTileShift;
+  directory_.assign(static_cast<size_t>(tiles_x_) * tiles_y_, 0);
+  tiles_.assign(kTileNodes, far_value);
+}
+
+float* DistanceField::TileFor(int i, int j, float fill) {
+  std::int32_t& tile = directory_[static_cast<size_t>(j >> kTileShift) * tiles_x_ +
+                                  static_cast<size_t>(i >> kTileShift)];
+  if (tile == 0) {
+    tile = static_cast<std::int32_t>(tiles_.size() / kTileNodes);
+    tiles_.resize(tiles_.size() + kTileNodes, fill);
+  }
+  return tiles_.data() + static_cast<size_t>(tile) * kTileNodes;
+}
+
+void DistanceField::CopyRow(int j, float* out) const {
+  const std::int32_t* tiles = directory_.data() + static_cast<size_t>(j >> kTileShift) * tiles_x_;
+  const float* within = tiles_.data() + ((j & kTileMask) << kTileShift);
+  for (int tx = 0; tx < tiles_x_; ++tx) {
+    const float* source = within + static_cast<size_t>(tiles[tx]) * kTileNodes;
+    const int count = std::min(kTileSize, width_ - (tx << kTileShift));
+    std::copy_n(source, count, out + (tx << kTileShift));
+  }
 }
 
 DistanceField DistanceField::FromValues(int width, int height, double resolution_meters,
@@ -201,8 +234,13 @@ DistanceField DistanceField::FromValues(int width, int height, double resolution
   field.origin_x_ = origin.x();
   field.origin_y_ = origin.y();
   const float tau = static_cast<float>(truncation_meters);
-  for (float& value : values) value = std::clamp(value, 0.0f, tau);
-  field.values_ = std::move(values);
+  field.ResetTiles(tau);
+  for (int j = 0; j < height; ++j) {
+    for (int i = 0; i < width; ++i) {
+      field.TileFor(i, j, tau)[((j & kTileMask) << kTileShift) | (i & kTileMask)] =
+          std::clamp(values[static_cast<size_t>(j) * width + i], 0.0f, tau);
+    }
+  }
   return field;
 }
 
@@ -212,9 +250,9 @@ const std::vector<float>& DistanceField::PaddedSquaredValues(int pad) const {
     const float tau2 = static_cast<float>(truncation_ * truncation_);
     padded_squared_.assign(static_cast<size_t>(pw) * (height_ + 2 * pad), tau2);
     for (int j = 0; j < height_; ++j) {
-      const float* row = values_.data() + static_cast<size_t>(j) * width_;
       float* out = padded_squared_.data() + static_cast<size_t>(j + pad) * pw + pad;
-      for (int i = 0; i < width_; ++i) out[i] = row[i] * row[i];
+      CopyRow(j, out);
+      for (int i = 0; i < width_; ++i) out[i] *= out[i];
     }
     padded_pad_ = pad;
   }
@@ -239,10 +277,12 @@ const std::vector<std::uint64_t>& DistanceField::PackedCells() const {
     packed_cells_.resize(static_cast<size_t>(stride) * (height_ + 1));
     std::fill_n(packed_cells_.begin(), stride, kFarCell);
     std::vector<std::uint64_t> row(static_cast<size_t>(width_)), next(row.size());
-    for (int i = 0; i < width_; ++i) next[i] = Quantise(values_[i], to_quanta);
+    std::vector<float> source(static_cast<size_t>(width_));
+    CopyRow(0, source.data());
+    for (int i = 0; i < width_; ++i) next[i] = Quantise(source[i], to_quanta);
     for (int j = 0; j + 1 < height_; ++j) {
       std::swap(row, next);
-      const float* source = values_.data() + static_cast<size_t>(j + 1) * width_;
+      CopyRow(j + 1, source.data());
       for (int i = 0; i < width_; ++i) next[i] = Quantise(source[i], to_quanta);
       std::uint64_t* out = packed_cells_.data() + static_cast<size_t>(j + 1) * stride;
       out[0] = kFarCell;

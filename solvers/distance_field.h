@@ -5,6 +5,12 @@
 // of Cartographer's 2D Ceres matcher (Hess et al. 2016, §IV) and of chamfer matching (Barrow et
 // al. 1977).
 //
+// Storage follows the points, not the area: the grid is cut into kTileSize × kTileSize node tiles
+// and only tiles that a segment's τ-capsule reaches are stored (a directory of one index per tile
+// says where; every other tile is the shared far tile, all τ). Preparing a field therefore costs
+// in proportion to the reference's points (their band), not to its extent; the node values are
+// those of a dense grid over the same extent, bit for bit.
+//
 // Threading: interpolation is const; the caches (padded and packed copies) are built on first
 // use, so one field must not be used from two threads at once.
 #pragma once
@@ -101,8 +107,27 @@ class DistanceField {
   double truncation_meters() const { return truncation_; }
   Eigen::Vector2d origin() const { return {origin_x_, origin_y_}; }
   // Node value, meters; callers keep 0 <= i < width, 0 <= j < height.
-  float At(int i, int j) const { return values_[static_cast<size_t>(j) * width_ + i]; }
-  const std::vector<float>& values() const { return values_; }
+  float At(int i, int j) const {
+    const std::int32_t tile = directory_[static_cast<size_t>(j >> kTileShift) * tiles_x_ +
+                                         static_cast<size_t>(i >> kTileShift)];
+    return tiles_[static_cast<size_t>(tile) * kTileNodes +
+                  static_cast<size_t>(((j & kTileMask) << kTileShift) | (i & kTileMask))];
+  }
+  // Row j's node values, width() of them, into `out`.
+  void CopyRow(int j, float* out) const;
+  // The sparse storage: kTileSize × kTileSize node tiles, row-major within a tile; tile t's
+  // nodes at tiles()[t · kTileNodes …]; tile 0 is the far tile (every node τ), the one every
+  // tile of the directory (tiles_x() per row, row-major) names unless a segment reaches it.
+  static constexpr int kTileShift = 3;
+  static constexpr int kTileSize = 1 << kTileShift;
+  static constexpr int kTileMask = kTileSize - 1;
+  static constexpr int kTileNodes = kTileSize * kTileSize;
+  int tiles_x() const { return tiles_x_; }
+  int tiles_y() const { return tiles_y_; }
+  const std::vector<std::int32_t>& directory() const { return directory_; }
+  const std::vector<float>& tiles() const { return tiles_; }
+  // Tiles stored besides the far tile.
+  size_t stored_tiles() const { return tiles_.size() / kTileNodes - 1; }
   // Squared values padded by `pad` nodes of τ² on every side, row-major with width + 2·pad
   // columns; built on first use and cached (so not thread-safe, like the rest of a match).
   const std::vector<float>& PaddedSquaredValues(int pad) const;
@@ -134,7 +159,15 @@ class DistanceField {
   double truncation_ = 0.0;
   double origin_x_ = 0.0;
   double origin_y_ = 0.0;
-  std::vector<float> values_;
+  // Sizes the grid's tile directory (all far) for width_ × height_ nodes.
+  void ResetTiles(float far_value);
+  // The tile holding node (i, j), stored (filled with `fill`) on first use.
+  float* TileFor(int i, int j, float fill);
+
+  int tiles_x_ = 0;
+  int tiles_y_ = 0;
+  std::vector<std::int32_t> directory_;
+  std::vector<float> tiles_;
   mutable int padded_pad_ = -1;
   mutable std::vector<float> padded_squared_;
   mutable std::vector<std::uint64_t> packed_cells_;
