@@ -5,7 +5,6 @@
 #include <limits>
 #include <vector>
 
-#include "models/core/angles.h"
 #include "models/core/option_schema.h"
 #include "solvers/registry.h"
 
@@ -13,22 +12,7 @@ namespace omnilrf::solvers {
 
 void CorrelativeOptions::Validate() const {
   core::CheckRules(*this, "correlative");
-  // The lattice needs its own field: the shared one would make the step 0 or the lattice huge.
-  if (!(field.resolution_meters > 0.0)) {
-    throw core::InvalidOptions("correlative: field_resolution_m = " +
-                               core::internal::FormatOptionValue(field.resolution_meters) +
-                               " m; must be > 0 (the lattice step)");
-  }
-  if (field.truncation_meters < field.resolution_meters) {
-    throw core::InvalidOptions("correlative: field_truncation_m = " +
-                               core::internal::FormatOptionValue(field.truncation_meters) +
-                               " m; must be >= field_resolution_m");
-  }
-  if (window.xy_meters / field.resolution_meters > 200.0) {
-    throw core::InvalidOptions(
-        "correlative: window_xy_m = " + core::internal::FormatOptionValue(window.xy_meters) +
-        " m; must be <= 200 * field_resolution_m");
-  }
+  lattice.Validate("correlative");
   refine.Validate();
 }
 
@@ -39,28 +23,13 @@ CorrelativeScanMatcher::CorrelativeScanMatcher(const CorrelativeOptions& options
 
 SearchOutcome CorrelativeScanMatcher::DoMatch(const MatchProblem& problem,
                                               const core::Pose2& start) {
-  ObjectiveOptions coarse = problem.objective().options();
-  coarse.resolution_meters = options_.field.resolution_meters;
-  coarse.truncation_meters = options_.field.truncation_meters;
-  coarse.interpolation = Interpolation::kNearest;
-  const std::vector<Eigen::Vector2d> points =
-      Subsample(problem.source(), options_.field.max_points);
-  const Objective lattice = problem.MakeObjective(coarse, points);
-  // The field may have been coarsened to fit max_cells: step by its actual cell.
-  const double step_xy = lattice.field().resolution_meters();
-  const int half = static_cast<int>(std::ceil(problem.window().xy_meters / step_xy));
-  const int side = 2 * half + 1;
-  const double step_theta = core::DegreesToRadians(options_.angular_step_degrees);
-  const int half_theta = static_cast<int>(
-      std::ceil(core::DegreesToRadians(problem.window().theta_degrees) / step_theta));
-
-  const size_t per_heading = static_cast<size_t>(side) * side;
-  std::vector<double> costs(per_heading * static_cast<size_t>(2 * half_theta + 1));
-  for (int k = -half_theta; k <= half_theta; ++k) {
-    lattice.EvaluateLattice(core::Pose2(start.x(), start.y(), start.theta() + k * step_theta), half,
-                            std::span<double>(costs).subspan(
-                                static_cast<size_t>(k + half_theta) * per_heading, per_heading));
-  }
+  const Objective lattice_objective = MakeLatticeObjective(problem, options_.lattice.field);
+  const Lattice lattice = MakeLattice(lattice_objective, problem.window(),
+                                      options_.lattice.angular_step_degrees, start);
+  std::vector<double> costs(lattice.size());
+  EvaluateWholeLattice(lattice_objective, lattice, costs);
+  const int side = lattice.side(), half_theta = lattice.half_headings;
+  const size_t per_heading = lattice.per_heading();
   // Best lattice poses, each suppressing its neighbourhood (±2 cells, ±2 headings).
   std::vector<core::Pose2> candidates;
   std::vector<char> suppressed(costs.size(), 0);
@@ -77,8 +46,7 @@ SearchOutcome CorrelativeScanMatcher::DoMatch(const MatchProblem& problem,
     const int kt = static_cast<int>(best / per_heading);
     const int rest = static_cast<int>(best % per_heading);
     const int j = rest / side, i = rest % side;
-    candidates.emplace_back(start.x() + (i - half) * step_xy, start.y() + (j - half) * step_xy,
-                            start.theta() + (kt - half_theta) * step_theta);
+    candidates.push_back(lattice.PoseAt(best));
     for (int dk = -2; dk <= 2; ++dk) {
       const int kk = kt + dk;
       if (kk < 0 || kk > 2 * half_theta) continue;

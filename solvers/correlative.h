@@ -18,29 +18,20 @@
 
 #include "models/core/option_map.h"
 #include "solvers/field_lm.h"
+#include "solvers/lattice.h"
 #include "solvers/scan_matcher.h"
 
 namespace omnilrf::solvers {
 
 struct CorrelativeOptions {
-  // The lattice's box around the guess (a MatchProblem's own window replaces it).
-  SearchWindow window;
-  // The coarse field (cell = translation step; 10 cm keeps the true pose within 5 cm of a
-  // lattice node; truncation wide enough that a lattice pose 5 cm / 1° off still scores well)
-  // and the source points scored on the lattice (evenly strided).
-  SearchField field = {.resolution_meters = 0.1, .truncation_meters = 0.5, .max_points = 90};
-  // Heading step: at 1.5° a point 4 m away moves 10 cm, one cell.
-  double angular_step_degrees = 1.5;
+  LatticeOptions lattice;
   int candidates = 4;  // lattice poses refined in stage 2
   // Refinement on the fine field only: the lattice pose is already within a cell.
   FieldLmOptions refine = FieldLmOptions::FineOnly();
 
   template <typename Visitor>
   void Visit(Visitor& v) {
-    window.Visit(v);
-    field.Visit(v);
-    v({"angular_step_deg", "angular_step"}, angular_step_degrees, "deg", "lattice heading step",
-      core::GreaterThan(0.0));
+    lattice.Visit(v);
     v("candidates", candidates, "poses", "lattice poses refined", core::AtLeast(1));
     v({"refine.middle_truncation_m", "refine.middle_truncation"}, refine.middle_truncation_meters,
       "m", "refinement middle stage truncation (0: skip)", core::AtLeast(0.0));
@@ -57,7 +48,7 @@ class CorrelativeScanMatcher : public ScanMatcher {
       const CorrelativeOptions& options = CorrelativeOptions::Default());
   std::string name() const override { return "correlative"; }
   SolverBudget budget() const override { return {}; }
-  std::optional<SearchWindow> default_window() const override { return options_.window; }
+  std::optional<SearchWindow> default_window() const override { return options_.lattice.window; }
 
  protected:
   SearchOutcome DoMatch(const MatchProblem& problem, const core::Pose2& start) override;

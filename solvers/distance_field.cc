@@ -148,7 +148,8 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
         const int first = i & ~kTileMask;
         for (const int end = std::min(i1, i | kTileMask); i <= end; ++i) {
           const float qx = static_cast<float>(i) * res - ax;
-          const float t = std::clamp((qx * ex + qy * ey) * inv_e2, 0.0f, 1.0f);
+          // std::clamp's value for every finite input, without its branches.
+          const float t = std::min(std::max((qx * ex + qy * ey) * inv_e2, 0.0f), 1.0f);
           const float dx = qx - t * ex, dy = qy - t * ey;
           float& node = row[i - first];
           node = std::min(node, dx * dx + dy * dy);
@@ -187,7 +188,9 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
     k = end;  // the next run starts at this run's end point
     if (k + 1 >= n || (points[k + 1] - points[k]).squaredNorm() > gap2) ++k;
   }
-  for (float& value : tiles_) value = std::sqrt(value);  // the far tile too: τ² → τ
+  // The far tile too: τ² → τ. (Eigen's vector square root is IEEE's, as std::sqrt.)
+  Eigen::Map<Eigen::ArrayXf> nodes(tiles_.data(), static_cast<Eigen::Index>(tiles_.size()));
+  nodes = nodes.sqrt();
 }
 
 void DistanceField::ResetTiles(float far_value) {
@@ -332,7 +335,9 @@ double DistanceField::Interpolate(double x, double y, Interpolation interpolatio
     if (d_dy) *d_dy = clamped ? 0.0 : dv / resolution_;
     return std::clamp(value, 0.0, truncation_);
   }
-  const double d00 = At(i, j), d10 = At(i + 1, j), d01 = At(i, j + 1), d11 = At(i + 1, j + 1);
+  float nodes[4];
+  CellNodes(i, j, nodes);
+  const double d00 = nodes[0], d10 = nodes[1], d01 = nodes[2], d11 = nodes[3];
   if (d_dx) *d_dx = ((1.0 - fv) * (d10 - d00) + fv * (d11 - d01)) / resolution_;
   if (d_dy) *d_dy = ((1.0 - fu) * (d01 - d00) + fu * (d11 - d10)) / resolution_;
   return (1.0 - fv) * ((1.0 - fu) * d00 + fu * d10) + fv * ((1.0 - fu) * d01 + fu * d11);

@@ -113,6 +113,27 @@ class DistanceField {
     return tiles_[static_cast<size_t>(tile) * kTileNodes +
                   static_cast<size_t>(((j & kTileMask) << kTileShift) | (i & kTileMask))];
   }
+  // The four nodes of cell (i, j): (i, j), (i+1, j), (i, j+1), (i+1, j+1); callers keep
+  // 0 <= i < width − 1, 0 <= j < height − 1. One tile lookup when the cell is inside a tile.
+  void CellNodes(int i, int j, float nodes[4]) const {
+    if ((i & kTileMask) != kTileMask && (j & kTileMask) != kTileMask) {
+      const float* n =
+          tiles_.data() +
+          static_cast<size_t>(directory_[static_cast<size_t>(j >> kTileShift) * tiles_x_ +
+                                         static_cast<size_t>(i >> kTileShift)]) *
+              kTileNodes +
+          static_cast<size_t>(((j & kTileMask) << kTileShift) | (i & kTileMask));
+      nodes[0] = n[0];
+      nodes[1] = n[1];
+      nodes[2] = n[kTileSize];
+      nodes[3] = n[kTileSize + 1];
+      return;
+    }
+    nodes[0] = At(i, j);
+    nodes[1] = At(i + 1, j);
+    nodes[2] = At(i, j + 1);
+    nodes[3] = At(i + 1, j + 1);
+  }
   // Row j's node values, width() of them, into `out`.
   void CopyRow(int j, float* out) const;
   // The sparse storage: kTileSize × kTileSize node tiles, row-major within a tile; tile t's
@@ -195,7 +216,9 @@ T DistanceField::InterpolateBilinear(const T& x, const T& y) const {
   const int j = static_cast<int>(vs);
   const T fu = u - static_cast<double>(i);
   const T fv = v - static_cast<double>(j);
-  const double d00 = At(i, j), d10 = At(i + 1, j), d01 = At(i, j + 1), d11 = At(i + 1, j + 1);
+  float nodes[4];
+  CellNodes(i, j, nodes);
+  const double d00 = nodes[0], d10 = nodes[1], d01 = nodes[2], d11 = nodes[3];
   return (1.0 - fv) * ((1.0 - fu) * d00 + fu * d10) + fv * ((1.0 - fu) * d01 + fu * d11);
 }
 

@@ -188,21 +188,14 @@ void Objective::EvaluateLattice(const core::Pose2& center, int half_cells,
   const DistanceField& field = *field_;
   const std::vector<float>& padded = field.PaddedSquaredValues(h);
   const int pw = field.width() + 2 * h;
-  const double inv_res = 1.0 / field.resolution_meters();
-  const double c = std::cos(center.theta()), s = std::sin(center.theta());
-  const float tau2 = static_cast<float>(max_cost());
+  std::vector<std::int32_t> us, vs;
+  float outside = 0.0f;
+  LatticeNodes(center, &us, &vs, &outside);
   std::vector<float> acc(static_cast<size_t>(side) * side, 0.0f);
-  float outside = 0.0f;  // points whose every lattice pose is off the field
-  for (const Eigen::Vector2d& p : source_) {
-    const double u = (c * p.x() - s * p.y() + center.x() - field.origin().x()) * inv_res;
-    const double v = (s * p.x() + c * p.y() + center.y() - field.origin().y()) * inv_res;
-    const long iu = std::lround(u), iv = std::lround(v);
+  for (size_t k = 0; k < us.size(); ++k) {
     // Within the unpadded grid the whole (2h+1)² block lies inside the padded one.
-    if (iu < 0 || iv < 0 || iu >= field.width() || iv >= field.height()) {
-      outside += tau2;  // approximation: treated as off the field for the whole block
-      continue;
-    }
-    const float* base = padded.data() + static_cast<size_t>(iv) * pw + static_cast<size_t>(iu);
+    const float* base =
+        padded.data() + static_cast<size_t>(vs[k]) * pw + static_cast<size_t>(us[k]);
     for (int j = 0; j < side; ++j) {
       const float* row = base + static_cast<size_t>(j) * pw;
       float* out = acc.data() + static_cast<size_t>(j) * side;
@@ -211,6 +204,36 @@ void Objective::EvaluateLattice(const core::Pose2& center, int half_cells,
   }
   const double inv_n = 1.0 / static_cast<double>(source_.size());
   for (size_t k = 0; k < acc.size(); ++k) costs[k] = (acc[k] + outside) * inv_n;
+}
+
+void Objective::LatticeNodes(const core::Pose2& center, std::vector<std::int32_t>* u,
+                             std::vector<std::int32_t>* v, float* outside) const {
+  const DistanceField& field = *field_;
+  const double inv_res = 1.0 / field.resolution_meters();
+  const double c = std::cos(center.theta()), s = std::sin(center.theta());
+  const float tau2 = static_cast<float>(max_cost());
+  u->clear();
+  v->clear();
+  *outside = 0.0f;
+  for (const Eigen::Vector2d& p : source_) {
+    const double pu = (c * p.x() - s * p.y() + center.x() - field.origin().x()) * inv_res;
+    const double pv = (s * p.x() + c * p.y() + center.y() - field.origin().y()) * inv_res;
+    // std::lround (halves away from zero) without the library call, a tenth of a lattice's
+    // time: the cast truncates, and x minus its truncation is exact.
+    auto round = [](double x) {
+      const long t = static_cast<long>(x);
+      const double fraction = x - static_cast<double>(t);
+      return t + static_cast<long>(fraction >= 0.5) - static_cast<long>(fraction <= -0.5);
+    };
+    const bool far = !(std::abs(pu) < 1e9 && std::abs(pv) < 1e9);  // NaN too
+    const long iu = far ? -1 : round(pu), iv = far ? -1 : round(pv);
+    if (iu < 0 || iv < 0 || iu >= field.width() || iv >= field.height()) {
+      *outside += tau2;  // approximation: treated as off the field for the whole block
+      continue;
+    }
+    u->push_back(static_cast<std::int32_t>(iu));
+    v->push_back(static_cast<std::int32_t>(iv));
+  }
 }
 
 double Objective::EvaluateWithGradient(const core::Pose2& pose, Eigen::Vector3d* gradient) const {

@@ -97,6 +97,12 @@ class Objective {
   // Counts (2h+1)² evaluations. The exhaustive-search kernel (Olson 2009): one heading's
   // translations are sliding sums over field rows, so the inner loop is contiguous.
   void EvaluateLattice(const core::Pose2& center, int half_cells, std::span<double> costs) const;
+  // EvaluateLattice's first step, shared with the branch-and-bound search of the same lattice: the
+  // nearest field node (u[k], v[k]) of each source point on the field at `center`, in source
+  // order, and the τ² sum of the others (a point whose node is off the field counts τ² at every
+  // translation of the lattice). Counts nothing.
+  void LatticeNodes(const core::Pose2& center, std::vector<std::int32_t>* u,
+                    std::vector<std::int32_t>* v, float* outside) const;
   // F and ∂F/∂(x, y, θ). Counts one evaluation.
   double EvaluateWithGradient(const core::Pose2& pose, Eigen::Vector3d* gradient) const;
   // Gauss–Newton pieces at `pose`: residuals r_i = min(d_i, τ) (so F = mean r²) and, when

@@ -1,0 +1,199 @@
+#include "solvers/bnb.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <queue>
+#include <vector>
+
+#include "models/core/error.h"
+#include "models/core/option_schema.h"
+#include "solvers/registry.h"
+
+namespace omnilrf::solvers {
+namespace {
+
+// The lattice field's squared values F² (τ² off the grid) and their minima over blocks of
+// 2^d × 2^d nodes, d = 1 … levels — Cartographer's precomputation grids (Hess et al. 2016,
+// §V-C), a minimum where theirs is a maximum: level d at node (a, b) holds the minimum of F² over
+// [a, a + 2^d) × [b, b + 2^d), computed from level d − 1 as the minimum of four shifted copies.
+// Every level shares the layout of DistanceField::PaddedSquaredValues(pad), pad = half + 2^levels,
+// so a block of any lattice pose is inside it and a lookup is one load.
+class MinPyramid {
+ public:
+  MinPyramid(const DistanceField& field, int half_cells, int levels)
+      : pad_(half_cells + (1 << levels)), stride_(field.width() + 2 * pad_) {
+    levels_.push_back(field.PaddedSquaredValues(pad_).data());
+    const size_t size = field.PaddedSquaredValues(pad_).size();
+    const int rows = field.height() + 2 * pad_;
+    owned_.reserve(static_cast<size_t>(levels));
+    for (int d = 1; d <= levels; ++d) {
+      const float* below = levels_.back();
+      float* level = owned_.emplace_back(std::make_unique_for_overwrite<float[]>(size)).get();
+      const int s = 1 << (d - 1);
+      for (int b = 0; b < rows; ++b) {
+        const float* r0 = below + static_cast<size_t>(b) * stride_;
+        // Rows beyond the last are never read by a lattice block: the row itself stands in.
+        const float* r1 = b + s < rows ? r0 + static_cast<size_t>(s) * stride_ : r0;
+        float* out = level + static_cast<size_t>(b) * stride_;
+        const int inner = stride_ - s;
+        for (int a = 0; a < inner; ++a) {
+          out[a] = std::min(std::min(r0[a], r0[a + s]), std::min(r1[a], r1[a + s]));
+        }
+        for (int a = inner; a < stride_; ++a) out[a] = std::min(r0[a], r1[a]);
+      }
+      levels_.push_back(level);
+    }
+  }
+  int pad() const { return pad_; }
+  int stride() const { return stride_; }
+  // Level d (0: F² itself), PaddedSquaredValues(pad())'s layout.
+  const float* Level(int d) const { return levels_[static_cast<size_t>(d)]; }
+
+ private:
+  int pad_;
+  int stride_;
+  std::vector<const float*> levels_;
+  std::vector<std::unique_ptr<float[]>> owned_;
+};
+
+// A block of translations of one heading: lattice columns [i0, i0 + 2^d), rows [j0, j0 + 2^d),
+// clipped to the lattice.
+struct Block {
+  double bound;
+  size_t first;  // the lowest lattice index in the block (ties go to it, as in a scan)
+  int k, d, i0, j0;
+};
+struct Later {
+  bool operator()(const Block& a, const Block& b) const {
+    return a.bound > b.bound || (a.bound == b.bound && a.first > b.first);
+  }
+};
+
+}  // namespace
+
+void BnbOptions::Validate() const {
+  core::CheckRules(*this, "bnb");
+  lattice.Validate("bnb");
+  refine.Validate();
+}
+
+LatticeSearch BranchAndBoundLattice(const Objective& objective, const Lattice& lattice, int depth) {
+  const int h = lattice.half_cells, side = lattice.side();
+  const MinPyramid pyramid(objective.field(), h, depth);
+  const double inv_n = 1.0 / static_cast<double>(objective.source_size());
+  // Per heading: each point's offset of the block at lattice translation (0, 0) in the pyramid's
+  // layout, and the τ² of the points off the field.
+  const int headings = lattice.headings();
+  std::vector<std::vector<std::int32_t>> offsets(static_cast<size_t>(headings));
+  std::vector<float> outside(static_cast<size_t>(headings));
+  {
+    std::vector<std::int32_t> us, vs;
+    const int corner = pyramid.pad() - h;
+    for (int k = 0; k < headings; ++k) {
+      objective.LatticeNodes(lattice.HeadingCentre(k), &us, &vs, &outside[k]);
+      std::vector<std::int32_t>& o = offsets[k];
+      o.resize(us.size());
+      for (size_t p = 0; p < us.size(); ++p) {
+        o[p] = (vs[p] + corner) * pyramid.stride() + us[p] + corner;
+      }
+    }
+  }
+  LatticeSearch best;
+  best.index = std::numeric_limits<size_t>::max();
+  best.cost = std::numeric_limits<double>::infinity();
+  auto can_improve = [&](double bound, size_t first) {
+    return bound < best.cost || (bound == best.cost && first < best.index);
+  };
+  // The lattice cost with level d's values: a bound of the block (d > 0), the pose's cost (d = 0),
+  // summed as Objective::EvaluateLattice sums (points in order, single precision).
+  auto sum_of = [&](int k, int d, int i0, int j0) {
+    const std::vector<std::int32_t>& o = offsets[k];
+    const float* level = pyramid.Level(d) + j0 * pyramid.stride() + i0;
+    float sum = 0.0f;
+    for (const std::int32_t offset : o) sum += level[offset];
+    return static_cast<double>(sum + outside[k]) * inv_n;
+  };
+  auto score = [&](int k, int i, int j) {
+    ++best.poses;
+    const double cost = sum_of(k, 0, i, j);
+    const size_t index = lattice.Index(k, j, i);
+    if (cost < best.cost || (cost == best.cost && index < best.index)) {
+      best.cost = cost;
+      best.index = index;
+    }
+  };
+  auto bound_of = [&](int k, int d, int i0, int j0) {
+    ++best.bounds;
+    return sum_of(k, d, i0, j0);
+  };
+  std::priority_queue<Block, std::vector<Block>, Later> open;
+  const int root = 1 << depth;
+  for (int k = 0; k < headings; ++k) {
+    for (int j0 = 0; j0 < side; j0 += root) {
+      for (int i0 = 0; i0 < side; i0 += root) {
+        open.push({bound_of(k, depth, i0, j0), lattice.Index(k, j0, i0), k, depth, i0, j0});
+      }
+    }
+  }
+  while (!open.empty()) {
+    const Block block = open.top();
+    open.pop();
+    // Every block left bounds at least this one's bound: none can improve.
+    if (!can_improve(block.bound, block.first)) break;
+    const int half = 1 << (block.d - 1);
+    for (int dj = 0; dj < 2; ++dj) {
+      for (int di = 0; di < 2; ++di) {
+        const int i0 = block.i0 + di * half, j0 = block.j0 + dj * half;
+        if (i0 >= side || j0 >= side) continue;
+        if (block.d == 1) {
+          score(block.k, i0, j0);
+          continue;
+        }
+        const size_t first = lattice.Index(block.k, j0, i0);
+        const double bound = bound_of(block.k, block.d - 1, i0, j0);
+        if (can_improve(bound, first)) open.push({bound, first, block.k, block.d - 1, i0, j0});
+      }
+    }
+  }
+  objective.CountEvaluation(best.bounds + best.poses);
+  return best;
+}
+
+BnbScanMatcher::BnbScanMatcher(const BnbOptions& options) : options_(options) {
+  options_.Validate();
+}
+
+SolverBudget BnbScanMatcher::budget() const {
+  return {.max_iterations =
+              options_.refine_on_field ? options_.refine.max_iterations_per_stage : 0};
+}
+
+SearchOutcome BnbScanMatcher::DoMatch(const MatchProblem& problem, const core::Pose2& start) {
+  const Objective lattice_objective = MakeLatticeObjective(problem, options_.lattice.field);
+  const Lattice lattice = MakeLattice(lattice_objective, problem.window(),
+                                      options_.lattice.angular_step_degrees, start);
+  const LatticeSearch found = BranchAndBoundLattice(lattice_objective, lattice, options_.depth);
+  SearchOutcome outcome;
+  outcome.pose = lattice.PoseAt(found.index);
+  if (options_.refine_on_field) {
+    outcome = RefineOnField(problem, outcome.pose, options_.refine, problem.source());
+  }
+  outcome.message = "lattice of " + std::to_string(lattice.size()) +
+                    " poses: " + std::to_string(found.bounds) + " blocks bounded, " +
+                    std::to_string(found.poses) + " poses scored";
+  return outcome;
+}
+
+SolverEntry BnbSolver() {
+  SolverEntry entry = SolverEntryFor<BnbScanMatcher, BnbOptions>(
+      "bnb", "branch and bound on the correlative lattice + field refinement (global)",
+      [](SolverRole role) {
+        return role == SolverRole::kFirstStage ? BnbOptions::Global() : BnbOptions::Default();
+      });
+  entry.listed_hybrids = {"bnb+field-lm"};
+  return entry;
+}
+
+}  // namespace omnilrf::solvers
