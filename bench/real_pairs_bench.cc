@@ -66,45 +66,85 @@ size_t IndexOf(const std::vector<double>& grid, double value) {
   return grid.size();
 }
 
+// The protocol's guesses of cell (t_m, r_deg) for every pair, and each trial's seed index.
+struct Cell {
+  std::vector<omnilrf::core::Pose2> guesses;
+  std::vector<std::uint64_t> trials;
+};
+Cell CellOf(const RealPairs& real, double t_m, double r_deg) {
+  const metrics::BasinProtocol& protocol = real.protocol;
+  const size_t t_index = IndexOf(protocol.translations_meters, t_m);
+  const size_t r_index = IndexOf(protocol.rotations_degrees, r_deg);
+  const size_t cells = protocol.translations_meters.size() * protocol.rotations_degrees.size();
+  Cell cell;
+  for (size_t k = 0; k < real.pairs.size(); ++k) {
+    cell.guesses.push_back(
+        metrics::BasinInitialGuess(real.pairs[k].truth, protocol, k, t_index, r_index));
+    cell.trials.push_back(k * cells + t_index * protocol.rotations_degrees.size() + r_index);
+  }
+  return cell;
+}
+
+// Matches every pair once from its guess; returns the wall time (ms) and counts the successes.
+double MatchEveryPair(omnilrf::solvers::ScanMatcher& matcher, const RealPairs& real,
+                      const Cell& cell, int* successes) {
+  const auto start = std::chrono::steady_clock::now();
+  *successes = 0;
+  for (size_t k = 0; k < real.pairs.size(); ++k) {
+    const metrics::BasinPair& pair = real.pairs[k];
+    // Re-seeded as the basin's trial (pair k, this cell) is.
+    matcher.set_seed(omnilrf::core::DeriveSeed(real.protocol.seed, "basin-solver", cell.trials[k]));
+    const omnilrf::solvers::MatchResult r =
+        matcher.Match(*pair.reference, *pair.source, cell.guesses[k]);
+    *successes += metrics::BasinSuccess(r.pose, pair.truth, real.protocol);
+  }
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
 void BM_RealPairs(benchmark::State& state, const std::string& name, double t_m, double r_deg) {
   const std::optional<RealPairs>& real = IntelPairs();
   if (!real) {
     state.SkipWithError(("intel-corrected.log.gz not found under " + DataDir().string()).c_str());
     return;
   }
-  const metrics::BasinProtocol& protocol = real->protocol;
-  const size_t t_index = IndexOf(protocol.translations_meters, t_m);
-  const size_t r_index = IndexOf(protocol.rotations_degrees, r_deg);
-  const size_t cells = protocol.translations_meters.size() * protocol.rotations_degrees.size();
-  std::vector<omnilrf::core::Pose2> guesses;
-  std::vector<std::uint64_t> trials;
-  for (size_t k = 0; k < real->pairs.size(); ++k) {
-    guesses.push_back(
-        metrics::BasinInitialGuess(real->pairs[k].truth, protocol, k, t_index, r_index));
-    trials.push_back(k * cells + t_index * protocol.rotations_degrees.size() + r_index);
-  }
+  const Cell cell = CellOf(*real, t_m, r_deg);
   std::unique_ptr<omnilrf::solvers::ScanMatcher> matcher =
       omnilrf::solvers::CreateScanMatcher(name);
   int successes = 0;
   double total_ms = 0.0;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    successes = 0;
-    for (size_t k = 0; k < real->pairs.size(); ++k) {
-      const metrics::BasinPair& pair = real->pairs[k];
-      // Re-seeded as the basin's trial (pair k, this cell) is.
-      matcher->set_seed(omnilrf::core::DeriveSeed(protocol.seed, "basin-solver", trials[k]));
-      const omnilrf::solvers::MatchResult r =
-          matcher->Match(*pair.reference, *pair.source, guesses[k]);
-      successes += metrics::BasinSuccess(r.pose, pair.truth, protocol);
-    }
-    total_ms +=
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  }
+  for (auto _ : state) total_ms += MatchEveryPair(*matcher, *real, cell, &successes);
   const double pairs = static_cast<double>(real->pairs.size());
   state.counters["ms_per_pair"] =
       benchmark::Counter(total_ms / pairs, benchmark::Counter::kAvgIterations);
   state.counters["success_rate"] = successes / pairs;
+}
+
+// `name` against today's `correlative` on the same pairs and guesses, alternating within each
+// iteration so both see the same machine load: ratio = correlative's time / name's (> 1: faster).
+void BM_VersusCorrelative(benchmark::State& state, const std::string& name, double t_m,
+                          double r_deg) {
+  const std::optional<RealPairs>& real = IntelPairs();
+  if (!real) {
+    state.SkipWithError(("intel-corrected.log.gz not found under " + DataDir().string()).c_str());
+    return;
+  }
+  const Cell cell = CellOf(*real, t_m, r_deg);
+  auto matcher = omnilrf::solvers::CreateScanMatcher(name);
+  auto correlative = omnilrf::solvers::CreateScanMatcher("correlative");
+  int successes = 0, correlative_successes = 0;
+  double ours_ms = 0.0, correlative_ms = 0.0;
+  for (auto _ : state) {
+    ours_ms += MatchEveryPair(*matcher, *real, cell, &successes);
+    correlative_ms += MatchEveryPair(*correlative, *real, cell, &correlative_successes);
+  }
+  const double pairs = static_cast<double>(real->pairs.size()) * state.iterations();
+  state.counters["ms_per_pair"] = ours_ms / pairs;
+  state.counters["correlative_ms_per_pair"] = correlative_ms / pairs;
+  state.counters["speedup"] = correlative_ms / ours_ms;
+  state.counters["success_rate"] = successes / static_cast<double>(real->pairs.size());
+  state.counters["correlative_success_rate"] =
+      correlative_successes / static_cast<double>(real->pairs.size());
 }
 
 }  // namespace
@@ -115,6 +155,14 @@ int main(int argc, char** argv) {
          {std::tuple{0.3, 10.0, "0.3m_10deg"}, std::tuple{1.0, 30.0, "1m_30deg"}}) {
       benchmark::RegisterBenchmark(("BM_RealPairs/" + name + "/" + label).c_str(), BM_RealPairs,
                                    name, t_m, r_deg)
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+  for (const std::string name : {"bnb", "bnb+field-lm"}) {
+    for (const auto& [t_m, r_deg, label] :
+         {std::tuple{0.3, 10.0, "0.3m_10deg"}, std::tuple{1.0, 30.0, "1m_30deg"}}) {
+      benchmark::RegisterBenchmark(("BM_VersusCorrelative/" + name + "/" + label).c_str(),
+                                   BM_VersusCorrelative, name, t_m, r_deg)
           ->Unit(benchmark::kMillisecond);
     }
   }

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <ctime>
+#include <numbers>
 #include <string>
 
 #include "models/core/rng.h"
@@ -134,6 +135,40 @@ BENCHMARK(BM_PrepareField)->Arg(180)->Arg(361)->Arg(1081)->Unit(benchmark::kMicr
 void BM_PrepareFieldPacked(benchmark::State& state) { RunPrepareField(state, true); }
 BENCHMARK(BM_PrepareFieldPacked)->Arg(180)->Arg(361)->Arg(1081)->Unit(benchmark::kMicrosecond);
 
+// The shared objective's field against the scan's extent: a room like LRoom scaled so that its
+// far corner is `range` m from the sensor (the field ignores points beyond max_range_m, 40 m),
+// seen by `beams` beams over 180°, 1 cm noise. The stored part follows the points: per beam a
+// short stretch of wall, so the time grows with the beams and little with the range.
+void BM_PrepareFieldVersusExtent(benchmark::State& state) {
+  const double range = static_cast<double>(state.range(0));
+  const int beams = static_cast<int>(state.range(1));
+  const double scale = range / 7.4;  // LRoom's far corner is 7.4 m from (0.3, 0.2)
+  std::vector<sensors::synthetic::Segment> walls = sensors::synthetic::LRoom();
+  for (sensors::synthetic::Segment& w : walls) {
+    w.a *= scale;
+    w.b *= scale;
+  }
+  const sensors::synthetic::ScanSpec spec{.beams = beams,
+                                          .angle_min = -std::numbers::pi / 2,
+                                          .angle_increment = std::numbers::pi / (beams - 1),
+                                          .range_max = 2.0 * range,
+                                          .noise_stddev = 0.01};
+  const std::vector<Eigen::Vector2d> points =
+      sensors::synthetic::CastScan(walls, core::Pose2(0.3 * scale, 0.2 * scale, 0.4), spec)
+          .ToPoints();
+  size_t tiles = 0;
+  for (auto _ : state) {
+    DistanceField field(points, ObjectiveOptions::Default());
+    tiles = field.stored_tiles();
+    benchmark::DoNotOptimize(field.tiles().data());
+  }
+  state.counters["points"] = static_cast<double>(points.size());
+  state.counters["stored_tiles"] = static_cast<double>(tiles);
+}
+BENCHMARK(BM_PrepareFieldVersusExtent)
+    ->ArgsProduct({{5, 10, 20, 30, 40, 80}, {181, 361, 1081}})
+    ->Unit(benchmark::kMicrosecond);
+
 // The baseline: the same Eq. 3.3/3.4 update written as a plain loop over particles (array of
 // structures), evaluating each particle on its own.
 std::array<double, 3> PlainLoopPso(const Objective& objective, const PsoOptions& o,
@@ -209,6 +244,7 @@ void BM_PsoVersusPlainLoop(benchmark::State& state) {
   state.counters["omnilrf_ms"] = ours / n * 1e3;
   state.counters["plain_loop_ms"] = plain / n * 1e3;
   state.counters["ratio"] = ours / plain;
+  state.SetLabel(ToString(ActiveBatchKernel()));
 }
 BENCHMARK(BM_PsoVersusPlainLoop)
     ->Args({30, 1})
@@ -282,6 +318,7 @@ void BM_PsoVersusPagmo(benchmark::State& state) {
   state.counters["pagmo_evals"] = static_cast<double>(their_evaluations);
   state.counters["omnilrf_best"] = our_cost;
   state.counters["pagmo_best"] = their_cost;
+  state.SetLabel(ToString(ActiveBatchKernel()));  // the kernel both swarms evaluated with
 }
 // The swarm machinery alone: both swarms on a trivial cost (a quadratic bowl), so the time is
 // each implementation's own per-particle overhead (velocity update, random numbers, bounds,

@@ -1,5 +1,11 @@
 #include "solvers/batch_kernels.h"
 
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+#include "models/core/error.h"
+
 namespace omnilrf::solvers {
 namespace internal {
 namespace {
@@ -91,10 +97,33 @@ void RunKernel(BatchKernel kernel, bool nearest, const KernelInput& in, const Po
 
 using internal::CpuHas;
 
+namespace {
+
+// The widest kernel the CPU runs, unless OMNILRF_KERNEL names one.
+BatchKernel ChooseKernel() {
+  const char* forced = std::getenv("OMNILRF_KERNEL");
+  if (forced == nullptr || *forced == '\0') {
+    return CpuHas(BatchKernel::kAvx512) ? BatchKernel::kAvx512
+           : CpuHas(BatchKernel::kAvx2) ? BatchKernel::kAvx2
+                                        : BatchKernel::kPortable;
+  }
+  for (BatchKernel kernel : {BatchKernel::kPortable, BatchKernel::kAvx2, BatchKernel::kAvx512}) {
+    if (std::string_view(forced) != ToString(kernel)) continue;
+    if (!CpuHas(kernel)) {
+      throw core::InvalidOptions(std::string("OMNILRF_KERNEL=") + forced +
+                                 ": this CPU cannot run that kernel (avx2 needs AVX2 + FMA, "
+                                 "avx512 needs AVX-512F + BW)");
+    }
+    return kernel;
+  }
+  throw core::InvalidOptions(std::string("OMNILRF_KERNEL=") + forced +
+                             ": unknown kernel; known: portable, avx2, avx512");
+}
+
+}  // namespace
+
 BatchKernel ActiveBatchKernel() {
-  static const BatchKernel kernel = CpuHas(BatchKernel::kAvx512) ? BatchKernel::kAvx512
-                                    : CpuHas(BatchKernel::kAvx2) ? BatchKernel::kAvx2
-                                                                 : BatchKernel::kPortable;
+  static const BatchKernel kernel = ChooseKernel();
   return kernel;
 }
 

@@ -5,6 +5,10 @@
 #include <limits>
 #include <numeric>
 
+#ifdef __SSE2__
+#include <immintrin.h>
+#endif
+
 #include "models/core/error.h"
 #include "models/core/option_schema.h"
 #include "solvers/batch_kernels.h"
@@ -27,6 +31,18 @@ void CubicWeights(double t, double w[4], double dw[4]) {
   dw[1] = 0.5 * (9.0 * t2 - 10.0 * t);
   dw[2] = 0.5 * (-9.0 * t2 + 8.0 * t + 1.0);
   dw[3] = 0.5 * (3.0 * t2 - 2.0 * t);
+}
+
+// Every value's square root, correctly rounded as std::sqrt, four at a time where SSE2 is (it
+// is on every x86-64; std::sqrt's errno semantics keep the compiler from vectorising it).
+void SquareRoots(std::vector<float>& values) {
+  size_t k = 0;
+#ifdef __SSE2__
+  for (; k + 4 <= values.size(); k += 4) {
+    _mm_storeu_ps(values.data() + k, _mm_sqrt_ps(_mm_loadu_ps(values.data() + k)));
+  }
+#endif
+  for (; k < values.size(); ++k) values[k] = std::sqrt(values[k]);
 }
 
 }  // namespace
@@ -142,18 +158,44 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
           std::max(0, static_cast<int>(std::floor((std::min(xa, xb) - tau - origin_x_) * inv_res)));
       const int i1 = std::min(
           width_ - 1, static_cast<int>(std::ceil((std::max(xa, xb) + tau - origin_x_) * inv_res)));
+      if (i0 > i1) continue;
       const float qy = static_cast<float>(j) * res - ay;
-      for (int i = i0; i <= i1;) {
-        float* row = TileFor(i, j, tau2) + ((j & kTileMask) << kTileShift);
-        const int first = i & ~kTileMask;
-        for (const int end = std::min(i1, i | kTileMask); i <= end; ++i) {
-          const float qx = static_cast<float>(i) * res - ax;
-          // std::clamp's value for every finite input, without its branches.
-          const float t = std::min(std::max((qx * ex + qy * ey) * inv_e2, 0.0f), 1.0f);
-          const float dx = qx - t * ex, dy = qy - t * ey;
-          float& node = row[i - first];
-          node = std::min(node, dx * dx + dy * dy);
+      for (int first = i0 & ~kTileMask; first <= i1; first += kTileSize) {
+        float* row = TileFor(first, j, tau2) + ((j & kTileMask) << kTileShift);
+        // Only nodes in [i0, i1] of this tile row take the value.
+        const int lo = std::max(i0 - first, 0), hi = std::min(i1 - first, kTileMask);
+#ifdef __SSE2__
+        // Four nodes per step: the scalar loop's operations in the same order, so the same bits
+        // (a −0 in the clamp becomes +0, which changes no distance).
+        for (int x = 0; x < kTileSize; x += 4) {
+          const __m128i lanes = _mm_add_epi32(_mm_set1_epi32(x), _mm_setr_epi32(0, 1, 2, 3));
+          const __m128 qx =
+              _mm_sub_ps(_mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(lanes, _mm_set1_epi32(first))),
+                                    _mm_set1_ps(res)),
+                         _mm_set1_ps(ax));
+          const __m128 projected =
+              _mm_mul_ps(_mm_add_ps(_mm_mul_ps(qx, _mm_set1_ps(ex)),
+                                    _mm_mul_ps(_mm_set1_ps(qy), _mm_set1_ps(ey))),
+                         _mm_set1_ps(inv_e2));
+          const __m128 t = _mm_min_ps(_mm_max_ps(projected, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+          const __m128 dx = _mm_sub_ps(qx, _mm_mul_ps(t, _mm_set1_ps(ex)));
+          const __m128 dy = _mm_sub_ps(_mm_set1_ps(qy), _mm_mul_ps(t, _mm_set1_ps(ey)));
+          const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+          const __m128 old = _mm_loadu_ps(row + x);
+          const __m128 in_range =
+              _mm_castsi128_ps(_mm_and_si128(_mm_cmpgt_epi32(lanes, _mm_set1_epi32(lo - 1)),
+                                             _mm_cmplt_epi32(lanes, _mm_set1_epi32(hi + 1))));
+          const __m128 take = _mm_and_ps(in_range, _mm_cmplt_ps(d2, old));
+          _mm_storeu_ps(row + x, _mm_or_ps(_mm_and_ps(take, d2), _mm_andnot_ps(take, old)));
         }
+#else
+        for (int x = lo; x <= hi; ++x) {
+          const float qx = static_cast<float>(first + x) * res - ax;
+          const float t = std::clamp((qx * ex + qy * ey) * inv_e2, 0.0f, 1.0f);
+          const float dx = qx - t * ex, dy = qy - t * ey;
+          row[x] = std::min(row[x], dx * dx + dy * dy);
+        }
+#endif
       }
     }
   };
@@ -188,9 +230,7 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
     k = end;  // the next run starts at this run's end point
     if (k + 1 >= n || (points[k + 1] - points[k]).squaredNorm() > gap2) ++k;
   }
-  // The far tile too: τ² → τ. (Eigen's vector square root is IEEE's, as std::sqrt.)
-  Eigen::Map<Eigen::ArrayXf> nodes(tiles_.data(), static_cast<Eigen::Index>(tiles_.size()));
-  nodes = nodes.sqrt();
+  SquareRoots(tiles_);  // the far tile too: τ² → τ
 }
 
 void DistanceField::ResetTiles(float far_value) {

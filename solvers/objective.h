@@ -47,7 +47,9 @@ namespace omnilrf::solvers {
 // runs is chosen once, at first use).
 enum class BatchKernel { kPortable, kAvx2, kAvx512 };
 const char* ToString(BatchKernel kernel);
-// The kernel EvaluateBatch uses on this CPU.
+// The kernel EvaluateBatch uses: the widest this CPU runs, or the one the environment variable
+// OMNILRF_KERNEL names (portable, avx2 or avx512; so one machine can measure each). Throws
+// core::InvalidOptions when it names an unknown kernel or one this CPU cannot run.
 BatchKernel ActiveBatchKernel();
 bool BatchKernelAvailable(BatchKernel kernel);
 

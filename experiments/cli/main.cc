@@ -8,6 +8,7 @@
 #include "models/core/error.h"
 #include "models/core/option_schema.h"
 #include "omnilrf/build_info.h"
+#include "solvers/objective.h"
 
 namespace {
 
@@ -65,6 +66,13 @@ int main(int argc, char** argv) {
     }
     if (!found)
       return PrintError("unknown command '" + std::string(argv[1]) + "'; known: " + known);
+  }
+  // A bad OMNILRF_KERNEL spoils the whole run (and a basin would count it as failed matches):
+  // say so once, before any work.
+  try {
+    omnilrf::solvers::ActiveBatchKernel();
+  } catch (const std::exception& e) {
+    return PrintError(e.what());
   }
   try {
     app.parse(argc, argv);
