@@ -138,7 +138,8 @@ void BM_VersusCorrelative(benchmark::State& state, const std::string& name, doub
     ours_ms += MatchEveryPair(*matcher, *real, cell, &successes);
     correlative_ms += MatchEveryPair(*correlative, *real, cell, &correlative_successes);
   }
-  const double pairs = static_cast<double>(real->pairs.size()) * state.iterations();
+  const double pairs =
+      static_cast<double>(real->pairs.size()) * static_cast<double>(state.iterations());
   state.counters["ms_per_pair"] = ours_ms / pairs;
   state.counters["correlative_ms_per_pair"] = correlative_ms / pairs;
   state.counters["speedup"] = correlative_ms / ours_ms;

@@ -40,15 +40,19 @@ OMNILRF_AVX2 __m256 Avx2Distance(__m256 x, __m256 y, const Avx2Pose& p, const Ke
   const __m256 vc = _mm256_min_ps(_mm256_max_ps(v, zero), _mm256_set1_ps(in.v_max));
   const __m256i iu = _mm256_cvttps_epi32(uc);
   const __m256i iv = _mm256_cvttps_epi32(vc);
-  // Gathering points (0 1 4 5) and (2 3 6 7) makes the shuffles return the points in order.
-  const __m256i index = _mm256_permutevar8x32_epi32(
-      _mm256_add_epi32(_mm256_mullo_epi32(iv, _mm256_set1_epi32(in.stride)), iu),
-      _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7));
+  const __m256 fiu = _mm256_cvtepi32_ps(iu), fiv = _mm256_cvtepi32_ps(iv);
+  // Points (0 1 4 5) in g0 and (2 3 6 7) in g1 make the shuffles return the points in order.
   __m256i g0, g1;
   if (in.cells) {
+    // Eight scalar loads: on AMD Zen 2 they beat two vpgatherdq (measured, bench_solvers).
+    alignas(32) std::int32_t index[8];
+    // Row × stride + column in single precision: exact, as the packed grid has < 2^24 words.
+    _mm256_store_si256(reinterpret_cast<__m256i*>(index),
+                       _mm256_cvttps_epi32(_mm256_fmadd_ps(
+                           fiv, _mm256_set1_ps(static_cast<float>(in.stride)), fiu)));
     const auto* cells = reinterpret_cast<const long long*>(in.cells);
-    g0 = _mm256_i32gather_epi64(cells, _mm256_castsi256_si128(index), 8);
-    g1 = _mm256_i32gather_epi64(cells, _mm256_extracti128_si256(index, 1), 8);
+    g0 = _mm256_setr_epi64x(cells[index[0]], cells[index[1]], cells[index[4]], cells[index[5]]);
+    g1 = _mm256_setr_epi64x(cells[index[2]], cells[index[3]], cells[index[6]], cells[index[7]]);
   } else {
     Avx2NodeWords(iu, iv, in, &g0, &g1);
   }
@@ -63,8 +67,8 @@ OMNILRF_AVX2 __m256 Avx2Distance(__m256 x, __m256 y, const Avx2Pose& p, const Ke
   const __m256 q01 = _mm256_shuffle_ps(lo0, lo1, _MM_SHUFFLE(3, 1, 3, 1));
   const __m256 q10 = _mm256_shuffle_ps(hi0, hi1, _MM_SHUFFLE(2, 0, 2, 0));
   const __m256 q11 = _mm256_shuffle_ps(hi0, hi1, _MM_SHUFFLE(3, 1, 3, 1));
-  const __m256 fu = _mm256_sub_ps(uc, _mm256_cvtepi32_ps(iu));
-  const __m256 fv = _mm256_sub_ps(vc, _mm256_cvtepi32_ps(iv));
+  const __m256 fu = _mm256_sub_ps(uc, fiu);
+  const __m256 fv = _mm256_sub_ps(vc, fiv);
   const __m256 d0 = _mm256_fmadd_ps(fu, _mm256_sub_ps(q10, q00), q00);
   const __m256 d1 = _mm256_fmadd_ps(fu, _mm256_sub_ps(q11, q01), q01);
   return _mm256_fmadd_ps(fv, _mm256_sub_ps(d1, d0), d0);
