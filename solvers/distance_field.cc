@@ -167,7 +167,7 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
 #ifdef __SSE2__
         // Four nodes per step: the scalar loop's operations in the same order, so the same bits
         // (a −0 in the clamp becomes +0, which changes no distance).
-        for (int x = 0; x < kTileSize; x += 4) {
+        for (int x = lo & ~3; x <= hi; x += 4) {  // the lanes of [lo, hi] only
           const __m128i lanes = _mm_add_epi32(_mm_set1_epi32(x), _mm_setr_epi32(0, 1, 2, 3));
           const __m128 qx =
               _mm_sub_ps(_mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(lanes, _mm_set1_epi32(first))),

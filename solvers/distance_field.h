@@ -57,8 +57,10 @@ struct ObjectiveOptions {
   // Reference points farther than this from the reference sensor are not rasterised: they bound
   // the field's area (and its preparation time) and are too sparse to help.
   double max_range_meters = 40.0;
-  // Upper bound on grid nodes (4 bytes each, and 8 more in the batch kernels' packed copy);
-  // above it the resolution is coarsened to fit.
+  // Upper bound on the grid's nodes, stored or not; above it the resolution is coarsened to fit.
+  // The field stores only the tiles its points reach, but the copies built on demand for many
+  // poses — the batch kernels' packed cells (8 bytes a node), the lattice's padded squares — are
+  // dense over the grid.
   int max_cells = 1 << 20;
 
   template <typename Visitor>
