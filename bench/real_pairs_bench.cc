@@ -10,6 +10,7 @@
 // repeatable timing of the same work.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -24,6 +25,7 @@
 #include "experiments/io/carmen_log.h"
 #include "experiments/metrics/basin.h"
 #include "models/core/rng.h"
+#include "solvers/bnb.h"
 #include "solvers/registry.h"
 
 namespace {
@@ -148,6 +150,60 @@ void BM_VersusCorrelative(benchmark::State& state, const std::string& name, doub
       correlative_successes / static_cast<double>(real->pairs.size());
 }
 
+// The lattice search alone, on the same lattices (intel pairs, the cell's guesses, bnb's
+// default lattice = correlative's): every pose scored (EvaluateWholeLattice, correlative's stage
+// 1) against branch and bound (bnb), each preparing its own padded grids; the lattice fields are
+// built outside the timing. speedup = exhaustive time / branch-and-bound time.
+void BM_LatticeSearch(benchmark::State& state, double t_m, double r_deg) {
+  const std::optional<RealPairs>& real = IntelPairs();
+  if (!real) {
+    state.SkipWithError(("intel-corrected.log.gz not found under " + DataDir().string()).c_str());
+    return;
+  }
+  namespace solvers = omnilrf::solvers;
+  const Cell cell = CellOf(*real, t_m, r_deg);
+  const solvers::BnbOptions options;
+  std::vector<std::vector<Eigen::Vector2d>> references, sources;
+  for (const metrics::BasinPair& pair : real->pairs) {
+    references.push_back(pair.reference->ToPoints());
+    sources.push_back(pair.source->ToPoints());
+  }
+  double exhaustive_ms = 0.0, bnb_ms = 0.0;
+  std::int64_t agree = 0, searched = 0, lattice_poses = 0;
+  for (auto _ : state) {
+    for (size_t k = 0; k < real->pairs.size(); ++k) {
+      const solvers::MatchProblem problem(references[k], sources[k], cell.guesses[k],
+                                          solvers::ObjectiveOptions{}, options.lattice.window);
+      const solvers::Objective objective =
+          solvers::MakeLatticeObjective(problem, options.lattice.field);
+      const solvers::Lattice lattice = solvers::MakeLattice(
+          objective, problem.window(), options.lattice.angular_step_degrees, cell.guesses[k]);
+      std::vector<double> costs(lattice.size());
+      const auto t0 = std::chrono::steady_clock::now();
+      solvers::EvaluateWholeLattice(objective, lattice, costs);
+      const size_t best =
+          static_cast<size_t>(std::min_element(costs.begin(), costs.end()) - costs.begin());
+      const auto t1 = std::chrono::steady_clock::now();
+      const solvers::LatticeSearch found =
+          solvers::BranchAndBoundLattice(objective, lattice, options.depth);
+      const auto t2 = std::chrono::steady_clock::now();
+      exhaustive_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+      bnb_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
+      agree += found.index == best;
+      searched += found.bounds + found.poses;
+      lattice_poses += static_cast<std::int64_t>(lattice.size());
+    }
+  }
+  const double searches =
+      static_cast<double>(real->pairs.size()) * static_cast<double>(state.iterations());
+  state.counters["exhaustive_ms"] = exhaustive_ms / searches;
+  state.counters["bnb_ms"] = bnb_ms / searches;
+  state.counters["speedup"] = exhaustive_ms / bnb_ms;
+  state.counters["same_best"] = static_cast<double>(agree) / searches;
+  state.counters["scored_fraction"] =
+      static_cast<double>(searched) / static_cast<double>(lattice_poses);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -166,6 +222,12 @@ int main(int argc, char** argv) {
                                    BM_VersusCorrelative, name, t_m, r_deg)
           ->Unit(benchmark::kMillisecond);
     }
+  }
+  for (const auto& [t_m, r_deg, label] :
+       {std::tuple{0.3, 10.0, "0.3m_10deg"}, std::tuple{1.0, 30.0, "1m_30deg"}}) {
+    benchmark::RegisterBenchmark((std::string("BM_LatticeSearch/") + label).c_str(),
+                                 BM_LatticeSearch, t_m, r_deg)
+        ->Unit(benchmark::kMillisecond);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
