@@ -22,8 +22,16 @@ namespace {
 // so a block of any lattice pose is inside it and a lookup is one load.
 class MinPyramid {
  public:
-  MinPyramid(const DistanceField& field, int half_cells, int levels)
-      : pad_(half_cells + (1 << levels)), stride_(field.width() + 2 * pad_) {
+  // Padded nodes [col_lo, col_hi] × [row_lo, row_hi]: where the lattice's blocks start; the levels
+  // are computed there only (level d also over the 2^levels − 2^d nodes beyond, which the level
+  // above reads).
+  struct Region {
+    int col_lo, col_hi, row_lo, row_hi;
+  };
+  static int Pad(int half_cells, int levels) { return half_cells + (1 << levels); }
+
+  MinPyramid(const DistanceField& field, int half_cells, int levels, const Region& region)
+      : pad_(Pad(half_cells, levels)), stride_(field.width() + 2 * pad_) {
     levels_.push_back(field.PaddedSquaredValues(pad_).data());
     const size_t size = field.PaddedSquaredValues(pad_).size();
     const int rows = field.height() + 2 * pad_;
@@ -32,16 +40,20 @@ class MinPyramid {
       const float* below = levels_.back();
       float* level = owned_.emplace_back(std::make_unique_for_overwrite<float[]>(size)).get();
       const int s = 1 << (d - 1);
-      for (int b = 0; b < rows; ++b) {
+      const int beyond = (1 << levels) - (1 << d);
+      const int b_end = std::min(rows, region.row_hi + beyond + 1);
+      const int a_lo = std::max(0, region.col_lo),
+                a_end = std::min(stride_, region.col_hi + beyond + 1);
+      for (int b = std::max(0, region.row_lo); b < b_end; ++b) {
         const float* r0 = below + static_cast<size_t>(b) * stride_;
         // Rows beyond the last are never read by a lattice block: the row itself stands in.
         const float* r1 = b + s < rows ? r0 + static_cast<size_t>(s) * stride_ : r0;
         float* out = level + static_cast<size_t>(b) * stride_;
-        const int inner = stride_ - s;
-        for (int a = 0; a < inner; ++a) {
+        const int inner = std::min(a_end, stride_ - s);
+        for (int a = a_lo; a < inner; ++a) {
           out[a] = std::min(std::min(r0[a], r0[a + s]), std::min(r1[a], r1[a + s]));
         }
-        for (int a = inner; a < stride_; ++a) out[a] = std::min(r0[a], r1[a]);
+        for (int a = std::max(a_lo, inner); a < a_end; ++a) out[a] = std::min(r0[a], r1[a]);
       }
       levels_.push_back(level);
     }
@@ -81,24 +93,31 @@ void BnbOptions::Validate() const {
 
 LatticeSearch BranchAndBoundLattice(const Objective& objective, const Lattice& lattice, int depth) {
   const int h = lattice.half_cells, side = lattice.side();
-  const MinPyramid pyramid(objective.field(), h, depth);
   const double inv_n = 1.0 / static_cast<double>(objective.source_size());
-  // Per heading: each point's offset of the block at lattice translation (0, 0) in the pyramid's
-  // layout, and the τ² of the points off the field.
+  // Per heading: each point's node at lattice translation (0, 0) in the pyramid's padded layout
+  // (its block's first node), and the τ² of the points off the field.
   const int headings = lattice.headings();
-  std::vector<std::vector<std::int32_t>> offsets(static_cast<size_t>(headings));
+  const int corner = MinPyramid::Pad(h, depth) - h;
+  std::vector<std::vector<std::int32_t>> columns(static_cast<size_t>(headings)),
+      rows(static_cast<size_t>(headings));
   std::vector<float> outside(static_cast<size_t>(headings));
-  {
-    std::vector<std::int32_t> us, vs;
-    const int corner = pyramid.pad() - h;
-    for (int k = 0; k < headings; ++k) {
-      objective.LatticeNodes(lattice.HeadingCentre(k), &us, &vs, &outside[k]);
-      std::vector<std::int32_t>& o = offsets[k];
-      o.resize(us.size());
-      for (size_t p = 0; p < us.size(); ++p) {
-        o[p] = (vs[p] + corner) * pyramid.stride() + us[p] + corner;
-      }
+  MinPyramid::Region region{std::numeric_limits<int>::max(), -1, std::numeric_limits<int>::max(),
+                            -1};
+  for (int k = 0; k < headings; ++k) {
+    objective.LatticeNodes(lattice.HeadingCentre(k), &columns[k], &rows[k], &outside[k]);
+    for (size_t p = 0; p < columns[k].size(); ++p) {
+      region.col_lo = std::min(region.col_lo, columns[k][p] += corner);
+      region.col_hi = std::max(region.col_hi, columns[k][p] + side - 1);
+      region.row_lo = std::min(region.row_lo, rows[k][p] += corner);
+      region.row_hi = std::max(region.row_hi, rows[k][p] + side - 1);
     }
+  }
+  const MinPyramid pyramid(objective.field(), h, depth, region);
+  std::vector<std::vector<std::int32_t>> offsets(static_cast<size_t>(headings));
+  for (int k = 0; k < headings; ++k) {
+    std::vector<std::int32_t>& o = offsets[k];
+    o.resize(columns[k].size());
+    for (size_t p = 0; p < o.size(); ++p) o[p] = rows[k][p] * pyramid.stride() + columns[k][p];
   }
   LatticeSearch best;
   best.index = std::numeric_limits<size_t>::max();
