@@ -134,15 +134,6 @@ LatticeSearch BranchAndBoundLattice(const Objective& objective, const Lattice& l
     for (const std::int32_t offset : o) sum += level[offset];
     return static_cast<double>(sum + outside[k]) * inv_n;
   };
-  auto score = [&](int k, int i, int j) {
-    ++best.poses;
-    const double cost = sum_of(k, 0, i, j);
-    const size_t index = lattice.Index(k, j, i);
-    if (cost < best.cost || (cost == best.cost && index < best.index)) {
-      best.cost = cost;
-      best.index = index;
-    }
-  };
   auto bound_of = [&](int k, int d, int i0, int j0) {
     ++best.bounds;
     return sum_of(k, d, i0, j0);
@@ -156,23 +147,51 @@ LatticeSearch BranchAndBoundLattice(const Objective& objective, const Lattice& l
       }
     }
   }
+  // sum_of for the (up to) four children of a block at once: four independent sums, each in point
+  // order, so the same values as one at a time at a quarter of the additions' latency.
+  auto sums_of = [&](int k, int d, const int* i0, const int* j0, int count, double* out) {
+    const float* level = pyramid.Level(d);
+    std::int32_t shift[4];
+    for (int m = 0; m < 4; ++m) {
+      const int c = m < count ? m : 0;
+      shift[m] = j0[c] * pyramid.stride() + i0[c];
+    }
+    float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    for (const std::int32_t offset : offsets[k]) {
+      const float* at = level + offset;
+      for (int m = 0; m < 4; ++m) sum[m] += at[shift[m]];
+    }
+    for (int m = 0; m < count; ++m) out[m] = static_cast<double>(sum[m] + outside[k]) * inv_n;
+  };
   while (!open.empty()) {
     const Block block = open.top();
     open.pop();
     // Every block left bounds at least this one's bound: none can improve.
     if (!can_improve(block.bound, block.first)) break;
     const int half = 1 << (block.d - 1);
+    int i0[4], j0[4], count = 0;
     for (int dj = 0; dj < 2; ++dj) {
       for (int di = 0; di < 2; ++di) {
-        const int i0 = block.i0 + di * half, j0 = block.j0 + dj * half;
-        if (i0 >= side || j0 >= side) continue;
-        if (block.d == 1) {
-          score(block.k, i0, j0);
-          continue;
+        i0[count] = block.i0 + di * half;
+        j0[count] = block.j0 + dj * half;
+        if (i0[count] < side && j0[count] < side) ++count;
+      }
+    }
+    double value[4];
+    sums_of(block.k, block.d - 1, i0, j0, count, value);
+    for (int m = 0; m < count; ++m) {
+      const size_t index = lattice.Index(block.k, j0[m], i0[m]);
+      if (block.d == 1) {  // the children are poses: their costs
+        ++best.poses;
+        if (value[m] < best.cost || (value[m] == best.cost && index < best.index)) {
+          best.cost = value[m];
+          best.index = index;
         }
-        const size_t first = lattice.Index(block.k, j0, i0);
-        const double bound = bound_of(block.k, block.d - 1, i0, j0);
-        if (can_improve(bound, first)) open.push({bound, first, block.k, block.d - 1, i0, j0});
+      } else {
+        ++best.bounds;
+        if (can_improve(value[m], index)) {
+          open.push({value[m], index, block.k, block.d - 1, i0[m], j0[m]});
+        }
       }
     }
   }
