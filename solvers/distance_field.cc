@@ -5,6 +5,10 @@
 #include <limits>
 #include <numeric>
 
+#ifdef __SSE2__
+#include <immintrin.h>
+#endif
+
 #include "models/core/error.h"
 #include "models/core/option_schema.h"
 #include "solvers/batch_kernels.h"
@@ -27,6 +31,18 @@ void CubicWeights(double t, double w[4], double dw[4]) {
   dw[1] = 0.5 * (9.0 * t2 - 10.0 * t);
   dw[2] = 0.5 * (-9.0 * t2 + 8.0 * t + 1.0);
   dw[3] = 0.5 * (3.0 * t2 - 2.0 * t);
+}
+
+// Every value's square root, correctly rounded as std::sqrt, four at a time where SSE2 is (it
+// is on every x86-64; std::sqrt's errno semantics keep the compiler from vectorising it).
+void SquareRoots(std::vector<float>& values) {
+  size_t k = 0;
+#ifdef __SSE2__
+  for (; k + 4 <= values.size(); k += 4) {
+    _mm_storeu_ps(values.data() + k, _mm_sqrt_ps(_mm_loadu_ps(values.data() + k)));
+  }
+#endif
+  for (; k < values.size(); ++k) values[k] = std::sqrt(values[k]);
 }
 
 }  // namespace
@@ -102,13 +118,15 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
   origin_y_ = low.y() - margin;
 
   const float tau2 = static_cast<float>(truncation_ * truncation_);
-  values_.assign(static_cast<size_t>(width_) * height_, tau2);
+  ResetTiles(tau2);
+  // A wall's band is about (2τ / tile side + 1) tiles wide; reserve for a few per point.
+  tiles_.reserve(static_cast<size_t>(kTileNodes) * (4 * points.size() + 16));
   const double inv_res = 1.0 / resolution_;
   const double gap2 = options.max_segment_gap_meters * options.max_segment_gap_meters;
 
   // Squared distance to segment a–b (a point when a == b) for the nodes within τ of it: per row,
   // only the x-interval the capsule can reach (a long diagonal wall would otherwise sweep its
-  // whole bounding box).
+  // whole bounding box), tile by tile.
   auto rasterise = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     const double tau = truncation_;
     const int j0 = std::max(
@@ -140,13 +158,44 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
           std::max(0, static_cast<int>(std::floor((std::min(xa, xb) - tau - origin_x_) * inv_res)));
       const int i1 = std::min(
           width_ - 1, static_cast<int>(std::ceil((std::max(xa, xb) + tau - origin_x_) * inv_res)));
-      float* row = values_.data() + static_cast<size_t>(j) * width_;
+      if (i0 > i1) continue;
       const float qy = static_cast<float>(j) * res - ay;
-      for (int i = i0; i <= i1; ++i) {
-        const float qx = static_cast<float>(i) * res - ax;
-        const float t = std::clamp((qx * ex + qy * ey) * inv_e2, 0.0f, 1.0f);
-        const float dx = qx - t * ex, dy = qy - t * ey;
-        row[i] = std::min(row[i], dx * dx + dy * dy);
+      for (int first = i0 & ~kTileMask; first <= i1; first += kTileSize) {
+        float* row = TileFor(first, j, tau2) + ((j & kTileMask) << kTileShift);
+        // Only nodes in [i0, i1] of this tile row take the value.
+        const int lo = std::max(i0 - first, 0), hi = std::min(i1 - first, kTileMask);
+#ifdef __SSE2__
+        // Four nodes per step: the scalar loop's operations in the same order, so the same bits
+        // (a −0 in the clamp becomes +0, which changes no distance).
+        for (int x = lo & ~3; x <= hi; x += 4) {  // the lanes of [lo, hi] only
+          const __m128i lanes = _mm_add_epi32(_mm_set1_epi32(x), _mm_setr_epi32(0, 1, 2, 3));
+          const __m128 qx =
+              _mm_sub_ps(_mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(lanes, _mm_set1_epi32(first))),
+                                    _mm_set1_ps(res)),
+                         _mm_set1_ps(ax));
+          const __m128 projected =
+              _mm_mul_ps(_mm_add_ps(_mm_mul_ps(qx, _mm_set1_ps(ex)),
+                                    _mm_mul_ps(_mm_set1_ps(qy), _mm_set1_ps(ey))),
+                         _mm_set1_ps(inv_e2));
+          const __m128 t = _mm_min_ps(_mm_max_ps(projected, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+          const __m128 dx = _mm_sub_ps(qx, _mm_mul_ps(t, _mm_set1_ps(ex)));
+          const __m128 dy = _mm_sub_ps(_mm_set1_ps(qy), _mm_mul_ps(t, _mm_set1_ps(ey)));
+          const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+          const __m128 old = _mm_loadu_ps(row + x);
+          const __m128 in_range =
+              _mm_castsi128_ps(_mm_and_si128(_mm_cmpgt_epi32(lanes, _mm_set1_epi32(lo - 1)),
+                                             _mm_cmplt_epi32(lanes, _mm_set1_epi32(hi + 1))));
+          const __m128 take = _mm_and_ps(in_range, _mm_cmplt_ps(d2, old));
+          _mm_storeu_ps(row + x, _mm_or_ps(_mm_and_ps(take, d2), _mm_andnot_ps(take, old)));
+        }
+#else
+        for (int x = lo; x <= hi; ++x) {
+          const float qx = static_cast<float>(first + x) * res - ax;
+          const float t = std::clamp((qx * ex + qy * ey) * inv_e2, 0.0f, 1.0f);
+          const float dx = qx - t * ex, dy = qy - t * ey;
+          row[x] = std::min(row[x], dx * dx + dy * dy);
+        }
+#endif
       }
     }
   };
@@ -181,7 +230,34 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
     k = end;  // the next run starts at this run's end point
     if (k + 1 >= n || (points[k + 1] - points[k]).squaredNorm() > gap2) ++k;
   }
-  for (float& value : values_) value = std::sqrt(value);
+  SquareRoots(tiles_);  // the far tile too: τ² → τ
+}
+
+void DistanceField::ResetTiles(float far_value) {
+  tiles_x_ = (width_ + kTileMask) >> kTileShift;
+  tiles_y_ = (height_ + kTileMask) >> kTileShift;
+  directory_.assign(static_cast<size_t>(tiles_x_) * tiles_y_, 0);
+  tiles_.assign(kTileNodes, far_value);
+}
+
+float* DistanceField::TileFor(int i, int j, float fill) {
+  std::int32_t& tile = directory_[static_cast<size_t>(j >> kTileShift) * tiles_x_ +
+                                  static_cast<size_t>(i >> kTileShift)];
+  if (tile == 0) {
+    tile = static_cast<std::int32_t>(tiles_.size() / kTileNodes);
+    tiles_.resize(tiles_.size() + kTileNodes, fill);
+  }
+  return tiles_.data() + static_cast<size_t>(tile) * kTileNodes;
+}
+
+void DistanceField::CopyRow(int j, float* out) const {
+  const std::int32_t* tiles = directory_.data() + static_cast<size_t>(j >> kTileShift) * tiles_x_;
+  const float* within = tiles_.data() + ((j & kTileMask) << kTileShift);
+  for (int tx = 0; tx < tiles_x_; ++tx) {
+    const float* source = within + static_cast<size_t>(tiles[tx]) * kTileNodes;
+    const int count = std::min(kTileSize, width_ - (tx << kTileShift));
+    std::copy_n(source, count, out + (tx << kTileShift));
+  }
 }
 
 DistanceField DistanceField::FromValues(int width, int height, double resolution_meters,
@@ -201,8 +277,13 @@ DistanceField DistanceField::FromValues(int width, int height, double resolution
   field.origin_x_ = origin.x();
   field.origin_y_ = origin.y();
   const float tau = static_cast<float>(truncation_meters);
-  for (float& value : values) value = std::clamp(value, 0.0f, tau);
-  field.values_ = std::move(values);
+  field.ResetTiles(tau);
+  for (int j = 0; j < height; ++j) {
+    for (int i = 0; i < width; ++i) {
+      field.TileFor(i, j, tau)[((j & kTileMask) << kTileShift) | (i & kTileMask)] =
+          std::clamp(values[static_cast<size_t>(j) * width + i], 0.0f, tau);
+    }
+  }
   return field;
 }
 
@@ -212,9 +293,9 @@ const std::vector<float>& DistanceField::PaddedSquaredValues(int pad) const {
     const float tau2 = static_cast<float>(truncation_ * truncation_);
     padded_squared_.assign(static_cast<size_t>(pw) * (height_ + 2 * pad), tau2);
     for (int j = 0; j < height_; ++j) {
-      const float* row = values_.data() + static_cast<size_t>(j) * width_;
       float* out = padded_squared_.data() + static_cast<size_t>(j + pad) * pw + pad;
-      for (int i = 0; i < width_; ++i) out[i] = row[i] * row[i];
+      CopyRow(j, out);
+      for (int i = 0; i < width_; ++i) out[i] *= out[i];
     }
     padded_pad_ = pad;
   }
@@ -239,10 +320,12 @@ const std::vector<std::uint64_t>& DistanceField::PackedCells() const {
     packed_cells_.resize(static_cast<size_t>(stride) * (height_ + 1));
     std::fill_n(packed_cells_.begin(), stride, kFarCell);
     std::vector<std::uint64_t> row(static_cast<size_t>(width_)), next(row.size());
-    for (int i = 0; i < width_; ++i) next[i] = Quantise(values_[i], to_quanta);
+    std::vector<float> source(static_cast<size_t>(width_));
+    CopyRow(0, source.data());
+    for (int i = 0; i < width_; ++i) next[i] = Quantise(source[i], to_quanta);
     for (int j = 0; j + 1 < height_; ++j) {
       std::swap(row, next);
-      const float* source = values_.data() + static_cast<size_t>(j + 1) * width_;
+      CopyRow(j + 1, source.data());
       for (int i = 0; i < width_; ++i) next[i] = Quantise(source[i], to_quanta);
       std::uint64_t* out = packed_cells_.data() + static_cast<size_t>(j + 1) * stride;
       out[0] = kFarCell;
@@ -292,7 +375,9 @@ double DistanceField::Interpolate(double x, double y, Interpolation interpolatio
     if (d_dy) *d_dy = clamped ? 0.0 : dv / resolution_;
     return std::clamp(value, 0.0, truncation_);
   }
-  const double d00 = At(i, j), d10 = At(i + 1, j), d01 = At(i, j + 1), d11 = At(i + 1, j + 1);
+  float nodes[4];
+  CellNodes(i, j, nodes);
+  const double d00 = nodes[0], d10 = nodes[1], d01 = nodes[2], d11 = nodes[3];
   if (d_dx) *d_dx = ((1.0 - fv) * (d10 - d00) + fv * (d11 - d01)) / resolution_;
   if (d_dy) *d_dy = ((1.0 - fu) * (d01 - d00) + fu * (d11 - d10)) / resolution_;
   return (1.0 - fv) * ((1.0 - fu) * d00 + fu * d10) + fv * ((1.0 - fu) * d01 + fu * d11);

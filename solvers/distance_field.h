@@ -5,6 +5,12 @@
 // of Cartographer's 2D Ceres matcher (Hess et al. 2016, §IV) and of chamfer matching (Barrow et
 // al. 1977).
 //
+// Storage follows the points, not the area: the grid is cut into kTileSize × kTileSize node tiles
+// and only tiles that a segment's τ-capsule reaches are stored (a directory of one index per tile
+// says where; every other tile is the shared far tile, all τ). Preparing a field therefore costs
+// in proportion to the reference's points (their band), not to its extent; the node values are
+// those of a dense grid over the same extent, bit for bit.
+//
 // Threading: interpolation is const; the caches (padded and packed copies) are built on first
 // use, so one field must not be used from two threads at once.
 #pragma once
@@ -51,8 +57,10 @@ struct ObjectiveOptions {
   // Reference points farther than this from the reference sensor are not rasterised: they bound
   // the field's area (and its preparation time) and are too sparse to help.
   double max_range_meters = 40.0;
-  // Upper bound on grid nodes (4 bytes each, and 8 more in the batch kernels' packed copy);
-  // above it the resolution is coarsened to fit.
+  // Upper bound on the grid's nodes, stored or not; above it the resolution is coarsened to fit.
+  // The field stores only the tiles its points reach, but the copies built on demand for many
+  // poses — the batch kernels' packed cells (8 bytes a node), the lattice's padded squares — are
+  // dense over the grid.
   int max_cells = 1 << 20;
 
   template <typename Visitor>
@@ -101,8 +109,48 @@ class DistanceField {
   double truncation_meters() const { return truncation_; }
   Eigen::Vector2d origin() const { return {origin_x_, origin_y_}; }
   // Node value, meters; callers keep 0 <= i < width, 0 <= j < height.
-  float At(int i, int j) const { return values_[static_cast<size_t>(j) * width_ + i]; }
-  const std::vector<float>& values() const { return values_; }
+  float At(int i, int j) const {
+    const std::int32_t tile = directory_[static_cast<size_t>(j >> kTileShift) * tiles_x_ +
+                                         static_cast<size_t>(i >> kTileShift)];
+    return tiles_[static_cast<size_t>(tile) * kTileNodes +
+                  static_cast<size_t>(((j & kTileMask) << kTileShift) | (i & kTileMask))];
+  }
+  // The four nodes of cell (i, j): (i, j), (i+1, j), (i, j+1), (i+1, j+1); callers keep
+  // 0 <= i < width − 1, 0 <= j < height − 1. One tile lookup when the cell is inside a tile.
+  void CellNodes(int i, int j, float nodes[4]) const {
+    if ((i & kTileMask) != kTileMask && (j & kTileMask) != kTileMask) {
+      const float* n =
+          tiles_.data() +
+          static_cast<size_t>(directory_[static_cast<size_t>(j >> kTileShift) * tiles_x_ +
+                                         static_cast<size_t>(i >> kTileShift)]) *
+              kTileNodes +
+          static_cast<size_t>(((j & kTileMask) << kTileShift) | (i & kTileMask));
+      nodes[0] = n[0];
+      nodes[1] = n[1];
+      nodes[2] = n[kTileSize];
+      nodes[3] = n[kTileSize + 1];
+      return;
+    }
+    nodes[0] = At(i, j);
+    nodes[1] = At(i + 1, j);
+    nodes[2] = At(i, j + 1);
+    nodes[3] = At(i + 1, j + 1);
+  }
+  // Row j's node values, width() of them, into `out`.
+  void CopyRow(int j, float* out) const;
+  // The sparse storage: kTileSize × kTileSize node tiles, row-major within a tile; tile t's
+  // nodes at tiles()[t · kTileNodes …]; tile 0 is the far tile (every node τ), the one every
+  // tile of the directory (tiles_x() per row, row-major) names unless a segment reaches it.
+  static constexpr int kTileShift = 3;
+  static constexpr int kTileSize = 1 << kTileShift;
+  static constexpr int kTileMask = kTileSize - 1;
+  static constexpr int kTileNodes = kTileSize * kTileSize;
+  int tiles_x() const { return tiles_x_; }
+  int tiles_y() const { return tiles_y_; }
+  const std::vector<std::int32_t>& directory() const { return directory_; }
+  const std::vector<float>& tiles() const { return tiles_; }
+  // Tiles stored besides the far tile.
+  size_t stored_tiles() const { return tiles_.size() / kTileNodes - 1; }
   // Squared values padded by `pad` nodes of τ² on every side, row-major with width + 2·pad
   // columns; built on first use and cached (so not thread-safe, like the rest of a match).
   const std::vector<float>& PaddedSquaredValues(int pad) const;
@@ -134,7 +182,15 @@ class DistanceField {
   double truncation_ = 0.0;
   double origin_x_ = 0.0;
   double origin_y_ = 0.0;
-  std::vector<float> values_;
+  // Sizes the grid's tile directory (all far) for width_ × height_ nodes.
+  void ResetTiles(float far_value);
+  // The tile holding node (i, j), stored (filled with `fill`) on first use.
+  float* TileFor(int i, int j, float fill);
+
+  int tiles_x_ = 0;
+  int tiles_y_ = 0;
+  std::vector<std::int32_t> directory_;
+  std::vector<float> tiles_;
   mutable int padded_pad_ = -1;
   mutable std::vector<float> padded_squared_;
   mutable std::vector<std::uint64_t> packed_cells_;
@@ -162,7 +218,9 @@ T DistanceField::InterpolateBilinear(const T& x, const T& y) const {
   const int j = static_cast<int>(vs);
   const T fu = u - static_cast<double>(i);
   const T fv = v - static_cast<double>(j);
-  const double d00 = At(i, j), d10 = At(i + 1, j), d01 = At(i, j + 1), d11 = At(i + 1, j + 1);
+  float nodes[4];
+  CellNodes(i, j, nodes);
+  const double d00 = nodes[0], d10 = nodes[1], d01 = nodes[2], d11 = nodes[3];
   return (1.0 - fv) * ((1.0 - fu) * d00 + fu * d10) + fv * ((1.0 - fu) * d01 + fu * d11);
 }
 
