@@ -64,11 +64,13 @@ function(omnilrf_add_library name)
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
-# omnilrf_add_test(<name> [SOURCES ...] DEPS ... [LABELS ...])
+# omnilrf_add_test(<name> [SOURCES ...] DEPS ... [LABELS ...] [COST seconds])
 # One GoogleTest executable per folder; every test case gets the given CTest labels.
-# Without SOURCES, every *_test.cc of the folder is compiled.
+# Without SOURCES, every *_test.cc of the folder is compiled. COST (CTest's property: a parallel
+# run starts the costliest tests first until it has measured them) for an executable whose test
+# cases are the run's long pole, so they do not start last on a fresh clone.
 function(omnilrf_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "SOURCES;DEPS;LABELS" ${ARGN})
   if(NOT ARG_SOURCES)
     file(GLOB ARG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
   endif()
@@ -88,8 +90,12 @@ function(omnilrf_add_test name)
       OMNILRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       OMNILRF_BINARY="$<TARGET_FILE:omnilrf>")
   include(GoogleTest)
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
+  endif()
   gtest_discover_tests(${name}
       PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "OMNILRF_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp"
+      COST ${ARG_COST}
       DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -1,5 +1,12 @@
-omnilrf_add_test(cli_test DEPS omnilrf::tables nlohmann_json::nlohmann_json)
+# The determinism tests reproduce every experiment (three times in a plain build, once under the
+# sanitizers): the longest tests of the run, in their own executable so they start first.
+file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+list(REMOVE_ITEM cli_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.cc)
+omnilrf_add_test(cli_test SOURCES ${cli_test_sources} DEPS omnilrf::tables nlohmann_json::nlohmann_json)
 add_dependencies(cli_test omnilrf)
+omnilrf_add_test(determinism_test SOURCES determinism_test.cc COST 1000
+    DEPS omnilrf::tables nlohmann_json::nlohmann_json)
+add_dependencies(determinism_test omnilrf)
 add_test(NAME fetch_data_verify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fetch_data_test.sh)
 set_tests_properties(fetch_data_verify PROPERTIES LABELS unit
     ENVIRONMENT "OMNILRF_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp")
