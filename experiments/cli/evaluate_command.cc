@@ -46,7 +46,7 @@ void AddEvaluateCommand(CLI::App& app) {
     std::string json;
     std::string csv;
     bool skip_outside = false;
-    std::string interpolation = "nearest";
+    std::string interpolation = "bracket";
   };
   auto args = std::make_shared<Args>();
   CLI::App* evaluate = app.add_subcommand("evaluate", "Score a trajectory against ground truth");
@@ -82,10 +82,10 @@ void AddEvaluateCommand(CLI::App& app) {
                     "leave out relations outside the trajectory's time span instead of failing");
   command
       ->add_option("--interpolation", args->interpolation,
-                   "with --log, T(t) between scans: nearest = the nearest scan's pose moved along "
-                   "the odometry (the report's rule); bracket = both neighbours moved to t and "
-                   "blended by the time fraction, so the odometry's error over the gap is shared "
-                   "out (how much of the error is the gap's, on thinned logs)")
+                   "with --log, T(t) between scans: bracket = both neighbouring scans' poses moved "
+                   "along the odometry to t and blended by the time fraction (the report's rule); "
+                   "nearest = the nearest scan's pose moved to t, so the odometry's whole error "
+                   "over the gap is carried from one side (the two agree on full logs)")
       ->check(CLI::IsMember({"nearest", "bracket"}))
       ->capture_default_str();
   command->callback([args] {

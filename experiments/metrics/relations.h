@@ -2,9 +2,10 @@
 // algorithms" (Autonomous Robots 27(4)), in the planar form of ../shared/data/README.md.
 // For each relation (t1, t2, Δ): δ = (T(t1)⁻¹ T(t2)) ⊖ Δ; the report is mean ± std of |δ_xy|
 // (meters) and |δ_yaw| (degrees) over all relations ("absolute" errors), and of their squares.
-// T(t) is the trajectory pose at the scan nearest in time to t, moved along the raw odometry from
-// that scan's time to t: T(t) = T_k ∘ odo(t_k)⁻¹ ∘ odo(t). Standard deviations are population
-// deviations (divide by N).
+// T(t) is read from the trajectory poses around t, each moved along the raw odometry from its
+// scan's time to t: T_k ∘ odo(t_k)⁻¹ ∘ odo(t) (RelationInterpolation below: the nearest pose, or
+// both neighbours blended, the default). Standard deviations are population deviations (divide
+// by N).
 #pragma once
 
 #include <cstddef>
@@ -53,14 +54,17 @@ struct RelationErrors {
 
 // How T(t) is read between two trajectory poses.
 enum class RelationInterpolation {
-  // The nearest pose moved along the raw odometry (the rule above; every number in the report).
+  // The nearest pose moved along the raw odometry (the rule above, as on the full logs, where the
+  // nearest scan is milliseconds away).
   kNearest,
   // Both neighbours a (before t) and b (after) moved along the raw odometry to t, P_a and P_b,
   // blended by the time fraction w = (t − t_a)/(t_b − t_a): P_a ∘ (w · (P_a⁻¹ P_b)), component
   // by component. The odometry's error over the gap is then shared out as the trajectory's two
   // poses say, instead of being carried whole from one side: on logs thinned to a scan every
   // ~0.5 s it tells how much of a relation error is the gap's (the full logs' published rows
-  // have no gap). Outside the trajectory's span it is kNearest.
+  // have no gap). Outside the trajectory's span it is kNearest. The default: it uses both poses
+  // the trajectory has around t where kNearest uses one, so it is the closer estimate of what the
+  // relation error would be at a scan at t, and as the gap shrinks the two agree.
   kBracket,
 };
 // "nearest", "bracket".
@@ -73,7 +77,7 @@ RelationInterpolation RelationInterpolationFromString(std::string_view name);
 class RelationPoseLookup {
  public:
   RelationPoseLookup(std::span<const TimedPose> trajectory, io::OdometryTrack odometry,
-                     RelationInterpolation interpolation = RelationInterpolation::kNearest);
+                     RelationInterpolation interpolation = RelationInterpolation::kBracket);
   core::Pose2 At(double time_seconds) const;
   const io::OdometryTrack& odometry() const { return odometry_; }
 

@@ -76,7 +76,7 @@ io::G2oGraph ToG2o(const solvers::PoseGraph& graph);
 metrics::RelationErrors LogRelationErrors(
     const io::CarmenLog& log, std::span<const io::TrajectoryPose> trajectory,
     std::span<const io::Relation> relations, double offset_seconds,
-    metrics::RelationInterpolation interpolation = metrics::RelationInterpolation::kNearest);
+    metrics::RelationInterpolation interpolation = metrics::RelationInterpolation::kBracket);
 
 // Localises a simulated run from its true start pose; `drop_walkers` leaves the walkers' beams
 // (the truth masks) out of matching.

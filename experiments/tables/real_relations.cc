@@ -96,7 +96,8 @@ struct RowErrors {
 
 RowErrors ErrorsOf(const io::CarmenLog& log, std::span<const io::TrajectoryPose> trajectory,
                    std::span<const io::Relation> relations, double offset_seconds) {
-  return {pipelines::LogRelationErrors(log, trajectory, relations, offset_seconds),
+  return {pipelines::LogRelationErrors(log, trajectory, relations, offset_seconds,
+                                       metrics::RelationInterpolation::kNearest),
           pipelines::LogRelationErrors(log, trajectory, relations, offset_seconds,
                                        metrics::RelationInterpolation::kBracket)};
 }
@@ -104,7 +105,7 @@ RowErrors ErrorsOf(const io::CarmenLog& log, std::span<const io::TrajectoryPose>
 std::vector<io::Cell> ErrorRow(const std::string& log, const std::string& method,
                                const std::string& settings, const RowErrors& errors, size_t total,
                                io::Cell seconds_per_scan, io::Cell real_time) {
-  const metrics::RelationErrors& e = errors.nearest;
+  const metrics::RelationErrors& e = errors.bracket;
   return {log,
           method,
           settings.empty() ? std::string("-") : settings,
@@ -112,8 +113,8 @@ std::vector<io::Cell> ErrorRow(const std::string& log, const std::string& method
           e.translation_std_meters,
           e.rotation_mean_degrees,
           e.rotation_std_degrees,
-          errors.bracket.translation_mean_meters,
-          errors.bracket.rotation_mean_degrees,
+          errors.nearest.translation_mean_meters,
+          errors.nearest.rotation_mean_degrees,
           static_cast<std::int64_t>(e.count),
           static_cast<std::int64_t>(total),
           seconds_per_scan,
@@ -184,8 +185,8 @@ io::ResultTable RunRealRelations(const RunContext& context) {
                           "translation SD (m)",
                           "rotation mean (deg)",
                           "rotation SD (deg)",
-                          "translation mean, bracket (m)",
-                          "rotation mean, bracket (deg)",
+                          "translation mean, nearest (m)",
+                          "rotation mean, nearest (deg)",
                           "relations used",
                           "relations",
                           "time per scan (ms)",
@@ -279,11 +280,14 @@ io::ResultTable RunRealRelations(const RunContext& context) {
   result.notes = {
       "Relation error of Kümmerle et al. 2009 as in ../shared/data/README.md: for each relation "
       "(t1, t2, Δ) the error of (T(t1)⁻¹ T(t2)) ⊖ Δ, mean and population SD of |translation| and "
-      "|yaw|; T(t) is the pose of the nearest scan moved along the raw odometry to t. Relations "
+      "|yaw|; T(t) is read from the two scans around t, each pose moved along the raw odometry to "
+      "t and the two blended by the time fraction ('bracket'; the 'nearest' columns move the "
+      "nearest scan's pose alone, the README's rule). Relations "
       "more than 1 s outside the trajectory are left out (one of aces'). Offsets: intel exact, "
       "aces and fr079 fitted (README), so those two are slightly optimistic. The intel "
       "corrected poses score 0.064 ± 0.074 m here against the README's 0.068 ± 0.077 m (the "
-      "raw odometry is re-chained across the log's anchor lines; tests/io/io_real_data_test.cc).",
+      "raw odometry is re-chained across the log's anchor lines; tests/io/io_real_data_test.cc) "
+      "by the nearest rule.",
       "omnilrf rows: the incremental localiser (scan-to-map over the 15 nearest keyframes of a "
       "growing keyframe map, odometry increment as the initial guess), from the first scan's "
       "odometry pose, with the default solver options; each match is judged (its correction "
@@ -299,12 +303,13 @@ io::ResultTable RunRealRelations(const RunContext& context) {
       "scan: " +
           gap_note +
           "), where T(t) follows the raw odometry, so every trajectory here, "
-          "the corrected poses included, carries that odometry's error on top of its own; the "
-          "published rows come from the full logs. The 'bracket' columns read T(t) from both "
-          "neighbouring scans instead (each moved along the odometry to t, blended by the time "
-          "fraction; `omnilrf evaluate relations --interpolation bracket`): the drop from the "
-          "plain columns, alike for the corrected poses and omnilrf's, is the part of the error "
-          "the gap costs, not the trajectory.",
+          "the corrected poses included, carries some of that odometry's error on top of its "
+          "own; the published rows come from the full logs, where the gap is milliseconds and "
+          "both rules agree. The 'nearest' columns (`omnilrf evaluate relations --interpolation "
+          "nearest`) carry the whole gap's odometry error from one side; the main columns share "
+          "it out between the two poses the trajectory has around t, the closer estimate of the "
+          "error at a scan at t. The difference, alike for the corrected poses and omnilrf's, is "
+          "the part of the error the gap costs, not the trajectory.",
       "Time per scan and the real-time factor (log duration / wall time of the localiser, one "
       "thread) are timings, not reproducible numbers.",
       "Default set: ceres on each log with the localiser's defaults, without and with loop "

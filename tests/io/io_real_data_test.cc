@@ -129,7 +129,9 @@ TEST(RealRelations, IntelCorrectedPosesScoreNearTheStatedError) {
   const CarmenLog log = ReadCarmenLog(log_path.string());
   const std::vector<Relation> relations =
       ReadRelations((omnilrf::testing::RealDataDir() / "relations" / "intel.relations").string());
-  const metrics::RelationPoseLookup lookup(metrics::ReportedTrajectory(log), log.odometry_track);
+  // The README's figure is by the nearest rule.
+  const metrics::RelationPoseLookup lookup(metrics::ReportedTrajectory(log), log.odometry_track,
+                                           metrics::RelationInterpolation::kNearest);
   const metrics::RelationErrors errors = metrics::EvaluateRelations(
       lookup, relations,
       {.time_offset_seconds = *metrics::KnownLogTimeOffsetSeconds(log_path.string())});

@@ -55,7 +55,7 @@ TEST(RelationPoseLookup, MovesTheNearestPoseAlongOdometry) {
       Track({{0.0, core::Pose2(0, 0, 0)}, {10.0, core::Pose2(10, 0, 1.0)}});
   const std::vector<TimedPose> trajectory = {{2.0, frame * track.At(2.0)},
                                              {8.0, frame * track.At(8.0)}};
-  const RelationPoseLookup lookup(trajectory, track);
+  const RelationPoseLookup lookup(trajectory, track, RelationInterpolation::kNearest);
   for (const double t : {0.5, 3.0, 5.5, 9.0}) {
     EXPECT_TRUE(lookup.At(t).IsApprox(frame * track.At(t), 1e-9, 1e-9)) << t;
   }
@@ -69,7 +69,7 @@ TEST(RelationPoseLookup, BracketSharesTheOdometrysErrorOverTheGapBetweenItsNeigh
       Track({{0.0, core::Pose2(0, 0, 0)}, {10.0, core::Pose2(10, 0, 0)}});
   const std::vector<TimedPose> trajectory = {{2.0, core::Pose2(2, 0, 0)},
                                              {4.0, core::Pose2(4, 0.2, 0.1)}};
-  const RelationPoseLookup nearest(trajectory, track);
+  const RelationPoseLookup nearest(trajectory, track, RelationInterpolation::kNearest);
   const RelationPoseLookup bracket(trajectory, track, RelationInterpolation::kBracket);
   // Nearest: t = 2.9 is carried from t = 2 alone, none of the slide.
   EXPECT_TRUE(nearest.At(2.9).IsApprox(core::Pose2(2.9, 0, 0), 1e-9, 1e-9));
