@@ -159,22 +159,11 @@ bool LoopClosingLocalizer::Verify(int node, int candidate, double radius_meters,
                                   double angle_degrees) {
   const core::Stopwatch stopwatch;
   ++stats_.tries;
-  const auto& keyframes = front_end_.keyframes();
   const core::Pose2& anchor = graph_.nodes().at(candidate);
-  // The candidate's local map, in its frame: its neighbours, none of them recent.
-  std::vector<Eigen::Vector2d> map;
-  const int first = std::max(0, candidate - options_.local_map_half_keyframes);
-  const int last = std::min(node - 1, candidate + options_.local_map_half_keyframes);
-  for (int k = first; k <= last; ++k) {
-    if (travel_[node] - travel_[k] < options_.min_travel_meters) continue;
-    const core::Pose2 into_anchor = core::Pose2::Between(anchor, graph_.nodes().at(k));
-    for (const Eigen::Vector2d& p : keyframes[k].points)
-      map.push_back(into_anchor.TransformPoint(p));
-  }
-  const std::vector<Eigen::Vector2d>& source = keyframes[node].points;
+  const std::vector<Eigen::Vector2d>& source = front_end_.keyframes()[node].points;
   bool accepted = false;
   try {
-    const PreparedReference reference(map, closure_matcher_->scoring_options());
+    const PreparedReference& reference = LocalMap(node, candidate);
     closure_matcher_->set_search_window(
         SearchWindow{.xy_meters = radius_meters, .theta_degrees = angle_degrees});
     closure_matcher_->set_seed(core::DeriveSeed(options_.seed, "loop-closure", node));
@@ -220,6 +209,38 @@ bool LoopClosingLocalizer::Verify(int node, int candidate, double radius_meters,
     Optimize();
   }
   return true;
+}
+
+const PreparedReference& LoopClosingLocalizer::LocalMap(int node, int candidate) {
+  const int first = std::max(0, candidate - options_.local_map_half_keyframes);
+  int last = std::min(node - 1, candidate + options_.local_map_half_keyframes);
+  // travel_ ascends: the keyframes too recent to take part are the last ones of the range.
+  while (last >= first && travel_[node] - travel_[last] < options_.min_travel_meters) --last;
+  const auto it = local_maps_.find(candidate);
+  if (it != local_maps_.end() && it->second.first == first && it->second.last == last &&
+      it->second.optimizations == stats_.optimizations) {
+    return *it->second.reference;
+  }
+  const auto& keyframes = front_end_.keyframes();
+  const core::Pose2& anchor = graph_.nodes().at(candidate);
+  std::vector<Eigen::Vector2d> map;
+  for (int k = first; k <= last; ++k) {
+    const core::Pose2 into_anchor = core::Pose2::Between(anchor, graph_.nodes().at(k));
+    for (const Eigen::Vector2d& p : keyframes[k].points) map.push_back(into_anchor.TransformPoint(p));
+  }
+  // Throws core::InvalidInput for fewer than two points (the caller's: no closure).
+  auto reference =
+      std::make_unique<PreparedReference>(map, closure_matcher_->scoring_options());
+  constexpr size_t kCachedLocalMaps = 16;
+  if (it == local_maps_.end() && local_maps_.size() >= kCachedLocalMaps) {
+    local_maps_.erase(local_maps_.begin());
+  }
+  CachedLocalMap& cached = local_maps_[candidate];
+  cached = {.first = first,
+            .last = last,
+            .optimizations = stats_.optimizations,
+            .reference = std::move(reference)};
+  return *cached.reference;
 }
 
 void LoopClosingLocalizer::Optimize() {

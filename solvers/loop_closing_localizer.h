@@ -24,6 +24,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,9 +55,12 @@ struct LoopClosureOptions {
   double search_angle_degrees = 10.0;
   double search_angle_per_meter = 0.2;
   double search_angle_max_degrees = 30.0;
-  // Candidates verified per try, nearest first, and closures accepted per try.
-  int max_candidates = 1;
-  int max_closures_per_try = 1;
+  // Candidates verified per try, nearest first (distinct passes), and closures accepted per try:
+  // a place seen on several earlier passes is tied to each of them, so one bad closure is
+  // outvoted and the graph is stiffer between passes (3 and 3 lowered the relation error on all
+  // three benchmark logs against 1 and 1; 5 and 5 gained nothing more).
+  int max_candidates = 3;
+  int max_closures_per_try = 3;
   // The local map of a candidate: its keyframes within this many ids either side.
   int local_map_half_keyframes = 5;
   // Verification: fraction of the scan's points within inlier_distance of the local map.
@@ -65,8 +69,12 @@ struct LoopClosureOptions {
   // A closure whose match is degenerate below this condition is rejected.
   double min_condition = Degeneracy::kDegenerateCondition;
   // Covariance floors added to the matches' own (keyframe edges, closure edges): σ in m and deg.
-  double edge_sigma_meters = 0.01;
-  double edge_sigma_degrees = 0.25;
+  // A keyframe edge's match is against a map the previous keyframes built, so consecutive edges'
+  // errors are correlated and their own information overstates them; a floor of a few
+  // centimetres and most of a degree (the front end's typical relative error over a keyframe
+  // step) lets the closures bend the chain where it drifted.
+  double edge_sigma_meters = 0.03;
+  double edge_sigma_degrees = 0.75;
   double closure_sigma_meters = 0.03;
   double closure_sigma_degrees = 0.5;
   // A keyframe edge without a match (an odometry fallback): σ per metre of the step.
@@ -184,6 +192,17 @@ class LoopClosingLocalizer {
   // Verifies candidate `candidate` for node `node`; true when a closure edge was added.
   bool Verify(int node, int candidate, double radius_meters, double angle_degrees);
   void Optimize();
+  // The prepared local map of `candidate` as seen from `node` (its keyframes within
+  // local_map_half_keyframes, none of them recent), in the candidate's frame: built once and
+  // reused while the graph is unchanged and the same keyframes take part (the next keyframes of
+  // a pass along an old one verify against the same few candidates).
+  const PreparedReference& LocalMap(int node, int candidate);
+
+  struct CachedLocalMap {
+    int first = 0, last = 0;  // the keyframes taken part
+    int optimizations = -1;   // stats_.optimizations when it was built
+    std::unique_ptr<PreparedReference> reference;
+  };
 
   IncrementalLocalizer front_end_;
   std::unique_ptr<ScanMatcher> closure_matcher_;
@@ -200,6 +219,7 @@ class LoopClosingLocalizer {
   int closures_since_optimization_ = 0;
   bool disagreement_pending_ = false;  // a closure since the last optimisation disagreed
   LoopClosureStats stats_;
+  std::map<int, CachedLocalMap> local_maps_;  // by candidate; a few, evicted oldest id first
 };
 
 }  // namespace omnilrf::solvers
