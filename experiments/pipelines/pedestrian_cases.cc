@@ -370,6 +370,7 @@ void PedestrianPipeline::ConfirmByTracks(const PedestrianFrame& frame, const cor
     positions.push_back(pose.TransformPoint(cr.candidate.position));
   }
   candidate_tracks_.Step(frame.time_seconds, positions);
+  candidate_tracks_time_ = frame.time_seconds;
   const std::vector<int>& ids = candidate_tracks_.candidate_tracks();
   std::map<int, double> speed;
   for (const people::PersonTrack& t : candidate_tracks_.tracks()) speed[t.id] = t.velocity.norm();
@@ -397,6 +398,15 @@ void PedestrianPipeline::ConfirmByTracks(const PedestrianFrame& frame, const cor
   }
   confirmed_tracks_ = std::move(live);
   fr->seconds += watch.ElapsedSeconds();
+}
+
+std::vector<V> PedestrianPipeline::ConfirmedPeopleAt(double time_seconds) const {
+  std::vector<V> people;
+  const double dt = std::max(0.0, time_seconds - candidate_tracks_time_);
+  for (const people::PersonTrack& t : candidate_tracks_.tracks()) {
+    if (confirmed_tracks_.contains(t.id)) people.push_back(t.position + dt * t.velocity);
+  }
+  return people;
 }
 
 void PedestrianPipeline::Track(const PedestrianFrame& frame, const core::Pose2& pose,

@@ -205,6 +205,9 @@ class PedestrianPipeline {
   // in the world at `pose` (the odometry's prediction suffices), join laser tracks; one on a
   // track the image confirmed before is detected. Once per frame, between Detect and Track.
   void ConfirmByTracks(const PedestrianFrame& frame, const core::Pose2& pose, FrameResult* fr);
+  // Where the candidate tracks the image has confirmed (the people seen so far, target or not)
+  // are predicted at `time_seconds` (world; constant velocity from their last update).
+  std::vector<Eigen::Vector2d> ConfirmedPeopleAt(double time_seconds) const;
   // The tracker's step at `pose` (world pose of the LRF), the frame's scores added to result().
   void Track(const PedestrianFrame& frame, const core::Pose2& pose, FrameResult fr);
   const PipelineResult& result() const { return result_; }
@@ -219,6 +222,7 @@ class PedestrianPipeline {
   people::PeopleTracker candidate_tracks_;
   // Candidate tracks the image confirmed: id → time of the last confirmation (s).
   std::map<int, double> confirmed_tracks_;
+  double candidate_tracks_time_ = 0.0;  // of their last Step (s)
   bool keep_crops_ = false;
   PipelineResult result_;
 };

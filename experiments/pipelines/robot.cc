@@ -134,17 +134,21 @@ RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
 
     // Laser candidates: segmentation + size + range gate, then the static-map cue.
     std::vector<people::PersonCandidate> candidates;
-    std::vector<bool> on_static;  // kept only for being near the target
+    std::vector<bool> on_static;  // kept only for being near a person
+    std::vector<V> people_seen = pipeline.ConfirmedPeopleAt(frame.time_seconds);
+    if (target) people_seen.push_back(*target);
     for (const people::PersonCandidate& cand :
          people::DetectPeople(frame.scan, options.people.laser)) {
       const V at = predicted.TransformPoint(cand.position);
-      const bool on_target = target && (at - *target).norm() <= options.target_exempt_radius_m;
+      const bool on_person = std::any_of(people_seen.begin(), people_seen.end(), [&](const V& p) {
+        return (at - p).norm() <= options.person_exempt_radius_m;
+      });
       bool static_cells = false;
       if (dynamic.AnyProbabilityWithin(at, options.static_cue_radius_m, occupied)) {
         ++rf.candidates_on_dynamic;
       } else if (options.filter_people &&
                  map.static_map().AnyProbabilityWithin(at, options.static_cue_radius_m, occupied)) {
-        if (!on_target) {
+        if (!on_person) {
           ++rf.candidates_dropped_static;
           continue;
         }

@@ -63,9 +63,11 @@ struct RobotOptions {
   maps::DynamicMapOptions map = DefaultMapOptions();
   // The static-map cue: a candidate within this of a cell the static map holds occupied
   // (p ≥ occupied threshold) is structure, not a person — unless it lies within
-  // target_exempt_radius_m of the tracked target's estimate.
+  // person_exempt_radius_m of the tracked target's estimate or of the prediction of a person the
+  // image confirmed before (pipeline.ConfirmedPeopleAt): a person walking along a wall or past a
+  // pillar is the same person there.
   double static_cue_radius_m = 0.15;
-  double target_exempt_radius_m = 0.6;
+  double person_exempt_radius_m = 0.6;
   bool full_images = true;  // whole-frame renders (false: only the candidates' boxes)
   int max_frames = 0;       // > 0: stop after this many frames
   std::function<void(double)> progress = [](double) {};
