@@ -86,7 +86,9 @@ std::vector<PersonCandidate> DetectPeople(const sensors::LaserScan& scan,
     double best = options.max_arm_distance_meters;
     for (size_t k = 0; k < wide.size(); ++k) {
       const double d = (legs[i].centroid - wide[k].centroid).norm();
-      if (d <= best) {
+      const bool beside =
+          std::abs(legs[i].range_meters - wide[k].range_meters) <= options.max_arm_depth_meters;
+      if (d <= best && beside) {
         best = d;
         torso = k;
       }

@@ -11,7 +11,8 @@
 // height) a leg-sized cluster whose centroid lies within max_arm_distance of a torso-sized one is
 // that person's arm, swinging beside the body at the laser's height: it joins the torso's
 // candidate (its beams, the torso's position) instead of standing as a person of its own — in the
-// simulated corridor 1.6–1.75 candidates per walker came from arms before. Clusters beyond
+// simulated corridor 1.6–1.75 candidates per walker came from arms before — unless it lies more
+// than max_arm_depth nearer or farther than the torso (another person, half hidden). Clusters beyond
 // max_range (the
 // thesis' distance factor, 8 m) are dropped: too few points to tell a leg from a chair.
 #pragma once
@@ -41,6 +42,10 @@ struct LaserPeopleOptions {
   // 0.45 m: an arm's centroid lies ≤ 0.35 m from a 0.4 m torso's, while two people walking side
   // by side are ≥ 0.6 m apart.
   double max_arm_distance_meters = 0.45;
+  // ... and lies at most this much nearer or farther from the laser than the torso: an arm
+  // swings beside the body, while a leg-sized cluster well in front of or behind a torso is
+  // another person, the torso half hiding them or something else hiding most of them.
+  double max_arm_depth_meters = 0.25;
   // A person stands in free space: no scan point other than the candidate's own (and the two
   // beams beside it) may lie within this distance of its position. Rejects wall fragments and
   // furniture pieces next to other structure. 0 turns the test off.
@@ -60,6 +65,9 @@ struct LaserPeopleOptions {
     v("wide_clusters", wide_clusters, "", "a cluster wider than a leg may be a person (torso)");
     v("max_arm_distance_m", max_arm_distance_meters, "m",
       "a leg-sized cluster this near a torso is its arm (0: never)", core::AtLeast(0.0));
+    v("max_arm_depth_m", max_arm_depth_meters, "m",
+      "... and within this of the torso's range (else a half-hidden person)",
+      core::AtLeast(0.0));
     v("clearance_m", clearance_meters, "m", "free space around a person (0: no test)",
       core::AtLeast(0.0));
   }

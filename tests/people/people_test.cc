@@ -95,6 +95,22 @@ TEST(LaserPeople, AnArmBesideATorsoJoinsItsCandidate) {
   EXPECT_EQ(near_off, 3);
 }
 
+TEST(LaserPeople, ALegSizedClusterWellInFrontOfATorsoIsNotItsArm) {
+  // A 0.4 m torso at 2 m and, 0.4 m from its cluster's centroid but 0.3 m nearer the laser, a
+  // sliver of another person (what shows of someone mostly hidden): two candidates, not one
+  // person with an arm. With the depth rule off (any depth) the sliver joins the torso.
+  const sensors::LaserScan scan = WallWithDiscs({{{2.0, 0.0}, 0.2}, {{1.5, 0.25}, 0.04}});
+  const auto near_count = [&](const people::LaserPeopleOptions& options) {
+    int n = 0;
+    for (const auto& c : people::DetectPeople(scan, options)) n += c.range_meters < 4.0 ? 1 : 0;
+    return n;
+  };
+  EXPECT_EQ(near_count({}), 2);
+  people::LaserPeopleOptions any_depth;
+  any_depth.max_arm_depth_meters = 10.0;
+  EXPECT_EQ(near_count(any_depth), 1);
+}
+
 TEST(LaserPeople, LegHeightRulesKeepLegsInFreeSpaceAndDropWallPieces) {
   // Legs in free space, legs 0.2 m in front of the wall, and a post as wide as a torso.
   std::vector<Disc> discs = Legs({2.0, 0.0});
