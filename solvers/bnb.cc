@@ -14,6 +14,17 @@
 namespace omnilrf::solvers {
 namespace {
 
+// out[a] = min(r0[a], r0[a + s], r1[a], r1[a + s]) for a in [lo, end): a pyramid level's row.
+// Minima are exact, so the AVX2 clone (where the CPU has it) writes the same values.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+__attribute__((target_clones("avx2", "default")))
+#endif
+void MinOfFour(const float* r0, const float* r1, int s, int lo, int end, float* out) {
+  for (int a = lo; a < end; ++a) {
+    out[a] = std::min(std::min(r0[a], r0[a + s]), std::min(r1[a], r1[a + s]));
+  }
+}
+
 // The lattice field's squared values F² (τ² off the grid) and their minima over blocks of
 // 2^d × 2^d nodes, d = 1 … levels — Cartographer's precomputation grids (Hess et al. 2016,
 // §V-C), a minimum where theirs is a maximum: level d at node (a, b) holds the minimum of F² over
@@ -44,15 +55,13 @@ class MinPyramid {
       const int b_end = std::min(rows, region.row_hi + beyond + 1);
       const int a_lo = std::max(0, region.col_lo),
                 a_end = std::min(stride_, region.col_hi + beyond + 1);
+      const int inner = std::min(a_end, stride_ - s);
       for (int b = std::max(0, region.row_lo); b < b_end; ++b) {
         const float* r0 = below + static_cast<size_t>(b) * stride_;
         // Rows beyond the last are never read by a lattice block: the row itself stands in.
         const float* r1 = b + s < rows ? r0 + static_cast<size_t>(s) * stride_ : r0;
         float* out = level + static_cast<size_t>(b) * stride_;
-        const int inner = std::min(a_end, stride_ - s);
-        for (int a = a_lo; a < inner; ++a) {
-          out[a] = std::min(std::min(r0[a], r0[a + s]), std::min(r1[a], r1[a + s]));
-        }
+        MinOfFour(r0, r1, s, a_lo, inner, out);
         for (int a = std::max(a_lo, inner); a < a_end; ++a) out[a] = std::min(r0[a], r1[a]);
       }
       levels_.push_back(level);
@@ -83,6 +92,116 @@ struct Later {
   }
 };
 
+// Every heading's points as node offsets into the pyramid's padded layout at lattice translation
+// (0, 0) (a block's first node), one flat array, and the τ² of each heading's points off the field.
+struct HeadingNodes {
+  std::vector<std::int32_t> offsets;
+  std::vector<size_t> first;  // heading k's offsets are [first[k], first[k + 1])
+  std::vector<float> outside;
+};
+
+// The search itself (BranchAndBoundLattice, once the pyramid and the nodes are ready).
+class BlockSearch {
+ public:
+  BlockSearch(const Lattice& lattice, const MinPyramid& pyramid, const HeadingNodes& nodes,
+              size_t points)
+      : lattice_(lattice),
+        pyramid_(pyramid),
+        nodes_(nodes),
+        inv_n_(1.0 / static_cast<double>(points)) {
+    best_.index = std::numeric_limits<size_t>::max();
+    best_.cost = std::numeric_limits<double>::infinity();
+  }
+
+  LatticeSearch Run(int depth) {
+    const int side = lattice_.side(), root = 1 << depth;
+    for (int k = 0; k < lattice_.headings(); ++k) {
+      int i0[4], j0[4], count = 0;
+      for (int j = 0; j < side; j += root) {
+        for (int i = 0; i < side; i += root) {
+          i0[count] = i;
+          j0[count] = j;
+          if (++count == 4) Bound(k, depth, i0, j0, &count);
+        }
+      }
+      if (count > 0) Bound(k, depth, i0, j0, &count);
+    }
+    while (!open_.empty()) {
+      const Block block = open_.top();
+      open_.pop();
+      // Every block left bounds at least this one's bound: none can improve.
+      if (!CanImprove(block.bound, block.first)) break;
+      const int half = 1 << (block.d - 1);
+      int i0[4], j0[4], count = 0;
+      for (int dj = 0; dj < 2; ++dj) {
+        for (int di = 0; di < 2; ++di) {
+          i0[count] = block.i0 + di * half;
+          j0[count] = block.j0 + dj * half;
+          if (i0[count] < side && j0[count] < side) ++count;
+        }
+      }
+      if (block.d == 1) {  // the children are poses: their costs
+        double value[4];
+        Sums(block.k, 0, i0, j0, count, value);
+        for (int m = 0; m < count; ++m) {
+          ++best_.poses;
+          const size_t index = lattice_.Index(block.k, j0[m], i0[m]);
+          if (value[m] < best_.cost || (value[m] == best_.cost && index < best_.index)) {
+            best_.cost = value[m];
+            best_.index = index;
+          }
+        }
+      } else {
+        Bound(block.k, block.d - 1, i0, j0, &count);
+      }
+    }
+    return best_;
+  }
+
+ private:
+  bool CanImprove(double bound, size_t first) const {
+    return bound < best_.cost || (bound == best_.cost && first < best_.index);
+  }
+  // The lattice cost with level d's values at up to four blocks (i0[m], j0[m]) of heading k: a
+  // bound of each block (d > 0), a pose's cost (d = 0). Four independent sums, each in point order
+  // as Objective::EvaluateLattice sums (single precision), so the same values as one at a time at
+  // a quarter of the additions' latency.
+  void Sums(int k, int d, const int* i0, const int* j0, int count, double* out) const {
+    const float* level = pyramid_.Level(d);
+    std::int32_t shift[4];
+    for (int m = 0; m < 4; ++m) {
+      const int c = m < count ? m : 0;
+      shift[m] = j0[c] * pyramid_.stride() + i0[c];
+    }
+    float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    const std::int32_t* offset = nodes_.offsets.data();
+    for (size_t p = nodes_.first[k]; p < nodes_.first[k + 1]; ++p) {
+      const float* at = level + offset[p];
+      for (int m = 0; m < 4; ++m) sum[m] += at[shift[m]];
+    }
+    const float outside = nodes_.outside[k];
+    for (int m = 0; m < count; ++m) out[m] = static_cast<double>(sum[m] + outside) * inv_n_;
+  }
+  // Bounds the `*count` blocks of level d and queues those that can still improve.
+  void Bound(int k, int d, const int* i0, const int* j0, int* count) {
+    double value[4];
+    Sums(k, d, i0, j0, *count, value);
+    for (int m = 0; m < *count; ++m) {
+      ++best_.bounds;
+      const size_t index = lattice_.Index(k, j0[m], i0[m]);
+      if (CanImprove(value[m], index)) open_.push({value[m], index, k, d, i0[m], j0[m]});
+    }
+    *count = 0;
+  }
+
+  const Lattice& lattice_;
+  const MinPyramid& pyramid_;
+  const HeadingNodes& nodes_;
+  double inv_n_;
+  LatticeSearch best_;
+  std::priority_queue<Block, std::vector<Block>, Later> open_;
+};
+
 }  // namespace
 
 void BnbOptions::Validate() const {
@@ -92,109 +211,34 @@ void BnbOptions::Validate() const {
 }
 
 LatticeSearch BranchAndBoundLattice(const Objective& objective, const Lattice& lattice, int depth) {
-  const int h = lattice.half_cells, side = lattice.side();
-  const double inv_n = 1.0 / static_cast<double>(objective.source_size());
-  // Per heading: each point's node at lattice translation (0, 0) in the pyramid's padded layout
-  // (its block's first node), and the τ² of the points off the field.
-  const int headings = lattice.headings();
+  const int h = lattice.half_cells, side = lattice.side(), headings = lattice.headings();
   const int corner = MinPyramid::Pad(h, depth) - h;
-  std::vector<std::vector<std::int32_t>> columns(static_cast<size_t>(headings)),
-      rows(static_cast<size_t>(headings));
-  std::vector<float> outside(static_cast<size_t>(headings));
+  // The nodes (column, row) in the padded layout, and the region the lattice's blocks start in.
+  HeadingNodes nodes;
+  nodes.first.assign(1, 0);
+  nodes.outside.resize(static_cast<size_t>(headings));
+  std::vector<std::int32_t> columns, rows, all_columns, all_rows;
   MinPyramid::Region region{std::numeric_limits<int>::max(), -1, std::numeric_limits<int>::max(),
                             -1};
   for (int k = 0; k < headings; ++k) {
-    objective.LatticeNodes(lattice.HeadingCentre(k), &columns[k], &rows[k], &outside[k]);
-    for (size_t p = 0; p < columns[k].size(); ++p) {
-      region.col_lo = std::min(region.col_lo, columns[k][p] += corner);
-      region.col_hi = std::max(region.col_hi, columns[k][p] + side - 1);
-      region.row_lo = std::min(region.row_lo, rows[k][p] += corner);
-      region.row_hi = std::max(region.row_hi, rows[k][p] + side - 1);
+    objective.LatticeNodes(lattice.HeadingCentre(k), &columns, &rows, &nodes.outside[k]);
+    for (size_t p = 0; p < columns.size(); ++p) {
+      const std::int32_t c = columns[p] + corner, r = rows[p] + corner;
+      region.col_lo = std::min(region.col_lo, c);
+      region.col_hi = std::max(region.col_hi, c + side - 1);
+      region.row_lo = std::min(region.row_lo, r);
+      region.row_hi = std::max(region.row_hi, r + side - 1);
+      all_columns.push_back(c);
+      all_rows.push_back(r);
     }
+    nodes.first.push_back(all_columns.size());
   }
   const MinPyramid pyramid(objective.field(), h, depth, region);
-  std::vector<std::vector<std::int32_t>> offsets(static_cast<size_t>(headings));
-  for (int k = 0; k < headings; ++k) {
-    std::vector<std::int32_t>& o = offsets[k];
-    o.resize(columns[k].size());
-    for (size_t p = 0; p < o.size(); ++p) o[p] = rows[k][p] * pyramid.stride() + columns[k][p];
+  nodes.offsets.resize(all_columns.size());
+  for (size_t p = 0; p < all_columns.size(); ++p) {
+    nodes.offsets[p] = all_rows[p] * pyramid.stride() + all_columns[p];
   }
-  LatticeSearch best;
-  best.index = std::numeric_limits<size_t>::max();
-  best.cost = std::numeric_limits<double>::infinity();
-  auto can_improve = [&](double bound, size_t first) {
-    return bound < best.cost || (bound == best.cost && first < best.index);
-  };
-  // The lattice cost with level d's values: a bound of the block (d > 0), the pose's cost (d = 0),
-  // summed as Objective::EvaluateLattice sums (points in order, single precision).
-  auto sum_of = [&](int k, int d, int i0, int j0) {
-    const std::vector<std::int32_t>& o = offsets[k];
-    const float* level = pyramid.Level(d) + j0 * pyramid.stride() + i0;
-    float sum = 0.0f;
-    for (const std::int32_t offset : o) sum += level[offset];
-    return static_cast<double>(sum + outside[k]) * inv_n;
-  };
-  auto bound_of = [&](int k, int d, int i0, int j0) {
-    ++best.bounds;
-    return sum_of(k, d, i0, j0);
-  };
-  std::priority_queue<Block, std::vector<Block>, Later> open;
-  const int root = 1 << depth;
-  for (int k = 0; k < headings; ++k) {
-    for (int j0 = 0; j0 < side; j0 += root) {
-      for (int i0 = 0; i0 < side; i0 += root) {
-        open.push({bound_of(k, depth, i0, j0), lattice.Index(k, j0, i0), k, depth, i0, j0});
-      }
-    }
-  }
-  // sum_of for the (up to) four children of a block at once: four independent sums, each in point
-  // order, so the same values as one at a time at a quarter of the additions' latency.
-  auto sums_of = [&](int k, int d, const int* i0, const int* j0, int count, double* out) {
-    const float* level = pyramid.Level(d);
-    std::int32_t shift[4];
-    for (int m = 0; m < 4; ++m) {
-      const int c = m < count ? m : 0;
-      shift[m] = j0[c] * pyramid.stride() + i0[c];
-    }
-    float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-    for (const std::int32_t offset : offsets[k]) {
-      const float* at = level + offset;
-      for (int m = 0; m < 4; ++m) sum[m] += at[shift[m]];
-    }
-    for (int m = 0; m < count; ++m) out[m] = static_cast<double>(sum[m] + outside[k]) * inv_n;
-  };
-  while (!open.empty()) {
-    const Block block = open.top();
-    open.pop();
-    // Every block left bounds at least this one's bound: none can improve.
-    if (!can_improve(block.bound, block.first)) break;
-    const int half = 1 << (block.d - 1);
-    int i0[4], j0[4], count = 0;
-    for (int dj = 0; dj < 2; ++dj) {
-      for (int di = 0; di < 2; ++di) {
-        i0[count] = block.i0 + di * half;
-        j0[count] = block.j0 + dj * half;
-        if (i0[count] < side && j0[count] < side) ++count;
-      }
-    }
-    double value[4];
-    sums_of(block.k, block.d - 1, i0, j0, count, value);
-    for (int m = 0; m < count; ++m) {
-      const size_t index = lattice.Index(block.k, j0[m], i0[m]);
-      if (block.d == 1) {  // the children are poses: their costs
-        ++best.poses;
-        if (value[m] < best.cost || (value[m] == best.cost && index < best.index)) {
-          best.cost = value[m];
-          best.index = index;
-        }
-      } else {
-        ++best.bounds;
-        if (can_improve(value[m], index)) {
-          open.push({value[m], index, block.k, block.d - 1, i0[m], j0[m]});
-        }
-      }
-    }
-  }
+  const LatticeSearch best = BlockSearch(lattice, pyramid, nodes, objective.source_size()).Run(depth);
   objective.CountEvaluation(best.bounds + best.poses);
   return best;
 }
