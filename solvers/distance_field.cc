@@ -375,12 +375,11 @@ double DistanceField::Interpolate(double x, double y, Interpolation interpolatio
     if (d_dy) *d_dy = clamped ? 0.0 : dv / resolution_;
     return std::clamp(value, 0.0, truncation_);
   }
-  float nodes[4];
-  CellNodes(i, j, nodes);
-  const double d00 = nodes[0], d10 = nodes[1], d01 = nodes[2], d11 = nodes[3];
-  if (d_dx) *d_dx = ((1.0 - fv) * (d10 - d00) + fv * (d11 - d01)) / resolution_;
-  if (d_dy) *d_dy = ((1.0 - fu) * (d01 - d00) + fu * (d11 - d10)) / resolution_;
-  return (1.0 - fv) * ((1.0 - fu) * d00 + fu * d10) + fv * ((1.0 - fu) * d01 + fu * d11);
+  double gx, gy;
+  const double value = BilinearWithGradient(x, y, &gx, &gy);
+  if (d_dx) *d_dx = gx;
+  if (d_dy) *d_dy = gy;
+  return value;
 }
 
 }  // namespace omnilrf::solvers

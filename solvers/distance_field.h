@@ -24,6 +24,10 @@
 #include <type_traits>
 #include <vector>
 
+#ifdef __SSE2__
+#include <immintrin.h>
+#endif
+
 #include "models/core/option_schema.h"
 
 namespace omnilrf::solvers {
@@ -170,6 +174,11 @@ class DistanceField {
   double Interpolate(double x, double y, Interpolation interpolation, double* d_dx = nullptr,
                      double* d_dy = nullptr) const;
 
+  // Interpolate(x, y, kBilinear, d_dx, d_dy), inline: the refinements' hot path (the same
+  // operations in the same order, so the same bits; the two divisions by the cell are one packed
+  // division where SSE2 is).
+  double BilinearWithGradient(double x, double y, double* d_dx, double* d_dy) const;
+
   // Bilinear interpolation on any scalar type T (double, or an automatic-differentiation type
   // whose value part is the member `.a`, as ceres::Jet). Derivatives flow through the weights.
   template <typename T>
@@ -205,6 +214,38 @@ double ScalarPart(const T& value) {
   } else {
     return value.a;
   }
+}
+
+// (a / r, b / r), each correctly rounded as the scalar division.
+inline void DivideBoth(double a, double b, double r, double* qa, double* qb) {
+#ifdef __SSE2__
+  const __m128d q = _mm_div_pd(_mm_set_pd(b, a), _mm_set1_pd(r));
+  *qa = _mm_cvtsd_f64(q);
+  *qb = _mm_cvtsd_f64(_mm_unpackhi_pd(q, q));
+#else
+  *qa = a / r;
+  *qb = b / r;
+#endif
+}
+
+inline double DistanceField::BilinearWithGradient(double x, double y, double* d_dx,
+                                                  double* d_dy) const {
+  double u, v;
+  DivideBoth(x - origin_x_, y - origin_y_, resolution_, &u, &v);
+  if (!(u >= 0.0 && v >= 0.0 && u < width_ - 1 && v < height_ - 1)) {
+    *d_dx = 0.0;
+    *d_dy = 0.0;
+    return truncation_;
+  }
+  const int i = static_cast<int>(u);
+  const int j = static_cast<int>(v);
+  const double fu = u - i, fv = v - j;
+  float nodes[4];
+  CellNodes(i, j, nodes);
+  const double d00 = nodes[0], d10 = nodes[1], d01 = nodes[2], d11 = nodes[3];
+  DivideBoth((1.0 - fv) * (d10 - d00) + fv * (d11 - d01), (1.0 - fu) * (d01 - d00) + fu * (d11 - d10),
+             resolution_, d_dx, d_dy);
+  return (1.0 - fv) * ((1.0 - fu) * d00 + fu * d10) + fv * ((1.0 - fu) * d01 + fu * d11);
 }
 
 template <typename T>

@@ -241,11 +241,12 @@ double Objective::EvaluateWithGradient(const core::Pose2& pose, Eigen::Vector3d*
   const double c = std::cos(pose.theta()), s = std::sin(pose.theta());
   double sum = 0.0;
   Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  const bool bilinear = options_.interpolation == Interpolation::kBilinear;
   for (const Eigen::Vector2d& p : source_) {
     double ddx, ddy;
-    const double d =
-        field_->Interpolate(c * p.x() - s * p.y() + pose.x(), s * p.x() + c * p.y() + pose.y(),
-                            options_.interpolation, &ddx, &ddy);
+    const double x = c * p.x() - s * p.y() + pose.x(), y = s * p.x() + c * p.y() + pose.y();
+    const double d = bilinear ? field_->BilinearWithGradient(x, y, &ddx, &ddy)
+                              : field_->Interpolate(x, y, options_.interpolation, &ddx, &ddy);
     sum += d * d;
     g.x() += d * ddx;
     g.y() += d * ddy;
@@ -263,12 +264,13 @@ void Objective::Residuals(const core::Pose2& pose, Eigen::VectorXd* residuals,
   const Eigen::Index n = static_cast<Eigen::Index>(source_.size());
   residuals->resize(n);
   if (jacobian) jacobian->resize(n, 3);
+  const bool bilinear = options_.interpolation == Interpolation::kBilinear;
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Vector2d& p = source_[static_cast<size_t>(i)];
     double ddx, ddy;
-    (*residuals)(i) =
-        field_->Interpolate(c * p.x() - s * p.y() + pose.x(), s * p.x() + c * p.y() + pose.y(),
-                            options_.interpolation, &ddx, &ddy);
+    const double x = c * p.x() - s * p.y() + pose.x(), y = s * p.x() + c * p.y() + pose.y();
+    (*residuals)(i) = bilinear ? field_->BilinearWithGradient(x, y, &ddx, &ddy)
+                               : field_->Interpolate(x, y, options_.interpolation, &ddx, &ddy);
     if (jacobian) {
       (*jacobian)(i, 0) = ddx;
       (*jacobian)(i, 1) = ddy;
