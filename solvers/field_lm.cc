@@ -26,7 +26,7 @@ SearchOutcome RefineOnObjective(const Objective& objective, const core::Pose2& s
                                 const FieldLmOptions& options) {
   const double k = options.huber_fraction * objective.options().truncation_meters;
   Eigen::VectorXd r, r_try;
-  Eigen::MatrixX3d j;
+  Eigen::MatrixX3d j, j_try;
   SearchOutcome outcome;
   outcome.pose = start;
   outcome.termination = TerminationReason::kMaxIterations;
@@ -58,7 +58,9 @@ SearchOutcome RefineOnObjective(const Objective& objective, const core::Pose2& s
       if (!step.allFinite()) break;
       const core::Pose2 next(outcome.pose.x() + step.x(), outcome.pose.y() + step.y(),
                              outcome.pose.theta() + step.z());
-      objective.Residuals(next, &r_try);
+      // With the Jacobian: a kept step's residuals and Jacobian are those the next iteration
+      // needs (the same values a second pass at the new pose would give, one pass fewer).
+      objective.Residuals(next, &r_try, &j_try);
       const double next_cost = HuberCost(r_try, k);
       if (next_cost <= cost) {
         const bool small = std::hypot(step.x(), step.y()) < options.translation_tolerance_meters &&
@@ -72,7 +74,8 @@ SearchOutcome RefineOnObjective(const Objective& objective, const core::Pose2& s
           outcome.termination = TerminationReason::kConverged;
           return outcome;
         }
-        objective.Residuals(outcome.pose, &r, &j);
+        r.swap(r_try);
+        j.swap(j_try);
       } else {
         lambda *= 10.0;
       }
