@@ -97,6 +97,13 @@ void Avx2Sums(bool nearest, const KernelInput& in, const PoseTerms* poses, size_
 void Avx512Sums(bool nearest, const KernelInput& in, const PoseTerms* poses, size_t count,
                 float* sums, const float* bounds);
 
+// Objective::Residuals on a bilinear field for points [0, k) of `points`, k the largest multiple
+// of four <= n, returned: r[i] = field.BilinearWithGradient(x_i, y_i, &gx[i], &gy[i]) at
+// (x_i, y_i) = (c p.x − s p.y + tx, s p.x + c p.y + ty), pose = {c, s, tx, ty}, bit for bit. AVX2
+// (the caller checks CpuHas(kAvx2)); 0 where the vector kernels are not compiled.
+size_t BilinearResidualsAvx2(const DistanceField& field, const Eigen::Vector2d* points, size_t n,
+                             const double pose[4], double* r, double* gx, double* gy);
+
 // Whether this CPU runs `kernel`, detected once.
 bool CpuHas(BatchKernel kernel);
 // The sums with `kernel` (which the CPU must have).

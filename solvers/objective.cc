@@ -265,7 +265,29 @@ void Objective::Residuals(const core::Pose2& pose, Eigen::VectorXd* residuals,
   residuals->resize(n);
   if (jacobian) jacobian->resize(n, 3);
   const bool bilinear = options_.interpolation == Interpolation::kBilinear;
-  for (Eigen::Index i = 0; i < n; ++i) {
+  Eigen::Index first = 0;
+  if (bilinear && ActiveBatchKernel() != BatchKernel::kPortable && CpuHas(BatchKernel::kAvx2)) {
+    // The field gradients straight into the Jacobian's first two columns (or scratch).
+    thread_local std::vector<double> scratch;
+    double *gx, *gy;
+    if (jacobian) {
+      gx = jacobian->col(0).data();
+      gy = jacobian->col(1).data();
+    } else {
+      scratch.resize(2 * static_cast<size_t>(n));
+      gx = scratch.data();
+      gy = gx + n;
+    }
+    const double terms[4] = {c, s, pose.x(), pose.y()};
+    first = static_cast<Eigen::Index>(internal::BilinearResidualsAvx2(
+        *field_, source_.data(), source_.size(), terms, residuals->data(), gx, gy));
+    for (Eigen::Index i = 0; jacobian && i < first; ++i) {
+      const Eigen::Vector2d& p = source_[static_cast<size_t>(i)];
+      const double ddx = gx[i], ddy = gy[i];
+      (*jacobian)(i, 2) = ddx * (-s * p.x() - c * p.y()) + ddy * (c * p.x() - s * p.y());
+    }
+  }
+  for (Eigen::Index i = first; i < n; ++i) {
     const Eigen::Vector2d& p = source_[static_cast<size_t>(i)];
     double ddx, ddy;
     const double x = c * p.x() - s * p.y() + pose.x(), y = s * p.x() + c * p.y() + pose.y();

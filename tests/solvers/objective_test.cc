@@ -357,5 +357,38 @@ TEST_F(ObjectiveOnRoom, ResidualJacobianMatchesGradient) {
   EXPECT_NEAR((2.0 / static_cast<double>(r.size()) * j.transpose() * r - g).norm(), 0.0, 1e-10);
 }
 
+// The vector residual pass (AVX2 where the CPU has it) against the field's own scalar bilinear
+// interpolation, point by point and bit for bit, with some points off the field.
+TEST_F(ObjectiveOnRoom, ResidualsEqualTheFieldsBilinearInterpolationBitForBit) {
+  const Objective objective(pair_.reference, pair_.source);
+  const DistanceField& field = objective.field();
+  for (const core::Pose2& pose : {core::Pose2(0.31, -0.16, 0.11), core::Pose2(3.0, -2.5, 1.2),
+                                  core::Pose2(-0.02, 0.04, -0.3)}) {
+    Eigen::VectorXd r, r_alone;
+    Eigen::MatrixX3d j;
+    objective.Residuals(pose, &r, &j);
+    objective.Residuals(pose, &r_alone);
+    const double c = std::cos(pose.theta()), s = std::sin(pose.theta());
+    size_t off_field = 0;
+    for (size_t i = 0; i < objective.source_size(); ++i) {
+      const Eigen::Vector2d& p = objective.source()[i];
+      double dx, dy;
+      const double d = field.Interpolate(c * p.x() - s * p.y() + pose.x(),
+                                         s * p.x() + c * p.y() + pose.y(), Interpolation::kBilinear,
+                                         &dx, &dy);
+      const auto k = static_cast<Eigen::Index>(i);
+      off_field += d == field.truncation_meters();
+      ASSERT_EQ(r(k), d) << "point " << i;
+      ASSERT_EQ(r_alone(k), d) << "point " << i;
+      ASSERT_EQ(j(k, 0), dx) << "point " << i;
+      ASSERT_EQ(j(k, 1), dy) << "point " << i;
+      ASSERT_EQ(j(k, 2), dx * (-s * p.x() - c * p.y()) + dy * (c * p.x() - s * p.y()));
+    }
+    if (pose.x() == 3.0) {
+      EXPECT_GT(off_field, 0u);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace omnilrf::solvers
