@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -87,9 +88,19 @@ Cell CellOf(const RealPairs& real, double t_m, double r_deg) {
   return cell;
 }
 
-// Matches every pair once from its guess; returns the wall time (ms) and counts the successes.
+// CPU time of this thread (ms): the head-to-head ratios compare single-threaded runs, and on a
+// shared machine wall time also counts the other processes' turns.
+double ThreadMilliseconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return 1e3 * static_cast<double>(now.tv_sec) + 1e-6 * static_cast<double>(now.tv_nsec);
+}
+
+// Matches every pair once from its guess; returns the wall time (ms), adds the thread's CPU time
+// (ms) to `*cpu_ms` when given and counts the successes.
 double MatchEveryPair(omnilrf::solvers::ScanMatcher& matcher, const RealPairs& real,
-                      const Cell& cell, int* successes) {
+                      const Cell& cell, int* successes, double* cpu_ms = nullptr) {
+  const double cpu_start = ThreadMilliseconds();
   const auto start = std::chrono::steady_clock::now();
   *successes = 0;
   for (size_t k = 0; k < real.pairs.size(); ++k) {
@@ -100,6 +111,7 @@ double MatchEveryPair(omnilrf::solvers::ScanMatcher& matcher, const RealPairs& r
         matcher.Match(*pair.reference, *pair.source, cell.guesses[k]);
     *successes += metrics::BasinSuccess(r.pose, pair.truth, real.protocol);
   }
+  if (cpu_ms) *cpu_ms += ThreadMilliseconds() - cpu_start;
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
 }
@@ -123,7 +135,8 @@ void BM_RealPairs(benchmark::State& state, const std::string& name, double t_m, 
 }
 
 // `name` against today's `correlative` on the same pairs and guesses, alternating within each
-// iteration so both see the same machine load: ratio = correlative's time / name's (> 1: faster).
+// iteration so both see the same machine load: speedup = correlative's wall time / name's (> 1:
+// faster), cpu_speedup the same with each thread's CPU time (steadier on a loaded machine).
 void BM_VersusCorrelative(benchmark::State& state, const std::string& name, double t_m,
                           double r_deg) {
   const std::optional<RealPairs>& real = IntelPairs();
@@ -135,16 +148,18 @@ void BM_VersusCorrelative(benchmark::State& state, const std::string& name, doub
   auto matcher = omnilrf::solvers::CreateScanMatcher(name);
   auto correlative = omnilrf::solvers::CreateScanMatcher("correlative");
   int successes = 0, correlative_successes = 0;
-  double ours_ms = 0.0, correlative_ms = 0.0;
+  double ours_ms = 0.0, correlative_ms = 0.0, ours_cpu_ms = 0.0, correlative_cpu_ms = 0.0;
   for (auto _ : state) {
-    ours_ms += MatchEveryPair(*matcher, *real, cell, &successes);
-    correlative_ms += MatchEveryPair(*correlative, *real, cell, &correlative_successes);
+    ours_ms += MatchEveryPair(*matcher, *real, cell, &successes, &ours_cpu_ms);
+    correlative_ms +=
+        MatchEveryPair(*correlative, *real, cell, &correlative_successes, &correlative_cpu_ms);
   }
   const double pairs =
       static_cast<double>(real->pairs.size()) * static_cast<double>(state.iterations());
   state.counters["ms_per_pair"] = ours_ms / pairs;
   state.counters["correlative_ms_per_pair"] = correlative_ms / pairs;
   state.counters["speedup"] = correlative_ms / ours_ms;
+  state.counters["cpu_speedup"] = correlative_cpu_ms / ours_cpu_ms;
   state.counters["success_rate"] = successes / static_cast<double>(real->pairs.size());
   state.counters["correlative_success_rate"] =
       correlative_successes / static_cast<double>(real->pairs.size());
