@@ -104,6 +104,26 @@ void Avx512Sums(bool nearest, const KernelInput& in, const PoseTerms* poses, siz
 size_t BilinearResidualsAvx2(const DistanceField& field, const Eigen::Vector2d* points, size_t n,
                              const double pose[4], double* r, double* gx, double* gy);
 
+// One segment's capsule in one field row, in the field's frame (m, single precision): the segment
+// starts at (ax, ay) and runs along (ex, ey), 1 / |e|² (0 for a point), the cell, and the row's
+// y − ay.
+struct CapsuleRow {
+  float ax, ex, ey, inv_e2, res, qy;
+};
+// Nodes [i0, i1] of one field row, whose tiles (columns first, first + kTileSize, …; count of
+// them) hold the row at base + offsets[t]: each becomes min(itself, squared distance to the
+// segment). Every version computes the same operations in the same order, so the same bits (a
+// −0 in the clamp becomes +0, which changes no distance). The field's rasterisation
+// (DistanceField's constructor), here so that tests can hold the versions against each other.
+using RowKernel = void (*)(float* base, const size_t* offsets, int count, int first, int i0,
+                           int i1, const CapsuleRow& c);
+
+void CapsuleRowPortable(float* base, const size_t* offsets, int count, int first, int i0, int i1,
+                        const CapsuleRow& c);
+// AVX2, a tile row (8 nodes) per step; where the CPU has it (CpuHas(kAvx2)).
+void CapsuleRowAvx2(float* base, const size_t* offsets, int count, int first, int i0, int i1,
+                    const CapsuleRow& c);
+
 // Whether this CPU runs `kernel`, detected once.
 bool CpuHas(BatchKernel kernel);
 // The sums with `kernel` (which the CPU must have).

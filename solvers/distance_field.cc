@@ -16,6 +16,11 @@
 namespace omnilrf::solvers {
 namespace {
 
+using internal::CapsuleRow;
+using internal::CapsuleRowAvx2;
+using internal::CapsuleRowPortable;
+using internal::CpuHas;
+using internal::RowKernel;
 using internal::kFarCell;
 using internal::kQuantum;
 using internal::Quantise;
@@ -34,16 +39,187 @@ void CubicWeights(double t, double w[4], double dw[4]) {
 }
 
 // Every value's square root, correctly rounded as std::sqrt, four at a time where SSE2 is (it
-// is on every x86-64; std::sqrt's errno semantics keep the compiler from vectorising it).
-void SquareRoots(std::vector<float>& values) {
+// is on every x86-64; std::sqrt's errno semantics keep the compiler from vectorising it). Most
+// stored nodes are still τ² (`far`), whose root is the same constant: four of them are stored
+// without a square root.
+void SquareRoots(std::vector<float>& values, float far) {
   size_t k = 0;
 #ifdef __SSE2__
+  const __m128 far4 = _mm_set1_ps(far), root4 = _mm_sqrt_ps(far4);
   for (; k + 4 <= values.size(); k += 4) {
-    _mm_storeu_ps(values.data() + k, _mm_sqrt_ps(_mm_loadu_ps(values.data() + k)));
+    const __m128 v = _mm_loadu_ps(values.data() + k);
+    const bool all_far = _mm_movemask_ps(_mm_cmpneq_ps(v, far4)) == 0;
+    _mm_storeu_ps(values.data() + k, all_far ? root4 : _mm_sqrt_ps(v));
   }
 #endif
   for (; k < values.size(); ++k) values[k] = std::sqrt(values[k]);
 }
+
+}  // namespace
+
+namespace internal {
+void CapsuleRowPortable(float* base, const size_t* offsets, int count, int first, int i0, int i1,
+                        const CapsuleRow& c) {
+  constexpr int kSize = DistanceField::kTileSize;
+  for (int t = 0; t < count; ++t, first += kSize) {
+    float* row = base + offsets[t];
+    const int lo = std::max(i0 - first, 0), hi = std::min(i1 - first, kSize - 1);
+#ifdef __SSE2__
+    for (int x = lo & ~3; x <= hi; x += 4) {  // four nodes per step, the lanes of [lo, hi] only
+      const __m128i lanes = _mm_add_epi32(_mm_set1_epi32(x), _mm_setr_epi32(0, 1, 2, 3));
+      const __m128 qx =
+          _mm_sub_ps(_mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(lanes, _mm_set1_epi32(first))),
+                                _mm_set1_ps(c.res)),
+                     _mm_set1_ps(c.ax));
+      const __m128 projected =
+          _mm_mul_ps(_mm_add_ps(_mm_mul_ps(qx, _mm_set1_ps(c.ex)),
+                                _mm_mul_ps(_mm_set1_ps(c.qy), _mm_set1_ps(c.ey))),
+                     _mm_set1_ps(c.inv_e2));
+      const __m128 s = _mm_min_ps(_mm_max_ps(projected, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+      const __m128 dx = _mm_sub_ps(qx, _mm_mul_ps(s, _mm_set1_ps(c.ex)));
+      const __m128 dy = _mm_sub_ps(_mm_set1_ps(c.qy), _mm_mul_ps(s, _mm_set1_ps(c.ey)));
+      const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+      const __m128 old = _mm_loadu_ps(row + x);
+      const __m128 in_range =
+          _mm_castsi128_ps(_mm_and_si128(_mm_cmpgt_epi32(lanes, _mm_set1_epi32(lo - 1)),
+                                         _mm_cmplt_epi32(lanes, _mm_set1_epi32(hi + 1))));
+      const __m128 take = _mm_and_ps(in_range, _mm_cmplt_ps(d2, old));
+      _mm_storeu_ps(row + x, _mm_or_ps(_mm_and_ps(take, d2), _mm_andnot_ps(take, old)));
+    }
+#else
+    for (int x = lo; x <= hi; ++x) {
+      const float qx = static_cast<float>(first + x) * c.res - c.ax;
+      const float s = std::clamp((qx * c.ex + c.qy * c.ey) * c.inv_e2, 0.0f, 1.0f);
+      const float dx = qx - s * c.ex, dy = c.qy - s * c.ey;
+      row[x] = std::min(row[x], dx * dx + dy * dy);
+    }
+#endif
+  }
+}
+
+#ifdef OMNILRF_X86_KERNELS
+// A tile row (kTileSize = 8 nodes) per step. No FMA in the target: nothing can be fused.
+__attribute__((target("avx2"))) void CapsuleRowAvx2(float* base, const size_t* offsets, int count,
+                                                    int first, int i0, int i1,
+                                                    const CapsuleRow& c) {
+  static_assert(DistanceField::kTileSize == 8);
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256 res = _mm256_set1_ps(c.res), ax = _mm256_set1_ps(c.ax);
+  const __m256 ex = _mm256_set1_ps(c.ex), ey = _mm256_set1_ps(c.ey);
+  const __m256 qy = _mm256_set1_ps(c.qy), qy_ey = _mm256_mul_ps(qy, ey);
+  const __m256 inv_e2 = _mm256_set1_ps(c.inv_e2), one = _mm256_set1_ps(1.0f);
+  for (int t = 0; t < count; ++t, first += 8) {
+    float* row = base + offsets[t];
+    const int lo = std::max(i0 - first, 0), hi = std::min(i1 - first, 7);
+    const __m256 qx = _mm256_sub_ps(
+        _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_add_epi32(lanes, _mm256_set1_epi32(first))), res),
+        ax);
+    const __m256 projected = _mm256_mul_ps(_mm256_add_ps(_mm256_mul_ps(qx, ex), qy_ey), inv_e2);
+    const __m256 s = _mm256_min_ps(_mm256_max_ps(projected, _mm256_setzero_ps()), one);
+    const __m256 dx = _mm256_sub_ps(qx, _mm256_mul_ps(s, ex));
+    const __m256 dy = _mm256_sub_ps(qy, _mm256_mul_ps(s, ey));
+    const __m256 d2 = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy));
+    const __m256 old = _mm256_loadu_ps(row);
+    const __m256 in_range =
+        _mm256_castsi256_ps(_mm256_and_si256(_mm256_cmpgt_epi32(lanes, _mm256_set1_epi32(lo - 1)),
+                                             _mm256_cmpgt_epi32(_mm256_set1_epi32(hi + 1), lanes)));
+    const __m256 take = _mm256_and_ps(in_range, _mm256_cmp_ps(d2, old, _CMP_LT_OQ));
+    _mm256_storeu_ps(row, _mm256_blendv_ps(old, d2, take));
+  }
+}
+#else
+void CapsuleRowAvx2(float* base, const size_t* offsets, int count, int first, int i0, int i1,
+                    const CapsuleRow& c) {
+  CapsuleRowPortable(base, offsets, count, first, i0, i1, c);
+}
+#endif
+
+}  // namespace internal
+
+namespace {
+
+// What the rasterisation writes into: the field's grid and its tile storage.
+struct RasterGrid {
+  double origin_x, origin_y, resolution, inv_res, tau;
+  int width, height, tiles_x;
+  float tau2;  // a new tile's nodes
+  std::vector<std::int32_t>* directory;
+  std::vector<float>* tiles;
+  size_t* row_offsets;  // scratch: tiles_x + 1
+};
+
+// Squared distance to segment a–b (a point when a == b) for the nodes within τ of it: per row,
+// only the x-interval the capsule can reach (a long diagonal wall would otherwise sweep its
+// whole bounding box), tile by tile. Compiled twice (RasteriseSegmentPortable and, with SSE4.1's
+// rounding and the AVX2 row kernel, RasteriseSegmentAvx2): the same operations, the same bits.
+template <bool kAvx2>
+[[gnu::always_inline]] inline void RasteriseSegment(RasterGrid& g, const Eigen::Vector2d& a,
+                                                    const Eigen::Vector2d& b) {
+  constexpr int kShift = DistanceField::kTileShift, kMask = DistanceField::kTileMask;
+  const double tau = g.tau;
+  const int j0 = std::max(
+      0, static_cast<int>(std::floor((std::min(a.y(), b.y()) - tau - g.origin_y) * g.inv_res)));
+  const int j1 = std::min(
+      g.height - 1,
+      static_cast<int>(std::ceil((std::max(a.y(), b.y()) + tau - g.origin_y) * g.inv_res)));
+  const float ax = static_cast<float>(a.x() - g.origin_x),
+              ay = static_cast<float>(a.y() - g.origin_y);
+  const float ex = static_cast<float>(b.x() - a.x()), ey = static_cast<float>(b.y() - a.y());
+  const float e2 = ex * ex + ey * ey;
+  const float inv_e2 = e2 > 0.0f ? 1.0f / e2 : 0.0f;
+  const float res = static_cast<float>(g.resolution);
+  CapsuleRow capsule{.ax = ax, .ex = ex, .ey = ey, .inv_e2 = inv_e2, .res = res, .qy = 0.0f};
+  const double dy_seg = b.y() - a.y();
+  for (int j = j0; j <= j1; ++j) {
+    const double y = g.origin_y + j * g.resolution;
+    // Parameter range of the segment within τ of this row, then its x-range ± τ.
+    double s0 = 0.0, s1 = 1.0;
+    if (std::abs(dy_seg) > 1e-12) {
+      s0 = (y - tau - a.y()) / dy_seg;
+      s1 = (y + tau - a.y()) / dy_seg;
+      if (s0 > s1) std::swap(s0, s1);
+      s0 = std::max(s0, 0.0);
+      s1 = std::min(s1, 1.0);
+      if (s0 > s1) continue;
+    }
+    const double xa = a.x() + s0 * (b.x() - a.x()), xb = a.x() + s1 * (b.x() - a.x());
+    const int i0 = std::max(
+        0, static_cast<int>(std::floor((std::min(xa, xb) - tau - g.origin_x) * g.inv_res)));
+    const int i1 = std::min(
+        g.width - 1, static_cast<int>(std::ceil((std::max(xa, xb) + tau - g.origin_x) * g.inv_res)));
+    if (i0 > i1) continue;
+    // The row's tiles (allocated first: allocating may move the storage), then its nodes.
+    int count = 0;
+    const size_t tile_row = static_cast<size_t>(j >> kShift) * static_cast<size_t>(g.tiles_x);
+    const size_t within = static_cast<size_t>((j & kMask) << kShift);
+    for (int first = i0 & ~kMask; first <= i1; first += DistanceField::kTileSize) {
+      std::int32_t& tile = (*g.directory)[tile_row + static_cast<size_t>(first >> kShift)];
+      if (tile == 0) {  // as DistanceField::TileFor
+        tile = static_cast<std::int32_t>(g.tiles->size() / DistanceField::kTileNodes);
+        g.tiles->resize(g.tiles->size() + DistanceField::kTileNodes, g.tau2);
+      }
+      g.row_offsets[count++] = static_cast<size_t>(tile) * DistanceField::kTileNodes + within;
+    }
+    capsule.qy = static_cast<float>(j) * res - ay;
+    (kAvx2 ? CapsuleRowAvx2 : CapsuleRowPortable)(g.tiles->data(), g.row_offsets, count,
+                                                  i0 & ~kMask, i0, i1, capsule);
+  }
+}
+
+void RasteriseSegmentPortable(RasterGrid& g, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  RasteriseSegment<false>(g, a, b);
+}
+
+#ifdef OMNILRF_X86_KERNELS
+__attribute__((target("avx2"))) void RasteriseSegmentAvx2(RasterGrid& g, const Eigen::Vector2d& a,
+                                                          const Eigen::Vector2d& b) {
+  RasteriseSegment<true>(g, a, b);
+}
+#else
+void RasteriseSegmentAvx2(RasterGrid& g, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  RasteriseSegment<false>(g, a, b);
+}
+#endif
 
 }  // namespace
 
@@ -124,80 +300,25 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
   const double inv_res = 1.0 / resolution_;
   const double gap2 = options.max_segment_gap_meters * options.max_segment_gap_meters;
 
-  // Squared distance to segment a–b (a point when a == b) for the nodes within τ of it: per row,
-  // only the x-interval the capsule can reach (a long diagonal wall would otherwise sweep its
-  // whole bounding box), tile by tile.
+  std::vector<size_t> row_offsets(static_cast<size_t>(tiles_x_) + 1);
+  RasterGrid grid{.origin_x = origin_x_,
+                  .origin_y = origin_y_,
+                  .resolution = resolution_,
+                  .inv_res = inv_res,
+                  .tau = truncation_,
+                  .width = width_,
+                  .height = height_,
+                  .tiles_x = tiles_x_,
+                  .tau2 = tau2,
+                  .directory = &directory_,
+                  .tiles = &tiles_,
+                  .row_offsets = row_offsets.data()};
+  const auto rasterise_segment =
+      ActiveBatchKernel() != BatchKernel::kPortable && CpuHas(BatchKernel::kAvx2)
+          ? RasteriseSegmentAvx2
+          : RasteriseSegmentPortable;
   auto rasterise = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    const double tau = truncation_;
-    const int j0 = std::max(
-        0, static_cast<int>(std::floor((std::min(a.y(), b.y()) - tau - origin_y_) * inv_res)));
-    const int j1 =
-        std::min(height_ - 1,
-                 static_cast<int>(std::ceil((std::max(a.y(), b.y()) + tau - origin_y_) * inv_res)));
-    const float ax = static_cast<float>(a.x() - origin_x_),
-                ay = static_cast<float>(a.y() - origin_y_);
-    const float ex = static_cast<float>(b.x() - a.x()), ey = static_cast<float>(b.y() - a.y());
-    const float e2 = ex * ex + ey * ey;
-    const float inv_e2 = e2 > 0.0f ? 1.0f / e2 : 0.0f;
-    const float res = static_cast<float>(resolution_);
-    const double dy_seg = b.y() - a.y();
-    for (int j = j0; j <= j1; ++j) {
-      const double y = origin_y_ + j * resolution_;
-      // Parameter range of the segment within τ of this row, then its x-range ± τ.
-      double s0 = 0.0, s1 = 1.0;
-      if (std::abs(dy_seg) > 1e-12) {
-        s0 = (y - tau - a.y()) / dy_seg;
-        s1 = (y + tau - a.y()) / dy_seg;
-        if (s0 > s1) std::swap(s0, s1);
-        s0 = std::max(s0, 0.0);
-        s1 = std::min(s1, 1.0);
-        if (s0 > s1) continue;
-      }
-      const double xa = a.x() + s0 * (b.x() - a.x()), xb = a.x() + s1 * (b.x() - a.x());
-      const int i0 =
-          std::max(0, static_cast<int>(std::floor((std::min(xa, xb) - tau - origin_x_) * inv_res)));
-      const int i1 = std::min(
-          width_ - 1, static_cast<int>(std::ceil((std::max(xa, xb) + tau - origin_x_) * inv_res)));
-      if (i0 > i1) continue;
-      const float qy = static_cast<float>(j) * res - ay;
-      for (int first = i0 & ~kTileMask; first <= i1; first += kTileSize) {
-        float* row = TileFor(first, j, tau2) + ((j & kTileMask) << kTileShift);
-        // Only nodes in [i0, i1] of this tile row take the value.
-        const int lo = std::max(i0 - first, 0), hi = std::min(i1 - first, kTileMask);
-#ifdef __SSE2__
-        // Four nodes per step: the scalar loop's operations in the same order, so the same bits
-        // (a −0 in the clamp becomes +0, which changes no distance).
-        for (int x = lo & ~3; x <= hi; x += 4) {  // the lanes of [lo, hi] only
-          const __m128i lanes = _mm_add_epi32(_mm_set1_epi32(x), _mm_setr_epi32(0, 1, 2, 3));
-          const __m128 qx =
-              _mm_sub_ps(_mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(lanes, _mm_set1_epi32(first))),
-                                    _mm_set1_ps(res)),
-                         _mm_set1_ps(ax));
-          const __m128 projected =
-              _mm_mul_ps(_mm_add_ps(_mm_mul_ps(qx, _mm_set1_ps(ex)),
-                                    _mm_mul_ps(_mm_set1_ps(qy), _mm_set1_ps(ey))),
-                         _mm_set1_ps(inv_e2));
-          const __m128 t = _mm_min_ps(_mm_max_ps(projected, _mm_setzero_ps()), _mm_set1_ps(1.0f));
-          const __m128 dx = _mm_sub_ps(qx, _mm_mul_ps(t, _mm_set1_ps(ex)));
-          const __m128 dy = _mm_sub_ps(_mm_set1_ps(qy), _mm_mul_ps(t, _mm_set1_ps(ey)));
-          const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
-          const __m128 old = _mm_loadu_ps(row + x);
-          const __m128 in_range =
-              _mm_castsi128_ps(_mm_and_si128(_mm_cmpgt_epi32(lanes, _mm_set1_epi32(lo - 1)),
-                                             _mm_cmplt_epi32(lanes, _mm_set1_epi32(hi + 1))));
-          const __m128 take = _mm_and_ps(in_range, _mm_cmplt_ps(d2, old));
-          _mm_storeu_ps(row + x, _mm_or_ps(_mm_and_ps(take, d2), _mm_andnot_ps(take, old)));
-        }
-#else
-        for (int x = lo; x <= hi; ++x) {
-          const float qx = static_cast<float>(first + x) * res - ax;
-          const float t = std::clamp((qx * ex + qy * ey) * inv_e2, 0.0f, 1.0f);
-          const float dx = qx - t * ex, dy = qy - t * ey;
-          row[x] = std::min(row[x], dx * dx + dy * dy);
-        }
-#endif
-      }
-    }
+    rasterise_segment(grid, a, b);
   };
   // Runs of consecutive points closer than the gap, simplified greedily into segments that stay
   // within `simplify_tolerance_meters` of every point they replace: indoor walls become a few long
@@ -230,7 +351,7 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
     k = end;  // the next run starts at this run's end point
     if (k + 1 >= n || (points[k + 1] - points[k]).squaredNorm() > gap2) ++k;
   }
-  SquareRoots(tiles_);  // the far tile too: τ² → τ
+  SquareRoots(tiles_, tau2);  // the far tile too: τ² → τ
 }
 
 void DistanceField::ResetTiles(float far_value) {

@@ -3,6 +3,8 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <limits>
 
 #include <cmath>
@@ -10,6 +12,7 @@
 #include "models/core/error.h"
 #include "models/core/rng.h"
 #include "models/sensors/synthetic_scans.h"
+#include "solvers/batch_kernels.h"
 
 namespace omnilrf::solvers {
 namespace {
@@ -66,6 +69,42 @@ TEST(DistanceField, NodesHoldTheTruncatedDistanceToTheJoinedReference) {
           std::min({DistanceToSegment(q, points[0], points[1]),
                     DistanceToSegment(q, points[1], points[2]), (q - points[3]).norm(), 0.3});
       ASSERT_NEAR(field.At(i, j), truth, 1e-5) << i << "," << j;
+    }
+  }
+}
+
+// The field's rasterisation, AVX2 (where the CPU has it) against the portable version: the same
+// bits on every node of random capsules, rows and node ranges, segments and points.
+TEST(DistanceField, EveryRasterisationKernelWritesTheSameBits) {
+  if (!internal::CpuHas(BatchKernel::kAvx2)) GTEST_SKIP() << "this CPU has no AVX2";
+  core::Rng rng(7);
+  constexpr int kTiles = 5, kSize = DistanceField::kTileSize;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const bool point = trial % 5 == 0;
+    const float ex = point ? 0.0f : static_cast<float>(rng.Uniform(-1.0, 1.0));
+    const float ey = point ? 0.0f : static_cast<float>(rng.Uniform(-1.0, 1.0));
+    const float e2 = ex * ex + ey * ey;
+    const internal::CapsuleRow capsule{.ax = static_cast<float>(rng.Uniform(0.0, 2.0)),
+                                       .ex = ex,
+                                       .ey = ey,
+                                       .inv_e2 = e2 > 0.0f ? 1.0f / e2 : 0.0f,
+                                       .res = 0.05f,
+                                       .qy = static_cast<float>(rng.Uniform(-0.3, 0.3))};
+    const int first = kSize * static_cast<int>(rng.Uniform(0.0, 20.0));
+    const int i0 = first + static_cast<int>(rng.Uniform(0.0, kSize));
+    const int i1 = std::min(first + kTiles * kSize - 1,
+                            i0 + static_cast<int>(rng.Uniform(0.0, kTiles * kSize)));
+    const int count = (i1 - first) / kSize + 1;
+    std::vector<float> portable(kTiles * kSize), avx2;
+    for (float& node : portable) node = static_cast<float>(rng.Uniform(0.0, 0.03));
+    avx2 = portable;
+    std::vector<size_t> offsets(kTiles);
+    for (int t = 0; t < kTiles; ++t) offsets[static_cast<size_t>(t)] = static_cast<size_t>(t * kSize);
+    internal::CapsuleRowPortable(portable.data(), offsets.data(), count, first, i0, i1, capsule);
+    internal::CapsuleRowAvx2(avx2.data(), offsets.data(), count, first, i0, i1, capsule);
+    for (size_t k = 0; k < portable.size(); ++k) {
+      ASSERT_EQ(std::bit_cast<std::uint32_t>(portable[k]), std::bit_cast<std::uint32_t>(avx2[k]))
+          << "trial " << trial << " node " << k;
     }
   }
 }
