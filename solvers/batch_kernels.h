@@ -124,6 +124,19 @@ void CapsuleRowPortable(float* base, const size_t* offsets, int count, int first
 void CapsuleRowAvx2(float* base, const size_t* offsets, int count, int first, int i0, int i1,
                     const CapsuleRow& c);
 
+// Objective::LatticeNodes' terms: the heading's cos and sin, the centre, the field's origin and
+// 1 / cell, its nodes.
+struct LatticeTerms {
+  double c, s, center_x, center_y, origin_x, origin_y, inv_res;
+  int width, height;
+};
+// Objective::LatticeNodes for points [0, k) of `points`, k the largest multiple of four <= n,
+// returned: the nodes of the points on the field appended at u[*stored], v[*stored] (in point
+// order, *stored counting them), *outside counting the others; bit for bit the scalar pass. AVX2
+// (the caller checks CpuHas(kAvx2)); 0 where the vector kernels are not compiled.
+size_t LatticeNodesAvx2(const Eigen::Vector2d* points, size_t n, const LatticeTerms& t,
+                        std::int32_t* u, std::int32_t* v, size_t* stored, size_t* outside);
+
 // Whether this CPU runs `kernel`, detected once.
 bool CpuHas(BatchKernel kernel);
 // The sums with `kernel` (which the CPU must have).

@@ -212,10 +212,27 @@ void Objective::LatticeNodes(const core::Pose2& center, std::vector<std::int32_t
   const double inv_res = 1.0 / field.resolution_meters();
   const double c = std::cos(center.theta()), s = std::sin(center.theta());
   const float tau2 = static_cast<float>(max_cost());
-  u->clear();
-  v->clear();
+  u->resize(source_.size());
+  v->resize(source_.size());
   *outside = 0.0f;
-  for (const Eigen::Vector2d& p : source_) {
+  size_t first = 0, stored = 0, off_field = 0;
+  if (ActiveBatchKernel() != BatchKernel::kPortable && CpuHas(BatchKernel::kAvx2)) {
+    const internal::LatticeTerms terms{.c = c,
+                                       .s = s,
+                                       .center_x = center.x(),
+                                       .center_y = center.y(),
+                                       .origin_x = field.origin().x(),
+                                       .origin_y = field.origin().y(),
+                                       .inv_res = inv_res,
+                                       .width = field.width(),
+                                       .height = field.height()};
+    first = internal::LatticeNodesAvx2(source_.data(), source_.size(), terms, u->data(), v->data(),
+                                       &stored, &off_field);
+    // τ² once per point off the field, as the scalar pass adds it (all terms equal: the order
+    // of the points does not matter).
+    for (size_t k = 0; k < off_field; ++k) *outside += tau2;
+  }
+  for (const Eigen::Vector2d& p : std::span(source_).subspan(first)) {
     const double pu = (c * p.x() - s * p.y() + center.x() - field.origin().x()) * inv_res;
     const double pv = (s * p.x() + c * p.y() + center.y() - field.origin().y()) * inv_res;
     // std::lround (halves away from zero) without the library call, a tenth of a lattice's
@@ -231,9 +248,11 @@ void Objective::LatticeNodes(const core::Pose2& center, std::vector<std::int32_t
       *outside += tau2;  // approximation: treated as off the field for the whole block
       continue;
     }
-    u->push_back(static_cast<std::int32_t>(iu));
-    v->push_back(static_cast<std::int32_t>(iv));
+    (*u)[stored] = static_cast<std::int32_t>(iu);
+    (*v)[stored++] = static_cast<std::int32_t>(iv);
   }
+  u->resize(stored);
+  v->resize(stored);
 }
 
 double Objective::EvaluateWithGradient(const core::Pose2& pose, Eigen::Vector3d* gradient) const {

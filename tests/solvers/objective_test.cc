@@ -429,5 +429,39 @@ TEST_F(ObjectiveOnRoom, ResidualsEqualTheFieldsBilinearInterpolationBitForBit) {
   }
 }
 
+// The lattice's nearest nodes (AVX2 where the CPU has it) against std::lround of the same
+// coordinates, point by point, with headings that put points off the field.
+TEST_F(ObjectiveOnRoom, LatticeNodesAreTheRoundedNodesOfThePointsOnTheField) {
+  const Objective objective(pair_.reference, pair_.source);
+  const DistanceField& field = objective.field();
+  for (const core::Pose2& center : {core::Pose2(0.31, -0.16, 0.11), core::Pose2(4.0, -3.0, 2.0),
+                                    core::Pose2(-0.02, 0.04, -0.3)}) {
+    std::vector<std::int32_t> u, v;
+    float outside = 0.0f;
+    objective.LatticeNodes(center, &u, &v, &outside);
+    const double c = std::cos(center.theta()), s = std::sin(center.theta());
+    const double inv_res = 1.0 / field.resolution_meters();
+    size_t stored = 0, off_field = 0;
+    for (const Eigen::Vector2d& p : objective.source()) {
+      const long iu =
+          std::lround((c * p.x() - s * p.y() + center.x() - field.origin().x()) * inv_res);
+      const long iv =
+          std::lround((s * p.x() + c * p.y() + center.y() - field.origin().y()) * inv_res);
+      if (iu < 0 || iv < 0 || iu >= field.width() || iv >= field.height()) {
+        ++off_field;
+        continue;
+      }
+      ASSERT_LT(stored, u.size());
+      EXPECT_EQ(u[stored], iu);
+      EXPECT_EQ(v[stored], iv);
+      ++stored;
+    }
+    EXPECT_EQ(stored, u.size());
+    float expected_outside = 0.0f;
+    for (size_t k = 0; k < off_field; ++k) expected_outside += static_cast<float>(objective.max_cost());
+    EXPECT_EQ(outside, expected_outside);
+  }
+}
+
 }  // namespace
 }  // namespace omnilrf::solvers
