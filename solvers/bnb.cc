@@ -213,31 +213,30 @@ void BnbOptions::Validate() const {
 LatticeSearch BranchAndBoundLattice(const Objective& objective, const Lattice& lattice, int depth) {
   const int h = lattice.half_cells, side = lattice.side(), headings = lattice.headings();
   const int corner = MinPyramid::Pad(h, depth) - h;
-  // The nodes (column, row) in the padded layout, and the region the lattice's blocks start in.
+  // The nodes in the pyramid's padded layout (its stride: the field's width and a pad each side),
+  // and the region the lattice's blocks start in.
+  const int stride = objective.field().width() + 2 * MinPyramid::Pad(h, depth);
   HeadingNodes nodes;
   nodes.first.assign(1, 0);
   nodes.outside.resize(static_cast<size_t>(headings));
-  std::vector<std::int32_t> columns, rows, all_columns, all_rows;
-  MinPyramid::Region region{std::numeric_limits<int>::max(), -1, std::numeric_limits<int>::max(),
-                            -1};
+  nodes.offsets.reserve(static_cast<size_t>(headings) * objective.source_size());
+  std::vector<std::int32_t> columns, rows;
+  int col_lo = std::numeric_limits<int>::max(), col_hi = -1;
+  int row_lo = std::numeric_limits<int>::max(), row_hi = -1;
   for (int k = 0; k < headings; ++k) {
     objective.LatticeNodes(lattice.HeadingCentre(k), &columns, &rows, &nodes.outside[k]);
     for (size_t p = 0; p < columns.size(); ++p) {
       const std::int32_t c = columns[p] + corner, r = rows[p] + corner;
-      region.col_lo = std::min(region.col_lo, c);
-      region.col_hi = std::max(region.col_hi, c + side - 1);
-      region.row_lo = std::min(region.row_lo, r);
-      region.row_hi = std::max(region.row_hi, r + side - 1);
-      all_columns.push_back(c);
-      all_rows.push_back(r);
+      col_lo = std::min(col_lo, c);
+      col_hi = std::max(col_hi, c);
+      row_lo = std::min(row_lo, r);
+      row_hi = std::max(row_hi, r);
+      nodes.offsets.push_back(r * stride + c);
     }
-    nodes.first.push_back(all_columns.size());
+    nodes.first.push_back(nodes.offsets.size());
   }
-  const MinPyramid pyramid(objective.field(), h, depth, region);
-  nodes.offsets.resize(all_columns.size());
-  for (size_t p = 0; p < all_columns.size(); ++p) {
-    nodes.offsets[p] = all_rows[p] * pyramid.stride() + all_columns[p];
-  }
+  const MinPyramid pyramid(objective.field(), h, depth,
+                           {col_lo, col_hi + side - 1, row_lo, row_hi + side - 1});
   const LatticeSearch best = BlockSearch(lattice, pyramid, nodes, objective.source_size()).Run(depth);
   objective.CountEvaluation(best.bounds + best.poses);
   return best;
