@@ -496,11 +496,18 @@ double DistanceField::Interpolate(double x, double y, Interpolation interpolatio
     if (d_dy) *d_dy = clamped ? 0.0 : dv / resolution_;
     return std::clamp(value, 0.0, truncation_);
   }
-  double gx, gy;
-  const double value = BilinearWithGradient(x, y, &gx, &gy);
-  if (d_dx) *d_dx = gx;
-  if (d_dy) *d_dy = gy;
-  return value;
+  if (d_dx || d_dy) {
+    double gx, gy;
+    const double value = BilinearWithGradient(x, y, &gx, &gy);
+    if (d_dx) *d_dx = gx;
+    if (d_dy) *d_dy = gy;
+    return value;
+  }
+  // BilinearWithGradient's value alone (the degeneracy test reads five a point).
+  float nodes[4];
+  CellNodes(i, j, nodes);
+  const double d00 = nodes[0], d10 = nodes[1], d01 = nodes[2], d11 = nodes[3];
+  return (1.0 - fv) * ((1.0 - fu) * d00 + fu * d10) + fv * ((1.0 - fu) * d01 + fu * d11);
 }
 
 }  // namespace omnilrf::solvers
