@@ -25,12 +25,28 @@ void MinOfFour(const float* r0, const float* r1, int s, int lo, int end, float* 
   }
 }
 
+// out[k] = F(i_lo + k, j)² for field columns [i_lo, i_hi) of field row j, read from the tiles.
+void SquaredNodes(const DistanceField& field, int j, int i_lo, int i_hi, float* out) {
+  constexpr int kShift = DistanceField::kTileShift, kMask = DistanceField::kTileMask;
+  const std::int32_t* tiles =
+      field.directory().data() + static_cast<size_t>(j >> kShift) * field.tiles_x();
+  const float* within = field.tiles().data() + ((j & kMask) << kShift);
+  for (int i = i_lo; i < i_hi;) {
+    const int tile = i >> kShift, end = std::min(i_hi, (tile + 1) << kShift);
+    const float* node =
+        within + static_cast<size_t>(tiles[tile]) * DistanceField::kTileNodes + (i & kMask);
+    for (; i < end; ++i, ++node) *out++ = *node * *node;
+  }
+}
+
 // The lattice field's squared values F² (τ² off the grid) and their minima over blocks of
 // 2^d × 2^d nodes, d = 1 … levels — Cartographer's precomputation grids (Hess et al. 2016,
 // §V-C), a minimum where theirs is a maximum: level d at node (a, b) holds the minimum of F² over
 // [a, a + 2^d) × [b, b + 2^d), computed from level d − 1 as the minimum of four shifted copies.
-// Every level shares the layout of DistanceField::PaddedSquaredValues(pad), pad = half + 2^levels,
-// so a block of any lattice pose is inside it and a lookup is one load.
+// Every level shares the layout of DistanceField::PaddedSquaredValues(pad), pad = half + 2^levels
+// (the same values), cut to the rows the lattice's blocks read, so a block of any lattice pose is
+// inside it and a lookup is one load; and every level, level 0 too, is computed only over the
+// region the blocks read, so preparing it follows the source's points, not the field's extent.
 class MinPyramid {
  public:
   // Padded nodes [col_lo, col_hi] × [row_lo, row_hi]: where the lattice's blocks start; the levels
@@ -43,20 +59,42 @@ class MinPyramid {
 
   MinPyramid(const DistanceField& field, int half_cells, int levels, const Region& region)
       : pad_(Pad(half_cells, levels)), stride_(field.width() + 2 * pad_) {
-    levels_.push_back(field.PaddedSquaredValues(pad_).data());
-    const size_t size = field.PaddedSquaredValues(pad_).size();
-    const int rows = field.height() + 2 * pad_;
-    owned_.reserve(static_cast<size_t>(levels));
+    // The stored rows: [first_row_, first_row_ + rows) of the padded layout.
+    const int padded_rows = field.height() + 2 * pad_;
+    first_row_ = std::clamp(region.row_lo, 0, padded_rows);
+    const int rows =
+        std::max(0, std::min(padded_rows, region.row_hi + (1 << levels)) - first_row_);
+    const int a_lo = std::clamp(region.col_lo, 0, stride_);
+    const size_t size = static_cast<size_t>(rows) * stride_;
+    owned_.reserve(static_cast<size_t>(levels) + 1);
+    float* level0 = owned_.emplace_back(std::make_unique_for_overwrite<float[]>(size)).get();
+    {  // level 0 over the region and the 2^levels nodes beyond, which level 1 reads
+      const float tau2 = static_cast<float>(field.truncation_meters() * field.truncation_meters());
+      const int a_end = std::min(stride_, region.col_hi + (1 << levels));
+      const int i_lo = std::clamp(a_lo - pad_, 0, field.width()),
+                i_hi = std::clamp(a_end - pad_, 0, field.width());
+      for (int b = 0; b < rows; ++b) {
+        float* out = level0 + static_cast<size_t>(b) * stride_;
+        const int j = first_row_ + b - pad_;
+        if (j < 0 || j >= field.height() || i_lo >= i_hi) {
+          std::fill(out + a_lo, out + std::max(a_lo, a_end), tau2);
+          continue;
+        }
+        std::fill(out + a_lo, out + i_lo + pad_, tau2);
+        SquaredNodes(field, j, i_lo, i_hi, out + i_lo + pad_);
+        std::fill(out + i_hi + pad_, out + std::max(i_hi + pad_, a_end), tau2);
+      }
+    }
+    levels_.push_back(level0);
     for (int d = 1; d <= levels; ++d) {
       const float* below = levels_.back();
       float* level = owned_.emplace_back(std::make_unique_for_overwrite<float[]>(size)).get();
       const int s = 1 << (d - 1);
       const int beyond = (1 << levels) - (1 << d);
-      const int b_end = std::min(rows, region.row_hi + beyond + 1);
-      const int a_lo = std::max(0, region.col_lo),
-                a_end = std::min(stride_, region.col_hi + beyond + 1);
+      const int b_end = std::min(rows, region.row_hi + beyond + 1 - first_row_);
+      const int a_end = std::min(stride_, region.col_hi + beyond + 1);
       const int inner = std::min(a_end, stride_ - s);
-      for (int b = std::max(0, region.row_lo); b < b_end; ++b) {
+      for (int b = 0; b < b_end; ++b) {
         const float* r0 = below + static_cast<size_t>(b) * stride_;
         // Rows beyond the last are never read by a lattice block: the row itself stands in.
         const float* r1 = b + s < rows ? r0 + static_cast<size_t>(s) * stride_ : r0;
@@ -69,12 +107,15 @@ class MinPyramid {
   }
   int pad() const { return pad_; }
   int stride() const { return stride_; }
-  // Level d (0: F² itself), PaddedSquaredValues(pad())'s layout.
+  // The first stored row: a node at padded (column c, row r) is at (r − first_row()) · stride() + c.
+  int first_row() const { return first_row_; }
+  // Level d (0: F² itself), PaddedSquaredValues(pad())'s layout from row first_row() on.
   const float* Level(int d) const { return levels_[static_cast<size_t>(d)]; }
 
  private:
   int pad_;
   int stride_;
+  int first_row_ = 0;
   std::vector<const float*> levels_;
   std::vector<std::unique_ptr<float[]>> owned_;
 };
@@ -237,6 +278,8 @@ LatticeSearch BranchAndBoundLattice(const Objective& objective, const Lattice& l
   }
   const MinPyramid pyramid(objective.field(), h, depth,
                            {col_lo, col_hi + side - 1, row_lo, row_hi + side - 1});
+  const std::int32_t first = pyramid.first_row() * stride;
+  for (std::int32_t& offset : nodes.offsets) offset -= first;
   const LatticeSearch best = BlockSearch(lattice, pyramid, nodes, objective.source_size()).Run(depth);
   objective.CountEvaluation(best.bounds + best.poses);
   return best;
