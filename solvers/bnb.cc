@@ -25,6 +25,31 @@ void MinOfFour(const float* r0, const float* r1, int s, int lo, int end, float* 
   }
 }
 
+// Nodes (columns[p] + corner, rows[p] + corner) as offsets r · stride + c into out[p], and their
+// lowest and highest column and row into bounds (min c, max c, min r, max r), widened. Plain loops
+// the compiler vectorises (AVX2 where the CPU has it).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+__attribute__((target_clones("avx2", "default")))
+#endif
+void AppendNodes(const std::int32_t* columns, const std::int32_t* rows, int n, std::int32_t corner,
+                 std::int32_t stride, std::int32_t* out, std::int32_t bounds[4]) {
+  for (int p = 0; p < n; ++p) out[p] = (rows[p] + corner) * stride + columns[p] + corner;
+  std::int32_t c_lo = bounds[0] - corner, c_hi = bounds[1] - corner;
+  std::int32_t r_lo = bounds[2] - corner, r_hi = bounds[3] - corner;
+  for (int p = 0; p < n; ++p) {
+    c_lo = std::min(c_lo, columns[p]);
+    c_hi = std::max(c_hi, columns[p]);
+    r_lo = std::min(r_lo, rows[p]);
+    r_hi = std::max(r_hi, rows[p]);
+  }
+  if (n > 0) {
+    bounds[0] = c_lo + corner;
+    bounds[1] = c_hi + corner;
+    bounds[2] = r_lo + corner;
+    bounds[3] = r_hi + corner;
+  }
+}
+
 // out[k] = F(i_lo + k, j)² for field columns [i_lo, i_hi) of field row j, read from the tiles.
 void SquaredNodes(const DistanceField& field, int j, int i_lo, int i_hi, float* out) {
   constexpr int kShift = DistanceField::kTileShift, kMask = DistanceField::kTileMask;
@@ -262,22 +287,19 @@ LatticeSearch BranchAndBoundLattice(const Objective& objective, const Lattice& l
   nodes.outside.resize(static_cast<size_t>(headings));
   nodes.offsets.reserve(static_cast<size_t>(headings) * objective.source_size());
   std::vector<std::int32_t> columns, rows;
-  int col_lo = std::numeric_limits<int>::max(), col_hi = -1;
-  int row_lo = std::numeric_limits<int>::max(), row_hi = -1;
+  // Lowest and highest column and row.
+  std::int32_t bounds[4] = {std::numeric_limits<std::int32_t>::max(), -1,
+                            std::numeric_limits<std::int32_t>::max(), -1};
   for (int k = 0; k < headings; ++k) {
     objective.LatticeNodes(lattice.HeadingCentre(k), &columns, &rows, &nodes.outside[k]);
-    for (size_t p = 0; p < columns.size(); ++p) {
-      const std::int32_t c = columns[p] + corner, r = rows[p] + corner;
-      col_lo = std::min(col_lo, c);
-      col_hi = std::max(col_hi, c);
-      row_lo = std::min(row_lo, r);
-      row_hi = std::max(row_hi, r);
-      nodes.offsets.push_back(r * stride + c);
-    }
+    const size_t at = nodes.offsets.size();
+    nodes.offsets.resize(at + columns.size());
+    AppendNodes(columns.data(), rows.data(), static_cast<int>(columns.size()), corner, stride,
+                nodes.offsets.data() + at, bounds);
     nodes.first.push_back(nodes.offsets.size());
   }
   const MinPyramid pyramid(objective.field(), h, depth,
-                           {col_lo, col_hi + side - 1, row_lo, row_hi + side - 1});
+                           {bounds[0], bounds[1] + side - 1, bounds[2], bounds[3] + side - 1});
   const std::int32_t first = pyramid.first_row() * stride;
   for (std::int32_t& offset : nodes.offsets) offset -= first;
   const LatticeSearch best = BlockSearch(lattice, pyramid, nodes, objective.source_size()).Run(depth);
