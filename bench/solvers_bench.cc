@@ -139,7 +139,7 @@ BENCHMARK(BM_PrepareFieldPacked)->Arg(180)->Arg(361)->Arg(1081)->Unit(benchmark:
 // far corner is `range` m from the sensor (the field ignores points beyond max_range_m, 40 m),
 // seen by `beams` beams over 180°, 1 cm noise. The stored part follows the points: per beam a
 // short stretch of wall, so the time grows with the beams and little with the range.
-void BM_PrepareFieldVersusExtent(benchmark::State& state) {
+void RunPrepareFieldVersusExtent(benchmark::State& state, const ObjectiveOptions& options) {
   const double range = static_cast<double>(state.range(0));
   const int beams = static_cast<int>(state.range(1));
   const double scale = range / 7.4;  // LRoom's far corner is 7.4 m from (0.3, 0.2)
@@ -157,16 +157,32 @@ void BM_PrepareFieldVersusExtent(benchmark::State& state) {
       sensors::synthetic::CastScan(walls, core::Pose2(0.3 * scale, 0.2 * scale, 0.4), spec)
           .ToPoints();
   size_t tiles = 0;
+  size_t nodes = 0;
   for (auto _ : state) {
-    DistanceField field(points, ObjectiveOptions::Default());
+    DistanceField field(points, options);
     tiles = field.stored_tiles();
+    nodes = static_cast<size_t>(field.width()) * static_cast<size_t>(field.height());
     benchmark::DoNotOptimize(field.tiles().data());
   }
   state.counters["points"] = static_cast<double>(points.size());
   state.counters["stored_tiles"] = static_cast<double>(tiles);
+  state.counters["grid_nodes"] = static_cast<double>(nodes);
+}
+void BM_PrepareFieldVersusExtent(benchmark::State& state) {
+  RunPrepareFieldVersusExtent(state, ObjectiveOptions::Default());
 }
 BENCHMARK(BM_PrepareFieldVersusExtent)
     ->ArgsProduct({{5, 10, 20, 30, 40, 80}, {181, 361, 1081}})
+    ->Unit(benchmark::kMicrosecond);
+// The same with every point kept (max_range_m 200) and no coarsening (max_cells 2^28): the 80 m
+// room's field then has all its points at 5 cm over a 160 m square, so the growth against the 5 m
+// room is the part of preparation that still follows the extent (the tile directory, one word
+// per 8 × 8 nodes).
+void BM_PrepareFieldVersusExtentAllPoints(benchmark::State& state) {
+  RunPrepareFieldVersusExtent(state, {.max_range_meters = 200.0, .max_cells = 1 << 28});
+}
+BENCHMARK(BM_PrepareFieldVersusExtentAllPoints)
+    ->ArgsProduct({{5, 30, 80}, {181, 361, 1081}})
     ->Unit(benchmark::kMicrosecond);
 
 // The baseline: the same Eq. 3.3/3.4 update written as a plain loop over particles (array of
