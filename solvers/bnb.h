@@ -5,14 +5,15 @@
 // LIDAR SLAM", §V, Algorithm 3) — then the refinement on the fine field (FieldLm).
 //
 // Per heading, the translations are split into blocks of 2^d × 2^d cells. A block's bound is the
-// lattice cost with each point's squared field value replaced by its minimum over the block,
-// read from level d of a pyramid: P_d holds the minimum over each aligned 2^d block, and an
-// unaligned block is bounded by the 2 × 2 aligned blocks that cover it. Deviations from Hess et
-// al.: the shared cost (mean of squared truncated distances) is minimised instead of a
-// probability maximised; the levels are aligned (each 4× smaller than the one below, stored in
-// the field's tiles, so preparing them follows the points) where Cartographer's sliding windows
-// cost a whole grid per level, at the price of bounds up to twice as wide per side; and the
-// search is best-first (smallest bound first) rather than depth-first.
+// lattice cost with each point's squared field value replaced by its minimum over the block's
+// translations, one lookup per point into level d of a pyramid: level d at node (a, b) holds the
+// minimum of F² over [a, a + 2^d) × [b, b + 2^d) (Cartographer's sliding-window precomputation
+// grids). Deviations from Hess et al.: the shared cost (mean of squared truncated distances) is
+// minimised instead of a probability maximised; the levels, level 0 (F² itself) included, are
+// built from the field's tiles only over the region the lattice's blocks read (the rotated
+// source's bounding box plus the window), where Cartographer's cost a whole map per level, so
+// preparing them follows the source, not the reference's extent; and the search is best-first
+// (smallest bound first) rather than depth-first.
 //
 // Exact: bounds are summed in the same order and precision as the lattice costs
 // (Objective::EvaluateLattice) and float addition is monotone, so no bound exceeds a cost it

@@ -62,9 +62,9 @@ struct ObjectiveOptions {
   // the field's area (and its preparation time) and are too sparse to help.
   double max_range_meters = 40.0;
   // Upper bound on the grid's nodes, stored or not; above it the resolution is coarsened to fit.
-  // The field stores only the tiles its points reach, but the copies built on demand for many
-  // poses — the batch kernels' packed cells (8 bytes a node), the lattice's padded squares — are
-  // dense over the grid.
+  // The field stores only the tiles its points reach (and one directory word per tile), but the
+  // copies built on demand for many poses — the batch kernels' packed cells (8 bytes a node),
+  // the exhaustive lattice's padded squares — are dense over the grid (bnb's pyramid is not).
   int max_cells = 1 << 20;
 
   template <typename Visitor>

@@ -25,6 +25,10 @@
 // run time (AVX-512F + BW, AVX2 + FMA, or the portable reference); on the 2-core AMD EPYC of the
 // issue it reaches 1.2–2.2 × 10⁹ beam evaluations per second on one core (bench/).
 //
+// The double-precision passes of the refinements (Residuals on a bilinear field) and of the
+// lattices (LatticeNodes) run four points at a time with AVX2 where the CPU has it, the scalar
+// operations in the same order (no FMA), so the same bits as the scalar passes.
+//
 // Threading: Evaluate* are const and touch only the counter (a plain integer) and the field's
 // caches (built on first use); one Objective, or one field, must not be evaluated from two
 // threads at once. Separate instances are independent.

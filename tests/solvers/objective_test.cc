@@ -216,6 +216,25 @@ TEST_F(ObjectiveOnRoom, EveryBatchKernelAgreesWithThePortableReference) {
   EXPECT_TRUE(BatchKernelAvailable(ActiveBatchKernel()));
 }
 
+// The AVX-512 kernel is compiled into every x86-64 build (function attributes, whatever -march
+// says); it runs here where the CPU has AVX-512F + BW, and the skip says so where it has not.
+TEST_F(ObjectiveOnRoom, Avx512KernelAgreesWithThePortableOneWhereTheCpuRunsIt) {
+  if (!BatchKernelAvailable(BatchKernel::kAvx512)) {
+    GTEST_SKIP() << "this CPU has no AVX-512F + BW: the avx512 kernel is compiled, not run";
+  }
+  const Objective objective(pair_.reference, pair_.source);
+  std::vector<double> x, y, t;
+  RandomPoses(pair_.truth, 64, &x, &y, &t);
+  std::vector<double> portable(x.size()), wide(x.size()), bounded(x.size());
+  objective.EvaluateBatch(x, y, t, portable, BatchKernel::kPortable);
+  objective.EvaluateBatch(x, y, t, wide, BatchKernel::kAvx512);
+  objective.EvaluateBatchBelow(x, y, t, portable, bounded, BatchKernel::kAvx512);
+  for (size_t k = 0; k < x.size(); ++k) {
+    EXPECT_NEAR(wide[k], portable[k], 1e-6 * objective.max_cost()) << "pose " << k;
+    EXPECT_GE(bounded[k], std::min(wide[k], portable[k])) << "pose " << k;
+  }
+}
+
 TEST_F(ObjectiveOnRoom, BoundedBatchIsExactBelowItsBoundsAndAtLeastTheBoundAbove) {
   // Bounds around each pose's own cost (some just above or below it, some 0, +inf, NaN): a cost
   // below its bound is EvaluateBatch's bit for bit, any other is reported >= its bound.
