@@ -13,6 +13,27 @@
 namespace omnilrf::solvers::internal {
 
 #ifdef OMNILRF_X86_KERNELS
+// DistanceField::CellNodes as one vector: inside a tile two 8-byte loads (a cell's two node pairs
+// are adjacent in the tile's rows), so no store has to be forwarded to a vector load.
+__attribute__((target("avx2"), always_inline)) inline __m128 CellNodes(const DistanceField& field,
+                                                                      int i, int j) {
+  constexpr int kShift = DistanceField::kTileShift, kMask = DistanceField::kTileMask;
+  if ((i & kMask) != kMask && (j & kMask) != kMask) {
+    const std::int32_t tile = field.directory()[static_cast<size_t>(j >> kShift) *
+                                                    static_cast<size_t>(field.tiles_x()) +
+                                                static_cast<size_t>(i >> kShift)];
+    const float* n = field.tiles().data() +
+                     static_cast<size_t>(tile) * DistanceField::kTileNodes +
+                     static_cast<size_t>(((j & kMask) << kShift) | (i & kMask));
+    // __m64 may alias the floats.
+    const __m128 low = _mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(n));
+    return _mm_loadh_pi(low, reinterpret_cast<const __m64*>(n + kMask + 1));
+  }
+  float nodes[4];
+  field.CellNodes(i, j, nodes);
+  return _mm_loadu_ps(nodes);
+}
+
 __attribute__((target("avx2"))) size_t BilinearResidualsAvx2(const DistanceField& field,
                                                              const Eigen::Vector2d* points,
                                                              size_t n, const double pose[4],
@@ -44,11 +65,10 @@ __attribute__((target("avx2"))) size_t BilinearResidualsAvx2(const DistanceField
     alignas(16) std::int32_t is[4], js[4];
     _mm_store_si128(reinterpret_cast<__m128i*>(is), iu);
     _mm_store_si128(reinterpret_cast<__m128i*>(js), iv);
-    alignas(16) float nodes[4][4];  // nodes[lane][corner]
-    for (int lane = 0; lane < 4; ++lane) field.CellNodes(is[lane], js[lane], nodes[lane]);
-    // Transposed: corner[q] holds corner q of the four lanes.
-    __m128 n0 = _mm_load_ps(nodes[0]), n1 = _mm_load_ps(nodes[1]), n2 = _mm_load_ps(nodes[2]),
-           n3 = _mm_load_ps(nodes[3]);
+    // Lane l's four nodes (corner order (i, j), (i+1, j), (i, j+1), (i+1, j+1)), then transposed:
+    // n_q holds corner q of the four lanes.
+    __m128 n0 = CellNodes(field, is[0], js[0]), n1 = CellNodes(field, is[1], js[1]),
+           n2 = CellNodes(field, is[2], js[2]), n3 = CellNodes(field, is[3], js[3]);
     _MM_TRANSPOSE4_PS(n0, n1, n2, n3);
     const __m256d d00 = _mm256_cvtps_pd(n0), d10 = _mm256_cvtps_pd(n1), d01 = _mm256_cvtps_pd(n2),
                   d11 = _mm256_cvtps_pd(n3);
