@@ -146,6 +146,7 @@ struct RasterGrid {
   std::vector<std::int32_t>* directory;
   std::vector<float>* tiles;
   size_t* row_offsets;  // scratch: tiles_x + 1
+  size_t used_tiles;    // tiles in use (the storage may hold more, all τ²)
 };
 
 // Squared distance to segment a–b (a point when a == b) for the nodes within τ of it: per row,
@@ -195,8 +196,11 @@ template <bool kAvx2>
     for (int first = i0 & ~kMask; first <= i1; first += DistanceField::kTileSize) {
       std::int32_t& tile = (*g.directory)[tile_row + static_cast<size_t>(first >> kShift)];
       if (tile == 0) {  // as DistanceField::TileFor
-        tile = static_cast<std::int32_t>(g.tiles->size() / DistanceField::kTileNodes);
-        g.tiles->resize(g.tiles->size() + DistanceField::kTileNodes, g.tau2);
+        // Storage grows by many tiles at a time (the unused ones are cut at the end).
+        if (g.used_tiles * DistanceField::kTileNodes == g.tiles->size()) {
+          g.tiles->resize(g.tiles->size() + 32 * DistanceField::kTileNodes, g.tau2);
+        }
+        tile = static_cast<std::int32_t>(g.used_tiles++);
       }
       g.row_offsets[count++] = static_cast<size_t>(tile) * DistanceField::kTileNodes + within;
     }
@@ -312,7 +316,8 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
                   .tau2 = tau2,
                   .directory = &directory_,
                   .tiles = &tiles_,
-                  .row_offsets = row_offsets.data()};
+                  .row_offsets = row_offsets.data(),
+                  .used_tiles = tiles_.size() / kTileNodes};
   const auto rasterise_segment =
       ActiveBatchKernel() != BatchKernel::kPortable && CpuHas(BatchKernel::kAvx2)
           ? RasteriseSegmentAvx2
@@ -351,6 +356,7 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
     k = end;  // the next run starts at this run's end point
     if (k + 1 >= n || (points[k + 1] - points[k]).squaredNorm() > gap2) ++k;
   }
+  tiles_.resize(grid.used_tiles * kTileNodes);
   SquareRoots(tiles_, tau2);  // the far tile too: τ² → τ
 }
 
