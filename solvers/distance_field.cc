@@ -55,6 +55,17 @@ void SquareRoots(std::vector<float>& values, float far) {
   for (; k < values.size(); ++k) values[k] = std::sqrt(values[k]);
 }
 
+#ifdef OMNILRF_X86_KERNELS
+// SquareRoots eight at a time, without a branch (vsqrtps is correctly rounded too).
+__attribute__((target("avx2"))) void SquareRootsAvx2(std::vector<float>& values) {
+  size_t k = 0;
+  for (; k + 8 <= values.size(); k += 8) {
+    _mm256_storeu_ps(values.data() + k, _mm256_sqrt_ps(_mm256_loadu_ps(values.data() + k)));
+  }
+  for (; k < values.size(); ++k) values[k] = std::sqrt(values[k]);
+}
+#endif
+
 }  // namespace
 
 namespace internal {
@@ -357,7 +368,16 @@ DistanceField::DistanceField(std::span<const Eigen::Vector2d> reference,
     if (k + 1 >= n || (points[k + 1] - points[k]).squaredNorm() > gap2) ++k;
   }
   tiles_.resize(grid.used_tiles * kTileNodes);
-  SquareRoots(tiles_, tau2);  // the far tile too: τ² → τ
+  // The far tile too: τ² → τ.
+#ifdef OMNILRF_X86_KERNELS
+  if (rasterise_segment == RasteriseSegmentAvx2) {
+    SquareRootsAvx2(tiles_);
+  } else {
+    SquareRoots(tiles_, tau2);
+  }
+#else
+  SquareRoots(tiles_, tau2);
+#endif
 }
 
 void DistanceField::ResetTiles(float far_value) {
