@@ -114,7 +114,7 @@ __attribute__((target("avx2"))) size_t LatticeNodesAvx2(const Eigen::Vector2d* p
   const __m128i one = _mm_set1_epi32(1), width = _mm_set1_epi32(t.width),
                 height = _mm_set1_epi32(t.height);
   const double* xy = points->data();
-  size_t k = 0;
+  size_t k = 0, kept = *stored;
   for (; k + 4 <= n; k += 4) {
     const __m256d a = _mm256_loadu_pd(xy + 2 * k), b = _mm256_loadu_pd(xy + 2 * k + 4);
     const __m256d px = _mm256_permute4x64_pd(_mm256_unpacklo_pd(a, b), 0xD8);
@@ -147,16 +147,14 @@ __attribute__((target("avx2"))) size_t LatticeNodesAvx2(const Eigen::Vector2d* p
     _mm_store_si128(reinterpret_cast<__m128i*>(us), iu);
     _mm_store_si128(reinterpret_cast<__m128i*>(vs), iv);
     _mm_store_si128(reinterpret_cast<__m128i*>(in), on_field);
-    for (int lane = 0; lane < 4; ++lane) {
-      if (in[lane] != 0) {
-        u[*stored] = us[lane];
-        v[*stored] = vs[lane];
-        ++*stored;
-      } else {
-        ++*outside;
-      }
+    for (int lane = 0; lane < 4; ++lane) {  // branch-free: every lane is written, kept or not
+      u[kept] = us[lane];
+      v[kept] = vs[lane];
+      kept += in[lane] != 0;
     }
   }
+  *outside += k - (kept - *stored);
+  *stored = kept;
   return k;
 }
 #else
