@@ -97,6 +97,46 @@ void Avx2Sums(bool nearest, const KernelInput& in, const PoseTerms* poses, size_
 void Avx512Sums(bool nearest, const KernelInput& in, const PoseTerms* poses, size_t count,
                 float* sums, const float* bounds);
 
+// Objective::Residuals on a bilinear field for points [0, k) of `points`, k the largest multiple
+// of four <= n, returned: r[i] = field.BilinearWithGradient(x_i, y_i, &gx[i], &gy[i]) at
+// (x_i, y_i) = (c p.x − s p.y + tx, s p.x + c p.y + ty), pose = {c, s, tx, ty}, bit for bit. AVX2
+// (the caller checks CpuHas(kAvx2)); 0 where the vector kernels are not compiled.
+size_t BilinearResidualsAvx2(const DistanceField& field, const Eigen::Vector2d* points, size_t n,
+                             const double pose[4], double* r, double* gx, double* gy);
+
+// One segment's capsule in one field row, in the field's frame (m, single precision): the segment
+// starts at (ax, ay) and runs along (ex, ey), 1 / |e|² (0 for a point), the cell, and the row's
+// y − ay.
+struct CapsuleRow {
+  float ax, ex, ey, inv_e2, res, qy;
+};
+// Nodes [i0, i1] of one field row, whose tiles (columns first, first + kTileSize, …; count of
+// them) hold the row at base + offsets[t]: each becomes min(itself, squared distance to the
+// segment). Every version computes the same operations in the same order, so the same bits (a
+// −0 in the clamp becomes +0, which changes no distance). The field's rasterisation
+// (DistanceField's constructor), here so that tests can hold the versions against each other.
+using RowKernel = void (*)(float* base, const size_t* offsets, int count, int first, int i0,
+                           int i1, const CapsuleRow& c);
+
+void CapsuleRowPortable(float* base, const size_t* offsets, int count, int first, int i0, int i1,
+                        const CapsuleRow& c);
+// AVX2, a tile row (8 nodes) per step; where the CPU has it (CpuHas(kAvx2)).
+void CapsuleRowAvx2(float* base, const size_t* offsets, int count, int first, int i0, int i1,
+                    const CapsuleRow& c);
+
+// Objective::LatticeNodes' terms: the heading's cos and sin, the centre, the field's origin and
+// 1 / cell, its nodes.
+struct LatticeTerms {
+  double c, s, center_x, center_y, origin_x, origin_y, inv_res;
+  int width, height;
+};
+// Objective::LatticeNodes for points [0, k) of `points`, k the largest multiple of four <= n,
+// returned: the nodes of the points on the field appended at u[*stored], v[*stored] (in point
+// order, *stored counting them), *outside counting the others; bit for bit the scalar pass. AVX2
+// (the caller checks CpuHas(kAvx2)); 0 where the vector kernels are not compiled.
+size_t LatticeNodesAvx2(const Eigen::Vector2d* points, size_t n, const LatticeTerms& t,
+                        std::int32_t* u, std::int32_t* v, size_t* stored, size_t* outside);
+
 // Whether this CPU runs `kernel`, detected once.
 bool CpuHas(BatchKernel kernel);
 // The sums with `kernel` (which the CPU must have).

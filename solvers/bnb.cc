@@ -14,12 +14,64 @@
 namespace omnilrf::solvers {
 namespace {
 
+// out[a] = min(r0[a], r0[a + s], r1[a], r1[a + s]) for a in [lo, end): a pyramid level's row.
+// Minima are exact, so the AVX2 clone (where the CPU has it) writes the same values.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+__attribute__((target_clones("avx2", "default")))
+#endif
+void MinOfFour(const float* r0, const float* r1, int s, int lo, int end, float* out) {
+  for (int a = lo; a < end; ++a) {
+    out[a] = std::min(std::min(r0[a], r0[a + s]), std::min(r1[a], r1[a + s]));
+  }
+}
+
+// Nodes (columns[p] + corner, rows[p] + corner) as offsets r · stride + c into out[p], and their
+// lowest and highest column and row into bounds (min c, max c, min r, max r), widened. Plain loops
+// the compiler vectorises (AVX2 where the CPU has it).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+__attribute__((target_clones("avx2", "default")))
+#endif
+void AppendNodes(const std::int32_t* columns, const std::int32_t* rows, int n, std::int32_t corner,
+                 std::int32_t stride, std::int32_t* out, std::int32_t bounds[4]) {
+  for (int p = 0; p < n; ++p) out[p] = (rows[p] + corner) * stride + columns[p] + corner;
+  std::int32_t c_lo = bounds[0] - corner, c_hi = bounds[1] - corner;
+  std::int32_t r_lo = bounds[2] - corner, r_hi = bounds[3] - corner;
+  for (int p = 0; p < n; ++p) {
+    c_lo = std::min(c_lo, columns[p]);
+    c_hi = std::max(c_hi, columns[p]);
+    r_lo = std::min(r_lo, rows[p]);
+    r_hi = std::max(r_hi, rows[p]);
+  }
+  if (n > 0) {
+    bounds[0] = c_lo + corner;
+    bounds[1] = c_hi + corner;
+    bounds[2] = r_lo + corner;
+    bounds[3] = r_hi + corner;
+  }
+}
+
+// out[k] = F(i_lo + k, j)² for field columns [i_lo, i_hi) of field row j, read from the tiles.
+void SquaredNodes(const DistanceField& field, int j, int i_lo, int i_hi, float* out) {
+  constexpr int kShift = DistanceField::kTileShift, kMask = DistanceField::kTileMask;
+  const std::int32_t* tiles =
+      field.directory().data() + static_cast<size_t>(j >> kShift) * field.tiles_x();
+  const float* within = field.tiles().data() + ((j & kMask) << kShift);
+  for (int i = i_lo; i < i_hi;) {
+    const int tile = i >> kShift, end = std::min(i_hi, (tile + 1) << kShift);
+    const float* node =
+        within + static_cast<size_t>(tiles[tile]) * DistanceField::kTileNodes + (i & kMask);
+    for (; i < end; ++i, ++node) *out++ = *node * *node;
+  }
+}
+
 // The lattice field's squared values F² (τ² off the grid) and their minima over blocks of
 // 2^d × 2^d nodes, d = 1 … levels — Cartographer's precomputation grids (Hess et al. 2016,
 // §V-C), a minimum where theirs is a maximum: level d at node (a, b) holds the minimum of F² over
 // [a, a + 2^d) × [b, b + 2^d), computed from level d − 1 as the minimum of four shifted copies.
-// Every level shares the layout of DistanceField::PaddedSquaredValues(pad), pad = half + 2^levels,
-// so a block of any lattice pose is inside it and a lookup is one load.
+// Every level shares the layout of DistanceField::PaddedSquaredValues(pad), pad = half + 2^levels
+// (the same values), cut to the rows the lattice's blocks read, so a block of any lattice pose is
+// inside it and a lookup is one load; and every level, level 0 too, is computed only over the
+// region the blocks read, so preparing it follows the source's points, not the field's extent.
 class MinPyramid {
  public:
   // Padded nodes [col_lo, col_hi] × [row_lo, row_hi]: where the lattice's blocks start; the levels
@@ -32,27 +84,47 @@ class MinPyramid {
 
   MinPyramid(const DistanceField& field, int half_cells, int levels, const Region& region)
       : pad_(Pad(half_cells, levels)), stride_(field.width() + 2 * pad_) {
-    levels_.push_back(field.PaddedSquaredValues(pad_).data());
-    const size_t size = field.PaddedSquaredValues(pad_).size();
-    const int rows = field.height() + 2 * pad_;
-    owned_.reserve(static_cast<size_t>(levels));
+    // The stored rows: [first_row_, first_row_ + rows) of the padded layout.
+    const int padded_rows = field.height() + 2 * pad_;
+    first_row_ = std::clamp(region.row_lo, 0, padded_rows);
+    const int rows =
+        std::max(0, std::min(padded_rows, region.row_hi + (1 << levels)) - first_row_);
+    const int a_lo = std::clamp(region.col_lo, 0, stride_);
+    const size_t size = static_cast<size_t>(rows) * stride_;
+    owned_.reserve(static_cast<size_t>(levels) + 1);
+    float* level0 = owned_.emplace_back(std::make_unique_for_overwrite<float[]>(size)).get();
+    {  // level 0 over the region and the 2^levels nodes beyond, which level 1 reads
+      const float tau2 = static_cast<float>(field.truncation_meters() * field.truncation_meters());
+      const int a_end = std::min(stride_, region.col_hi + (1 << levels));
+      const int i_lo = std::clamp(a_lo - pad_, 0, field.width()),
+                i_hi = std::clamp(a_end - pad_, 0, field.width());
+      for (int b = 0; b < rows; ++b) {
+        float* out = level0 + static_cast<size_t>(b) * stride_;
+        const int j = first_row_ + b - pad_;
+        if (j < 0 || j >= field.height() || i_lo >= i_hi) {
+          std::fill(out + a_lo, out + std::max(a_lo, a_end), tau2);
+          continue;
+        }
+        std::fill(out + a_lo, out + i_lo + pad_, tau2);
+        SquaredNodes(field, j, i_lo, i_hi, out + i_lo + pad_);
+        std::fill(out + i_hi + pad_, out + std::max(i_hi + pad_, a_end), tau2);
+      }
+    }
+    levels_.push_back(level0);
     for (int d = 1; d <= levels; ++d) {
       const float* below = levels_.back();
       float* level = owned_.emplace_back(std::make_unique_for_overwrite<float[]>(size)).get();
       const int s = 1 << (d - 1);
       const int beyond = (1 << levels) - (1 << d);
-      const int b_end = std::min(rows, region.row_hi + beyond + 1);
-      const int a_lo = std::max(0, region.col_lo),
-                a_end = std::min(stride_, region.col_hi + beyond + 1);
-      for (int b = std::max(0, region.row_lo); b < b_end; ++b) {
+      const int b_end = std::min(rows, region.row_hi + beyond + 1 - first_row_);
+      const int a_end = std::min(stride_, region.col_hi + beyond + 1);
+      const int inner = std::min(a_end, stride_ - s);
+      for (int b = 0; b < b_end; ++b) {
         const float* r0 = below + static_cast<size_t>(b) * stride_;
         // Rows beyond the last are never read by a lattice block: the row itself stands in.
         const float* r1 = b + s < rows ? r0 + static_cast<size_t>(s) * stride_ : r0;
         float* out = level + static_cast<size_t>(b) * stride_;
-        const int inner = std::min(a_end, stride_ - s);
-        for (int a = a_lo; a < inner; ++a) {
-          out[a] = std::min(std::min(r0[a], r0[a + s]), std::min(r1[a], r1[a + s]));
-        }
+        MinOfFour(r0, r1, s, a_lo, inner, out);
         for (int a = std::max(a_lo, inner); a < a_end; ++a) out[a] = std::min(r0[a], r1[a]);
       }
       levels_.push_back(level);
@@ -60,12 +132,15 @@ class MinPyramid {
   }
   int pad() const { return pad_; }
   int stride() const { return stride_; }
-  // Level d (0: F² itself), PaddedSquaredValues(pad())'s layout.
+  // The first stored row: a node at padded (column c, row r) is at (r − first_row()) · stride() + c.
+  int first_row() const { return first_row_; }
+  // Level d (0: F² itself), PaddedSquaredValues(pad())'s layout from row first_row() on.
   const float* Level(int d) const { return levels_[static_cast<size_t>(d)]; }
 
  private:
   int pad_;
   int stride_;
+  int first_row_ = 0;
   std::vector<const float*> levels_;
   std::vector<std::unique_ptr<float[]>> owned_;
 };
@@ -83,6 +158,116 @@ struct Later {
   }
 };
 
+// Every heading's points as node offsets into the pyramid's padded layout at lattice translation
+// (0, 0) (a block's first node), one flat array, and the τ² of each heading's points off the field.
+struct HeadingNodes {
+  std::vector<std::int32_t> offsets;
+  std::vector<size_t> first;  // heading k's offsets are [first[k], first[k + 1])
+  std::vector<float> outside;
+};
+
+// The search itself (BranchAndBoundLattice, once the pyramid and the nodes are ready).
+class BlockSearch {
+ public:
+  BlockSearch(const Lattice& lattice, const MinPyramid& pyramid, const HeadingNodes& nodes,
+              size_t points)
+      : lattice_(lattice),
+        pyramid_(pyramid),
+        nodes_(nodes),
+        inv_n_(1.0 / static_cast<double>(points)) {
+    best_.index = std::numeric_limits<size_t>::max();
+    best_.cost = std::numeric_limits<double>::infinity();
+  }
+
+  LatticeSearch Run(int depth) {
+    const int side = lattice_.side(), root = 1 << depth;
+    for (int k = 0; k < lattice_.headings(); ++k) {
+      int i0[4], j0[4], count = 0;
+      for (int j = 0; j < side; j += root) {
+        for (int i = 0; i < side; i += root) {
+          i0[count] = i;
+          j0[count] = j;
+          if (++count == 4) Bound(k, depth, i0, j0, &count);
+        }
+      }
+      if (count > 0) Bound(k, depth, i0, j0, &count);
+    }
+    while (!open_.empty()) {
+      const Block block = open_.top();
+      open_.pop();
+      // Every block left bounds at least this one's bound: none can improve.
+      if (!CanImprove(block.bound, block.first)) break;
+      const int half = 1 << (block.d - 1);
+      int i0[4], j0[4], count = 0;
+      for (int dj = 0; dj < 2; ++dj) {
+        for (int di = 0; di < 2; ++di) {
+          i0[count] = block.i0 + di * half;
+          j0[count] = block.j0 + dj * half;
+          if (i0[count] < side && j0[count] < side) ++count;
+        }
+      }
+      if (block.d == 1) {  // the children are poses: their costs
+        double value[4];
+        Sums(block.k, 0, i0, j0, count, value);
+        for (int m = 0; m < count; ++m) {
+          ++best_.poses;
+          const size_t index = lattice_.Index(block.k, j0[m], i0[m]);
+          if (value[m] < best_.cost || (value[m] == best_.cost && index < best_.index)) {
+            best_.cost = value[m];
+            best_.index = index;
+          }
+        }
+      } else {
+        Bound(block.k, block.d - 1, i0, j0, &count);
+      }
+    }
+    return best_;
+  }
+
+ private:
+  bool CanImprove(double bound, size_t first) const {
+    return bound < best_.cost || (bound == best_.cost && first < best_.index);
+  }
+  // The lattice cost with level d's values at up to four blocks (i0[m], j0[m]) of heading k: a
+  // bound of each block (d > 0), a pose's cost (d = 0). Four independent sums, each in point order
+  // as Objective::EvaluateLattice sums (single precision), so the same values as one at a time at
+  // a quarter of the additions' latency.
+  void Sums(int k, int d, const int* i0, const int* j0, int count, double* out) const {
+    const float* level = pyramid_.Level(d);
+    std::int32_t shift[4];
+    for (int m = 0; m < 4; ++m) {
+      const int c = m < count ? m : 0;
+      shift[m] = j0[c] * pyramid_.stride() + i0[c];
+    }
+    float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    const std::int32_t* offset = nodes_.offsets.data();
+    for (size_t p = nodes_.first[k]; p < nodes_.first[k + 1]; ++p) {
+      const float* at = level + offset[p];
+      for (int m = 0; m < 4; ++m) sum[m] += at[shift[m]];
+    }
+    const float outside = nodes_.outside[k];
+    for (int m = 0; m < count; ++m) out[m] = static_cast<double>(sum[m] + outside) * inv_n_;
+  }
+  // Bounds the `*count` blocks of level d and queues those that can still improve.
+  void Bound(int k, int d, const int* i0, const int* j0, int* count) {
+    double value[4];
+    Sums(k, d, i0, j0, *count, value);
+    for (int m = 0; m < *count; ++m) {
+      ++best_.bounds;
+      const size_t index = lattice_.Index(k, j0[m], i0[m]);
+      if (CanImprove(value[m], index)) open_.push({value[m], index, k, d, i0[m], j0[m]});
+    }
+    *count = 0;
+  }
+
+  const Lattice& lattice_;
+  const MinPyramid& pyramid_;
+  const HeadingNodes& nodes_;
+  double inv_n_;
+  LatticeSearch best_;
+  std::priority_queue<Block, std::vector<Block>, Later> open_;
+};
+
 }  // namespace
 
 void BnbOptions::Validate() const {
@@ -92,109 +277,32 @@ void BnbOptions::Validate() const {
 }
 
 LatticeSearch BranchAndBoundLattice(const Objective& objective, const Lattice& lattice, int depth) {
-  const int h = lattice.half_cells, side = lattice.side();
-  const double inv_n = 1.0 / static_cast<double>(objective.source_size());
-  // Per heading: each point's node at lattice translation (0, 0) in the pyramid's padded layout
-  // (its block's first node), and the τ² of the points off the field.
-  const int headings = lattice.headings();
+  const int h = lattice.half_cells, side = lattice.side(), headings = lattice.headings();
   const int corner = MinPyramid::Pad(h, depth) - h;
-  std::vector<std::vector<std::int32_t>> columns(static_cast<size_t>(headings)),
-      rows(static_cast<size_t>(headings));
-  std::vector<float> outside(static_cast<size_t>(headings));
-  MinPyramid::Region region{std::numeric_limits<int>::max(), -1, std::numeric_limits<int>::max(),
-                            -1};
+  // The nodes in the pyramid's padded layout (its stride: the field's width and a pad each side),
+  // and the region the lattice's blocks start in.
+  const int stride = objective.field().width() + 2 * MinPyramid::Pad(h, depth);
+  HeadingNodes nodes;
+  nodes.first.assign(1, 0);
+  nodes.outside.resize(static_cast<size_t>(headings));
+  nodes.offsets.reserve(static_cast<size_t>(headings) * objective.source_size());
+  std::vector<std::int32_t> columns, rows;
+  // Lowest and highest column and row.
+  std::int32_t bounds[4] = {std::numeric_limits<std::int32_t>::max(), -1,
+                            std::numeric_limits<std::int32_t>::max(), -1};
   for (int k = 0; k < headings; ++k) {
-    objective.LatticeNodes(lattice.HeadingCentre(k), &columns[k], &rows[k], &outside[k]);
-    for (size_t p = 0; p < columns[k].size(); ++p) {
-      region.col_lo = std::min(region.col_lo, columns[k][p] += corner);
-      region.col_hi = std::max(region.col_hi, columns[k][p] + side - 1);
-      region.row_lo = std::min(region.row_lo, rows[k][p] += corner);
-      region.row_hi = std::max(region.row_hi, rows[k][p] + side - 1);
-    }
+    objective.LatticeNodes(lattice.HeadingCentre(k), &columns, &rows, &nodes.outside[k]);
+    const size_t at = nodes.offsets.size();
+    nodes.offsets.resize(at + columns.size());
+    AppendNodes(columns.data(), rows.data(), static_cast<int>(columns.size()), corner, stride,
+                nodes.offsets.data() + at, bounds);
+    nodes.first.push_back(nodes.offsets.size());
   }
-  const MinPyramid pyramid(objective.field(), h, depth, region);
-  std::vector<std::vector<std::int32_t>> offsets(static_cast<size_t>(headings));
-  for (int k = 0; k < headings; ++k) {
-    std::vector<std::int32_t>& o = offsets[k];
-    o.resize(columns[k].size());
-    for (size_t p = 0; p < o.size(); ++p) o[p] = rows[k][p] * pyramid.stride() + columns[k][p];
-  }
-  LatticeSearch best;
-  best.index = std::numeric_limits<size_t>::max();
-  best.cost = std::numeric_limits<double>::infinity();
-  auto can_improve = [&](double bound, size_t first) {
-    return bound < best.cost || (bound == best.cost && first < best.index);
-  };
-  // The lattice cost with level d's values: a bound of the block (d > 0), the pose's cost (d = 0),
-  // summed as Objective::EvaluateLattice sums (points in order, single precision).
-  auto sum_of = [&](int k, int d, int i0, int j0) {
-    const std::vector<std::int32_t>& o = offsets[k];
-    const float* level = pyramid.Level(d) + j0 * pyramid.stride() + i0;
-    float sum = 0.0f;
-    for (const std::int32_t offset : o) sum += level[offset];
-    return static_cast<double>(sum + outside[k]) * inv_n;
-  };
-  auto bound_of = [&](int k, int d, int i0, int j0) {
-    ++best.bounds;
-    return sum_of(k, d, i0, j0);
-  };
-  std::priority_queue<Block, std::vector<Block>, Later> open;
-  const int root = 1 << depth;
-  for (int k = 0; k < headings; ++k) {
-    for (int j0 = 0; j0 < side; j0 += root) {
-      for (int i0 = 0; i0 < side; i0 += root) {
-        open.push({bound_of(k, depth, i0, j0), lattice.Index(k, j0, i0), k, depth, i0, j0});
-      }
-    }
-  }
-  // sum_of for the (up to) four children of a block at once: four independent sums, each in point
-  // order, so the same values as one at a time at a quarter of the additions' latency.
-  auto sums_of = [&](int k, int d, const int* i0, const int* j0, int count, double* out) {
-    const float* level = pyramid.Level(d);
-    std::int32_t shift[4];
-    for (int m = 0; m < 4; ++m) {
-      const int c = m < count ? m : 0;
-      shift[m] = j0[c] * pyramid.stride() + i0[c];
-    }
-    float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-    for (const std::int32_t offset : offsets[k]) {
-      const float* at = level + offset;
-      for (int m = 0; m < 4; ++m) sum[m] += at[shift[m]];
-    }
-    for (int m = 0; m < count; ++m) out[m] = static_cast<double>(sum[m] + outside[k]) * inv_n;
-  };
-  while (!open.empty()) {
-    const Block block = open.top();
-    open.pop();
-    // Every block left bounds at least this one's bound: none can improve.
-    if (!can_improve(block.bound, block.first)) break;
-    const int half = 1 << (block.d - 1);
-    int i0[4], j0[4], count = 0;
-    for (int dj = 0; dj < 2; ++dj) {
-      for (int di = 0; di < 2; ++di) {
-        i0[count] = block.i0 + di * half;
-        j0[count] = block.j0 + dj * half;
-        if (i0[count] < side && j0[count] < side) ++count;
-      }
-    }
-    double value[4];
-    sums_of(block.k, block.d - 1, i0, j0, count, value);
-    for (int m = 0; m < count; ++m) {
-      const size_t index = lattice.Index(block.k, j0[m], i0[m]);
-      if (block.d == 1) {  // the children are poses: their costs
-        ++best.poses;
-        if (value[m] < best.cost || (value[m] == best.cost && index < best.index)) {
-          best.cost = value[m];
-          best.index = index;
-        }
-      } else {
-        ++best.bounds;
-        if (can_improve(value[m], index)) {
-          open.push({value[m], index, block.k, block.d - 1, i0[m], j0[m]});
-        }
-      }
-    }
-  }
+  const MinPyramid pyramid(objective.field(), h, depth,
+                           {bounds[0], bounds[1] + side - 1, bounds[2], bounds[3] + side - 1});
+  const std::int32_t first = pyramid.first_row() * stride;
+  for (std::int32_t& offset : nodes.offsets) offset -= first;
+  const LatticeSearch best = BlockSearch(lattice, pyramid, nodes, objective.source_size()).Run(depth);
   objective.CountEvaluation(best.bounds + best.poses);
   return best;
 }

@@ -212,10 +212,27 @@ void Objective::LatticeNodes(const core::Pose2& center, std::vector<std::int32_t
   const double inv_res = 1.0 / field.resolution_meters();
   const double c = std::cos(center.theta()), s = std::sin(center.theta());
   const float tau2 = static_cast<float>(max_cost());
-  u->clear();
-  v->clear();
+  u->resize(source_.size());
+  v->resize(source_.size());
   *outside = 0.0f;
-  for (const Eigen::Vector2d& p : source_) {
+  size_t first = 0, stored = 0, off_field = 0;
+  if (ActiveBatchKernel() != BatchKernel::kPortable && CpuHas(BatchKernel::kAvx2)) {
+    const internal::LatticeTerms terms{.c = c,
+                                       .s = s,
+                                       .center_x = center.x(),
+                                       .center_y = center.y(),
+                                       .origin_x = field.origin().x(),
+                                       .origin_y = field.origin().y(),
+                                       .inv_res = inv_res,
+                                       .width = field.width(),
+                                       .height = field.height()};
+    first = internal::LatticeNodesAvx2(source_.data(), source_.size(), terms, u->data(), v->data(),
+                                       &stored, &off_field);
+    // τ² once per point off the field, as the scalar pass adds it (all terms equal: the order
+    // of the points does not matter).
+    for (size_t k = 0; k < off_field; ++k) *outside += tau2;
+  }
+  for (const Eigen::Vector2d& p : std::span(source_).subspan(first)) {
     const double pu = (c * p.x() - s * p.y() + center.x() - field.origin().x()) * inv_res;
     const double pv = (s * p.x() + c * p.y() + center.y() - field.origin().y()) * inv_res;
     // std::lround (halves away from zero) without the library call, a tenth of a lattice's
@@ -231,9 +248,11 @@ void Objective::LatticeNodes(const core::Pose2& center, std::vector<std::int32_t
       *outside += tau2;  // approximation: treated as off the field for the whole block
       continue;
     }
-    u->push_back(static_cast<std::int32_t>(iu));
-    v->push_back(static_cast<std::int32_t>(iv));
+    (*u)[stored] = static_cast<std::int32_t>(iu);
+    (*v)[stored++] = static_cast<std::int32_t>(iv);
   }
+  u->resize(stored);
+  v->resize(stored);
 }
 
 double Objective::EvaluateWithGradient(const core::Pose2& pose, Eigen::Vector3d* gradient) const {
@@ -241,11 +260,12 @@ double Objective::EvaluateWithGradient(const core::Pose2& pose, Eigen::Vector3d*
   const double c = std::cos(pose.theta()), s = std::sin(pose.theta());
   double sum = 0.0;
   Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  const bool bilinear = options_.interpolation == Interpolation::kBilinear;
   for (const Eigen::Vector2d& p : source_) {
     double ddx, ddy;
-    const double d =
-        field_->Interpolate(c * p.x() - s * p.y() + pose.x(), s * p.x() + c * p.y() + pose.y(),
-                            options_.interpolation, &ddx, &ddy);
+    const double x = c * p.x() - s * p.y() + pose.x(), y = s * p.x() + c * p.y() + pose.y();
+    const double d = bilinear ? field_->BilinearWithGradient(x, y, &ddx, &ddy)
+                              : field_->Interpolate(x, y, options_.interpolation, &ddx, &ddy);
     sum += d * d;
     g.x() += d * ddx;
     g.y() += d * ddy;
@@ -263,12 +283,35 @@ void Objective::Residuals(const core::Pose2& pose, Eigen::VectorXd* residuals,
   const Eigen::Index n = static_cast<Eigen::Index>(source_.size());
   residuals->resize(n);
   if (jacobian) jacobian->resize(n, 3);
-  for (Eigen::Index i = 0; i < n; ++i) {
+  const bool bilinear = options_.interpolation == Interpolation::kBilinear;
+  Eigen::Index first = 0;
+  if (bilinear && ActiveBatchKernel() != BatchKernel::kPortable && CpuHas(BatchKernel::kAvx2)) {
+    // The field gradients straight into the Jacobian's first two columns (or scratch).
+    thread_local std::vector<double> scratch;
+    double *gx, *gy;
+    if (jacobian) {
+      gx = jacobian->col(0).data();
+      gy = jacobian->col(1).data();
+    } else {
+      scratch.resize(2 * static_cast<size_t>(n));
+      gx = scratch.data();
+      gy = gx + n;
+    }
+    const double terms[4] = {c, s, pose.x(), pose.y()};
+    first = static_cast<Eigen::Index>(internal::BilinearResidualsAvx2(
+        *field_, source_.data(), source_.size(), terms, residuals->data(), gx, gy));
+    for (Eigen::Index i = 0; jacobian && i < first; ++i) {
+      const Eigen::Vector2d& p = source_[static_cast<size_t>(i)];
+      const double ddx = gx[i], ddy = gy[i];
+      (*jacobian)(i, 2) = ddx * (-s * p.x() - c * p.y()) + ddy * (c * p.x() - s * p.y());
+    }
+  }
+  for (Eigen::Index i = first; i < n; ++i) {
     const Eigen::Vector2d& p = source_[static_cast<size_t>(i)];
     double ddx, ddy;
-    (*residuals)(i) =
-        field_->Interpolate(c * p.x() - s * p.y() + pose.x(), s * p.x() + c * p.y() + pose.y(),
-                            options_.interpolation, &ddx, &ddy);
+    const double x = c * p.x() - s * p.y() + pose.x(), y = s * p.x() + c * p.y() + pose.y();
+    (*residuals)(i) = bilinear ? field_->BilinearWithGradient(x, y, &ddx, &ddy)
+                               : field_->Interpolate(x, y, options_.interpolation, &ddx, &ddy);
     if (jacobian) {
       (*jacobian)(i, 0) = ddx;
       (*jacobian)(i, 1) = ddy;

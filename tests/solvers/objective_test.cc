@@ -3,6 +3,8 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <limits>
 
 #include <cmath>
@@ -10,6 +12,7 @@
 #include "models/core/error.h"
 #include "models/core/rng.h"
 #include "models/sensors/synthetic_scans.h"
+#include "solvers/batch_kernels.h"
 
 namespace omnilrf::solvers {
 namespace {
@@ -66,6 +69,42 @@ TEST(DistanceField, NodesHoldTheTruncatedDistanceToTheJoinedReference) {
           std::min({DistanceToSegment(q, points[0], points[1]),
                     DistanceToSegment(q, points[1], points[2]), (q - points[3]).norm(), 0.3});
       ASSERT_NEAR(field.At(i, j), truth, 1e-5) << i << "," << j;
+    }
+  }
+}
+
+// The field's rasterisation, AVX2 (where the CPU has it) against the portable version: the same
+// bits on every node of random capsules, rows and node ranges, segments and points.
+TEST(DistanceField, EveryRasterisationKernelWritesTheSameBits) {
+  if (!internal::CpuHas(BatchKernel::kAvx2)) GTEST_SKIP() << "this CPU has no AVX2";
+  core::Rng rng(7);
+  constexpr int kTiles = 5, kSize = DistanceField::kTileSize;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const bool point = trial % 5 == 0;
+    const float ex = point ? 0.0f : static_cast<float>(rng.Uniform(-1.0, 1.0));
+    const float ey = point ? 0.0f : static_cast<float>(rng.Uniform(-1.0, 1.0));
+    const float e2 = ex * ex + ey * ey;
+    const internal::CapsuleRow capsule{.ax = static_cast<float>(rng.Uniform(0.0, 2.0)),
+                                       .ex = ex,
+                                       .ey = ey,
+                                       .inv_e2 = e2 > 0.0f ? 1.0f / e2 : 0.0f,
+                                       .res = 0.05f,
+                                       .qy = static_cast<float>(rng.Uniform(-0.3, 0.3))};
+    const int first = kSize * static_cast<int>(rng.Uniform(0.0, 20.0));
+    const int i0 = first + static_cast<int>(rng.Uniform(0.0, kSize));
+    const int i1 = std::min(first + kTiles * kSize - 1,
+                            i0 + static_cast<int>(rng.Uniform(0.0, kTiles * kSize)));
+    const int count = (i1 - first) / kSize + 1;
+    std::vector<float> portable(kTiles * kSize), avx2;
+    for (float& node : portable) node = static_cast<float>(rng.Uniform(0.0, 0.03));
+    avx2 = portable;
+    std::vector<size_t> offsets(kTiles);
+    for (int t = 0; t < kTiles; ++t) offsets[static_cast<size_t>(t)] = static_cast<size_t>(t * kSize);
+    internal::CapsuleRowPortable(portable.data(), offsets.data(), count, first, i0, i1, capsule);
+    internal::CapsuleRowAvx2(avx2.data(), offsets.data(), count, first, i0, i1, capsule);
+    for (size_t k = 0; k < portable.size(); ++k) {
+      ASSERT_EQ(std::bit_cast<std::uint32_t>(portable[k]), std::bit_cast<std::uint32_t>(avx2[k]))
+          << "trial " << trial << " node " << k;
     }
   }
 }
@@ -175,6 +214,25 @@ TEST_F(ObjectiveOnRoom, EveryBatchKernelAgreesWithThePortableReference) {
     }
   }
   EXPECT_TRUE(BatchKernelAvailable(ActiveBatchKernel()));
+}
+
+// The AVX-512 kernel is compiled into every x86-64 build (function attributes, whatever -march
+// says); it runs here where the CPU has AVX-512F + BW, and the skip says so where it has not.
+TEST_F(ObjectiveOnRoom, Avx512KernelAgreesWithThePortableOneWhereTheCpuRunsIt) {
+  if (!BatchKernelAvailable(BatchKernel::kAvx512)) {
+    GTEST_SKIP() << "this CPU has no AVX-512F + BW: the avx512 kernel is compiled, not run";
+  }
+  const Objective objective(pair_.reference, pair_.source);
+  std::vector<double> x, y, t;
+  RandomPoses(pair_.truth, 64, &x, &y, &t);
+  std::vector<double> portable(x.size()), wide(x.size()), bounded(x.size());
+  objective.EvaluateBatch(x, y, t, portable, BatchKernel::kPortable);
+  objective.EvaluateBatch(x, y, t, wide, BatchKernel::kAvx512);
+  objective.EvaluateBatchBelow(x, y, t, portable, bounded, BatchKernel::kAvx512);
+  for (size_t k = 0; k < x.size(); ++k) {
+    EXPECT_NEAR(wide[k], portable[k], 1e-6 * objective.max_cost()) << "pose " << k;
+    EXPECT_GE(bounded[k], std::min(wide[k], portable[k])) << "pose " << k;
+  }
 }
 
 TEST_F(ObjectiveOnRoom, BoundedBatchIsExactBelowItsBoundsAndAtLeastTheBoundAbove) {
@@ -355,6 +413,73 @@ TEST_F(ObjectiveOnRoom, ResidualJacobianMatchesGradient) {
   const double cost = objective.EvaluateWithGradient(pose, &g);
   EXPECT_NEAR(r.squaredNorm() / static_cast<double>(r.size()), cost, 1e-12);
   EXPECT_NEAR((2.0 / static_cast<double>(r.size()) * j.transpose() * r - g).norm(), 0.0, 1e-10);
+}
+
+// The vector residual pass (AVX2 where the CPU has it) against the field's own scalar bilinear
+// interpolation, point by point and bit for bit, with some points off the field.
+TEST_F(ObjectiveOnRoom, ResidualsEqualTheFieldsBilinearInterpolationBitForBit) {
+  const Objective objective(pair_.reference, pair_.source);
+  const DistanceField& field = objective.field();
+  for (const core::Pose2& pose : {core::Pose2(0.31, -0.16, 0.11), core::Pose2(3.0, -2.5, 1.2),
+                                  core::Pose2(-0.02, 0.04, -0.3)}) {
+    Eigen::VectorXd r, r_alone;
+    Eigen::MatrixX3d j;
+    objective.Residuals(pose, &r, &j);
+    objective.Residuals(pose, &r_alone);
+    const double c = std::cos(pose.theta()), s = std::sin(pose.theta());
+    size_t off_field = 0;
+    for (size_t i = 0; i < objective.source_size(); ++i) {
+      const Eigen::Vector2d& p = objective.source()[i];
+      double dx, dy;
+      const double d = field.Interpolate(c * p.x() - s * p.y() + pose.x(),
+                                         s * p.x() + c * p.y() + pose.y(), Interpolation::kBilinear,
+                                         &dx, &dy);
+      const auto k = static_cast<Eigen::Index>(i);
+      off_field += d == field.truncation_meters();
+      ASSERT_EQ(r(k), d) << "point " << i;
+      ASSERT_EQ(r_alone(k), d) << "point " << i;
+      ASSERT_EQ(j(k, 0), dx) << "point " << i;
+      ASSERT_EQ(j(k, 1), dy) << "point " << i;
+      ASSERT_EQ(j(k, 2), dx * (-s * p.x() - c * p.y()) + dy * (c * p.x() - s * p.y()));
+    }
+    if (pose.x() == 3.0) {
+      EXPECT_GT(off_field, 0u);
+    }
+  }
+}
+
+// The lattice's nearest nodes (AVX2 where the CPU has it) against std::lround of the same
+// coordinates, point by point, with headings that put points off the field.
+TEST_F(ObjectiveOnRoom, LatticeNodesAreTheRoundedNodesOfThePointsOnTheField) {
+  const Objective objective(pair_.reference, pair_.source);
+  const DistanceField& field = objective.field();
+  for (const core::Pose2& center : {core::Pose2(0.31, -0.16, 0.11), core::Pose2(4.0, -3.0, 2.0),
+                                    core::Pose2(-0.02, 0.04, -0.3)}) {
+    std::vector<std::int32_t> u, v;
+    float outside = 0.0f;
+    objective.LatticeNodes(center, &u, &v, &outside);
+    const double c = std::cos(center.theta()), s = std::sin(center.theta());
+    const double inv_res = 1.0 / field.resolution_meters();
+    size_t stored = 0, off_field = 0;
+    for (const Eigen::Vector2d& p : objective.source()) {
+      const long iu =
+          std::lround((c * p.x() - s * p.y() + center.x() - field.origin().x()) * inv_res);
+      const long iv =
+          std::lround((s * p.x() + c * p.y() + center.y() - field.origin().y()) * inv_res);
+      if (iu < 0 || iv < 0 || iu >= field.width() || iv >= field.height()) {
+        ++off_field;
+        continue;
+      }
+      ASSERT_LT(stored, u.size());
+      EXPECT_EQ(u[stored], iu);
+      EXPECT_EQ(v[stored], iv);
+      ++stored;
+    }
+    EXPECT_EQ(stored, u.size());
+    float expected_outside = 0.0f;
+    for (size_t k = 0; k < off_field; ++k) expected_outside += static_cast<float>(objective.max_cost());
+    EXPECT_EQ(outside, expected_outside);
+  }
 }
 
 }  // namespace
