@@ -145,6 +145,8 @@ class Source {
 json Encode(double v) { return v; }
 json Encode(int v) { return v; }
 json Encode(const std::string& v) { return v; }
+// A value that may be unavailable (a σ whose covariance was singular): null.
+json Encode(const std::optional<double>& v) { return v && std::isfinite(*v) ? json(*v) : json(); }
 json Encode(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
 json Encode(const cv::Size& v) { return {v.width, v.height}; }
 template <class T, size_t N>
@@ -172,6 +174,13 @@ struct At {
 void Decode(const At& at, double* v) {
   if (!at.value.is_number()) at.Expected("a number");
   *v = at.value.get<double>();
+}
+void Decode(const At& at, std::optional<double>* v) {
+  if (at.value.is_null()) {
+    v->reset();
+  } else {
+    Decode(at, &v->emplace());
+  }
 }
 void Decode(const At& at, int* v) {
   if (!at.value.is_number_integer() ||
@@ -420,6 +429,41 @@ void VisitUnified(V& v, UnifiedModelResult& r) {
 }
 
 template <class V>
+void VisitCamera(V& v, CentralCalibration& x) {
+  v("model", x.model);
+  v("rms_px", x.rms_px);
+  v("mean_error_px", x.mean_error_px);
+  int views_used = static_cast<int>(x.views.size());
+  v("views_used", views_used);
+  v.Objects("views_rejected", x.rejected, [](V& w, RejectedView& r) {
+    w("view", r.view);
+    w("why", r.why);
+  });
+  v.Objects("views", x.views, [](V& w, CalibratedView& c) {
+    w("view", c.name);
+    w("corners", c.corners);
+    w("rms_px", c.rms_px);
+  });
+  v("parameter_names", x.parameter_names);
+  v("parameters", x.parameters);
+  std::vector<std::optional<double>> sigma(x.parameter_sigma.begin(), x.parameter_sigma.end());
+  v("parameter_sigma", sigma);
+  x.parameter_sigma.clear();
+  for (const auto& s : sigma) x.parameter_sigma.push_back(s.value_or(std::nan("")));
+  // Derived from the parameters (written for readers; recomputed, not trusted, on reading).
+  Eigen::Vector2d pp = Eigen::Vector2d::Zero();
+  std::vector<std::optional<double>> pp_sigma(2);
+  if (x.parameters.size() == x.parameter_names.size() && !x.parameters.empty()) {
+    pp = x.PrincipalPointPx();
+    pp_sigma = {x.PrincipalPointSigmaPx().x(), x.PrincipalPointSigmaPx().y()};
+  }
+  v("principal_point_px", pp);
+  v("principal_point_sigma_px", pp_sigma);
+  v("image_size", x.image_size);
+  v("initial_horizon_radius_px", x.initial_horizon_radius_px);
+}
+
+template <class V>
 void VisitDistancePixel(V& v, RigDistancePixel& x) {
   v("degree", x.degree);
   v("coefficients_ascending", x.coefficients);
@@ -478,6 +522,7 @@ void ForEachMember(RigT& rig, F f) {
   f("intrinsics", "intrinsics", rig.intrinsics,
     [](auto& v, RigIntrinsics& x) { VisitIntrinsics(v, x); });
   f("unified", "unified", rig.unified, [](auto& v, UnifiedModelResult& x) { VisitUnified(v, x); });
+  f("camera", "rig", rig.camera, [](auto& v, CentralCalibration& x) { VisitCamera(v, x); });
   f("distance_pixel", "distance-pixel", rig.distance_pixel,
     [](auto& v, RigDistancePixel& x) { VisitDistancePixel(v, x); });
   f("rotation", "rotation", rig.rotation, [](auto& v, RigRotation& x) { VisitRotation(v, x); });
@@ -486,36 +531,13 @@ void ForEachMember(RigT& rig, F f) {
 
 }  // namespace
 
-RigCentre RigCentre::Combine(std::string feature, std::vector<RigCentreImage> images) {
-  if (images.empty()) throw core::InvalidInput("RigCentre::Combine: no image");
-  RigCentre c{.feature = std::move(feature), .images = std::move(images)};
-  const double n = static_cast<double>(c.images.size());
-  double rms_sq = 0.0;
-  for (const RigCentreImage& image : c.images) {
-    c.centre_px += image.centre_px / n;
-    c.radius_px += image.radius_px / n;
-    rms_sq += image.residual_rms_px * image.residual_rms_px / n;
-  }
-  Eigen::Vector2d var = Eigen::Vector2d::Zero();
-  for (const RigCentreImage& image : c.images) {
-    var += (image.centre_px - c.centre_px).cwiseAbs2() / n;
-  }
-  c.spread_px = var.cwiseSqrt();
-  c.residual_rms_px = std::sqrt(rms_sq);
-  if (c.images.size() == 1) {  // exactly the image's own values
-    c.centre_px = c.images.front().centre_px;
-    c.radius_px = c.images.front().radius_px;
-    c.residual_rms_px = c.images.front().residual_rms_px;
-  }
-  return c;
-}
-
 json ToJson(const RigCentre& centre) {
   return Write(centre, [](Writer& w, RigCentre& x) { VisitCentre(w, x); });
 }
 json ToJson(const RigMirror& mirror) { return Write(mirror, VisitMirror<Writer>); }
 json ToJson(const RigIntrinsics& intrinsics) { return Write(intrinsics, VisitIntrinsics<Writer>); }
 json ToJson(const UnifiedModelResult& unified) { return Write(unified, VisitUnified<Writer>); }
+json ToJson(const CentralCalibration& camera) { return Write(camera, VisitCamera<Writer>); }
 json ToJson(const RigDistancePixel& distance_pixel) {
   return Write(distance_pixel, VisitDistancePixel<Writer>);
 }
@@ -528,58 +550,6 @@ json ToJson(const Rig& rig) {
     if (member) out[key] = Write(*member, visit);
   });
   return out;
-}
-
-RigCentreImage CentreImageFromFit(std::string image, const CircleFitResult& fit) {
-  return RigCentreImage{.image = std::move(image),
-                        .centre_px = fit.circle.centre_px,
-                        .centre_stddev_px = fit.centre_stddev_px,
-                        .radius_px = fit.circle.radius_px,
-                        .radius_stddev_px = fit.radius_stddev_px,
-                        .residual_rms_px = fit.residual_rms_px,
-                        .points = static_cast<int>(fit.residuals_px.size())};
-}
-
-RigMirror MirrorFromFit(const MirrorFit& fit, double px_per_mm, std::string image) {
-  return RigMirror{.a_mm = fit.a_mm,
-                   .b_mm = fit.b_mm,
-                   .c_mm = fit.c_mm,
-                   .conic = fit.hyperbola.conic,
-                   .centre_px = fit.hyperbola.centre,
-                   .residual_rms_px = fit.hyperbola.residual_rms,
-                   .edge_points = static_cast<int>(fit.edge_points_px.size()),
-                   .px_per_mm = px_per_mm,
-                   .image = std::move(image)};
-}
-
-RigDistancePixel DistancePixelFromFit(const PolynomialFit& fit) {
-  return RigDistancePixel{.degree = static_cast<int>(fit.coefficients.size()) - 1,
-                          .coefficients = fit.coefficients,
-                          .coefficient_stddev = fit.coefficient_stddev,
-                          .residual_rms_px = fit.residual_rms,
-                          .max_abs_residual_px = fit.max_abs_residual,
-                          .pairs = static_cast<int>(fit.residuals.size())};
-}
-
-RigRotation RotationFromFit(const RotationOffset& offset) {
-  return RigRotation{.offset_degrees = offset.offset_degrees,
-                     .standard_error_degrees = offset.standard_error_degrees,
-                     .stddev_degrees = offset.stddev_degrees,
-                     .arithmetic_mean_degrees = offset.arithmetic_mean_degrees,
-                     .differences_degrees = offset.differences_degrees,
-                     .pairs = static_cast<int>(offset.differences_degrees.size())};
-}
-
-RigHorizon HorizonFromMeasurement(const HorizonRadius& horizon, std::string image,
-                                  const Eigen::Vector2d& centre_px) {
-  return RigHorizon{.image = std::move(image),
-                    .centre_px = centre_px,
-                    .radius_px = horizon.radius_px,
-                    .mean_abs_difference_px = horizon.mean_abs_difference_px,
-                    .max_abs_difference_px = horizon.max_abs_difference_px,
-                    .error_percent = horizon.error_percent,
-                    .azimuths = horizon.azimuths,
-                    .measured = static_cast<int>(horizon.radii_px.size())};
 }
 
 Rig ParseRig(const std::string& file_name, std::string_view text) {

@@ -4,6 +4,8 @@
 //   "mirror"          calibrate mirror          hyperbolic mirror a, b, c (§4.3.2, Eq. 5.7)
 //   "intrinsics"      calibrate intrinsics      pinhole fc, cc, kc (Table 5.9)
 //   "unified"         calibrate unified         Mei's unified model (cv::omnidir)
+//   "camera"          calibrate rig             a central camera model by bundle adjustment
+//                                               (central_calibration.h), each parameter ± 1σ
 //   "distance_pixel"  calibrate distance-pixel  LRF distance → image radius (Table 5.5)
 //   "rotation"        calibrate rotation        LRF ↔ camera rotation offset (Table 5.6)
 //   "horizon"         calibrate horizon         HPVCL radius (Fig. 5.15–5.16, Eq. 5.3–5.4)
@@ -21,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "calibration/central_calibration.h"
 #include "calibration/circle_fit.h"
 #include "calibration/horizon_radius.h"
 #include "calibration/intrinsics.h"
@@ -112,6 +115,8 @@ struct Rig {
   std::optional<RigMirror> mirror;
   std::optional<RigIntrinsics> intrinsics;
   std::optional<UnifiedModelResult> unified;
+  // The views' reprojected corners are not stored (only each view's corners and RMS).
+  std::optional<CentralCalibration> camera;
   std::optional<RigDistancePixel> distance_pixel;
   std::optional<RigRotation> rotation;
   std::optional<RigHorizon> horizon;
@@ -138,6 +143,11 @@ nlohmann::json ToJson(const RigCentre& centre);
 nlohmann::json ToJson(const RigMirror& mirror);
 nlohmann::json ToJson(const RigIntrinsics& intrinsics);
 nlohmann::json ToJson(const UnifiedModelResult& unified);
+// The keys of `calibrate rig --json`, the same for every model: "model", "rms_px",
+// "mean_error_px", "views_used" (a count), "views_rejected" [{"view", "why"}], "views" [{"view",
+// "corners", "rms_px"}], "principal_point_px", "principal_point_sigma_px", "parameter_names",
+// "parameters", "parameter_sigma", "image_size", "initial_horizon_radius_px".
+nlohmann::json ToJson(const CentralCalibration& camera);
 nlohmann::json ToJson(const RigDistancePixel& distance_pixel);
 nlohmann::json ToJson(const RigRotation& rotation);
 nlohmann::json ToJson(const RigHorizon& horizon);

@@ -553,6 +553,7 @@ void AddCalibrateCommand(CLI::App& app) {
   AddDistancePixelCommand(*calibrate);
   AddRotationCommand(*calibrate);
   AddHorizonCommand(*calibrate);
+  AddCalibrateRigCommand(*calibrate);
 }
 
 }  // namespace omnilrf::experiments::cli

@@ -1,0 +1,153 @@
+// `omnilrf calibrate rig`: the camera of a new rig in one command (issue 20) — the mirror rim's
+// centre, a central camera model fitted by bundle adjustment to checkerboard corners (found in the
+// images or read from a table), each parameter ± 1σ, every view used or its rejection named; the
+// chain is experiments/pipelines/camera_calibration.h. The rig file (--out) gets "centre" and
+// "camera" (calibration/rig.h), merged into the one there, written atomically after the whole
+// computation succeeded; --json writes the camera part; --report writes overlays.
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "calibration/rig.h"
+#include "calibration/rim_detector.h"
+#include "experiments/cli/command.h"
+#include "experiments/figures/plot.h"
+#include "experiments/io/atomic_file.h"
+#include "experiments/io/result_table.h"
+#include "experiments/pipelines/camera_calibration.h"
+#include "models/camera/image_io.h"
+#include "models/core/error.h"
+
+namespace omnilrf::experiments::cli {
+namespace {
+
+using io::FormatFixed;
+
+void PrintCalibration(const pipelines::CameraCalibrationRun& run) {
+  if (run.rim) {
+    std::cout << "rim centre (" << FormatFixed(run.rim->centre_px.x(), 2) << ", "
+              << FormatFixed(run.rim->centre_px.y(), 2) << ") px over " << run.rim->images.size()
+              << " images\n";
+  }
+  for (const calibration::RejectedView& r : run.no_rim) {
+    std::cout << "no rim in " << r.view << ": " << r.why << "\n";
+  }
+  for (const calibration::CentralCalibration& fit : run.fits) {
+    std::cout << fit.model << ": RMS " << FormatFixed(fit.rms_px, 4) << " px (mean "
+              << FormatFixed(fit.mean_error_px, 4) << " px), " << fit.views.size() << " views, "
+              << fit.rejected.size() << " rejected\n";
+  }
+  const calibration::CentralCalibration& best = run.Best();
+  std::cout << "chosen: " << best.model << (run.fits.size() > 1 ? " (least RMS)" : "") << "\n";
+  for (size_t i = 0; i < best.parameters.size(); ++i) {
+    std::cout << "  " << best.parameter_names[i] << " = " << best.parameters[i] << " ± "
+              << best.parameter_sigma[i] << "\n";
+  }
+  for (const calibration::CalibratedView& v : best.views) {
+    std::cout << "  view " << v.name << ": " << v.corners << " corners, RMS "
+              << FormatFixed(v.rms_px, 4) << " px\n";
+  }
+  for (const calibration::RejectedView& r : best.rejected) {
+    std::cout << "  rejected " << r.view << ": " << r.why << "\n";
+  }
+}
+
+// Per view: the image with the corners given (green) and reprojected (red); the rim overlay.
+void WriteReport(const std::string& dir, const pipelines::CameraCalibrationRun& run) {
+  namespace fs = std::filesystem;
+  const calibration::CentralCalibration& best = run.Best();
+  for (const calibration::CalibratedView& v : best.views) {
+    const auto view = std::find_if(run.views.begin(), run.views.end(),
+                                   [&](const auto& u) { return u.name == v.name; });
+    const auto image = std::find_if(run.images.begin(), run.images.end(), [&](const auto& p) {
+      return fs::path(p).filename().string() == v.name;
+    });
+    if (view == run.views.end() || image == run.images.end()) continue;
+    cv::Mat overlay = camera::LoadColorImage(*image);
+    for (size_t k = 0; k < v.reprojected_px.size(); ++k) {
+      cv::drawMarker(overlay, view->image_px[k], cv::Scalar(0, 255, 0), cv::MARKER_CROSS, 9);
+      cv::drawMarker(overlay, cv::Point2f(v.reprojected_px[k].cast<float>().x(),
+                                          v.reprojected_px[k].cast<float>().y()),
+                     cv::Scalar(0, 0, 255), cv::MARKER_SQUARE, 5);
+    }
+    figures::WritePng((fs::path(dir) / ("corners-" + fs::path(v.name).stem().string() + ".png"))
+                          .string(),
+                      overlay);
+  }
+  if (!run.images.empty()) {
+    const cv::Mat first = camera::LoadColorImage(run.images.front());
+    try {
+      figures::WritePng((fs::path(dir) / "rim.png").string(),
+                        calibration::DrawRimOverlay(first, calibration::DetectRim(first)));
+    } catch (const core::Error&) {
+      // no rim: nothing to draw (PrintCalibration named the image)
+    }
+  }
+}
+
+}  // namespace
+
+void AddCalibrateRigCommand(CLI::App& calibrate) {
+  struct Args {
+    pipelines::CameraCalibrationInput input;
+    std::string board;
+    std::string out;
+    std::string json;
+    std::string report;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* command = calibrate.add_subcommand(
+      "rig",
+      "The camera of a new rig in one command: the mirror rim's centre and a central camera model "
+      "(scaramuzza, unified, eucm, double-sphere) fitted by bundle adjustment to checkerboard "
+      "corners, each parameter ± 1σ, every view used or its rejection named");
+  command->add_option("--images", args->input.images_dir, "folder of checkerboard images")
+      ->required();
+  command->add_option("--board", args->board, "inner corners COLSxROWS")->required();
+  command->add_option("--square-mm", args->input.square_mm, "square side (mm) of a detected board")
+      ->capture_default_str()
+      ->check(Positive());
+  command->add_option("--corners", args->input.corners_csv,
+                      "corner table instead of detection (CSV with a header: image, u0_opencv, "
+                      "v0_opencv, X_*, Y_*, Z*; the format of ../shared/data/omni)");
+  command->add_option("--model", args->input.model,
+                      "scaramuzza, unified, eucm or double-sphere (default: fit every model, "
+                      "keep the least RMS)");
+  command->add_option("--out", args->out, "the rig file (\"centre\" and \"camera\" merged in)")
+      ->required();
+  command->add_option("--json", args->json,
+                      "write the camera part: {\"model\", \"rms_px\", \"views_used\", "
+                      "\"views_rejected\": [{\"view\", \"why\"}], \"principal_point_px\", "
+                      "\"principal_point_sigma_px\", \"parameters\", ...}");
+  command->add_option("--report", args->report,
+                      "write overlays: each view's given (green) and reprojected (red) corners, "
+                      "the rim (PNG)");
+  command->callback([args] {
+    int columns = 0, rows = 0;
+    char x = 0;
+    std::istringstream in(args->board);
+    if (!(in >> columns >> x >> rows) || (x != 'x' && x != 'X') || !in.eof()) {
+      throw core::InvalidOptions("calibrate rig: --board \"" + args->board +
+                                 "\"; expected COLSxROWS inner corners, e.g. 9x6");
+    }
+    args->input.board_columns = columns;
+    args->input.board_rows = rows;
+    calibration::Rig rig;
+    if (std::filesystem::exists(args->out)) {
+      rig = calibration::ParseRig(args->out, io::ReadFile(args->out));
+    }
+    const pipelines::CameraCalibrationRun run = pipelines::CalibrateCameraFromImages(args->input);
+    PrintCalibration(run);
+    if (run.rim) rig.centre = run.rim;
+    rig.camera = run.Best();
+    const nlohmann::json camera = calibration::ToJson(*rig.camera);
+    if (!args->report.empty()) WriteReport(args->report, run);
+    if (!args->json.empty()) io::WriteFileAtomically(args->json, camera.dump(2) + "\n");
+    io::WriteFileAtomically(args->out, calibration::ToJson(rig).dump(2) + "\n");
+  });
+}
+
+}  // namespace omnilrf::experiments::cli

@@ -1,0 +1,120 @@
+#include "experiments/pipelines/camera_calibration.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "calibration/intrinsics.h"
+#include "calibration/rim_detector.h"
+#include "experiments/io/corners_csv.h"
+#include "models/camera/image_io.h"
+#include "models/core/error.h"
+
+namespace omnilrf::pipelines {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+// The board's corners in OpenCV's order (row-major over the inner corners), in `square` units.
+calibration::UnifiedView DetectedView(const std::string& name,
+                                      const std::vector<cv::Point2f>& corners, int columns,
+                                      double square) {
+  calibration::UnifiedView view{.name = name, .image_px = corners};
+  for (size_t k = 0; k < corners.size(); ++k) {
+    const auto i = static_cast<double>(k / static_cast<size_t>(columns));
+    const auto j = static_cast<double>(k % static_cast<size_t>(columns));
+    view.object.emplace_back(static_cast<float>(j * square), static_cast<float>(i * square), 0.f);
+  }
+  return view;
+}
+
+}  // namespace
+
+std::vector<std::string> ImageFiles(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw core::DataError(dir, 0, "not a folder of images");
+  std::vector<std::string> files;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
+    const std::string ext = Lower(entry.path().extension().string());
+    if (entry.is_regular_file() &&
+        (ext == ".jpg" || ext == ".jpeg" || ext == ".png" || ext == ".bmp")) {
+      files.push_back(entry.path().string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw core::DataError(dir, 0, "no .jpg, .jpeg, .png or .bmp image in the folder");
+  return files;
+}
+
+CameraCalibrationRun CalibrateCameraFromImages(const CameraCalibrationInput& input) {
+  input.options.Validate();
+  // Mistakes in the cheap inputs first: the model name, the board, the corner table.
+  std::vector<std::unique_ptr<calibration::CentralModel>> models;
+  if (input.model.empty()) {
+    for (const std::string& name : calibration::CentralModelNames()) {
+      models.push_back(calibration::MakeCentralModel(name));
+    }
+  } else {
+    models.push_back(calibration::MakeCentralModel(input.model));
+  }
+  const calibration::CheckerboardOptions board{
+      .columns = input.board_columns, .rows = input.board_rows, .square_size_mm = input.square_mm};
+  board.Validate();
+  CameraCalibrationRun run;
+  if (!input.corners_csv.empty()) {
+    for (const experiments::io::CornerView& c : experiments::io::ReadCornersCsv(input.corners_csv)) {
+      run.views.push_back(
+          calibration::MakeUnifiedView(c.image, c.board_x, c.board_y, c.board_z, c.u_px, c.v_px));
+    }
+  }
+  run.images = ImageFiles(input.images_dir);
+  std::vector<calibration::RigCentreImage> rims;
+  std::vector<calibration::RejectedView> undetected;
+  for (const std::string& path : run.images) {
+    const cv::Mat image = camera::LoadColorImage(path);
+    const std::string name = fs::path(path).filename().string();
+    if (run.image_size.area() == 0) run.image_size = image.size();
+    if (image.size() != run.image_size) {
+      throw core::DataError(path, 0,
+                            "image is " + std::to_string(image.cols) + "x" +
+                                std::to_string(image.rows) + ", the first is " +
+                                std::to_string(run.image_size.width) + "x" +
+                                std::to_string(run.image_size.height));
+    }
+    try {
+      rims.push_back(calibration::CentreImageFromFit(name, calibration::DetectRim(image).fit));
+    } catch (const core::Error& e) {
+      run.no_rim.push_back({name, e.what()});
+    }
+    if (!input.corners_csv.empty()) continue;
+    if (auto corners = calibration::DetectCheckerboard(image, board)) {
+      run.views.push_back(DetectedView(name, *corners, board.columns, input.square_mm));
+    } else {
+      undetected.push_back({name, "no checkerboard with " + std::to_string(board.columns) + "x" +
+                                      std::to_string(board.rows) + " inner corners found"});
+    }
+  }
+  if (run.views.empty()) {
+    throw core::DataError(input.images_dir, 0,
+                          "no image shows a checkerboard with " + std::to_string(board.columns) +
+                              "x" + std::to_string(board.rows) +
+                              " inner corners (check --board: inner corners, COLSxROWS)");
+  }
+  if (!rims.empty()) run.rim = calibration::RigCentre::Combine("rim", std::move(rims));
+  calibration::CentralCalibrationOptions options = input.options;
+  if (run.rim && !options.initial_centre_px) options.initial_centre_px = run.rim->centre_px;
+  for (const auto& model : models) {
+    run.fits.push_back(
+        calibration::CalibrateCentralModel(*model, run.views, run.image_size, options));
+    auto& rejected = run.fits.back().rejected;
+    rejected.insert(rejected.begin(), undetected.begin(), undetected.end());
+    if (run.fits.back().rms_px < run.fits[run.best].rms_px) run.best = run.fits.size() - 1;
+  }
+  return run;
+}
+
+}  // namespace omnilrf::pipelines

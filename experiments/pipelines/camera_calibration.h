@@ -1,0 +1,57 @@
+// The camera part of `omnilrf calibrate rig` (issue 20): from a folder of checkerboard images of a
+// catadioptric rig to a central camera model with uncertainties, every view accounted for.
+//
+//   1. the mirror rim's circle in every image (calibration/rim_detector.h): the start's centre and
+//      the rig file's "centre";
+//   2. the board's corners: a corner table (experiments/io/corners_csv.h) or found in each image
+//      (calibration/intrinsics.h DetectCheckerboard); an image without the board is a rejected
+//      view, named;
+//   3. each model asked for fitted by bundle adjustment (calibration/central_calibration.h); with
+//      no model named, every model is fitted and the one with the least RMS is chosen (a fixed
+//      rule, not tuned to an input).
+//
+// Deterministic; thread-safe (pure function of its inputs).
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calibration/central_calibration.h"
+#include "calibration/rig.h"
+
+namespace omnilrf::pipelines {
+
+struct CameraCalibrationInput {
+  std::string images_dir;   // *.jpg, *.jpeg, *.png, *.bmp, in name order
+  int board_columns = 0;    // inner corners
+  int board_rows = 0;
+  double square_mm = 30.0;  // detected boards: the board's unit
+  std::string corners_csv;  // instead of detection (its own board units)
+  std::string model;        // empty: every model, the least RMS chosen
+  calibration::CentralCalibrationOptions options;
+};
+
+struct CameraCalibrationRun {
+  std::vector<std::string> images;  // paths, in name order
+  cv::Size image_size;
+  std::optional<calibration::RigCentre> rim;     // the images whose rim was found
+  std::vector<calibration::RejectedView> no_rim;  // images whose rim was not (why)
+  std::vector<calibration::UnifiedView> views;   // the corners given to the models
+  std::vector<calibration::CentralCalibration> fits;  // per model tried, in CentralModelNames order
+  size_t best = 0;                                    // index into fits
+
+  const calibration::CentralCalibration& Best() const { return fits.at(best); }
+};
+
+// Throws core::DataError(images_dir, 0, ...) for a folder without images, images of different
+// sizes, or no image with the board; core::DataError(corners_csv, line, ...) for a malformed
+// table; core::InvalidOptions for an unknown model or broken options.
+CameraCalibrationRun CalibrateCameraFromImages(const CameraCalibrationInput& input);
+
+// The images of `dir` (see CameraCalibrationInput::images_dir); throws core::DataError(dir, 0,
+// ...) when it is not a folder or holds none.
+std::vector<std::string> ImageFiles(const std::string& dir);
+
+}  // namespace omnilrf::pipelines

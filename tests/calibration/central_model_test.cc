@@ -1,0 +1,132 @@
+// The central camera models (calibration/central_model.h) against what every model promises:
+// Unproject inverts Project, the Jacobians equal central differences, and the bundle adjustment
+// (calibration/central_calibration.h) recovers a model it is given corners of, with no start.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "calibration/central_calibration.h"
+#include "calibration/central_model.h"
+
+namespace omnilrf::calibration {
+namespace {
+
+// A plausible camera of each model: about the VMR rig (1024 × 768, centre near (515, 385)).
+std::vector<double> TypicalParameters(const std::string& name) {
+  if (name == "scaramuzza") return {515.3, 384.6, 1.0004, 0.0002, -0.0003, -206.0, 2.0e-3,
+                                    -2.2e-6, 8.6e-9};
+  if (name == "unified") return {380.0, 381.0, 515.0, 385.0, 0.85, -0.12, 0.03, 4e-4, -3e-4};
+  if (name == "eucm") return {260.0, 261.0, 515.0, 385.0, 0.6, 1.1};
+  return {240.0, 241.0, 515.0, 385.0, -0.1, 0.55};
+}
+
+class CentralModelTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CentralModelTest, UnprojectInvertsProjectAcrossTheMirror) {
+  const auto model = MakeCentralModel(GetParam());
+  const std::vector<double> p = TypicalParameters(GetParam());
+  for (double u = 150; u <= 880; u += 73) {
+    for (double v = 60; v <= 700; v += 64) {
+      const double r = std::hypot(u - 515, v - 385);
+      if (r < 90 || r > 430) continue;
+      Eigen::Vector3d ray;
+      ASSERT_TRUE(model->Unproject(p, {u, v}, &ray)) << u << ", " << v;
+      EXPECT_NEAR(ray.norm(), 1.0, 1e-12);
+      Eigen::Vector2d pixel;
+      ASSERT_TRUE(model->Project(p, 3.7 * ray, &pixel)) << u << ", " << v;
+      EXPECT_NEAR(pixel.x(), u, 1e-6);
+      EXPECT_NEAR(pixel.y(), v, 1e-6);
+    }
+  }
+}
+
+TEST_P(CentralModelTest, JacobiansEqualCentralDifferences) {
+  const auto model = MakeCentralModel(GetParam());
+  const std::vector<double> p = TypicalParameters(GetParam());
+  const size_t n = model->NumParameters();
+  ASSERT_EQ(p.size(), n);
+  for (const Eigen::Vector3d& point :
+       {Eigen::Vector3d(1.2, -0.4, 0.3), Eigen::Vector3d(-0.3, 0.8, 0.9),
+        Eigen::Vector3d(0.5, 0.6, -0.2)}) {
+    Eigen::Vector2d pixel;
+    std::vector<double> d_params(2 * n);
+    double d_point[6];
+    ASSERT_TRUE(model->Project(p, point, &pixel, d_params.data(), d_point));
+    for (size_t i = 0; i < n; ++i) {
+      const double h = 1e-6 * (p[i] != 0.0 ? std::abs(p[i]) : 1e-3);
+      std::vector<double> plus = p, minus = p;
+      plus[i] += h;
+      minus[i] -= h;
+      Eigen::Vector2d a, b;
+      ASSERT_TRUE(model->Project(plus, point, &a) && model->Project(minus, point, &b));
+      const Eigen::Vector2d numeric = (a - b) / (2 * h);
+      for (int r = 0; r < 2; ++r) {
+        EXPECT_NEAR(d_params[r * n + i], numeric[r], 1e-5 * std::max(1.0, std::abs(numeric[r])))
+            << model->ParameterNames()[i] << " row " << r;
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d plus = point, minus = point;
+      plus[k] += 1e-6;
+      minus[k] -= 1e-6;
+      Eigen::Vector2d a, b;
+      ASSERT_TRUE(model->Project(p, plus, &a) && model->Project(p, minus, &b));
+      const Eigen::Vector2d numeric = (a - b) / 2e-6;
+      for (int r = 0; r < 2; ++r) {
+        EXPECT_NEAR(d_point[r * 3 + k], numeric[r], 1e-4 * std::max(1.0, std::abs(numeric[r])));
+      }
+    }
+  }
+}
+
+// Boards around the camera, below the horizon, as a person holds one in front of the mirror.
+std::vector<UnifiedView> SyntheticViews(const CentralModel& model, const std::vector<double>& p) {
+  std::vector<UnifiedView> views;
+  for (int k = 0; k < 8; ++k) {
+    const double azimuth = 0.8 * k, tilt = 0.3 + 0.05 * k;
+    const Eigen::Matrix3d r =
+        (Eigen::AngleAxisd(azimuth, Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(-M_PI / 2 + tilt, Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(0.1 * k, Eigen::Vector3d::UnitZ()))
+            .toRotationMatrix();
+    const Eigen::Vector3d centre =
+        Eigen::AngleAxisd(azimuth, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(400, 0, 250);
+    UnifiedView view{.name = "view" + std::to_string(k)};
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 7; ++j) {
+        const Eigen::Vector3d board(30.0 * j, 30.0 * i, 0.0);
+        const Eigen::Vector3d camera = r * (board - Eigen::Vector3d(90, 75, 0)) + centre;
+        Eigen::Vector2d pixel;
+        if (!model.Project(p, camera, &pixel)) continue;
+        view.object.emplace_back(board.x(), board.y(), 0.0f);
+        view.image_px.emplace_back(pixel.x(), pixel.y());
+      }
+    }
+    views.push_back(std::move(view));
+  }
+  return views;
+}
+
+TEST_P(CentralModelTest, BundleAdjustmentRecoversTheCameraFromCornersWithoutAStart) {
+  const auto model = MakeCentralModel(GetParam());
+  const std::vector<double> p = TypicalParameters(GetParam());
+  const CentralCalibration c = CalibrateCentralModel(*model, SyntheticViews(*model, p), {1024, 768});
+  EXPECT_TRUE(c.rejected.empty());
+  EXPECT_EQ(c.views.size(), 8u);
+  EXPECT_LT(c.rms_px, 0.01);
+  EXPECT_LT((c.PrincipalPointPx() - Eigen::Vector2d(p[model->PrincipalPointIndices()[0]],
+                                                     p[model->PrincipalPointIndices()[1]]))
+                .norm(),
+            0.05);
+  for (double s : c.parameter_sigma) EXPECT_TRUE(std::isfinite(s));
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryModel, CentralModelTest, ::testing::ValuesIn(CentralModelNames()),
+                         [](const auto& test_info) {
+                           std::string name = test_info.param;
+                           for (char& c : name) c = c == '-' ? '_' : c;
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace omnilrf::calibration
