@@ -181,7 +181,7 @@ ceres::Solver::Summary Adjust(const CentralModel& model, const CentralCalibratio
     }
   }
   ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_SCHUR;
+  solver.linear_solver_type = ceres::DENSE_QR;  // a small problem; QR copes with the poor scaling
   solver.max_num_iterations = options.max_iterations;
   solver.function_tolerance = 1e-14;
   solver.gradient_tolerance = 1e-14;

@@ -40,7 +40,7 @@ struct CentralCalibrationOptions {
   int sweep_steps = 48;
   // Huber scale of the reprojection error (px): corner noise is a few tenths of a pixel, so a
   // corner a pixel off is down-weighted.
-  double huber_px = 100.0;
+  double huber_px = 1.0;
   int max_iterations = 500;
   // A view is dropped when its RMS exceeds both the floor and the multiple of the median view RMS.
   double reject_rms_multiple = 5.0;

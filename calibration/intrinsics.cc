@@ -48,7 +48,15 @@ std::optional<std::vector<cv::Point2f>> DetectCheckerboard(const cv::Mat& image,
   const bool found = cv::findChessboardCorners(
       gray, pattern, corners,
       cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK);
-  if (!found || corners.size() != static_cast<size_t>(options.columns * options.rows)) {
+  const size_t expected = static_cast<size_t>(options.columns * options.rows);
+  if (!found || corners.size() != expected) {
+    if (options.sector_based_fallback &&
+        cv::findChessboardCornersSB(gray, pattern, corners,
+                                    cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE |
+                                        cv::CALIB_CB_ACCURACY) &&
+        corners.size() == expected) {
+      return corners;
+    }
     return std::nullopt;
   }
   const int w = options.subpixel_half_window_px;

@@ -26,6 +26,10 @@ struct CheckerboardOptions {
   // Half-size of the cornerSubPix search window (px): 5 → an 11 × 11 window, suited to squares
   // of >= 15 px.
   int subpixel_half_window_px = 5;
+  // When the classic detector finds no board, try OpenCV's sector-based one
+  // (cv::findChessboardCornersSB, Duda & Frese 2018), which copes with the curved squares of a
+  // catadioptric image; its corners are already sub-pixel.
+  bool sector_based_fallback = false;
 
   void Validate() const;
 };

@@ -1,7 +1,10 @@
 // The unified model with distortion (Mei & Rives 2007, "Single View Point Omnidirectional Camera
 // Calibration from Planar Grids", ICRA): the point on the unit sphere, seen from ξ above its
-// centre (Eq. 2–3), then radial-tangential distortion and a pinhole without skew (Eq. 4–5). The
-// parameter order of cv::omnidir (fx, fy, cx, cy, ξ, k1, k2, p1, p2) and Kalibr's omni-radtan.
+// centre (Eq. 2–3), then radial-tangential distortion and the generalised camera matrix with its
+// skew s (Eq. 4–5: u = fx · x + s · y + cx, s in pixels as cv::omnidir's K(0, 1)). The order of
+// cv::omnidir's parameters (fx, fy, cx, cy, ξ, k1, k2, p1, p2) and then s; Kalibr's omni-radtan
+// is this model with s = 0. Measured on VMR: s is 4σ from zero and takes the RMS from 0.336 px to
+// 0.333 px, the figure of the data README (cv::omnidir with its skew free).
 #include <Eigen/LU>
 #include <cmath>
 
@@ -10,7 +13,7 @@
 namespace omnilrf::calibration::internal {
 namespace {
 
-constexpr std::string_view kMeiNames[9] = {"fx_px", "fy_px", "cx_px", "cy_px", "xi", "k1", "k2", "p1", "p2"};
+constexpr std::string_view kMeiNames[10] = {"fx_px", "fy_px", "cx_px", "cy_px", "xi", "k1", "k2", "p1", "p2", "skew"};
 
 // (mx, my) → the distorted (dx, dy) of the radial-tangential model.
 template <typename T>
@@ -21,7 +24,7 @@ void MeiDistort(const T* p, const T& mx, const T& my, T* dx, T* dy) {
   *dy = my * radial + p[7] * (r2 + T(2.0) * my * my) + T(2.0) * p[8] * mx * my;
 }
 
-class MeiModel : public AutodiffCentralModel<MeiModel, 9> {
+class MeiModel : public AutodiffCentralModel<MeiModel, 10> {
  public:
   std::string_view Name() const override { return "unified"; }
   std::span<const std::string_view> ParameterNames() const override { return kMeiNames; }
@@ -36,15 +39,16 @@ class MeiModel : public AutodiffCentralModel<MeiModel, 9> {
     if (!(Value(denominator) > 1e-9)) return false;
     T dx, dy;
     MeiDistort(p, point[0] / norm / denominator, point[1] / norm / denominator, &dx, &dy);
-    pixel[0] = p[0] * dx + p[2];
+    pixel[0] = p[0] * dx + p[9] * dy + p[2];
     pixel[1] = p[1] * dy + p[3];
     return true;
   }
 
   bool Unproject(std::span<const double> p, const Eigen::Vector2d& pixel,
                  Eigen::Vector3d* ray) const override {
-    if (p.size() != 9 || p[0] == 0.0 || p[1] == 0.0) return false;
-    const Eigen::Vector2d distorted((pixel.x() - p[2]) / p[0], (pixel.y() - p[3]) / p[1]);
+    if (p.size() != 10 || p[0] == 0.0 || p[1] == 0.0) return false;
+    const double dy0 = (pixel.y() - p[3]) / p[1];
+    const Eigen::Vector2d distorted((pixel.x() - p[2] - p[9] * dy0) / p[0], dy0);
     // Undistort by Newton's method on Distort (numerical 2 × 2 Jacobian); starts at no distortion.
     Eigen::Vector2d m = distorted;
     for (int iteration = 0; iteration < 20; ++iteration) {
@@ -74,7 +78,7 @@ class MeiModel : public AutodiffCentralModel<MeiModel, 9> {
   std::vector<double> ParabolicParameters(const Eigen::Vector2d& centre_px,
                                           double horizon_radius_px) const override {
     // ξ = 1: a ray at 90° to the axis lands at fx · 1 / (0 + 1) from the centre.
-    return {horizon_radius_px, horizon_radius_px, centre_px.x(), centre_px.y(), 1.0, 0, 0, 0, 0};
+    return {horizon_radius_px, horizon_radius_px, centre_px.x(), centre_px.y(), 1.0, 0, 0, 0, 0, 0};
   }
 
 };

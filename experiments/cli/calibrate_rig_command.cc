@@ -113,6 +113,9 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
   command->add_option("--corners", args->input.corners_csv,
                       "corner table instead of detection (CSV with a header: image, u0_opencv, "
                       "v0_opencv, X_*, Y_*, Z*; the format of ../shared/data/omni)");
+  command->add_flag("--sector-based", args->input.sector_based_fallback,
+                    "where the classic checkerboard detector finds no board, try OpenCV's "
+                    "sector-based one (findChessboardCornersSB)");
   command->add_option("--model", args->input.model,
                       "scaramuzza, unified, eucm or double-sphere (default: fit every model, "
                       "keep the least RMS)");

@@ -62,7 +62,10 @@ CameraCalibrationRun CalibrateCameraFromImages(const CameraCalibrationInput& inp
     models.push_back(calibration::MakeCentralModel(input.model));
   }
   const calibration::CheckerboardOptions board{
-      .columns = input.board_columns, .rows = input.board_rows, .square_size_mm = input.square_mm};
+      .columns = input.board_columns,
+      .rows = input.board_rows,
+      .square_size_mm = input.square_mm,
+      .sector_based_fallback = input.sector_based_fallback};
   board.Validate();
   CameraCalibrationRun run;
   if (!input.corners_csv.empty()) {

@@ -29,6 +29,10 @@ struct CameraCalibrationInput {
   int board_rows = 0;
   double square_mm = 30.0;  // detected boards: the board's unit
   std::string corners_csv;  // instead of detection (its own board units)
+  // Where the classic detector finds no board, try the sector-based one too
+  // (CheckerboardOptions::sector_based_fallback). Off: on mei-gsoc2015 it finds the board in the
+  // six images the classic one misses, but its corners there reproject worse.
+  bool sector_based_fallback = false;
   std::string model;        // empty: every model, the least RMS chosen
   calibration::CentralCalibrationOptions options;
 };

@@ -13,9 +13,8 @@ namespace {
 
 // A plausible camera of each model: about the VMR rig (1024 × 768, centre near (515, 385)).
 std::vector<double> TypicalParameters(const std::string& name) {
-  if (name == "scaramuzza") return {515.3, 384.6, 1.0004, 0.0002, -0.0003, -206.0, 2.0e-3,
-                                    -2.2e-6, 8.6e-9};
-  if (name == "unified") return {380.0, 381.0, 515.0, 385.0, 0.85, -0.12, 0.03, 4e-4, -3e-4};
+  if (name == "scaramuzza") return {515.3, 384.6, 1.0004, 0.0002, -206.0, 2.0e-3, -2.2e-6, 8.6e-9};
+  if (name == "unified") return {380.0, 381.0, 515.0, 385.0, 0.85, -0.12, 0.03, 4e-4, -3e-4, -0.6};
   if (name == "eucm") return {260.0, 261.0, 515.0, 385.0, 0.6, 1.1};
   return {240.0, 241.0, 515.0, 385.0, -0.1, 0.55};
 }
@@ -82,15 +81,19 @@ TEST_P(CentralModelTest, JacobiansEqualCentralDifferences) {
 // Boards around the camera, below the horizon, as a person holds one in front of the mirror.
 std::vector<UnifiedView> SyntheticViews(const CentralModel& model, const std::vector<double>& p) {
   std::vector<UnifiedView> views;
-  for (int k = 0; k < 8; ++k) {
-    const double azimuth = 0.8 * k, tilt = 0.3 + 0.05 * k;
-    const Eigen::Matrix3d r =
-        (Eigen::AngleAxisd(azimuth, Eigen::Vector3d::UnitZ()) *
-         Eigen::AngleAxisd(-M_PI / 2 + tilt, Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(0.1 * k, Eigen::Vector3d::UnitZ()))
-            .toRotationMatrix();
+  for (int k = 0; k < 12; ++k) {
+    // Around the axis, 40°–85° from it, 350–550 mm away, facing the camera give or take 20°.
+    const double azimuth = 0.52 * k, polar = (40.0 + 45.0 * ((k * 5) % 12) / 11.0) * M_PI / 180;
+    const double distance = 350.0 + 200.0 * ((k * 7) % 12) / 11.0;
     const Eigen::Vector3d centre =
-        Eigen::AngleAxisd(azimuth, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(400, 0, 250);
+        distance * Eigen::Vector3d(std::sin(polar) * std::cos(azimuth),
+                                   std::sin(polar) * std::sin(azimuth), std::cos(polar));
+    const Eigen::Vector3d normal =
+        Eigen::AngleAxisd(0.35 * std::sin(1.7 * k), Eigen::Vector3d(std::cos(k), std::sin(k), 0)) *
+        (-centre.normalized());
+    const Eigen::Vector3d x_axis = normal.unitOrthogonal();
+    Eigen::Matrix3d r;
+    r << x_axis, normal.cross(x_axis), normal;
     UnifiedView view{.name = "view" + std::to_string(k)};
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 7; ++j) {
@@ -99,7 +102,10 @@ std::vector<UnifiedView> SyntheticViews(const CentralModel& model, const std::ve
         Eigen::Vector2d pixel;
         if (!model.Project(p, camera, &pixel)) continue;
         view.object.emplace_back(board.x(), board.y(), 0.0f);
-        view.image_px.emplace_back(pixel.x(), pixel.y());
+        // Deterministic corner noise of ±0.2 px.
+        const double noise_u = 0.2 * std::sin(12.9898 * (k * 42 + i * 7 + j)),
+                     noise_v = 0.2 * std::cos(78.233 * (k * 42 + i * 7 + j));
+        view.image_px.emplace_back(pixel.x() + noise_u, pixel.y() + noise_v);
       }
     }
     views.push_back(std::move(view));
@@ -112,13 +118,17 @@ TEST_P(CentralModelTest, BundleAdjustmentRecoversTheCameraFromCornersWithoutASta
   const std::vector<double> p = TypicalParameters(GetParam());
   const CentralCalibration c = CalibrateCentralModel(*model, SyntheticViews(*model, p), {1024, 768});
   EXPECT_TRUE(c.rejected.empty());
-  EXPECT_EQ(c.views.size(), 8u);
-  EXPECT_LT(c.rms_px, 0.01);
+  EXPECT_EQ(c.views.size(), 12u);
+  EXPECT_LT(c.rms_px, 0.25);
+  // Every parameter within 4σ of the truth (so each σ is honest), the centre within 1.5 px.
+  for (size_t i = 0; i < p.size(); ++i) {
+    EXPECT_TRUE(std::isfinite(c.parameter_sigma[i])) << c.parameter_names[i];
+    EXPECT_NEAR(c.parameters[i], p[i], 4 * c.parameter_sigma[i]) << c.parameter_names[i];
+  }
   EXPECT_LT((c.PrincipalPointPx() - Eigen::Vector2d(p[model->PrincipalPointIndices()[0]],
                                                      p[model->PrincipalPointIndices()[1]]))
                 .norm(),
-            0.05);
-  for (double s : c.parameter_sigma) EXPECT_TRUE(std::isfinite(s));
+            1.5);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryModel, CentralModelTest, ::testing::ValuesIn(CentralModelNames()),
