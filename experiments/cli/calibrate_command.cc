@@ -554,6 +554,7 @@ void AddCalibrateCommand(CLI::App& app) {
   AddRotationCommand(*calibrate);
   AddHorizonCommand(*calibrate);
   AddCalibrateRigCommand(*calibrate);
+  AddCalibrateFormatCommands(*calibrate);
 }
 
 }  // namespace omnilrf::experiments::cli

@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "calibration/camera_formats.h"
 #include "calibration/rig.h"
 #include "calibration/rim_detector.h"
 #include "experiments/cli/command.h"
@@ -150,6 +151,46 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
     if (!args->report.empty()) WriteReport(args->report, run);
     if (!args->json.empty()) io::WriteFileAtomically(args->json, camera.dump(2) + "\n");
     io::WriteFileAtomically(args->out, calibration::ToJson(rig).dump(2) + "\n");
+  });
+}
+
+void AddCalibrateFormatCommands(CLI::App& calibrate) {
+  struct Args {
+    std::string rig;
+    std::string format;
+    std::string file;
+  };
+  const std::string formats = "ocamcalib (calib_results.txt), kalibr (camchain.yaml) or opencv "
+                              "(omnidir YAML)";
+  auto out = std::make_shared<Args>();
+  CLI::App* to = calibrate.add_subcommand(
+      "export", "Write a rig file's \"camera\" in the format of OCamCalib, Kalibr or OpenCV");
+  to->add_option("--rig", out->rig, "rig file with a \"camera\" (from calibrate rig)")->required();
+  to->add_option("--format", out->format, formats)->required();
+  to->add_option("--out", out->file, "the file to write")->required();
+  to->callback([out] {
+    const calibration::CameraFormat format = calibration::CameraFormatFromName(out->format);
+    const calibration::Rig rig = calibration::ParseRig(out->rig, io::ReadFile(out->rig));
+    if (!rig.camera) {
+      throw core::DataError(out->rig, 0, "no \"camera\" member (run omnilrf calibrate rig)");
+    }
+    io::WriteFileAtomically(out->file, calibration::ExportCamera(*rig.camera, format));
+  });
+  auto in = std::make_shared<Args>();
+  CLI::App* from = calibrate.add_subcommand(
+      "import", "Read a camera calibrated by OCamCalib, Kalibr or OpenCV into a rig file's "
+                "\"camera\"");
+  from->add_option("--format", in->format, formats)->required();
+  from->add_option("--file", in->file, "the file to read")->required();
+  from->add_option("--out", in->rig, "the rig file (\"camera\" merged in)")->required();
+  from->callback([in] {
+    const calibration::CameraFormat format = calibration::CameraFormatFromName(in->format);
+    calibration::Rig rig;
+    if (std::filesystem::exists(in->rig)) {
+      rig = calibration::ParseRig(in->rig, io::ReadFile(in->rig));
+    }
+    rig.camera = calibration::ImportCamera(in->file, io::ReadFile(in->file), format);
+    io::WriteFileAtomically(in->rig, calibration::ToJson(rig).dump(2) + "\n");
   });
 }
 

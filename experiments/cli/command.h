@@ -40,8 +40,10 @@ void AddMapCommand(CLI::App& app);
 void AddMatchCommand(CLI::App& app);
 void AddSolversCommand(CLI::App& app);
 void AddCalibrateCommand(CLI::App& app);
-// `calibrate rig`, added to `calibrate` by AddCalibrateCommand.
+// `calibrate rig`, `calibrate export` and `calibrate import`, added to `calibrate` by
+// AddCalibrateCommand.
 void AddCalibrateRigCommand(CLI::App& calibrate);
+void AddCalibrateFormatCommands(CLI::App& calibrate);
 void AddSweepCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddTrackCommand(CLI::App& app);
