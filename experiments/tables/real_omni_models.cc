@@ -1,0 +1,115 @@
+// real-omni-models: every central camera model (calibration/central_model.h) fitted by the bundle
+// adjustment of `omnilrf calibrate rig` (experiments/pipelines/camera_calibration.h) on the real
+// catadioptric sets of ../shared/data/omni — VMR with its reference corners, mei-gsoc2015 with the
+// corners found in its images — beside cv::omnidir (calibration/unified_model.h) on the same
+// corners in the same run: RMS, each view's RMS, the principal point ± 1σ and its distance to the
+// mirror rim's centre. No seed: the rim fit's RANSAC and everything after it are seeded by their
+// own defaults. --quick runs VMR only.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "calibration/unified_model.h"
+#include "experiments/pipelines/camera_calibration.h"
+#include "experiments/tables/real_data.h"
+#include "experiments/tables/registry_entries.h"
+
+namespace omnilrf::experiments::tables {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ModelSet {
+  const char* name;
+  const char* images;   // folder under data_dir
+  const char* corners;  // corner table under data_dir ("" = found in the images)
+  int columns, rows;
+};
+
+std::string PerViewRms(const calibration::CentralCalibration& fit) {
+  std::string out;
+  for (const calibration::CalibratedView& v : fit.views) {
+    out += (out.empty() ? "" : " ") + io::FormatFixed(v.rms_px, 3);
+  }
+  return out;
+}
+
+io::ResultTable RunRealOmniModels(const RunContext& context) {
+  const std::vector<ModelSet> sets = {
+      {"ocamcalib-vmr", "omni/ocamcalib-vmr", "omni/ocamcalib-vmr/VMRImage_corners.csv", 6, 7},
+      {"mei-gsoc2015", "omni/mei-gsoc2015/omnidir_images", "", 9, 6}};
+  if (!RealDataPresent(context, sets[0].images)) return RealDataNotFound(context, sets[0].images);
+  io::ResultTable r;
+  r.table.columns = {"set",
+                     "model",
+                     "views used",
+                     "views rejected",
+                     "RMS (px)",
+                     "mean error (px)",
+                     "per-view RMS (px)",
+                     "principal point u (px)",
+                     "u sigma (px)",
+                     "principal point v (px)",
+                     "v sigma (px)",
+                     "distance to rim centre (px)"};
+  size_t done = 0;
+  for (const ModelSet& s : sets) {
+    const fs::path images = fs::path(context.data_dir) / s.images;
+    if (!fs::exists(images) || (context.quick && done > 0)) continue;  // --quick: VMR only
+    pipelines::CameraCalibrationInput input{.images_dir = images.string(),
+                                            .board_columns = s.columns,
+                                            .board_rows = s.rows};
+    if (*s.corners) input.corners_csv = (fs::path(context.data_dir) / s.corners).string();
+    const pipelines::CameraCalibrationRun run = pipelines::CalibrateCameraFromImages(input);
+    const Eigen::Vector2d rim = run.rim ? run.rim->centre_px : Eigen::Vector2d::Zero();
+    for (const calibration::CentralCalibration& fit : run.fits) {
+      const Eigen::Vector2d pp = fit.PrincipalPointPx(), sigma = fit.PrincipalPointSigmaPx();
+      r.table.AddRow({std::string(s.name), fit.model, static_cast<double>(fit.views.size()),
+                      static_cast<double>(fit.rejected.size()), fit.rms_px, fit.mean_error_px,
+                      PerViewRms(fit), pp.x(), sigma.x(), pp.y(), sigma.y(), (pp - rim).norm()});
+    }
+    // cv::omnidir on the same corners (skew fixed, its default here; it reports no σ).
+    const calibration::UnifiedModelResult u =
+        calibration::CalibrateUnifiedModel(run.views, run.image_size);
+    const Eigen::Vector2d pp(u.cx_px, u.cy_px);
+    r.table.AddRow({std::string(s.name), std::string("cv::omnidir"),
+                    static_cast<double>(u.used_views.size()),
+                    static_cast<double>(run.views.size() - u.used_views.size()), u.rms_px,
+                    io::Cell{}, io::Cell{}, pp.x(), io::Cell{}, pp.y(), io::Cell{},
+                    (pp - rim).norm()});
+    context.progress(static_cast<double>(++done) / static_cast<double>(sets.size()));
+  }
+  r.notes = {
+      "Each model by the bundle adjustment of `omnilrf calibrate rig` (Ceres, Huber 1 px, every "
+      "board pose free; started from the rim centre and a sweep of parabolic cameras, no user "
+      "input); RMS is the root mean square of the corners' reprojection distances, 'mean error' "
+      "their mean. The model `calibrate rig` chooses is the one with the least RMS.",
+      "VMR: the 42 reference corners of each of the 10 views (VMRImage_corners.csv); "
+      "mei-gsoc2015: the 9x6 corners OpenCV's classic detector finds in the images (the images "
+      "without a board are rejected views, named in the rig file). cv::omnidir runs on exactly "
+      "the same corners with its skew fixed; the unified model here has Mei's skew free, which "
+      "is what the data README's cv::omnidir figure used.",
+      "Scaramuzza's polynomial, EUCM and the double sphere have no tangential term: on "
+      "mei-gsoc2015, whose mirror is decentred (the unified fit's p1 is large), they cannot follow "
+      "the image and their RMS is several times the unified model's.",
+      "The principal point and the rim's centre differ by the rig's misalignment (see "
+      "real-omnidir)."};
+  const calibration::CentralCalibrationOptions defaults;
+  r.config = {{"huber_px", defaults.huber_px},
+              {"reject_rms_multiple", defaults.reject_rms_multiple},
+              {"reject_min_rms_px", defaults.reject_min_rms_px},
+              {"sweep_steps", defaults.sweep_steps}};
+  r.config["quick"] = context.quick;
+  return r;
+}
+
+}  // namespace
+
+Experiment RealOmniModels() {
+  return {"real-omni-models",
+          "Central camera models (Scaramuzza, unified, EUCM, double sphere) by bundle adjustment "
+          "on real catadioptric corners, beside cv::omnidir",
+          RunRealOmniModels};
+}
+
+}  // namespace omnilrf::experiments::tables
