@@ -1,6 +1,8 @@
 // The fitters on the shared real data (../shared/data/README.md): the outer-rim centre of the
 // ten OCamCalib VMR images and of the Mei rig, and the intrinsics of the LCCT checkerboards
-// beside the Bouguet toolbox's result. Skips when the data folder is absent.
+// beside the Bouguet toolbox's result; `calibrate rig` on VMR. Skips when the data folder is
+// absent.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.h"
@@ -9,7 +11,10 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "calibration/intrinsics.h"
+#include "calibration/rig.h"
 #include "calibration/rim_detector.h"
 #include "models/camera/image_io.h"
 
@@ -67,6 +72,42 @@ TEST(RealLcctCheckerboards, IntrinsicsAreInsideTheBouguetToolboxUncertainty) {
   EXPECT_NEAR(r.cx_px, 336.85, 49.3);
   EXPECT_NEAR(r.cy_px, 166.22, 40.0);
   EXPECT_LE(r.rms_px, 0.2);
+}
+
+}  // namespace
+}  // namespace omnilrf::calibration
+
+namespace omnilrf::calibration {
+namespace {
+
+// `omnilrf calibrate rig` on VMR's reference corners: every view used or its rejection named, the
+// keys of --json, the models' RMS beside the data README's figures (cv::omnidir with its skew
+// free 0.333 px, OCamCalib 0.355 px), and the rig file's "camera" readable.
+TEST(RealVmrCalibrateRig, EveryModelFitsEveryViewAndTheBestBeatsScaramuzzaAndMatchesCvOmnidir) {
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/ocamcalib-vmr");
+  const auto dir = omnilrf::testing::ScratchDir("real_vmr_calibrate_rig");
+  const auto vmr = omnilrf::testing::RealDataDir() / "omni/ocamcalib-vmr";
+  const auto run = omnilrf::testing::RunOmnilrf(
+      "calibrate rig --images '" + vmr.string() + "' --corners '" +
+          (vmr / "VMRImage_corners.csv").string() + "' --board 6x7 --square-mm 30 --out '" +
+          (dir / "rig.json").string() + "' --json '" + (dir / "camera.json").string() + "'",
+      dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto camera = nlohmann::json::parse(omnilrf::testing::Slurp(dir / "camera.json"));
+  for (const char* key : {"model", "rms_px", "views_used", "views_rejected", "principal_point_px",
+                          "principal_point_sigma_px", "parameters", "parameter_sigma"}) {
+    EXPECT_TRUE(camera.contains(key)) << key;
+  }
+  EXPECT_EQ(camera["views_used"].get<int>() + camera["views_rejected"].size(), 10u);
+  EXPECT_EQ(camera["model"], "unified");
+  EXPECT_LT(camera["rms_px"].get<double>(), 0.334);
+  EXPECT_NEAR(camera["principal_point_px"][0].get<double>(), 515.6, 0.5);
+  EXPECT_NEAR(camera["principal_point_px"][1].get<double>(), 385.3, 0.5);
+  EXPECT_LT(camera["principal_point_sigma_px"][0].get<double>(), 1.0);
+  const Rig rig = ParseRig("rig.json", omnilrf::testing::Slurp(dir / "rig.json"));
+  ASSERT_TRUE(rig.camera && rig.centre);
+  EXPECT_EQ(rig.camera->parameters.size(), 10u);
+  EXPECT_THAT(run.out, ::testing::HasSubstr("scaramuzza: RMS 0.35"));
 }
 
 }  // namespace
