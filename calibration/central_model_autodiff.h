@@ -28,6 +28,16 @@ double Value(const ceres::Jet<double, N>& x) {
 template <class Model, int kNumParameters>
 class AutodiffCentralModel : public CentralModel {
  public:
+  // The model's name, its parameters' names and where its principal point is among them.
+  AutodiffCentralModel(std::string_view name,
+                       const std::string_view (&names)[kNumParameters],
+                       std::array<int, 2> principal_point = {2, 3})
+      : name_(name), names_(names), principal_point_(principal_point) {}
+
+  std::string_view Name() const override { return name_; }
+  std::span<const std::string_view> ParameterNames() const override { return names_; }
+  std::array<int, 2> PrincipalPointIndices() const override { return principal_point_; }
+
   bool Project(std::span<const double> params, const Eigen::Vector3d& point,
                Eigen::Vector2d* pixel, double* d_params, double* d_point) const override {
     if (params.size() != kNumParameters) return false;
@@ -55,6 +65,11 @@ class AutodiffCentralModel : public CentralModel {
     }
     return true;
   }
+
+ private:
+  std::string_view name_;
+  std::span<const std::string_view> names_;
+  std::array<int, 2> principal_point_;
 };
 
 // The models' factories (one per model file), listed by central_model.cc.

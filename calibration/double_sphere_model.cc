@@ -13,9 +13,7 @@ constexpr std::string_view kDoubleSphereNames[6] = {"fx_px", "fy_px", "cx_px", "
 
 class DoubleSphereModel : public AutodiffCentralModel<DoubleSphereModel, 6> {
  public:
-  std::string_view Name() const override { return "double-sphere"; }
-  std::span<const std::string_view> ParameterNames() const override { return kDoubleSphereNames; }
-  std::array<int, 2> PrincipalPointIndices() const override { return {2, 3}; }
+  DoubleSphereModel() : AutodiffCentralModel("double-sphere", kDoubleSphereNames) {}
 
   template <typename T>
   static bool ProjectT(const T* p, const T* point, T* pixel) {

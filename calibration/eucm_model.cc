@@ -13,9 +13,7 @@ constexpr std::string_view kEucmNames[6] = {"fx_px", "fy_px", "cx_px", "cy_px", 
 
 class EucmModel : public AutodiffCentralModel<EucmModel, 6> {
  public:
-  std::string_view Name() const override { return "eucm"; }
-  std::span<const std::string_view> ParameterNames() const override { return kEucmNames; }
-  std::array<int, 2> PrincipalPointIndices() const override { return {2, 3}; }
+  EucmModel() : AutodiffCentralModel("eucm", kEucmNames) {}
 
   template <typename T>
   static bool ProjectT(const T* p, const T* point, T* pixel) {

@@ -26,9 +26,7 @@ void MeiDistort(const T* p, const T& mx, const T& my, T* dx, T* dy) {
 
 class MeiModel : public AutodiffCentralModel<MeiModel, 10> {
  public:
-  std::string_view Name() const override { return "unified"; }
-  std::span<const std::string_view> ParameterNames() const override { return kMeiNames; }
-  std::array<int, 2> PrincipalPointIndices() const override { return {2, 3}; }
+  MeiModel() : AutodiffCentralModel("unified", kMeiNames) {}
 
   template <typename T>
   static bool ProjectT(const T* p, const T* point, T* pixel) {

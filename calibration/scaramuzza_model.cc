@@ -61,9 +61,7 @@ double SmallestRoot(const double* p, double t) {
 
 class ScaramuzzaModel : public AutodiffCentralModel<ScaramuzzaModel, 8> {
  public:
-  std::string_view Name() const override { return "scaramuzza"; }
-  std::span<const std::string_view> ParameterNames() const override { return kScaramuzzaNames; }
-  std::array<int, 2> PrincipalPointIndices() const override { return {0, 1}; }
+  ScaramuzzaModel() : AutodiffCentralModel("scaramuzza", kScaramuzzaNames, {0, 1}) {}
 
   template <typename T>
   static bool ProjectT(const T* p, const T* point, T* pixel) {

@@ -72,19 +72,6 @@ Eigen::Vector2d CentreFrom(const std::vector<double>& option, const calibration:
                            "\"centre\" from `calibrate centre`)");
 }
 
-// "AxB" (or "AXB") as two positive integers; throws core::InvalidOptions naming `what` and the
-// expected form.
-std::pair<int, int> ParseTimes(const std::string& text, const std::string& what,
-                               const std::string& expected) {
-  int a = 0, b = 0;
-  char x = 0;
-  std::istringstream in(text);
-  if (!(in >> a >> x >> b) || (x != 'x' && x != 'X') || !in.eof() || a <= 0 || b <= 0) {
-    throw core::InvalidOptions(what + " \"" + text + "\"; expected " + expected);
-  }
-  return {a, b};
-}
-
 calibration::RigCentreImage CentreImage(
     const std::string& path, const calibration::RimDetection& detection,
     const std::vector<calibration::CentreSearchIteration>& steps) {

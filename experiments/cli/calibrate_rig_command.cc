@@ -9,7 +9,6 @@
 #include <iostream>
 #include <memory>
 #include <opencv2/imgproc.hpp>
-#include <sstream>
 
 #include "calibration/camera_formats.h"
 #include "calibration/rig.h"
@@ -130,13 +129,8 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
                       "write overlays: each view's given (green) and reprojected (red) corners, "
                       "the rim (PNG)");
   command->callback([args] {
-    int columns = 0, rows = 0;
-    char x = 0;
-    std::istringstream in(args->board);
-    if (!(in >> columns >> x >> rows) || (x != 'x' && x != 'X') || !in.eof()) {
-      throw core::InvalidOptions("calibrate rig: --board \"" + args->board +
-                                 "\"; expected COLSxROWS inner corners, e.g. 9x6");
-    }
+    const auto [columns, rows] = ParseTimes(args->board, "calibrate rig: --board",
+                                            "COLSxROWS inner corners, e.g. 9x6");
     args->input.board_columns = columns;
     args->input.board_rows = rows;
     calibration::Rig rig;

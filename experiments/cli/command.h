@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace omnilrf::experiments::cli {
@@ -22,6 +23,11 @@ void AddScanTopicOption(CLI::App* command, std::string* scan_topic);
 // CLI11's own PositiveNumber prints its whole range up to the largest double instead.
 CLI::Validator Positive();
 CLI::Validator NonNegative();
+
+// "AxB" (or "AXB") as two positive integers; throws core::InvalidOptions naming `what` and the
+// expected form.
+std::pair<int, int> ParseTimes(const std::string& text, const std::string& what,
+                               const std::string& expected);
 
 // The whole command line as typed, for manifests (set once by main).
 std::string& CommandLine();

@@ -3,8 +3,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "experiments/cli/command.h"
+#include "models/core/error.h"
 
 namespace omnilrf::experiments::cli {
 
@@ -31,6 +33,17 @@ void AddScanTopicOption(CLI::App* command, std::string* scan_topic) {
   command->add_option("--scan-topic", *scan_topic,
                       "for a ROS1 .bag: the sensor_msgs/LaserScan topic to read (default: the "
                       "bag's only LaserScan topic)");
+}
+
+std::pair<int, int> ParseTimes(const std::string& text, const std::string& what,
+                               const std::string& expected) {
+  int a = 0, b = 0;
+  char x = 0;
+  std::istringstream in(text);
+  if (!(in >> a >> x >> b) || (x != 'x' && x != 'X') || !in.eof() || a <= 0 || b <= 0) {
+    throw core::InvalidOptions(what + " \"" + text + "\"; expected " + expected);
+  }
+  return {a, b};
 }
 
 std::string& CommandLine() {
