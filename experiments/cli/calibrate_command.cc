@@ -326,6 +326,36 @@ void AddDistancePixelCommand(CLI::App& calibrate) {
   });
 }
 
+}  // namespace
+
+std::vector<calibration::AnglePair> AnglePairsFromScanAndImage(const std::string& scan_path,
+                                                               const std::string& image_path,
+                                                               const Eigen::Vector2d& centre,
+                                                               double min_radius_px,
+                                                               double max_radius_px) {
+  const io::CarmenLog log = io::ReadLaserLog(scan_path);
+  if (log.scans.empty()) throw core::DataError(scan_path, 0, "no laser scan in the log");
+  const cv::Mat image = camera::LoadColorImage(image_path);
+  const camera::PanoramaOptions panorama{
+      .centre_px = centre, .min_radius_px = min_radius_px, .max_radius_px = max_radius_px};
+  calibration::AngleFeatures features;
+  features.lrf_degrees = calibration::ScanCornerDegrees(log.scans.front().scan);
+  for (const auto& line : camera::DetectVerticalLines(camera::UnwrapPanorama(image, panorama),
+                                                      panorama, {.min_length_fraction = 0.08})
+                              .lines) {
+    features.camera_degrees.push_back(line.azimuth_degrees);
+  }
+  std::cout << features.lrf_degrees.size() << " LRF corners, " << features.camera_degrees.size()
+            << " vertical lines\n";
+  try {
+    return calibration::MatchAngles(std::span(&features, 1)).pairs;
+  } catch (const core::InvalidInput& e) {
+    throw core::DataError(image_path, 0, e.what());
+  }
+}
+
+namespace {
+
 void AddRotationCommand(CLI::App& calibrate) {
   struct Args {
     std::string pairs;
@@ -367,26 +397,8 @@ void AddRotationCommand(CLI::App& calibrate) {
       for (const auto& [a, b] : io::ReadPairsCsv(args->pairs)) pairs.push_back({a, b});
     } else if (!args->scan.empty() && !args->image.empty()) {
       const Eigen::Vector2d centre = CentreFrom(args->centre, rig, "calibrate rotation: --scan");
-      const io::CarmenLog log = io::ReadLaserLog(args->scan);
-      if (log.scans.empty()) throw core::DataError(args->scan, 0, "no laser scan in the log");
-      const cv::Mat image = camera::LoadColorImage(args->image);
-      const camera::PanoramaOptions panorama{.centre_px = centre,
-                                             .min_radius_px = args->min_radius_px,
-                                             .max_radius_px = args->max_radius_px};
-      calibration::AngleFeatures features;
-      features.lrf_degrees = calibration::ScanCornerDegrees(log.scans.front().scan);
-      for (const auto& line : camera::DetectVerticalLines(camera::UnwrapPanorama(image, panorama),
-                                                          panorama, {.min_length_fraction = 0.08})
-                                  .lines) {
-        features.camera_degrees.push_back(line.azimuth_degrees);
-      }
-      std::cout << features.lrf_degrees.size() << " LRF corners, " << features.camera_degrees.size()
-                << " vertical lines\n";
-      try {
-        pairs = calibration::MatchAngles(std::span(&features, 1)).pairs;
-      } catch (const core::InvalidInput& e) {
-        throw core::DataError(args->image, 0, e.what());
-      }
+      pairs = AnglePairsFromScanAndImage(args->scan, args->image, centre, args->min_radius_px,
+                                         args->max_radius_px);
     } else {
       throw core::InvalidInput("calibrate rotation: give --pairs CSV, or --scan LOG and --image F");
     }

@@ -3,7 +3,8 @@
 // images or read from a table), each parameter ± 1σ, every view used or its rejection named; the
 // chain is experiments/pipelines/camera_calibration.h. The rig file (--out) gets "centre" and
 // "camera" (calibration/rig.h), merged into the one there, written atomically after the whole
-// computation succeeded; --json writes the camera part; --report writes overlays.
+// computation succeeded; --json writes the camera part; --report writes overlays; --scan adds
+// "rotation" (the LRF ↔ camera offset of `calibrate rotation --scan`).
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -97,6 +98,10 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
     std::string out;
     std::string json;
     std::string report;
+    std::string scan;
+    std::string scan_image;
+    double min_radius_px = 65.0;
+    double max_radius_px = 375.0;
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = calibrate.add_subcommand(
@@ -128,6 +133,16 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
   command->add_option("--report", args->report,
                       "write overlays: each view's given (green) and reprojected (red) corners, "
                       "the rim (PNG)");
+  command->add_option("--scan", args->scan,
+                      "CARMEN log whose first scan was taken with --scan-image: adds the LRF ↔ "
+                      "camera rotation offset (as calibrate rotation --scan, about the rim centre)");
+  command->add_option("--scan-image", args->scan_image,
+                      "the omnidirectional image taken with --scan (default: the first of "
+                      "--images)");
+  command->add_option("--min-radius", args->min_radius_px, "--scan: panorama inner radius (px)")
+      ->capture_default_str();
+  command->add_option("--max-radius", args->max_radius_px, "--scan: panorama outer radius (px)")
+      ->capture_default_str();
   command->callback([args] {
     const auto [columns, rows] = ParseTimes(args->board, "calibrate rig: --board",
                                             "COLSxROWS inner corners, e.g. 9x6");
@@ -141,6 +156,20 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
     PrintCalibration(run);
     if (run.rim) rig.centre = run.rim;
     rig.camera = run.Best();
+    if (!args->scan.empty()) {
+      if (!rig.centre) {
+        throw core::DataError(args->input.images_dir, 0,
+                              "--scan needs the projection centre, and no image shows the rim");
+      }
+      const std::string image = args->scan_image.empty() ? run.images.front() : args->scan_image;
+      const calibration::RotationOffset r = calibration::FitRotationOffset(
+          AnglePairsFromScanAndImage(args->scan, image, rig.centre->centre_px,
+                                     args->min_radius_px, args->max_radius_px));
+      std::cout << "rotation offset " << FormatFixed(r.offset_degrees, 3) << " ± "
+                << FormatFixed(r.standard_error_degrees, 3) << " deg over "
+                << r.differences_degrees.size() << " pairs\n";
+      rig.rotation = calibration::RotationFromFit(r);
+    }
     const nlohmann::json camera = calibration::ToJson(*rig.camera);
     if (!args->report.empty()) WriteReport(args->report, run);
     if (!args->json.empty()) io::WriteFileAtomically(args->json, camera.dump(2) + "\n");

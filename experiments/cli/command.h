@@ -4,9 +4,12 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "calibration/angle_matching.h"
 
 namespace omnilrf::experiments::cli {
 
@@ -50,6 +53,14 @@ void AddCalibrateCommand(CLI::App& app);
 // AddCalibrateCommand.
 void AddCalibrateRigCommand(CLI::App& calibrate);
 void AddCalibrateFormatCommands(CLI::App& calibrate);
+// The LRF corners of the first scan of a CARMEN log (`scan_path`) paired with the vertical lines
+// of the panorama of `image_path` about `centre` between the radii (px): the pairs of
+// `calibrate rotation --scan`. Prints the feature counts; throws core::DataError naming the file.
+std::vector<calibration::AnglePair> AnglePairsFromScanAndImage(const std::string& scan_path,
+                                                               const std::string& image_path,
+                                                               const Eigen::Vector2d& centre,
+                                                               double min_radius_px,
+                                                               double max_radius_px);
 void AddSweepCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddTrackCommand(CLI::App& app);
