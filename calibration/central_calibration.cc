@@ -310,6 +310,13 @@ CentralCalibration CalibrateCentralModel(const CentralModel& model,
     }
     views.push_back(std::move(d));
   }
+  const auto too_few = [&] {
+    std::string message = std::to_string(views.size()) + " of " + std::to_string(input.size()) +
+                          " views left (need " + std::to_string(options.min_views) + ")";
+    for (const RejectedView& r : out.rejected) message += "; " + r.view + ": " + r.why;
+    return core::DataError(what, 0, message);
+  };
+  if (static_cast<int>(views.size()) < options.min_views) throw too_few();
   const Eigen::Vector2d centre = options.initial_centre_px.value_or(
       Eigen::Vector2d(0.5 * (image_size.width - 1), 0.5 * (image_size.height - 1)));
   std::vector<double> params =
@@ -332,12 +339,7 @@ CentralCalibration CalibrateCentralModel(const CentralModel& model,
     out.iterations +=
         static_cast<int>(Adjust(model, options, &params, &views, problem.get()).iterations.size());
   }
-  if (static_cast<int>(views.size()) < options.min_views) {
-    std::string message = std::to_string(views.size()) + " of " + std::to_string(input.size()) +
-                          " views left (need " + std::to_string(options.min_views) + ")";
-    for (const RejectedView& r : out.rejected) message += "; " + r.view + ": " + r.why;
-    throw core::DataError(what, 0, message);
-  }
+  if (static_cast<int>(views.size()) < options.min_views) throw too_few();
   double sum_sq = 0.0, sum_abs = 0.0;
   size_t corners = 0;
   for (const ViewData& view : views) {

@@ -68,15 +68,19 @@ io::ResultTable RunRealOmniModels(const RunContext& context) {
                       static_cast<double>(fit.rejected.size()), fit.rms_px, fit.mean_error_px,
                       PerViewRms(fit), pp.x(), sigma.x(), pp.y(), sigma.y(), (pp - rim).norm()});
     }
-    // cv::omnidir on the same corners (skew fixed, its default here; it reports no σ).
-    const calibration::UnifiedModelResult u =
-        calibration::CalibrateUnifiedModel(run.views, run.image_size);
-    const Eigen::Vector2d pp(u.cx_px, u.cy_px);
-    r.table.AddRow({std::string(s.name), std::string("cv::omnidir"),
-                    static_cast<double>(u.used_views.size()),
-                    static_cast<double>(run.views.size() - u.used_views.size()), u.rms_px,
-                    io::Cell{}, io::Cell{}, pp.x(), io::Cell{}, pp.y(), io::Cell{},
-                    (pp - rim).norm()});
+    // cv::omnidir on the same corners, its skew fixed (the default of calibrate unified) and free
+    // (the unified model here); it reports no σ.
+    for (const bool fix_skew : {true, false}) {
+      const calibration::UnifiedModelResult u = calibration::CalibrateUnifiedModel(
+          run.views, run.image_size, {.fix_skew = fix_skew});
+      const Eigen::Vector2d pp(u.cx_px, u.cy_px);
+      r.table.AddRow({std::string(s.name),
+                      std::string(fix_skew ? "cv::omnidir (skew fixed)" : "cv::omnidir (skew free)"),
+                      static_cast<double>(u.used_views.size()),
+                      static_cast<double>(run.views.size() - u.used_views.size()), u.rms_px,
+                      io::Cell{}, io::Cell{}, pp.x(), io::Cell{}, pp.y(), io::Cell{},
+                      (pp - rim).norm()});
+    }
     context.progress(static_cast<double>(++done) / static_cast<double>(sets.size()));
   }
   r.notes = {
@@ -87,8 +91,8 @@ io::ResultTable RunRealOmniModels(const RunContext& context) {
       "VMR: the 42 reference corners of each of the 10 views (VMRImage_corners.csv); "
       "mei-gsoc2015: the 9x6 corners OpenCV's classic detector finds in the images (the images "
       "without a board are rejected views, named in the rig file). cv::omnidir runs on exactly "
-      "the same corners with its skew fixed; the unified model here has Mei's skew free, which "
-      "is what the data README's cv::omnidir figure used.",
+      "the same corners, with its skew fixed and free; the unified model here has Mei's skew "
+      "free, as the data README's cv::omnidir figure has it.",
       "Scaramuzza's polynomial, EUCM and the double sphere have no tangential term: on "
       "mei-gsoc2015, whose mirror is decentred (the unified fit's p1 is large), they cannot follow "
       "the image and their RMS is several times the unified model's.",
