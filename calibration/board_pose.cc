@@ -13,7 +13,8 @@ std::optional<BoardPose> BoardPoseFromRays(std::span<const Eigen::Vector3d> rays
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (const Eigen::Vector2d& b : board_points) mean += b / static_cast<double>(n);
   double spread = 0.0;
-  for (const Eigen::Vector2d& b : board_points) spread += (b - mean).norm() / static_cast<double>(n);
+  for (const Eigen::Vector2d& b : board_points)
+    spread += (b - mean).norm() / static_cast<double>(n);
   if (!(spread > 0.0)) return std::nullopt;
   const double scale = std::sqrt(2.0) / spread;
   Eigen::Matrix3d normalise;

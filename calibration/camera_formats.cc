@@ -170,18 +170,18 @@ CentralCalibration ImportOcamCalib(const std::string& file, std::string_view tex
   const Eigen::Vector2d a_row(c, d);
   const double c_new = a_row.dot(q1) / s, d_new = a_row.dot(q2) / s;
   if (!(c_new > 0.0)) throw core::DataError(file, rows[3].first, "affine matrix is singular");
-  std::vector<double> p = {column0, row0, c_new, d_new, ss[1] * s, ss[3] / s, ss[4] / (s * s),
-                           ss[5] / (s * s * s)};
-  return Imported("scaramuzza", std::move(p),
-                  cv::Size(static_cast<int>(rows[4].second[1]),
-                           static_cast<int>(rows[4].second[0])));
+  std::vector<double> p = {column0,   row0,      c_new,           d_new,
+                           ss[1] * s, ss[3] / s, ss[4] / (s * s), ss[5] / (s * s * s)};
+  return Imported(
+      "scaramuzza", std::move(p),
+      cv::Size(static_cast<int>(rows[4].second[1]), static_cast<int>(rows[4].second[0])));
 }
 
 // ---- Kalibr camchain.yaml
 
 struct KalibrModel {
-  const char* kalibr;  // camera_model
-  const char* model;   // ours
+  const char* kalibr;                   // camera_model
+  const char* model;                    // ours
   std::vector<const char*> intrinsics;  // our parameter names in Kalibr's order
   std::vector<const char*> distortion;  // radtan only
 };
@@ -209,9 +209,9 @@ std::string ExportKalibr(const CentralCalibration& camera) {
       throw core::InvalidInput("Kalibr's omni-radtan model has no skew; this camera's skew is " +
                                Number(Parameter(camera, "skew")) + " px");
     }
-    return std::string("cam0:\n  camera_model: ") + k.kalibr + "\n  intrinsics: " +
-           List(camera, k.intrinsics) + "\n  distortion_model: " +
-           (k.distortion.empty() ? "none" : "radtan") +
+    return std::string("cam0:\n  camera_model: ") + k.kalibr +
+           "\n  intrinsics: " + List(camera, k.intrinsics) +
+           "\n  distortion_model: " + (k.distortion.empty() ? "none" : "radtan") +
            "\n  distortion_coeffs: " + List(camera, k.distortion) + "\n  resolution: [" +
            std::to_string(camera.image_size.width) + ", " +
            std::to_string(camera.image_size.height) + "]\n";
@@ -294,8 +294,9 @@ CentralCalibration ImportKalibr(const std::string& file, std::string_view text) 
     const auto& [line, coefficients_text] = get("distortion_coeffs");
     const std::vector<double> coefficients = FlowList(file, line, coefficients_text);
     if (coefficients.size() != 4) {
-      throw core::DataError(file, line, "radtan needs 4 distortion_coeffs, found " +
-                                            std::to_string(coefficients.size()));
+      throw core::DataError(
+          file, line,
+          "radtan needs 4 distortion_coeffs, found " + std::to_string(coefficients.size()));
     }
     for (size_t i = 0; i < 4; ++i) values[known->distortion[i]] = coefficients[i];
   } else if (distortion_name != "none") {
@@ -355,17 +356,16 @@ CentralCalibration ImportOpenCv(const std::string& file, std::string_view text) 
       }
       return m.reshape(1, rows);
     };
-    const cv::Mat k = matrix("camera_matrix", 3, 3), d = matrix("D", 1, 4),
-                  xi = matrix("xi", 1, 1);
+    const cv::Mat k = matrix("camera_matrix", 3, 3), d = matrix("D", 1, 4), xi = matrix("xi", 1, 1);
     if (fs["image_width"].isNone() || fs["image_height"].isNone()) {
       throw core::DataError(file, 0, "no image_width / image_height");
     }
-    return Imported("unified",
-                    {k.at<double>(0, 0), k.at<double>(1, 1), k.at<double>(0, 2),
-                     k.at<double>(1, 2), xi.at<double>(0), d.at<double>(0), d.at<double>(1),
-                     d.at<double>(2), d.at<double>(3), k.at<double>(0, 1)},
-                    cv::Size(static_cast<int>(fs["image_width"]),
-                             static_cast<int>(fs["image_height"])));
+    return Imported(
+        "unified",
+        {k.at<double>(0, 0), k.at<double>(1, 1), k.at<double>(0, 2), k.at<double>(1, 2),
+         xi.at<double>(0), d.at<double>(0), d.at<double>(1), d.at<double>(2), d.at<double>(3),
+         k.at<double>(0, 1)},
+        cv::Size(static_cast<int>(fs["image_width"]), static_cast<int>(fs["image_height"])));
   } catch (const cv::Exception& e) {
     throw core::DataError(file, 0, "OpenCV cannot parse it: " + e.err);
   }
@@ -389,8 +389,9 @@ std::string ExportCamera(const CentralCalibration& camera, CameraFormat format) 
   switch (format) {
     case CameraFormat::kOcamCalib:
       if (camera.model != "scaramuzza") {
-        throw core::InvalidInput("OCamCalib's calib_results.txt holds the scaramuzza model, not \"" +
-                                 camera.model + "\"");
+        throw core::InvalidInput(
+            "OCamCalib's calib_results.txt holds the scaramuzza model, not \"" + camera.model +
+            "\"");
       }
       return ExportOcamCalib(camera);
     case CameraFormat::kKalibr:

@@ -113,8 +113,8 @@ double StartView(const CentralModel& model, const std::vector<double>& params, V
   if (!pose) return kInfinity;
   const Eigen::AngleAxisd angle_axis(pose->rotation);
   const Eigen::Vector3d aa = angle_axis.angle() * angle_axis.axis();
-  view->pose = {aa.x(), aa.y(), aa.z(), pose->translation.x(), pose->translation.y(),
-                pose->translation.z()};
+  view->pose = {
+      aa.x(), aa.y(), aa.z(), pose->translation.x(), pose->translation.y(), pose->translation.z()};
   std::vector<Eigen::Vector2d> reprojected;
   if (!Reproject(model, params, *view, view->pose, &reprojected)) return kInfinity;
   return Rms(reprojected, view->pixels);
@@ -171,14 +171,18 @@ std::vector<double> Start(const CentralModel& model, const Eigen::Vector2d& cent
 
 // The bundle adjustment; returns Ceres' summary.
 ceres::Solver::Summary Adjust(const CentralModel& model, const CentralCalibrationOptions& options,
-                              std::vector<double>* params, std::vector<ViewData>* views,
-                              ceres::Problem* problem) {
+                              const std::vector<int>& fixed, std::vector<double>* params,
+                              std::vector<ViewData>* views, ceres::Problem* problem) {
   for (ViewData& view : *views) {
     for (size_t i = 0; i < view.board.size(); ++i) {
       problem->AddResidualBlock(new ReprojectionCost(model, view.board[i], view.pixels[i]),
                                 new ceres::HuberLoss(options.huber_px), params->data(),
                                 view.pose.data());
     }
+  }
+  if (!fixed.empty()) {
+    problem->SetManifold(params->data(),
+                         new ceres::SubsetManifold(static_cast<int>(params->size()), fixed));
   }
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_QR;  // a small problem; QR copes with the poor scaling
@@ -226,11 +230,20 @@ bool RejectOutliers(const CentralModel& model, const std::vector<double>& params
 // The covariance of the model's parameters: (J^T J)^-1 at the optimum with every pose free,
 // scaled by the residual variance. J's columns are scaled to unit norm before the inversion (the
 // polynomial's coefficients differ by ten orders of magnitude, Ceres' own Covariance calls that
-// rank deficient); NaN when a direction is unobservable even so.
+// rank deficient); NaN when a direction is unobservable even so; 0 for a fixed parameter (the
+// Jacobian has a column per free one).
 std::vector<double> ParameterSigma(ceres::Problem* problem, std::vector<double>* params,
-                                   std::vector<ViewData>* views, double residual_variance) {
-  const auto n = static_cast<Eigen::Index>(params->size());
+                                   const std::vector<int>& fixed, std::vector<ViewData>* views,
+                                   double residual_variance) {
+  std::vector<size_t> free;
+  for (size_t i = 0; i < params->size(); ++i) {
+    if (std::find(fixed.begin(), fixed.end(), static_cast<int>(i)) == fixed.end()) {
+      free.push_back(i);
+    }
+  }
+  const auto n = static_cast<Eigen::Index>(free.size());
   std::vector<double> sigma(params->size(), std::numeric_limits<double>::quiet_NaN());
+  for (int i : fixed) sigma[static_cast<size_t>(i)] = 0.0;
   ceres::Problem::EvaluateOptions evaluate;
   evaluate.parameter_blocks.push_back(params->data());
   for (ViewData& view : *views) evaluate.parameter_blocks.push_back(view.pose.data());
@@ -258,10 +271,31 @@ std::vector<double> ParameterSigma(ceres::Problem* problem, std::vector<double>*
   for (Eigen::Index i = 0; i < n; ++i) {
     double scaled = 0.0;
     for (Eigen::Index k = 0; k <= last; ++k) scaled += v(i, k) * v(i, k) / (s[k] * s[k]);
-    sigma[static_cast<size_t>(i)] =
+    sigma[free[static_cast<size_t>(i)]] =
         std::sqrt(scaled * residual_variance) / norms[static_cast<size_t>(i)];
   }
   return sigma;
+}
+
+// The indices of `names` in the model's parameters, sorted; throws core::InvalidOptions for a
+// name the model does not have.
+std::vector<int> FixedIndices(const CentralModel& model, const std::vector<std::string>& names,
+                              const std::string& what) {
+  std::vector<int> fixed;
+  const auto all = model.ParameterNames();
+  for (const std::string& name : names) {
+    const auto it = std::find(all.begin(), all.end(), name);
+    if (it == all.end()) {
+      std::string known;
+      for (std::string_view n : all) known += (known.empty() ? "" : ", ") + std::string(n);
+      throw core::InvalidOptions(what + " has no parameter \"" + name + "\" to fix (it has " +
+                                 known + ")");
+    }
+    fixed.push_back(static_cast<int>(it - all.begin()));
+  }
+  std::sort(fixed.begin(), fixed.end());
+  fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+  return fixed;
 }
 
 }  // namespace
@@ -299,8 +333,8 @@ CentralCalibration CalibrateCentralModel(const CentralModel& model,
                                std::to_string(v.image_px.size()) + " image points");
     }
     if (v.object.size() < 6) {
-      out.rejected.push_back({v.name, std::to_string(v.object.size()) +
-                                          " corners (a board pose needs at least 6)"});
+      out.rejected.push_back(
+          {v.name, std::to_string(v.object.size()) + " corners (a board pose needs at least 6)"});
       continue;
     }
     ViewData d{.name = v.name};
@@ -310,6 +344,7 @@ CentralCalibration CalibrateCentralModel(const CentralModel& model,
     }
     views.push_back(std::move(d));
   }
+  const std::vector<int> fixed = FixedIndices(model, options.fixed_parameters, what);
   const auto too_few = [&] {
     std::string message = std::to_string(views.size()) + " of " + std::to_string(input.size()) +
                           " views left (need " + std::to_string(options.min_views) + ")";
@@ -329,15 +364,16 @@ CentralCalibration CalibrateCentralModel(const CentralModel& model,
   for (int round = 0; round < 4 && stale; ++round) {
     if (static_cast<int>(views.size()) < options.min_views) break;
     problem = std::make_unique<ceres::Problem>();
-    const ceres::Solver::Summary summary = Adjust(model, options, &params, &views, problem.get());
+    const ceres::Solver::Summary summary =
+        Adjust(model, options, fixed, &params, &views, problem.get());
     out.iterations += static_cast<int>(summary.iterations.size());
     out.termination = summary.BriefReport();
     stale = RejectOutliers(model, params, options, &views, &out.rejected);
   }
   if (stale && static_cast<int>(views.size()) >= options.min_views) {
     problem = std::make_unique<ceres::Problem>();
-    out.iterations +=
-        static_cast<int>(Adjust(model, options, &params, &views, problem.get()).iterations.size());
+    out.iterations += static_cast<int>(
+        Adjust(model, options, fixed, &params, &views, problem.get()).iterations.size());
   }
   if (static_cast<int>(views.size()) < options.min_views) throw too_few();
   double sum_sq = 0.0, sum_abs = 0.0;
@@ -358,9 +394,10 @@ CentralCalibration CalibrateCentralModel(const CentralModel& model,
   }
   out.rms_px = std::sqrt(sum_sq / static_cast<double>(corners));
   out.mean_error_px = sum_abs / static_cast<double>(corners);
-  const double dof =
-      2.0 * static_cast<double>(corners) - static_cast<double>(params.size() + 6 * views.size());
-  out.parameter_sigma = ParameterSigma(problem.get(), &params, &views, dof > 0 ? sum_sq / dof : kInfinity);
+  const double dof = 2.0 * static_cast<double>(corners) -
+                     static_cast<double>(params.size() - fixed.size() + 6 * views.size());
+  out.parameter_sigma =
+      ParameterSigma(problem.get(), &params, fixed, &views, dof > 0 ? sum_sq / dof : kInfinity);
   out.parameters = std::move(params);
   return out;
 }

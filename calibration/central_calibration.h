@@ -47,6 +47,9 @@ struct CentralCalibrationOptions {
   double reject_min_rms_px = 1.0;
   // Fewer views than this (after rejections) is an error.
   int min_views = 3;
+  // Parameters held at their start (by name, e.g. "skew" for Kalibr's omni-radtan, which has
+  // none); their σ is 0. Not a key=value option.
+  std::vector<std::string> fixed_parameters;
 
   template <typename Visitor>
   void Visit(Visitor& v) {
@@ -70,7 +73,7 @@ struct CalibratedView {
   std::string name;
   int corners = 0;
   double rms_px = 0.0;
-  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();  // board → camera, angle-axis (rad)
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();     // board → camera, angle-axis (rad)
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // board units
   std::vector<Eigen::Vector2d> reprojected_px;            // corner order of the input
 };
@@ -86,8 +89,8 @@ struct CentralCalibration {
   std::vector<double> parameters;
   std::vector<double> parameter_sigma;  // 1σ, same order
   cv::Size image_size;
-  double rms_px = 0.0;         // √(mean |r|²) over every corner of the views used
-  double mean_error_px = 0.0;  // mean |r| (what cv::omnidir::calibrate returns as its "RMS")
+  double rms_px = 0.0;                // √(mean |r|²) over every corner of the views used
+  double mean_error_px = 0.0;         // mean |r| (what cv::omnidir::calibrate returns as its "RMS")
   std::vector<CalibratedView> views;  // used, in input order
   std::vector<RejectedView> rejected;
   double initial_horizon_radius_px = 0.0;  // the start the sweep chose

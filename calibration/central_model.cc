@@ -7,9 +7,9 @@ namespace omnilrf::calibration {
 namespace {
 
 using Factory = std::unique_ptr<CentralModel> (*)();
-constexpr Factory kCentralModelFactories[] = {
-    internal::MakeScaramuzzaModel, internal::MakeMeiModel, internal::MakeEucmModel,
-    internal::MakeDoubleSphereModel};
+constexpr Factory kCentralModelFactories[] = {internal::MakeScaramuzzaModel, internal::MakeMeiModel,
+                                              internal::MakeEucmModel,
+                                              internal::MakeDoubleSphereModel};
 
 }  // namespace
 
@@ -26,8 +26,8 @@ std::unique_ptr<CentralModel> MakeCentralModel(std::string_view name) {
     if (model->Name() == name) return model;
     known += (known.empty() ? "" : ", ") + std::string(model->Name());
   }
-  throw core::InvalidOptions("unknown camera model \"" + std::string(name) +
-                             "\" (known: " + known + ")");
+  throw core::InvalidOptions("unknown camera model \"" + std::string(name) + "\" (known: " + known +
+                             ")");
 }
 
 }  // namespace omnilrf::calibration

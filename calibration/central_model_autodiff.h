@@ -29,8 +29,7 @@ template <class Model, int kNumParameters>
 class AutodiffCentralModel : public CentralModel {
  public:
   // The model's name, its parameters' names and where its principal point is among them.
-  AutodiffCentralModel(std::string_view name,
-                       const std::string_view (&names)[kNumParameters],
+  AutodiffCentralModel(std::string_view name, const std::string_view (&names)[kNumParameters],
                        std::array<int, 2> principal_point = {2, 3})
       : name_(name), names_(names), principal_point_(principal_point) {}
 
@@ -38,8 +37,8 @@ class AutodiffCentralModel : public CentralModel {
   std::span<const std::string_view> ParameterNames() const override { return names_; }
   std::array<int, 2> PrincipalPointIndices() const override { return principal_point_; }
 
-  bool Project(std::span<const double> params, const Eigen::Vector3d& point,
-               Eigen::Vector2d* pixel, double* d_params, double* d_point) const override {
+  bool Project(std::span<const double> params, const Eigen::Vector3d& point, Eigen::Vector2d* pixel,
+               double* d_params, double* d_point) const override {
     if (params.size() != kNumParameters) return false;
     if (d_params == nullptr && d_point == nullptr) {
       double out[2];

@@ -9,7 +9,8 @@
 namespace omnilrf::calibration::internal {
 namespace {
 
-constexpr std::string_view kDoubleSphereNames[6] = {"fx_px", "fy_px", "cx_px", "cy_px", "xi", "alpha"};
+constexpr std::string_view kDoubleSphereNames[6] = {"fx_px", "fy_px", "cx_px",
+                                                    "cy_px", "xi",    "alpha"};
 
 class DoubleSphereModel : public AutodiffCentralModel<DoubleSphereModel, 6> {
  public:
@@ -57,7 +58,6 @@ class DoubleSphereModel : public AutodiffCentralModel<DoubleSphereModel, 6> {
                                           double horizon_radius_px) const override {
     return {horizon_radius_px / 2, horizon_radius_px / 2, centre_px.x(), centre_px.y(), 0.0, 0.5};
   }
-
 };
 
 }  // namespace

@@ -45,7 +45,6 @@ class EucmModel : public AutodiffCentralModel<EucmModel, 6> {
                                           double horizon_radius_px) const override {
     return {horizon_radius_px / 2, horizon_radius_px / 2, centre_px.x(), centre_px.y(), 0.5, 1.0};
   }
-
 };
 
 }  // namespace

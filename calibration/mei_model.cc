@@ -13,7 +13,8 @@
 namespace omnilrf::calibration::internal {
 namespace {
 
-constexpr std::string_view kMeiNames[10] = {"fx_px", "fy_px", "cx_px", "cy_px", "xi", "k1", "k2", "p1", "p2", "skew"};
+constexpr std::string_view kMeiNames[10] = {"fx_px", "fy_px", "cx_px", "cy_px", "xi",
+                                            "k1",    "k2",    "p1",    "p2",    "skew"};
 
 // (mx, my) → the distorted (dx, dy) of the radial-tangential model.
 template <typename T>
@@ -78,7 +79,6 @@ class MeiModel : public AutodiffCentralModel<MeiModel, 10> {
     // ξ = 1: a ray at 90° to the axis lands at fx · 1 / (0 + 1) from the centre.
     return {horizon_radius_px, horizon_radius_px, centre_px.x(), centre_px.y(), 1.0, 0, 0, 0, 0, 0};
   }
-
 };
 
 }  // namespace

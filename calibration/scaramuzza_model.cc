@@ -108,8 +108,14 @@ class ScaramuzzaModel : public AutodiffCentralModel<ScaramuzzaModel, 8> {
   std::vector<double> ParabolicParameters(const Eigen::Vector2d& centre_px,
                                           double horizon_radius_px) const override {
     // The parabola: our z = γ/2 − ρ²/(2γ), zero (the horizon) at ρ = γ.
-    return {centre_px.x(), centre_px.y(), 1.0, 0.0, -horizon_radius_px / 2,
-            1.0 / (2.0 * horizon_radius_px), 0.0, 0.0};
+    return {centre_px.x(),
+            centre_px.y(),
+            1.0,
+            0.0,
+            -horizon_radius_px / 2,
+            1.0 / (2.0 * horizon_radius_px),
+            0.0,
+            0.0};
   }
 };
 

@@ -70,13 +70,14 @@ void WriteReport(const std::string& dir, const pipelines::CameraCalibrationRun& 
     cv::Mat overlay = camera::LoadColorImage(*image);
     for (size_t k = 0; k < v.reprojected_px.size(); ++k) {
       cv::drawMarker(overlay, view->image_px[k], cv::Scalar(0, 255, 0), cv::MARKER_CROSS, 9);
-      cv::drawMarker(overlay, cv::Point2f(v.reprojected_px[k].cast<float>().x(),
-                                          v.reprojected_px[k].cast<float>().y()),
-                     cv::Scalar(0, 0, 255), cv::MARKER_SQUARE, 5);
+      cv::drawMarker(
+          overlay,
+          cv::Point2f(v.reprojected_px[k].cast<float>().x(), v.reprojected_px[k].cast<float>().y()),
+          cv::Scalar(0, 0, 255), cv::MARKER_SQUARE, 5);
     }
-    figures::WritePng((fs::path(dir) / ("corners-" + fs::path(v.name).stem().string() + ".png"))
-                          .string(),
-                      overlay);
+    figures::WritePng(
+        (fs::path(dir) / ("corners-" + fs::path(v.name).stem().string() + ".png")).string(),
+        overlay);
   }
   if (!run.images.empty()) {
     const cv::Mat first = camera::LoadColorImage(run.images.front());
@@ -124,6 +125,11 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
   command->add_option("--model", args->input.model,
                       "scaramuzza, unified, eucm or double-sphere (default: fit every model, "
                       "keep the least RMS)");
+  command
+      ->add_option("--fix", args->input.options.fixed_parameters,
+                   "parameters held at their start, by name (e.g. skew: 0, which Kalibr's "
+                   "omni-radtan needs)")
+      ->delimiter(',');
   command->add_option("--out", args->out, "the rig file (\"centre\" and \"camera\" merged in)")
       ->required();
   command->add_option("--json", args->json,
@@ -133,9 +139,10 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
   command->add_option("--report", args->report,
                       "write overlays: each view's given (green) and reprojected (red) corners, "
                       "the rim (PNG)");
-  command->add_option("--scan", args->scan,
-                      "CARMEN log whose first scan was taken with --scan-image: adds the LRF ↔ "
-                      "camera rotation offset (as calibrate rotation --scan, about the rim centre)");
+  command->add_option(
+      "--scan", args->scan,
+      "CARMEN log whose first scan was taken with --scan-image: adds the LRF ↔ "
+      "camera rotation offset (as calibrate rotation --scan, about the rim centre)");
   command->add_option("--scan-image", args->scan_image,
                       "the omnidirectional image taken with --scan (default: the first of "
                       "--images)");
@@ -144,8 +151,8 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
   command->add_option("--max-radius", args->max_radius_px, "--scan: panorama outer radius (px)")
       ->capture_default_str();
   command->callback([args] {
-    const auto [columns, rows] = ParseTimes(args->board, "calibrate rig: --board",
-                                            "COLSxROWS inner corners, e.g. 9x6");
+    const auto [columns, rows] =
+        ParseTimes(args->board, "calibrate rig: --board", "COLSxROWS inner corners, e.g. 9x6");
     args->input.board_columns = columns;
     args->input.board_rows = rows;
     calibration::Rig rig;
@@ -162,9 +169,9 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
                               "--scan needs the projection centre, and no image shows the rim");
       }
       const std::string image = args->scan_image.empty() ? run.images.front() : args->scan_image;
-      const calibration::RotationOffset r = calibration::FitRotationOffset(
-          AnglePairsFromScanAndImage(args->scan, image, rig.centre->centre_px,
-                                     args->min_radius_px, args->max_radius_px));
+      const calibration::RotationOffset r =
+          calibration::FitRotationOffset(AnglePairsFromScanAndImage(
+              args->scan, image, rig.centre->centre_px, args->min_radius_px, args->max_radius_px));
       std::cout << "rotation offset " << FormatFixed(r.offset_degrees, 3) << " ± "
                 << FormatFixed(r.standard_error_degrees, 3) << " deg over "
                 << r.differences_degrees.size() << " pairs\n";
@@ -183,8 +190,9 @@ void AddCalibrateFormatCommands(CLI::App& calibrate) {
     std::string format;
     std::string file;
   };
-  const std::string formats = "ocamcalib (calib_results.txt), kalibr (camchain.yaml) or opencv "
-                              "(omnidir YAML)";
+  const std::string formats =
+      "ocamcalib (calib_results.txt), kalibr (camchain.yaml) or opencv "
+      "(omnidir YAML)";
   auto out = std::make_shared<Args>();
   CLI::App* to = calibrate.add_subcommand(
       "export", "Write a rig file's \"camera\" in the format of OCamCalib, Kalibr or OpenCV");
@@ -201,8 +209,9 @@ void AddCalibrateFormatCommands(CLI::App& calibrate) {
   });
   auto in = std::make_shared<Args>();
   CLI::App* from = calibrate.add_subcommand(
-      "import", "Read a camera calibrated by OCamCalib, Kalibr or OpenCV into a rig file's "
-                "\"camera\"");
+      "import",
+      "Read a camera calibrated by OCamCalib, Kalibr or OpenCV into a rig file's "
+      "\"camera\"");
   from->add_option("--format", in->format, formats)->required();
   from->add_option("--file", in->file, "the file to read")->required();
   from->add_option("--out", in->rig, "the rig file (\"camera\" merged in)")->required();

@@ -46,7 +46,8 @@ std::vector<std::string> ImageFiles(const std::string& dir) {
     }
   }
   std::sort(files.begin(), files.end());
-  if (files.empty()) throw core::DataError(dir, 0, "no .jpg, .jpeg, .png or .bmp image in the folder");
+  if (files.empty())
+    throw core::DataError(dir, 0, "no .jpg, .jpeg, .png or .bmp image in the folder");
   return files;
 }
 
@@ -69,7 +70,8 @@ CameraCalibrationRun CalibrateCameraFromImages(const CameraCalibrationInput& inp
   board.Validate();
   CameraCalibrationRun run;
   if (!input.corners_csv.empty()) {
-    for (const experiments::io::CornerView& c : experiments::io::ReadCornersCsv(input.corners_csv)) {
+    for (const experiments::io::CornerView& c :
+         experiments::io::ReadCornersCsv(input.corners_csv)) {
       run.views.push_back(
           calibration::MakeUnifiedView(c.image, c.board_x, c.board_y, c.board_z, c.u_px, c.v_px));
     }
@@ -110,7 +112,24 @@ CameraCalibrationRun CalibrateCameraFromImages(const CameraCalibrationInput& inp
   if (!rims.empty()) run.rim = calibration::RigCentre::Combine("rim", std::move(rims));
   calibration::CentralCalibrationOptions options = input.options;
   if (run.rim && !options.initial_centre_px) options.initial_centre_px = run.rim->centre_px;
+  for (const std::string& name : input.options.fixed_parameters) {
+    const bool known = std::any_of(models.begin(), models.end(), [&](const auto& m) {
+      const auto all = m->ParameterNames();
+      return std::find(all.begin(), all.end(), name) != all.end();
+    });
+    if (!known) {
+      throw core::InvalidOptions("no model fitted has a parameter \"" + name + "\" to fix");
+    }
+  }
   for (const auto& model : models) {
+    // Each model fixes the parameters it has.
+    options.fixed_parameters.clear();
+    for (const std::string& name : input.options.fixed_parameters) {
+      const auto all = model->ParameterNames();
+      if (std::find(all.begin(), all.end(), name) != all.end()) {
+        options.fixed_parameters.push_back(name);
+      }
+    }
     run.fits.push_back(
         calibration::CalibrateCentralModel(*model, run.views, run.image_size, options));
     auto& rejected = run.fits.back().rejected;

@@ -24,8 +24,8 @@
 namespace omnilrf::pipelines {
 
 struct CameraCalibrationInput {
-  std::string images_dir;   // *.jpg, *.jpeg, *.png, *.bmp, in name order
-  int board_columns = 0;    // inner corners
+  std::string images_dir;  // *.jpg, *.jpeg, *.png, *.bmp, in name order
+  int board_columns = 0;   // inner corners
   int board_rows = 0;
   double square_mm = 30.0;  // detected boards: the board's unit
   std::string corners_csv;  // instead of detection (its own board units)
@@ -33,16 +33,17 @@ struct CameraCalibrationInput {
   // (CheckerboardOptions::sector_based_fallback). Off: on mei-gsoc2015 it finds the board in the
   // six images the classic one misses, but its corners there reproject worse.
   bool sector_based_fallback = false;
-  std::string model;        // empty: every model, the least RMS chosen
+  std::string model;  // empty: every model, the least RMS chosen
+  // fixed_parameters: each model fixes those it has; a name no model fitted has is an error.
   calibration::CentralCalibrationOptions options;
 };
 
 struct CameraCalibrationRun {
   std::vector<std::string> images;  // paths, in name order
   cv::Size image_size;
-  std::optional<calibration::RigCentre> rim;     // the images whose rim was found
-  std::vector<calibration::RejectedView> no_rim;  // images whose rim was not (why)
-  std::vector<calibration::UnifiedView> views;   // the corners given to the models
+  std::optional<calibration::RigCentre> rim;          // the images whose rim was found
+  std::vector<calibration::RejectedView> no_rim;      // images whose rim was not (why)
+  std::vector<calibration::UnifiedView> views;        // the corners given to the models
   std::vector<calibration::CentralCalibration> fits;  // per model tried, in CentralModelNames order
   size_t best = 0;                                    // index into fits
 

@@ -56,9 +56,8 @@ io::ResultTable RunRealOmniModels(const RunContext& context) {
   for (const ModelSet& s : sets) {
     const fs::path images = fs::path(context.data_dir) / s.images;
     if (!fs::exists(images) || (context.quick && done > 0)) continue;  // --quick: VMR only
-    pipelines::CameraCalibrationInput input{.images_dir = images.string(),
-                                            .board_columns = s.columns,
-                                            .board_rows = s.rows};
+    pipelines::CameraCalibrationInput input{
+        .images_dir = images.string(), .board_columns = s.columns, .board_rows = s.rows};
     if (*s.corners) input.corners_csv = (fs::path(context.data_dir) / s.corners).string();
     const pipelines::CameraCalibrationRun run = pipelines::CalibrateCameraFromImages(input);
     const Eigen::Vector2d rim = run.rim ? run.rim->centre_px : Eigen::Vector2d::Zero();
@@ -71,15 +70,15 @@ io::ResultTable RunRealOmniModels(const RunContext& context) {
     // cv::omnidir on the same corners, its skew fixed (the default of calibrate unified) and free
     // (the unified model here); it reports no σ.
     for (const bool fix_skew : {true, false}) {
-      const calibration::UnifiedModelResult u = calibration::CalibrateUnifiedModel(
-          run.views, run.image_size, {.fix_skew = fix_skew});
+      const calibration::UnifiedModelResult u =
+          calibration::CalibrateUnifiedModel(run.views, run.image_size, {.fix_skew = fix_skew});
       const Eigen::Vector2d pp(u.cx_px, u.cy_px);
-      r.table.AddRow({std::string(s.name),
-                      std::string(fix_skew ? "cv::omnidir (skew fixed)" : "cv::omnidir (skew free)"),
-                      static_cast<double>(u.used_views.size()),
-                      static_cast<double>(run.views.size() - u.used_views.size()), u.rms_px,
-                      io::Cell{}, io::Cell{}, pp.x(), io::Cell{}, pp.y(), io::Cell{},
-                      (pp - rim).norm()});
+      r.table.AddRow(
+          {std::string(s.name),
+           std::string(fix_skew ? "cv::omnidir (skew fixed)" : "cv::omnidir (skew free)"),
+           static_cast<double>(u.used_views.size()),
+           static_cast<double>(run.views.size() - u.used_views.size()), u.rms_px, io::Cell{},
+           io::Cell{}, pp.x(), io::Cell{}, pp.y(), io::Cell{}, (pp - rim).norm()});
     }
     context.progress(static_cast<double>(++done) / static_cast<double>(sets.size()));
   }

@@ -61,9 +61,9 @@ io::ResultTable RunRigSim(const RunContext& context) {
   const camera::HyperbolicCamera truth;
   const int trials = context.quick ? 3 : 20;
   io::ResultTable r;
-  r.table.columns = {"trial",           "model",          "views used",
-                     "RMS (px)",        "cx error (px)",  "cy error (px)",
-                     "cx sigma (px)",   "cy sigma (px)",  "centre within 3 sigma"};
+  r.table.columns = {"trial",         "model",         "views used",
+                     "RMS (px)",      "cx error (px)", "cy error (px)",
+                     "cx sigma (px)", "cy sigma (px)", "centre within 3 sigma"};
   std::vector<int> within(calibration::CentralModelNames().size(), 0);
   for (int k = 0; k < trials; ++k) {
     const std::uint64_t seed = core::DeriveSeed(context.seed, "rig-sim", k);

@@ -17,8 +17,10 @@ CentralCalibration ExampleCamera(const std::string& model) {
   for (std::string_view name : MakeCentralModel(model)->ParameterNames()) {
     c.parameter_names.emplace_back(name);
   }
-  if (model == "scaramuzza") c.parameters = {640.2, 431.7, 0.9987, 0.0011, -180.0, 2.3e-3, -1.1e-6, 2.0e-9};
-  if (model == "unified") c.parameters = {396.0, 398.0, 630.0, 431.0, 0.99, -0.04, 0.013, 0.02, -0.0036, 0.0};
+  if (model == "scaramuzza")
+    c.parameters = {640.2, 431.7, 0.9987, 0.0011, -180.0, 2.3e-3, -1.1e-6, 2.0e-9};
+  if (model == "unified")
+    c.parameters = {396.0, 398.0, 630.0, 431.0, 0.99, -0.04, 0.013, 0.02, -0.0036, 0.0};
   if (model == "eucm") c.parameters = {270.0, 271.0, 630.0, 431.0, 0.62, 1.05};
   if (model == "double-sphere") c.parameters = {250.0, 251.0, 630.0, 431.0, -0.12, 0.57};
   c.parameter_sigma.assign(c.parameters.size(), 0.1);
@@ -44,8 +46,10 @@ double LargestDifferencePx(const CentralCalibration& a, const CentralCalibration
 
 TEST(CameraFormats, EveryModelRoundTripsThroughEveryFormatThatHoldsIt) {
   const std::vector<std::pair<std::string, CameraFormat>> pairs = {
-      {"scaramuzza", CameraFormat::kOcamCalib}, {"unified", CameraFormat::kKalibr},
-      {"eucm", CameraFormat::kKalibr},          {"double-sphere", CameraFormat::kKalibr},
+      {"scaramuzza", CameraFormat::kOcamCalib},
+      {"unified", CameraFormat::kKalibr},
+      {"eucm", CameraFormat::kKalibr},
+      {"double-sphere", CameraFormat::kKalibr},
       {"unified", CameraFormat::kOpenCv}};
   for (const auto& [model, format] : pairs) {
     const CentralCalibration camera = ExampleCamera(model);

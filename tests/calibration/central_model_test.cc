@@ -7,6 +7,7 @@
 
 #include "calibration/central_calibration.h"
 #include "calibration/central_model.h"
+#include "models/core/error.h"
 
 namespace omnilrf::calibration {
 namespace {
@@ -116,7 +117,8 @@ std::vector<UnifiedView> SyntheticViews(const CentralModel& model, const std::ve
 TEST_P(CentralModelTest, BundleAdjustmentRecoversTheCameraFromCornersWithoutAStart) {
   const auto model = MakeCentralModel(GetParam());
   const std::vector<double> p = TypicalParameters(GetParam());
-  const CentralCalibration c = CalibrateCentralModel(*model, SyntheticViews(*model, p), {1024, 768});
+  const CentralCalibration c =
+      CalibrateCentralModel(*model, SyntheticViews(*model, p), {1024, 768});
   EXPECT_TRUE(c.rejected.empty());
   EXPECT_EQ(c.views.size(), 12u);
   EXPECT_LT(c.rms_px, 0.25);
@@ -126,9 +128,25 @@ TEST_P(CentralModelTest, BundleAdjustmentRecoversTheCameraFromCornersWithoutASta
     EXPECT_NEAR(c.parameters[i], p[i], 4 * c.parameter_sigma[i]) << c.parameter_names[i];
   }
   EXPECT_LT((c.PrincipalPointPx() - Eigen::Vector2d(p[model->PrincipalPointIndices()[0]],
-                                                     p[model->PrincipalPointIndices()[1]]))
+                                                    p[model->PrincipalPointIndices()[1]]))
                 .norm(),
             1.5);
+}
+
+TEST(CentralCalibration, AFixedParameterStaysAtItsStartWithZeroSigma) {
+  const auto model = MakeCentralModel("unified");
+  std::vector<double> p = TypicalParameters("unified");
+  p.back() = 0.0;  // no skew: what Kalibr's omni-radtan holds
+  CentralCalibrationOptions options;
+  options.fixed_parameters = {"skew"};
+  const CentralCalibration c =
+      CalibrateCentralModel(*model, SyntheticViews(*model, p), {1024, 768}, options);
+  EXPECT_EQ(c.parameters.back(), 0.0);
+  EXPECT_EQ(c.parameter_sigma.back(), 0.0);
+  EXPECT_NEAR(c.parameters[4], p[4], 4 * c.parameter_sigma[4]);
+  options.fixed_parameters = {"gamma"};
+  EXPECT_THROW(CalibrateCentralModel(*model, SyntheticViews(*model, p), {1024, 768}, options),
+               core::InvalidOptions);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryModel, CentralModelTest, ::testing::ValuesIn(CentralModelNames()),

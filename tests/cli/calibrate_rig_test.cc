@@ -41,15 +41,15 @@ TEST(CalibrateRigCli, AKalibrCameraImportedExportsBackToTheSameNumbers) {
       "  distortion_model: none\n  distortion_coeffs: []\n  resolution: [1280, 960]\n"
       "  rostopic: /cam0/image_raw\n";
   Write(dir / "camchain.yaml", camchain);
-  const CliRun in = RunOmnilrf("calibrate import --format kalibr --file '" +
-                                   (dir / "camchain.yaml").string() + "' --out '" +
-                                   (dir / "rig.json").string() + "'",
-                               dir);
+  const CliRun in =
+      RunOmnilrf("calibrate import --format kalibr --file '" + (dir / "camchain.yaml").string() +
+                     "' --out '" + (dir / "rig.json").string() + "'",
+                 dir);
   ASSERT_EQ(in.exit_code, 0) << in.err;
-  const CliRun out = RunOmnilrf("calibrate export --format kalibr --rig '" +
-                                    (dir / "rig.json").string() + "' --out '" +
-                                    (dir / "back.yaml").string() + "'",
-                                dir);
+  const CliRun out =
+      RunOmnilrf("calibrate export --format kalibr --rig '" + (dir / "rig.json").string() +
+                     "' --out '" + (dir / "back.yaml").string() + "'",
+                 dir);
   ASSERT_EQ(out.exit_code, 0) << out.err;
   EXPECT_THAT(Slurp(dir / "back.yaml"),
               HasSubstr("camera_model: ds\n  intrinsics: [-0.20000000000000001, "
