@@ -207,7 +207,8 @@ std::string ExportKalibr(const CentralCalibration& camera) {
     if (camera.model != k.model) continue;
     if (camera.model == "unified" && Parameter(camera, "skew") != 0.0) {
       throw core::InvalidInput("Kalibr's omni-radtan model has no skew; this camera's skew is " +
-                               Number(Parameter(camera, "skew")) + " px");
+                               Number(Parameter(camera, "skew")) +
+                               " px (calibrate rig --fix skew holds it at 0)");
     }
     return std::string("cam0:\n  camera_model: ") + k.kalibr +
            "\n  intrinsics: " + List(camera, k.intrinsics) +
