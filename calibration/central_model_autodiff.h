@@ -25,6 +25,18 @@ double Value(const ceres::Jet<double, N>& x) {
   return x.a;
 }
 
+// The z of the extended unified model's lifted point (Khomutenko et al. 2016, Eq. 17) for the
+// normalised pixel (mx, my) = ((u − cx) / fx, (v − cy) / fy): the inverse of EUCM and, with
+// β = 1, the inner step of the double sphere's inverse (Usenko et al. 2018, Eq. 47). False
+// outside the image domain.
+inline bool ExtendedUnifiedLift(double mx, double my, double alpha, double beta, double* mz) {
+  const double r2 = mx * mx + my * my;
+  const double root = 1.0 - (2.0 * alpha - 1.0) * beta * r2;
+  if (!(root >= 0.0)) return false;
+  *mz = (1.0 - beta * alpha * alpha * r2) / (alpha * std::sqrt(root) + 1.0 - alpha);
+  return std::isfinite(*mz);
+}
+
 template <class Model, int kNumParameters>
 class AutodiffCentralModel : public CentralModel {
  public:

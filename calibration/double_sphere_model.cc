@@ -44,9 +44,8 @@ class DoubleSphereModel : public AutodiffCentralModel<DoubleSphereModel, 6> {
     const double xi = p[4], alpha = p[5];
     const double mx = (pixel.x() - p[2]) / p[0], my = (pixel.y() - p[3]) / p[1];
     const double r2 = mx * mx + my * my;
-    const double root = 1.0 - (2.0 * alpha - 1.0) * r2;
-    if (!(root >= 0.0)) return false;
-    const double mz = (1.0 - alpha * alpha * r2) / (alpha * std::sqrt(root) + 1.0 - alpha);
+    double mz = 0.0;
+    if (!ExtendedUnifiedLift(mx, my, alpha, 1.0, &mz)) return false;
     const double discriminant = mz * mz + (1.0 - xi * xi) * r2;
     if (!(discriminant >= 0.0)) return false;
     const double k = (mz * xi + std::sqrt(discriminant)) / (mz * mz + r2);

@@ -33,10 +33,8 @@ class EucmModel : public AutodiffCentralModel<EucmModel, 6> {
     if (p.size() != 6 || p[0] == 0.0 || p[1] == 0.0) return false;
     const double alpha = p[4], beta = p[5];
     const double mx = (pixel.x() - p[2]) / p[0], my = (pixel.y() - p[3]) / p[1];
-    const double r2 = mx * mx + my * my;
-    const double root = 1.0 - (2.0 * alpha - 1.0) * beta * r2;
-    if (!(root >= 0.0)) return false;
-    const double mz = (1.0 - beta * alpha * alpha * r2) / (alpha * std::sqrt(root) + 1.0 - alpha);
+    double mz = 0.0;
+    if (!ExtendedUnifiedLift(mx, my, alpha, beta, &mz)) return false;
     *ray = Eigen::Vector3d(mx, my, mz).normalized();
     return std::isfinite(ray->x());
   }
