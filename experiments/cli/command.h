@@ -4,8 +4,12 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "calibration/angle_matching.h"
 
 namespace omnilrf::experiments::cli {
 
@@ -22,6 +26,11 @@ void AddScanTopicOption(CLI::App* command, std::string* scan_topic);
 // CLI11's own PositiveNumber prints its whole range up to the largest double instead.
 CLI::Validator Positive();
 CLI::Validator NonNegative();
+
+// "AxB" (or "AXB") as two positive integers; throws core::InvalidOptions naming `what` and the
+// expected form.
+std::pair<int, int> ParseTimes(const std::string& text, const std::string& what,
+                               const std::string& expected);
 
 // The whole command line as typed, for manifests (set once by main).
 std::string& CommandLine();
@@ -40,6 +49,18 @@ void AddMapCommand(CLI::App& app);
 void AddMatchCommand(CLI::App& app);
 void AddSolversCommand(CLI::App& app);
 void AddCalibrateCommand(CLI::App& app);
+// `calibrate rig`, `calibrate export` and `calibrate import`, added to `calibrate` by
+// AddCalibrateCommand.
+void AddCalibrateRigCommand(CLI::App& calibrate);
+void AddCalibrateFormatCommands(CLI::App& calibrate);
+// The LRF corners of the first scan of a CARMEN log (`scan_path`) paired with the vertical lines
+// of the panorama of `image_path` about `centre` between the radii (px): the pairs of
+// `calibrate rotation --scan`. Prints the feature counts; throws core::DataError naming the file.
+std::vector<calibration::AnglePair> AnglePairsFromScanAndImage(const std::string& scan_path,
+                                                               const std::string& image_path,
+                                                               const Eigen::Vector2d& centre,
+                                                               double min_radius_px,
+                                                               double max_radius_px);
 void AddSweepCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddTrackCommand(CLI::App& app);

@@ -1,0 +1,229 @@
+// `omnilrf calibrate rig`: the camera of a new rig in one command (issue 20) — the mirror rim's
+// centre, a central camera model fitted by bundle adjustment to checkerboard corners (found in the
+// images or read from a table), each parameter ± 1σ, every view used or its rejection named; the
+// chain is experiments/pipelines/camera_calibration.h. The rig file (--out) gets "centre" and
+// "camera" (calibration/rig.h), merged into the one there, written atomically after the whole
+// computation succeeded; --json writes the camera part; --report writes overlays; --scan adds
+// "rotation" (the LRF ↔ camera offset of `calibrate rotation --scan`).
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <opencv2/imgproc.hpp>
+
+#include "calibration/camera_formats.h"
+#include "calibration/rig.h"
+#include "calibration/rim_detector.h"
+#include "experiments/cli/command.h"
+#include "experiments/figures/plot.h"
+#include "experiments/io/atomic_file.h"
+#include "experiments/io/result_table.h"
+#include "experiments/pipelines/camera_calibration.h"
+#include "models/camera/image_io.h"
+#include "models/core/error.h"
+
+namespace omnilrf::experiments::cli {
+namespace {
+
+using io::FormatFixed;
+
+void PrintCalibration(const pipelines::CameraCalibrationRun& run) {
+  if (run.rim) {
+    std::cout << "rim centre (" << FormatFixed(run.rim->centre_px.x(), 2) << ", "
+              << FormatFixed(run.rim->centre_px.y(), 2) << ") px over " << run.rim->images.size()
+              << " images\n";
+  }
+  for (const calibration::RejectedView& r : run.no_rim) {
+    std::cout << "no rim in " << r.view << ": " << r.why << "\n";
+  }
+  for (const calibration::CentralCalibration& fit : run.fits) {
+    std::cout << fit.model << ": RMS " << FormatFixed(fit.rms_px, 4) << " px (mean "
+              << FormatFixed(fit.mean_error_px, 4) << " px), " << fit.views.size() << " views, "
+              << fit.rejected.size() << " rejected\n";
+  }
+  const calibration::CentralCalibration& best = run.Best();
+  std::cout << "chosen: " << best.model << (run.fits.size() > 1 ? " (least RMS)" : "") << "\n";
+  for (size_t i = 0; i < best.parameters.size(); ++i) {
+    std::cout << "  " << best.parameter_names[i] << " = " << best.parameters[i] << " ± "
+              << best.parameter_sigma[i] << "\n";
+  }
+  for (const calibration::CalibratedView& v : best.views) {
+    std::cout << "  view " << v.name << ": " << v.corners << " corners, RMS "
+              << FormatFixed(v.rms_px, 4) << " px\n";
+  }
+  for (const calibration::RejectedView& r : best.rejected) {
+    std::cout << "  rejected " << r.view << ": " << r.why << "\n";
+  }
+}
+
+// Per view: the image with the corners given (green) and reprojected (red); the rim overlay.
+void WriteReport(const std::string& dir, const pipelines::CameraCalibrationRun& run) {
+  namespace fs = std::filesystem;
+  const calibration::CentralCalibration& best = run.Best();
+  for (const calibration::CalibratedView& v : best.views) {
+    const auto view = std::find_if(run.views.begin(), run.views.end(),
+                                   [&](const auto& u) { return u.name == v.name; });
+    const auto image = std::find_if(run.images.begin(), run.images.end(), [&](const auto& p) {
+      return fs::path(p).filename().string() == v.name;
+    });
+    if (view == run.views.end() || image == run.images.end()) continue;
+    cv::Mat overlay = camera::LoadColorImage(*image);
+    for (size_t k = 0; k < v.reprojected_px.size(); ++k) {
+      cv::drawMarker(overlay, view->image_px[k], cv::Scalar(0, 255, 0), cv::MARKER_CROSS, 9);
+      cv::drawMarker(
+          overlay,
+          cv::Point2f(v.reprojected_px[k].cast<float>().x(), v.reprojected_px[k].cast<float>().y()),
+          cv::Scalar(0, 0, 255), cv::MARKER_SQUARE, 5);
+    }
+    figures::WritePng(
+        (fs::path(dir) / ("corners-" + fs::path(v.name).stem().string() + ".png")).string(),
+        overlay);
+  }
+  if (!run.images.empty()) {
+    const cv::Mat first = camera::LoadColorImage(run.images.front());
+    try {
+      figures::WritePng((fs::path(dir) / "rim.png").string(),
+                        calibration::DrawRimOverlay(first, calibration::DetectRim(first)));
+    } catch (const core::Error&) {
+      // no rim: nothing to draw (PrintCalibration named the image)
+    }
+  }
+}
+
+}  // namespace
+
+void AddCalibrateRigCommand(CLI::App& calibrate) {
+  struct Args {
+    pipelines::CameraCalibrationInput input;
+    std::string board;
+    std::string out;
+    std::string json;
+    std::string report;
+    std::string scan;
+    std::string scan_image;
+    double min_radius_px = 65.0;
+    double max_radius_px = 375.0;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* command = calibrate.add_subcommand(
+      "rig",
+      "The camera of a new rig in one command: the mirror rim's centre and a central camera model "
+      "(scaramuzza, unified, eucm, double-sphere) fitted by bundle adjustment to checkerboard "
+      "corners, each parameter ± 1σ, every view used or its rejection named");
+  command->add_option("--images", args->input.images_dir, "folder of checkerboard images")
+      ->required();
+  command->add_option("--board", args->board, "inner corners COLSxROWS")->required();
+  command->add_option("--square-mm", args->input.square_mm, "square side (mm) of a detected board")
+      ->capture_default_str()
+      ->check(Positive());
+  command->add_option("--corners", args->input.corners_csv,
+                      "corner table instead of detection (CSV with a header: image, u0_opencv, "
+                      "v0_opencv, X_*, Y_*, Z*; the format of ../shared/data/omni)");
+  command->add_flag("--sector-based", args->input.sector_based_fallback,
+                    "where the classic checkerboard detector finds no board, try OpenCV's "
+                    "sector-based one (findChessboardCornersSB)");
+  command->add_option("--model", args->input.model,
+                      "scaramuzza, unified, eucm or double-sphere (default: fit every model, "
+                      "keep the least RMS)");
+  command
+      ->add_option("--fix", args->input.options.fixed_parameters,
+                   "parameters held at their start, by name (e.g. skew: 0, which Kalibr's "
+                   "omni-radtan needs)")
+      ->delimiter(',');
+  command->add_option("--out", args->out, "the rig file (\"centre\" and \"camera\" merged in)")
+      ->required();
+  command->add_option("--json", args->json,
+                      "write the camera part: {\"model\", \"rms_px\", \"views_used\", "
+                      "\"views_rejected\": [{\"view\", \"why\"}], \"principal_point_px\", "
+                      "\"principal_point_sigma_px\", \"parameters\", ...}");
+  command->add_option("--report", args->report,
+                      "write overlays: each view's given (green) and reprojected (red) corners, "
+                      "the rim (PNG)");
+  command->add_option(
+      "--scan", args->scan,
+      "CARMEN log whose first scan was taken with --scan-image: adds the LRF ↔ "
+      "camera rotation offset (as calibrate rotation --scan, about the rim centre)");
+  command->add_option("--scan-image", args->scan_image,
+                      "the omnidirectional image taken with --scan (default: the first of "
+                      "--images)");
+  command->add_option("--min-radius", args->min_radius_px, "--scan: panorama inner radius (px)")
+      ->capture_default_str();
+  command->add_option("--max-radius", args->max_radius_px, "--scan: panorama outer radius (px)")
+      ->capture_default_str();
+  command->callback([args] {
+    const auto [columns, rows] =
+        ParseTimes(args->board, "calibrate rig: --board", "COLSxROWS inner corners, e.g. 9x6");
+    args->input.board_columns = columns;
+    args->input.board_rows = rows;
+    calibration::Rig rig;
+    if (std::filesystem::exists(args->out)) {
+      rig = calibration::ParseRig(args->out, io::ReadFile(args->out));
+    }
+    const pipelines::CameraCalibrationRun run = pipelines::CalibrateCameraFromImages(args->input);
+    PrintCalibration(run);
+    if (run.rim) rig.centre = run.rim;
+    rig.camera = run.Best();
+    if (!args->scan.empty()) {
+      if (!rig.centre) {
+        throw core::DataError(args->input.images_dir, 0,
+                              "--scan needs the projection centre, and no image shows the rim");
+      }
+      const std::string image = args->scan_image.empty() ? run.images.front() : args->scan_image;
+      const calibration::RotationOffset r =
+          calibration::FitRotationOffset(AnglePairsFromScanAndImage(
+              args->scan, image, rig.centre->centre_px, args->min_radius_px, args->max_radius_px));
+      std::cout << "rotation offset " << FormatFixed(r.offset_degrees, 3) << " ± "
+                << FormatFixed(r.standard_error_degrees, 3) << " deg over "
+                << r.differences_degrees.size() << " pairs\n";
+      rig.rotation = calibration::RotationFromFit(r);
+    }
+    const nlohmann::json camera = calibration::ToJson(*rig.camera);
+    if (!args->report.empty()) WriteReport(args->report, run);
+    if (!args->json.empty()) io::WriteFileAtomically(args->json, camera.dump(2) + "\n");
+    io::WriteFileAtomically(args->out, calibration::ToJson(rig).dump(2) + "\n");
+  });
+}
+
+void AddCalibrateFormatCommands(CLI::App& calibrate) {
+  struct Args {
+    std::string rig;
+    std::string format;
+    std::string file;
+  };
+  const std::string formats =
+      "ocamcalib (calib_results.txt), kalibr (camchain.yaml) or opencv "
+      "(omnidir YAML)";
+  auto out = std::make_shared<Args>();
+  CLI::App* to = calibrate.add_subcommand(
+      "export", "Write a rig file's \"camera\" in the format of OCamCalib, Kalibr or OpenCV");
+  to->add_option("--rig", out->rig, "rig file with a \"camera\" (from calibrate rig)")->required();
+  to->add_option("--format", out->format, formats)->required();
+  to->add_option("--out", out->file, "the file to write")->required();
+  to->callback([out] {
+    const calibration::CameraFormat format = calibration::CameraFormatFromName(out->format);
+    const calibration::Rig rig = calibration::ParseRig(out->rig, io::ReadFile(out->rig));
+    if (!rig.camera) {
+      throw core::DataError(out->rig, 0, "no \"camera\" member (run omnilrf calibrate rig)");
+    }
+    io::WriteFileAtomically(out->file, calibration::ExportCamera(*rig.camera, format));
+  });
+  auto in = std::make_shared<Args>();
+  CLI::App* from = calibrate.add_subcommand(
+      "import",
+      "Read a camera calibrated by OCamCalib, Kalibr or OpenCV into a rig file's "
+      "\"camera\"");
+  from->add_option("--format", in->format, formats)->required();
+  from->add_option("--file", in->file, "the file to read")->required();
+  from->add_option("--out", in->rig, "the rig file (\"camera\" merged in)")->required();
+  from->callback([in] {
+    const calibration::CameraFormat format = calibration::CameraFormatFromName(in->format);
+    calibration::Rig rig;
+    if (std::filesystem::exists(in->rig)) {
+      rig = calibration::ParseRig(in->rig, io::ReadFile(in->rig));
+    }
+    rig.camera = calibration::ImportCamera(in->file, io::ReadFile(in->file), format);
+    io::WriteFileAtomically(in->rig, calibration::ToJson(rig).dump(2) + "\n");
+  });
+}
+
+}  // namespace omnilrf::experiments::cli

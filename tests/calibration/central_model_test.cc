@@ -1,0 +1,160 @@
+// The central camera models (calibration/central_model.h) against what every model promises:
+// Unproject inverts Project, the Jacobians equal central differences, and the bundle adjustment
+// (calibration/central_calibration.h) recovers a model it is given corners of, with no start.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "calibration/central_calibration.h"
+#include "calibration/central_model.h"
+#include "models/core/error.h"
+
+namespace omnilrf::calibration {
+namespace {
+
+// A plausible camera of each model: about the VMR rig (1024 × 768, centre near (515, 385)).
+std::vector<double> TypicalParameters(const std::string& name) {
+  if (name == "scaramuzza") return {515.3, 384.6, 1.0004, 0.0002, -206.0, 2.0e-3, -2.2e-6, 8.6e-9};
+  if (name == "unified") return {380.0, 381.0, 515.0, 385.0, 0.85, -0.12, 0.03, 4e-4, -3e-4, -0.6};
+  if (name == "eucm") return {260.0, 261.0, 515.0, 385.0, 0.6, 1.1};
+  return {240.0, 241.0, 515.0, 385.0, -0.1, 0.55};
+}
+
+class CentralModelTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CentralModelTest, UnprojectInvertsProjectAcrossTheMirror) {
+  const auto model = MakeCentralModel(GetParam());
+  const std::vector<double> p = TypicalParameters(GetParam());
+  for (double u = 150; u <= 880; u += 73) {
+    for (double v = 60; v <= 700; v += 64) {
+      const double r = std::hypot(u - 515, v - 385);
+      if (r < 90 || r > 430) continue;
+      Eigen::Vector3d ray;
+      ASSERT_TRUE(model->Unproject(p, {u, v}, &ray)) << u << ", " << v;
+      EXPECT_NEAR(ray.norm(), 1.0, 1e-12);
+      Eigen::Vector2d pixel;
+      ASSERT_TRUE(model->Project(p, 3.7 * ray, &pixel)) << u << ", " << v;
+      EXPECT_NEAR(pixel.x(), u, 1e-6);
+      EXPECT_NEAR(pixel.y(), v, 1e-6);
+    }
+  }
+}
+
+TEST_P(CentralModelTest, JacobiansEqualCentralDifferences) {
+  const auto model = MakeCentralModel(GetParam());
+  const std::vector<double> p = TypicalParameters(GetParam());
+  const size_t n = model->NumParameters();
+  ASSERT_EQ(p.size(), n);
+  for (const Eigen::Vector3d& point :
+       {Eigen::Vector3d(1.2, -0.4, 0.3), Eigen::Vector3d(-0.3, 0.8, 0.9),
+        Eigen::Vector3d(0.5, 0.6, -0.2)}) {
+    Eigen::Vector2d pixel;
+    std::vector<double> d_params(2 * n);
+    double d_point[6];
+    ASSERT_TRUE(model->Project(p, point, &pixel, d_params.data(), d_point));
+    for (size_t i = 0; i < n; ++i) {
+      const double h = 1e-6 * (p[i] != 0.0 ? std::abs(p[i]) : 1e-3);
+      std::vector<double> plus = p, minus = p;
+      plus[i] += h;
+      minus[i] -= h;
+      Eigen::Vector2d a, b;
+      ASSERT_TRUE(model->Project(plus, point, &a) && model->Project(minus, point, &b));
+      const Eigen::Vector2d numeric = (a - b) / (2 * h);
+      for (int r = 0; r < 2; ++r) {
+        EXPECT_NEAR(d_params[r * n + i], numeric[r], 1e-5 * std::max(1.0, std::abs(numeric[r])))
+            << model->ParameterNames()[i] << " row " << r;
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d plus = point, minus = point;
+      plus[k] += 1e-6;
+      minus[k] -= 1e-6;
+      Eigen::Vector2d a, b;
+      ASSERT_TRUE(model->Project(p, plus, &a) && model->Project(p, minus, &b));
+      const Eigen::Vector2d numeric = (a - b) / 2e-6;
+      for (int r = 0; r < 2; ++r) {
+        EXPECT_NEAR(d_point[r * 3 + k], numeric[r], 1e-4 * std::max(1.0, std::abs(numeric[r])));
+      }
+    }
+  }
+}
+
+// Boards around the camera, below the horizon, as a person holds one in front of the mirror.
+std::vector<UnifiedView> SyntheticViews(const CentralModel& model, const std::vector<double>& p) {
+  std::vector<UnifiedView> views;
+  for (int k = 0; k < 12; ++k) {
+    // Around the axis, 40°–85° from it, 350–550 mm away, facing the camera give or take 20°.
+    const double azimuth = 0.52 * k, polar = (40.0 + 45.0 * ((k * 5) % 12) / 11.0) * M_PI / 180;
+    const double distance = 350.0 + 200.0 * ((k * 7) % 12) / 11.0;
+    const Eigen::Vector3d centre =
+        distance * Eigen::Vector3d(std::sin(polar) * std::cos(azimuth),
+                                   std::sin(polar) * std::sin(azimuth), std::cos(polar));
+    const Eigen::Vector3d normal =
+        Eigen::AngleAxisd(0.35 * std::sin(1.7 * k), Eigen::Vector3d(std::cos(k), std::sin(k), 0)) *
+        (-centre.normalized());
+    const Eigen::Vector3d x_axis = normal.unitOrthogonal();
+    Eigen::Matrix3d r;
+    r << x_axis, normal.cross(x_axis), normal;
+    UnifiedView view{.name = "view" + std::to_string(k)};
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 7; ++j) {
+        const Eigen::Vector3d board(30.0 * j, 30.0 * i, 0.0);
+        const Eigen::Vector3d camera = r * (board - Eigen::Vector3d(90, 75, 0)) + centre;
+        Eigen::Vector2d pixel;
+        if (!model.Project(p, camera, &pixel)) continue;
+        view.object.emplace_back(board.x(), board.y(), 0.0f);
+        // Deterministic corner noise of ±0.2 px.
+        const double noise_u = 0.2 * std::sin(12.9898 * (k * 42 + i * 7 + j)),
+                     noise_v = 0.2 * std::cos(78.233 * (k * 42 + i * 7 + j));
+        view.image_px.emplace_back(pixel.x() + noise_u, pixel.y() + noise_v);
+      }
+    }
+    views.push_back(std::move(view));
+  }
+  return views;
+}
+
+TEST_P(CentralModelTest, BundleAdjustmentRecoversTheCameraFromCornersWithoutAStart) {
+  const auto model = MakeCentralModel(GetParam());
+  const std::vector<double> p = TypicalParameters(GetParam());
+  const CentralCalibration c =
+      CalibrateCentralModel(*model, SyntheticViews(*model, p), {1024, 768});
+  EXPECT_TRUE(c.rejected.empty());
+  EXPECT_EQ(c.views.size(), 12u);
+  EXPECT_LT(c.rms_px, 0.25);
+  // Every parameter within 4σ of the truth (so each σ is honest), the centre within 1.5 px.
+  for (size_t i = 0; i < p.size(); ++i) {
+    EXPECT_TRUE(std::isfinite(c.parameter_sigma[i])) << c.parameter_names[i];
+    EXPECT_NEAR(c.parameters[i], p[i], 4 * c.parameter_sigma[i]) << c.parameter_names[i];
+  }
+  EXPECT_LT((c.PrincipalPointPx() - Eigen::Vector2d(p[model->PrincipalPointIndices()[0]],
+                                                    p[model->PrincipalPointIndices()[1]]))
+                .norm(),
+            1.5);
+}
+
+TEST(CentralCalibration, AFixedParameterStaysAtItsStartWithZeroSigma) {
+  const auto model = MakeCentralModel("unified");
+  std::vector<double> p = TypicalParameters("unified");
+  p.back() = 0.0;  // no skew: what Kalibr's omni-radtan holds
+  CentralCalibrationOptions options;
+  options.fixed_parameters = {"skew"};
+  const CentralCalibration c =
+      CalibrateCentralModel(*model, SyntheticViews(*model, p), {1024, 768}, options);
+  EXPECT_EQ(c.parameters.back(), 0.0);
+  EXPECT_EQ(c.parameter_sigma.back(), 0.0);
+  EXPECT_NEAR(c.parameters[4], p[4], 4 * c.parameter_sigma[4]);
+  options.fixed_parameters = {"gamma"};
+  EXPECT_THROW(CalibrateCentralModel(*model, SyntheticViews(*model, p), {1024, 768}, options),
+               core::InvalidOptions);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryModel, CentralModelTest, ::testing::ValuesIn(CentralModelNames()),
+                         [](const auto& test_info) {
+                           std::string name = test_info.param;
+                           for (char& c : name) c = c == '-' ? '_' : c;
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace omnilrf::calibration
