@@ -51,9 +51,9 @@ std::optional<std::vector<cv::Point2f>> DetectCheckerboard(const cv::Mat& image,
   const size_t expected = static_cast<size_t>(options.columns * options.rows);
   if (!found || corners.size() != expected) {
     if (options.sector_based_fallback &&
-        cv::findChessboardCornersSB(gray, pattern, corners,
-                                    cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE |
-                                        cv::CALIB_CB_ACCURACY) &&
+        cv::findChessboardCornersSB(
+            gray, pattern, corners,
+            cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY) &&
         corners.size() == expected) {
       return corners;
     }

@@ -115,8 +115,8 @@ struct CapsuleRow {
 // segment). Every version computes the same operations in the same order, so the same bits (a
 // −0 in the clamp becomes +0, which changes no distance). The field's rasterisation
 // (DistanceField's constructor), here so that tests can hold the versions against each other.
-using RowKernel = void (*)(float* base, const size_t* offsets, int count, int first, int i0,
-                           int i1, const CapsuleRow& c);
+using RowKernel = void (*)(float* base, const size_t* offsets, int count, int first, int i0, int i1,
+                           const CapsuleRow& c);
 
 void CapsuleRowPortable(float* base, const size_t* offsets, int count, int first, int i0, int i1,
                         const CapsuleRow& c);

@@ -87,8 +87,7 @@ class MinPyramid {
     // The stored rows: [first_row_, first_row_ + rows) of the padded layout.
     const int padded_rows = field.height() + 2 * pad_;
     first_row_ = std::clamp(region.row_lo, 0, padded_rows);
-    const int rows =
-        std::max(0, std::min(padded_rows, region.row_hi + (1 << levels)) - first_row_);
+    const int rows = std::max(0, std::min(padded_rows, region.row_hi + (1 << levels)) - first_row_);
     const int a_lo = std::clamp(region.col_lo, 0, stride_);
     const size_t size = static_cast<size_t>(rows) * stride_;
     owned_.reserve(static_cast<size_t>(levels) + 1);
@@ -132,7 +131,8 @@ class MinPyramid {
   }
   int pad() const { return pad_; }
   int stride() const { return stride_; }
-  // The first stored row: a node at padded (column c, row r) is at (r − first_row()) · stride() + c.
+  // The first stored row: the node at padded column c, row r is at
+  // (r − first_row()) · stride() + c.
   int first_row() const { return first_row_; }
   // Level d (0: F² itself), PaddedSquaredValues(pad())'s layout from row first_row() on.
   const float* Level(int d) const { return levels_[static_cast<size_t>(d)]; }
@@ -302,7 +302,8 @@ LatticeSearch BranchAndBoundLattice(const Objective& objective, const Lattice& l
                            {bounds[0], bounds[1] + side - 1, bounds[2], bounds[3] + side - 1});
   const std::int32_t first = pyramid.first_row() * stride;
   for (std::int32_t& offset : nodes.offsets) offset -= first;
-  const LatticeSearch best = BlockSearch(lattice, pyramid, nodes, objective.source_size()).Run(depth);
+  const LatticeSearch best =
+      BlockSearch(lattice, pyramid, nodes, objective.source_size()).Run(depth);
   objective.CountEvaluation(best.bounds + best.poses);
   return best;
 }

@@ -20,10 +20,10 @@ using internal::CapsuleRow;
 using internal::CapsuleRowAvx2;
 using internal::CapsuleRowPortable;
 using internal::CpuHas;
-using internal::RowKernel;
 using internal::kFarCell;
 using internal::kQuantum;
 using internal::Quantise;
+using internal::RowKernel;
 
 // Catmull–Rom weights for fractional offset t in [0, 1) and their derivatives.
 void CubicWeights(double t, double w[4], double dw[4]) {
@@ -197,8 +197,9 @@ template <bool kAvx2>
     const double xa = a.x() + s0 * (b.x() - a.x()), xb = a.x() + s1 * (b.x() - a.x());
     const int i0 = std::max(
         0, static_cast<int>(std::floor((std::min(xa, xb) - tau - g.origin_x) * g.inv_res)));
-    const int i1 = std::min(
-        g.width - 1, static_cast<int>(std::ceil((std::max(xa, xb) + tau - g.origin_x) * g.inv_res)));
+    const int i1 =
+        std::min(g.width - 1,
+                 static_cast<int>(std::ceil((std::max(xa, xb) + tau - g.origin_x) * g.inv_res)));
     if (i0 > i1) continue;
     // The row's tiles (allocated first: allocating may move the storage), then its nodes.
     int count = 0;

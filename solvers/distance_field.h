@@ -243,8 +243,8 @@ inline double DistanceField::BilinearWithGradient(double x, double y, double* d_
   float nodes[4];
   CellNodes(i, j, nodes);
   const double d00 = nodes[0], d10 = nodes[1], d01 = nodes[2], d11 = nodes[3];
-  DivideBoth((1.0 - fv) * (d10 - d00) + fv * (d11 - d01), (1.0 - fu) * (d01 - d00) + fu * (d11 - d10),
-             resolution_, d_dx, d_dy);
+  DivideBoth((1.0 - fv) * (d10 - d00) + fv * (d11 - d01),
+             (1.0 - fu) * (d01 - d00) + fu * (d11 - d10), resolution_, d_dx, d_dy);
   return (1.0 - fv) * ((1.0 - fu) * d00 + fu * d10) + fv * ((1.0 - fu) * d01 + fu * d11);
 }
 

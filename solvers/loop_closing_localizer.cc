@@ -226,11 +226,11 @@ const PreparedReference& LoopClosingLocalizer::LocalMap(int node, int candidate)
   std::vector<Eigen::Vector2d> map;
   for (int k = first; k <= last; ++k) {
     const core::Pose2 into_anchor = core::Pose2::Between(anchor, graph_.nodes().at(k));
-    for (const Eigen::Vector2d& p : keyframes[k].points) map.push_back(into_anchor.TransformPoint(p));
+    for (const Eigen::Vector2d& p : keyframes[k].points)
+      map.push_back(into_anchor.TransformPoint(p));
   }
   // Throws core::InvalidInput for fewer than two points (the caller's: no closure).
-  auto reference =
-      std::make_unique<PreparedReference>(map, closure_matcher_->scoring_options());
+  auto reference = std::make_unique<PreparedReference>(map, closure_matcher_->scoring_options());
   constexpr size_t kCachedLocalMaps = 16;
   if (it == local_maps_.end() && local_maps_.size() >= kCachedLocalMaps) {
     local_maps_.erase(local_maps_.begin());

@@ -16,14 +16,13 @@ namespace omnilrf::solvers::internal {
 // DistanceField::CellNodes as one vector: inside a tile two 8-byte loads (a cell's two node pairs
 // are adjacent in the tile's rows), so no store has to be forwarded to a vector load.
 __attribute__((target("avx2"), always_inline)) inline __m128 CellNodes(const DistanceField& field,
-                                                                      int i, int j) {
+                                                                       int i, int j) {
   constexpr int kShift = DistanceField::kTileShift, kMask = DistanceField::kTileMask;
   if ((i & kMask) != kMask && (j & kMask) != kMask) {
-    const std::int32_t tile = field.directory()[static_cast<size_t>(j >> kShift) *
-                                                    static_cast<size_t>(field.tiles_x()) +
-                                                static_cast<size_t>(i >> kShift)];
-    const float* n = field.tiles().data() +
-                     static_cast<size_t>(tile) * DistanceField::kTileNodes +
+    const std::int32_t tile =
+        field.directory()[static_cast<size_t>(j >> kShift) * static_cast<size_t>(field.tiles_x()) +
+                          static_cast<size_t>(i >> kShift)];
+    const float* n = field.tiles().data() + static_cast<size_t>(tile) * DistanceField::kTileNodes +
                      static_cast<size_t>(((j & kMask) << kShift) | (i & kMask));
     // __m64 may alias the floats.
     const __m128 low = _mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(n));
@@ -42,7 +41,8 @@ __attribute__((target("avx2"))) size_t BilinearResidualsAvx2(const DistanceField
   const __m256d tx = _mm256_set1_pd(pose[2]), ty = _mm256_set1_pd(pose[3]);
   const __m256d ox = _mm256_set1_pd(field.origin().x()), oy = _mm256_set1_pd(field.origin().y());
   const __m256d res = _mm256_set1_pd(field.resolution_meters());
-  const __m256d u_end = _mm256_set1_pd(field.width() - 1), v_end = _mm256_set1_pd(field.height() - 1);
+  const __m256d u_end = _mm256_set1_pd(field.width() - 1),
+                v_end = _mm256_set1_pd(field.height() - 1);
   const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
   const __m256d tau = _mm256_set1_pd(field.truncation_meters());
   const double* xy = points->data();
@@ -120,12 +120,12 @@ __attribute__((target("avx2"))) size_t LatticeNodesAvx2(const Eigen::Vector2d* p
     const __m256d px = _mm256_permute4x64_pd(_mm256_unpacklo_pd(a, b), 0xD8);
     const __m256d py = _mm256_permute4x64_pd(_mm256_unpackhi_pd(a, b), 0xD8);
     const __m256d pu = _mm256_mul_pd(
-        _mm256_sub_pd(
-            _mm256_add_pd(_mm256_sub_pd(_mm256_mul_pd(c, px), _mm256_mul_pd(s, py)), cx), ox),
+        _mm256_sub_pd(_mm256_add_pd(_mm256_sub_pd(_mm256_mul_pd(c, px), _mm256_mul_pd(s, py)), cx),
+                      ox),
         inv_res);
     const __m256d pv = _mm256_mul_pd(
-        _mm256_sub_pd(
-            _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(s, px), _mm256_mul_pd(c, py)), cy), oy),
+        _mm256_sub_pd(_mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(s, px), _mm256_mul_pd(c, py)), cy),
+                      oy),
         inv_res);
     // Near: |pu|, |pv| < 1e9 (NaN is not); far points are off the field.
     const __m256d near =
@@ -139,10 +139,9 @@ __attribute__((target("avx2"))) size_t LatticeNodesAvx2(const Eigen::Vector2d* p
     const __m128i iu = Rounded(tu, fu), iv = Rounded(tv, fv);
     const __m128i on_field = _mm_and_si128(
         Ones(near),
-        _mm_and_si128(
-            _mm_and_si128(_mm_cmpgt_epi32(iu, _mm_sub_epi32(_mm_setzero_si128(), one)),
-                          _mm_cmpgt_epi32(iv, _mm_sub_epi32(_mm_setzero_si128(), one))),
-            _mm_and_si128(_mm_cmplt_epi32(iu, width), _mm_cmplt_epi32(iv, height))));
+        _mm_and_si128(_mm_and_si128(_mm_cmpgt_epi32(iu, _mm_sub_epi32(_mm_setzero_si128(), one)),
+                                    _mm_cmpgt_epi32(iv, _mm_sub_epi32(_mm_setzero_si128(), one))),
+                      _mm_and_si128(_mm_cmplt_epi32(iu, width), _mm_cmplt_epi32(iv, height))));
     alignas(16) std::int32_t us[4], vs[4], in[4];
     _mm_store_si128(reinterpret_cast<__m128i*>(us), iu);
     _mm_store_si128(reinterpret_cast<__m128i*>(vs), iv);

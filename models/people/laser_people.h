@@ -12,9 +12,9 @@
 // that person's arm, swinging beside the body at the laser's height: it joins the torso's
 // candidate (its beams, the torso's position) instead of standing as a person of its own — in the
 // simulated corridor 1.6–1.75 candidates per walker came from arms before — unless it lies more
-// than max_arm_depth nearer or farther than the torso (another person, half hidden). Clusters beyond
-// max_range (the
-// thesis' distance factor, 8 m) are dropped: too few points to tell a leg from a chair.
+// than max_arm_depth nearer or farther than the torso (another person, half hidden). Clusters
+// beyond max_range (the thesis' distance factor, 8 m) are dropped: too few points to tell a leg
+// from a chair.
 #pragma once
 
 #include <Eigen/Core>
@@ -66,8 +66,7 @@ struct LaserPeopleOptions {
     v("max_arm_distance_m", max_arm_distance_meters, "m",
       "a leg-sized cluster this near a torso is its arm (0: never)", core::AtLeast(0.0));
     v("max_arm_depth_m", max_arm_depth_meters, "m",
-      "... and within this of the torso's range (else a half-hidden person)",
-      core::AtLeast(0.0));
+      "... and within this of the torso's range (else a half-hidden person)", core::AtLeast(0.0));
     v("clearance_m", clearance_meters, "m", "free space around a person (0: no test)",
       core::AtLeast(0.0));
   }
