@@ -2,6 +2,8 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Core>
+#include <array>
 #include <cmath>
 
 #include "models/core/option_schema.h"
@@ -10,26 +12,70 @@
 namespace omnilrf::solvers {
 namespace {
 
-struct PointResidualFunctor {
-  const Objective* objective;
-  size_t index;
-  template <typename T>
-  bool operator()(const T* pose, T* residual) const {
-    residual[0] = objective->PointResidual(pose, index);
-    return true;
-  }
-};
-
-// Counts one pose evaluation per evaluation of the whole problem.
-class CountingCallback : public ceres::EvaluationCallback {
+// Every point's residual and Jacobian row at one pose, computed once per evaluation point by
+// Objective::Residuals (one sine and cosine, the batch kernel) and read by the points' residual
+// blocks; the blocks stay one per point so the robust loss applies per point. Counts one pose
+// evaluation per evaluation Ceres asks for, as the objective's other users do.
+class SharedResiduals : public ceres::EvaluationCallback {
  public:
-  explicit CountingCallback(const Objective* objective) : objective_(objective) {}
-  void PrepareForEvaluation(bool /*evaluate_jacobians*/, bool /*new_evaluation_point*/) override {
-    objective_->CountEvaluation();
+  SharedResiduals(const Objective* objective, const double* pose)
+      : objective_(objective), pose_(pose) {}
+
+  void PrepareForEvaluation(bool evaluate_jacobians, bool new_evaluation_point) override {
+    // Ceres has copied the evaluation point into the user's parameter block (pose_).
+    if (new_evaluation_point || (evaluate_jacobians && !has_jacobian_) || !AtCachedPose(pose_)) {
+      Compute(pose_, evaluate_jacobians);
+    } else {
+      objective_->CountEvaluation();
+    }
+  }
+
+  // Row `i` at `pose` (recomputed if Ceres evaluates elsewhere than announced).
+  void Get(const double* pose, size_t i, double* residual, double* jacobian_row) {
+    if (!AtCachedPose(pose) || (jacobian_row != nullptr && !has_jacobian_)) {
+      Compute(pose, jacobian_row != nullptr);
+    }
+    const auto row = static_cast<Eigen::Index>(i);
+    *residual = residuals_(row);
+    if (jacobian_row != nullptr) {
+      for (int k = 0; k < 3; ++k) jacobian_row[k] = jacobian_(row, k);
+    }
   }
 
  private:
+  bool AtCachedPose(const double* pose) const {
+    return valid_ && pose[0] == cached_[0] && pose[1] == cached_[1] && pose[2] == cached_[2];
+  }
+  void Compute(const double* pose, bool with_jacobian) {
+    objective_->Residuals(core::Pose2(pose[0], pose[1], pose[2]), &residuals_,
+                          with_jacobian ? &jacobian_ : nullptr);
+    cached_ = {pose[0], pose[1], pose[2]};
+    valid_ = true;
+    has_jacobian_ = with_jacobian;
+  }
+
   const Objective* objective_;
+  const double* pose_;
+  std::array<double, 3> cached_{};
+  bool valid_ = false;
+  bool has_jacobian_ = false;
+  Eigen::VectorXd residuals_;
+  Eigen::MatrixX3d jacobian_;
+};
+
+// One point's residual: its distance-field value at the transformed point.
+class PointResidual final : public ceres::SizedCostFunction<1, 3> {
+ public:
+  PointResidual(SharedResiduals* shared, size_t index) : shared_(shared), index_(index) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    shared_->Get(parameters[0], index_, residuals, jacobians != nullptr ? jacobians[0] : nullptr);
+    return true;
+  }
+
+ private:
+  SharedResiduals* shared_;
+  size_t index_;
 };
 
 TerminationReason FromCeres(ceres::TerminationType type) {
@@ -49,10 +95,10 @@ TerminationReason FromCeres(ceres::TerminationType type) {
 SearchOutcome SolveStage(const Objective& objective, const core::Pose2& start,
                          const CeresOptions& options) {
   double pose[3] = {start.x(), start.y(), start.theta()};
-  CountingCallback callback(&objective);
+  SharedResiduals shared(&objective, pose);
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.evaluation_callback = &callback;
+  problem_options.evaluation_callback = &shared;
   ceres::Problem problem(problem_options);
   std::unique_ptr<ceres::LossFunction> loss;
   if (options.loss == RobustLoss::kHuber) {
@@ -61,9 +107,7 @@ SearchOutcome SolveStage(const Objective& objective, const core::Pose2& start,
     loss = std::make_unique<ceres::CauchyLoss>(options.loss_scale_meters);
   }
   for (size_t i = 0; i < objective.source_size(); ++i) {
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointResidualFunctor, 1, 3>(
-                                 new PointResidualFunctor{&objective, i}),
-                             loss.get(), pose);
+    problem.AddResidualBlock(new PointResidual(&shared, i), loss.get(), pose);
   }
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::DENSE_QR;

@@ -1,9 +1,10 @@
 // Least squares on the distance field with Ceres Solver (Agarwal, Mierle et al., Ceres 2.1),
 // the refinement stage of Cartographer's 2D matcher (Hess et al. 2016, §IV) without its
-// translation/rotation priors: one residual block per source point, r_i = d(T p_i) (bilinear,
-// through Objective::PointResidual with ceres::Jet automatic differentiation), a robust loss on
-// each, Levenberg–Marquardt with a dense QR solver. An optional coarse stage on a wider field
-// comes first (see FieldLm). Ceres types stay in the .cc. Local, deterministic.
+// translation/rotation priors: one residual block per source point, r_i = d(T p_i) (the
+// objective's interpolation, bilinear by default), a robust loss on each — the residuals and their
+// analytic Jacobian computed for all points at once per evaluation point (Objective::Residuals),
+// Levenberg–Marquardt with a dense QR solver. An optional coarse stage on a wider field comes first
+// (see FieldLm). Ceres types stay in the .cc. Local, deterministic.
 #pragma once
 
 #include <memory>

@@ -115,11 +115,7 @@ class Objective {
   // `jacobian` is given, their N×3 Jacobian. Counts one evaluation.
   void Residuals(const core::Pose2& pose, Eigen::VectorXd* residuals,
                  Eigen::MatrixX3d* jacobian = nullptr) const;
-  // Residual of source point `i` at pose (pose[0], pose[1], pose[2]) on any scalar type (the
-  // Ceres-Jet path; bilinear). Counts nothing: callers count one evaluation per pass with
-  // CountEvaluation(), since one pose evaluation visits every point.
-  template <typename T>
-  T PointResidual(const T* pose, size_t i) const;
+  // Counts `poses` evaluations (for callers that reuse one evaluation's results).
   void CountEvaluation(std::int64_t poses = 1) const;
 
   size_t source_size() const { return source_.size(); }
@@ -148,19 +144,5 @@ class Objective {
   EvaluationCounter* counter_ = nullptr;
   mutable std::int64_t own_evaluations_ = 0;
 };
-
-// ---- templates ----
-
-template <typename T>
-T Objective::PointResidual(const T* pose, size_t i) const {
-  using std::cos;
-  using std::sin;
-  const T c = cos(pose[2]);
-  const T s = sin(pose[2]);
-  const Eigen::Vector2d& p = source_[i];
-  const T x = c * p.x() - s * p.y() + pose[0];
-  const T y = s * p.x() + c * p.y() + pose[1];
-  return field_->InterpolateBilinear(x, y);
-}
 
 }  // namespace omnilrf::solvers

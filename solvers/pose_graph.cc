@@ -21,17 +21,31 @@ T WrapAngle(const T& angle) {
   return atan2(sin(angle), cos(angle));
 }
 
-// Ceres 2.1 has no AngleManifold: the ambient and tangent spaces are both the angle, the sum
-// wrapped (as in Ceres' examples/slam/pose_graph_2d/angle_manifold.h).
-struct AngleManifoldFunctor {
-  template <typename T>
-  bool Plus(const T* x, const T* delta, T* x_plus_delta) const {
-    *x_plus_delta = WrapAngle(*x + *delta);
+// The manifold of one node's (x, y, θ): Euclidean in x and y, the heading wrapped (Ceres 2.1 has
+// no AngleManifold). Both Jacobians are the identity; one 3-vector block per node keeps the
+// normal equations' blocks 3 × 3.
+class PlanarPoseManifold final : public ceres::Manifold {
+ public:
+  int AmbientSize() const override { return 3; }
+  int TangentSize() const override { return 3; }
+  bool Plus(const double* x, const double* delta, double* x_plus_delta) const override {
+    x_plus_delta[0] = x[0] + delta[0];
+    x_plus_delta[1] = x[1] + delta[1];
+    x_plus_delta[2] = WrapAngle(x[2] + delta[2]);
     return true;
   }
-  template <typename T>
-  bool Minus(const T* y, const T* x, T* y_minus_x) const {
-    *y_minus_x = WrapAngle(*y - *x);
+  bool PlusJacobian(const double* /*x*/, double* jacobian) const override {
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(jacobian).setIdentity();
+    return true;
+  }
+  bool Minus(const double* y, const double* x, double* y_minus_x) const override {
+    y_minus_x[0] = y[0] - x[0];
+    y_minus_x[1] = y[1] - x[1];
+    y_minus_x[2] = WrapAngle(y[2] - x[2]);
+    return true;
+  }
+  bool MinusJacobian(const double* /*x*/, double* jacobian) const override {
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(jacobian).setIdentity();
     return true;
   }
 };
@@ -44,15 +58,14 @@ struct EdgeResidual {
         theta(measurement.theta()),
         sqrt_information(whitening) {}
   template <typename T>
-  bool operator()(const T* a_xy, const T* a_theta, const T* b_xy, const T* b_theta,
-                  T* residual) const {
+  bool operator()(const T* a, const T* b, T* residual) const {
     using std::cos, std::sin;
-    const T dx = b_xy[0] - a_xy[0], dy = b_xy[1] - a_xy[1];
-    const T c = cos(*a_theta), s = sin(*a_theta);
+    const T dx = b[0] - a[0], dy = b[1] - a[1];
+    const T c = cos(a[2]), s = sin(a[2]);
     Eigen::Matrix<T, 3, 1> error;
     error(0) = c * dx + s * dy - T(x);
     error(1) = -s * dx + c * dy - T(y);
-    error(2) = WrapAngle(*b_theta - *a_theta - T(theta));
+    error(2) = WrapAngle(b[2] - a[2] - T(theta));
     const Eigen::Matrix<T, 3, 1> whitened = sqrt_information.template cast<T>() * error;
     for (int i = 0; i < 3; ++i) residual[i] = whitened(i);
     return true;
@@ -102,32 +115,30 @@ void PoseGraph::AddEdge(const PoseGraphEdge& edge) {
 
 namespace {
 
-using NodeState = std::map<int, std::pair<std::array<double, 2>, double>>;
+using NodeState = std::map<int, std::array<double, 3>>;  // (x, y, θ)
 
 // One Levenberg–Marquardt solve of the graph with loop closures under Cauchy(scale).
 ceres::Solver::Summary SolveStage(NodeState* state, const std::vector<PoseGraphEdge>& edges,
                                   double scale, const PoseGraphOptions& options) {
   ceres::Problem problem;
-  ceres::Manifold* angle_manifold = new ceres::AutoDiffManifold<AngleManifoldFunctor, 1, 1>;
-  // The first heading exists even when no edge touches its node, so it can be held.
-  problem.AddParameterBlock(&state->begin()->second.second, 1);
+  // The problem owns the manifold once it is set on a block (shared by all nodes).
+  ceres::Manifold* manifold = new PlanarPoseManifold;
+  // The first pose exists even when no edge touches its node, so it can be held.
+  problem.AddParameterBlock(state->begin()->second.data(), 3, manifold);
   for (const PoseGraphEdge& edge : edges) {
     // Lᵀ with LLᵀ = Ω: ‖Lᵀe‖² = eᵀ Ω e.
     const Eigen::Matrix3d sqrt_information = edge.information.llt().matrixU();
-    auto* cost = new ceres::AutoDiffCostFunction<EdgeResidual, 3, 2, 1, 2, 1>(
+    auto* cost = new ceres::AutoDiffCostFunction<EdgeResidual, 3, 3, 3>(
         new EdgeResidual(edge.measurement, sqrt_information));
     ceres::LossFunction* loss = edge.loop_closure ? new ceres::CauchyLoss(scale) : nullptr;
-    auto& a = state->at(edge.from);
-    auto& b = state->at(edge.to);
-    problem.AddResidualBlock(cost, loss, a.first.data(), &a.second, b.first.data(), &b.second);
+    double* a = state->at(edge.from).data();
+    double* b = state->at(edge.to).data();
+    for (double* block : {a, b}) {
+      if (!problem.HasParameterBlock(block)) problem.AddParameterBlock(block, 3, manifold);
+    }
+    problem.AddResidualBlock(cost, loss, a, b);
   }
-  // The problem owns the manifold once it is set on a block (shared by all headings).
-  for (auto& [id, block] : *state) problem.SetManifold(&block.second, angle_manifold);
-  auto& first = state->begin()->second;
-  if (problem.HasParameterBlock(first.first.data())) {
-    problem.SetParameterBlockConstant(first.first.data());
-  }
-  problem.SetParameterBlockConstant(&first.second);
+  problem.SetParameterBlockConstant(state->begin()->second.data());
 
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
@@ -147,19 +158,18 @@ PoseGraphSummary PoseGraph::Optimize(const PoseGraphOptions& options) {
   if (nodes_.empty()) throw core::InvalidInput("PoseGraph::Optimize: no nodes");
   PoseGraphSummary summary;
   if (edges_.empty()) return summary;
-  // Parameter blocks: (x, y) and θ per node, in id order. Nodes no edge touches stay as they are
-  // (their blocks are not in the problem but SetManifold needs them: only edge nodes enter).
+  // One (x, y, θ) block per node an edge touches, in id order; the other nodes stay as they are.
   NodeState state;
   for (const PoseGraphEdge& edge : edges_) {
     for (const int id : {edge.from, edge.to}) {
       const core::Pose2& pose = nodes_.at(id);
-      state[id] = {{pose.x(), pose.y()}, pose.theta()};
+      state[id] = {pose.x(), pose.y(), pose.theta()};
     }
   }
   const int first_id = nodes_.begin()->first;
   if (!state.contains(first_id)) {
     const core::Pose2& pose = nodes_.begin()->second;
-    state[first_id] = {{pose.x(), pose.y()}, pose.theta()};
+    state[first_id] = {pose.x(), pose.y(), pose.theta()};
   }
   // Graduated non-convexity (Yang et al. 2020): the Cauchy scale starts wide, so that closures
   // far from a drifted initial guess still pull, and shrinks tenfold per stage to the final one,
@@ -182,7 +192,7 @@ PoseGraphSummary PoseGraph::Optimize(const PoseGraphOptions& options) {
     state = std::move(trial);
   }
   for (auto& [id, block] : state) {
-    nodes_[id] = core::Pose2(block.first[0], block.first[1], WrapAngle(block.second));
+    nodes_[id] = core::Pose2(block[0], block[1], WrapAngle(block[2]));
   }
   return summary;
 }

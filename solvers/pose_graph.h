@@ -3,8 +3,8 @@
 // nodes are SE(2) poses, each edge a measured relative pose T_from⁻¹ T_to with its information
 // matrix (x, y, θ in the `from` frame; the g2o EDGE_SE2 convention). The residual of an edge is
 // L ᵀ ((T_from⁻¹ T_to) ⊖ measurement) with LLᵀ = information, the heading difference wrapped to
-// (−π, π]; headings live on an angle manifold (Ceres 2.1 has none built in: an AutoDiffManifold
-// that wraps the sum). Loop-closure edges go through a Cauchy loss (scale
+// (−π, π]; each node is one (x, y, θ) block on a manifold that wraps the heading (Ceres 2.1 has
+// no AngleManifold). Loop-closure edges go through a Cauchy loss (scale
 // `loop_closure_loss_sigmas` in σ of the whitened residual), so a wrong closure, whose residual is
 // many σ, is down-weighted instead of bending the graph; odometry edges are plain least squares.
 // The first node (lowest id) is held fixed. Ceres types stay in the .cc. Deterministic (one

@@ -1,6 +1,5 @@
 #include "solvers/objective.h"
 
-#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -99,7 +98,8 @@ TEST(DistanceField, EveryRasterisationKernelWritesTheSameBits) {
     for (float& node : portable) node = static_cast<float>(rng.Uniform(0.0, 0.03));
     avx2 = portable;
     std::vector<size_t> offsets(kTiles);
-    for (int t = 0; t < kTiles; ++t) offsets[static_cast<size_t>(t)] = static_cast<size_t>(t * kSize);
+    for (int t = 0; t < kTiles; ++t)
+      offsets[static_cast<size_t>(t)] = static_cast<size_t>(t * kSize);
     internal::CapsuleRowPortable(portable.data(), offsets.data(), count, first, i0, i1, capsule);
     internal::CapsuleRowAvx2(avx2.data(), offsets.data(), count, first, i0, i1, capsule);
     for (size_t k = 0; k < portable.size(); ++k) {
@@ -384,25 +384,6 @@ TEST_F(ObjectiveOnRoom, GradientMatchesCentralDifferences) {
   }
 }
 
-TEST_F(ObjectiveOnRoom, JetResidualsMatchCentralDifferences) {
-  const Objective objective(pair_.reference, pair_.source);
-  using Jet = ceres::Jet<double, 3>;
-  const double base[3] = {0.31, -0.16, 0.11};
-  const Jet pose[3] = {Jet(base[0], 0), Jet(base[1], 1), Jet(base[2], 2)};
-  for (size_t i = 0; i < objective.source_size(); i += 7) {
-    const Jet r = objective.PointResidual(pose, i);
-    EXPECT_NEAR(r.a, objective.PointResidual(base, i), 1e-12);
-    for (int d = 0; d < 3; ++d) {
-      double plus[3] = {base[0], base[1], base[2]}, minus[3] = {base[0], base[1], base[2]};
-      plus[d] += 1e-7;
-      minus[d] -= 1e-7;
-      const double numeric =
-          (objective.PointResidual(plus, i) - objective.PointResidual(minus, i)) / 2e-7;
-      EXPECT_NEAR(r.v[d], numeric, 1e-4) << "point " << i << " dim " << d;
-    }
-  }
-}
-
 TEST_F(ObjectiveOnRoom, ResidualJacobianMatchesGradient) {
   const Objective objective(pair_.reference, pair_.source);
   const core::Pose2 pose(0.31, -0.16, 0.11);
@@ -431,9 +412,9 @@ TEST_F(ObjectiveOnRoom, ResidualsEqualTheFieldsBilinearInterpolationBitForBit) {
     for (size_t i = 0; i < objective.source_size(); ++i) {
       const Eigen::Vector2d& p = objective.source()[i];
       double dx, dy;
-      const double d = field.Interpolate(c * p.x() - s * p.y() + pose.x(),
-                                         s * p.x() + c * p.y() + pose.y(), Interpolation::kBilinear,
-                                         &dx, &dy);
+      const double d =
+          field.Interpolate(c * p.x() - s * p.y() + pose.x(), s * p.x() + c * p.y() + pose.y(),
+                            Interpolation::kBilinear, &dx, &dy);
       const auto k = static_cast<Eigen::Index>(i);
       off_field += d == field.truncation_meters();
       ASSERT_EQ(r(k), d) << "point " << i;
@@ -477,7 +458,8 @@ TEST_F(ObjectiveOnRoom, LatticeNodesAreTheRoundedNodesOfThePointsOnTheField) {
     }
     EXPECT_EQ(stored, u.size());
     float expected_outside = 0.0f;
-    for (size_t k = 0; k < off_field; ++k) expected_outside += static_cast<float>(objective.max_cost());
+    for (size_t k = 0; k < off_field; ++k)
+      expected_outside += static_cast<float>(objective.max_cost());
     EXPECT_EQ(outside, expected_outside);
   }
 }
