@@ -1,7 +1,8 @@
 // `omnilrf calibrate rig`: the camera of a new rig in one command (issue 20) — the mirror rim's
 // centre, a central camera model fitted by bundle adjustment to checkerboard corners (found in the
-// images or read from a table), each parameter ± 1σ, every view used or its rejection named; the
-// chain is experiments/pipelines/camera_calibration.h. The rig file (--out) gets "centre" and
+// images or read from a table, optionally refined on the images: --refine-corners,
+// calibration/corner_refinement.h), each parameter ± 1σ, every view used or its rejection named;
+// the chain is experiments/pipelines/camera_calibration.h. The rig file (--out) gets "centre" and
 // "camera" (calibration/rig.h), merged into the one there, written atomically after the whole
 // computation succeeded; --json writes the camera part; --report writes overlays; --scan adds
 // "rotation" (the LRF ↔ camera offset of `calibrate rotation --scan`).
@@ -122,6 +123,10 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
   command->add_flag("--sector-based", args->input.sector_based_fallback,
                     "where the classic checkerboard detector finds no board, try OpenCV's "
                     "sector-based one (findChessboardCornersSB)");
+  command->add_flag(
+      "--refine-corners", args->input.refine_corners,
+      "refine every view's corners (the table's or the detector's) on its image: "
+      "a saddle-point fit in a small window about each (calibration/corner_refinement.h)");
   command->add_option("--model", args->input.model,
                       "scaramuzza, unified, eucm or double-sphere (default: fit every model, "
                       "keep the least RMS)");
@@ -160,6 +165,11 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
       rig = calibration::ParseRig(args->out, io::ReadFile(args->out));
     }
     const pipelines::CameraCalibrationRun run = pipelines::CalibrateCameraFromImages(args->input);
+    if (args->input.refine_corners) {
+      std::cout << "corners refined on the images: mean shift "
+                << FormatFixed(run.refinement_mean_shift_px, 3) << " px, "
+                << run.refinement_kept_seeds << " kept at their seed\n";
+    }
     PrintCalibration(run);
     if (run.rim) rig.centre = run.rim;
     rig.camera = run.Best();

@@ -79,6 +79,9 @@ CameraCalibrationRun CalibrateCameraFromImages(const CameraCalibrationInput& inp
   run.images = ImageFiles(input.images_dir);
   std::vector<calibration::RigCentreImage> rims;
   std::vector<calibration::RejectedView> undetected;
+  std::vector<std::string> refined_names;
+  double shift_sum = 0.0, shift_count = 0.0;
+  if (input.refine_corners) input.refinement.Validate();
   for (const std::string& path : run.images) {
     const cv::Mat image = camera::LoadColorImage(path);
     const std::string name = fs::path(path).filename().string();
@@ -95,13 +98,39 @@ CameraCalibrationRun CalibrateCameraFromImages(const CameraCalibrationInput& inp
     } catch (const core::Error& e) {
       run.no_rim.push_back({name, e.what()});
     }
-    if (!input.corners_csv.empty()) continue;
-    if (auto corners = calibration::DetectCheckerboard(image, board)) {
+    calibration::UnifiedView* view = nullptr;
+    if (!input.corners_csv.empty()) {
+      const auto it =
+          std::find_if(run.views.begin(), run.views.end(),
+                       [&](const calibration::UnifiedView& v) { return v.name == name; });
+      if (it != run.views.end()) view = &*it;
+    } else if (auto corners = calibration::DetectCheckerboard(image, board)) {
       run.views.push_back(DetectedView(name, *corners, board.columns, input.square_mm));
+      view = &run.views.back();
     } else {
       undetected.push_back({name, "no checkerboard with " + std::to_string(board.columns) + "x" +
                                       std::to_string(board.rows) + " inner corners found"});
     }
+    if (input.refine_corners && view != nullptr) {
+      calibration::RefinedCorners refined =
+          calibration::RefineCorners(image, view->image_px, input.refinement);
+      view->image_px = std::move(refined.corners);
+      run.refinement_kept_seeds += refined.kept_seeds;
+      const auto moved = static_cast<double>(view->image_px.size()) - refined.kept_seeds;
+      shift_sum += refined.mean_shift_px * moved;
+      shift_count += moved;
+      refined_names.push_back(name);
+    }
+  }
+  if (input.refine_corners) {
+    for (const calibration::UnifiedView& v : run.views) {
+      if (std::find(refined_names.begin(), refined_names.end(), v.name) == refined_names.end()) {
+        throw core::DataError(input.corners_csv, 0,
+                              "view '" + v.name + "' has no image of that name in " +
+                                  input.images_dir + " to refine its corners on");
+      }
+    }
+    run.refinement_mean_shift_px = shift_count > 0 ? shift_sum / shift_count : 0.0;
   }
   if (run.views.empty()) {
     throw core::DataError(input.images_dir, 0,

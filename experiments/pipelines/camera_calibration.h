@@ -6,7 +6,9 @@
 //   2. the board's corners: a corner table (experiments/io/corners_csv.h) or found in each image
 //      (calibration/intrinsics.h DetectCheckerboard); an image without the board is a rejected
 //      view, named;
-//   3. each model asked for fitted by bundle adjustment (calibration/central_calibration.h); with
+//   3. optionally (refine_corners), each view's corners refined on its image
+//      (calibration/corner_refinement.h), seeded by the table's or the detector's;
+//   4. each model asked for fitted by bundle adjustment (calibration/central_calibration.h); with
 //      no model named, every model is fitted and the one with the least RMS is chosen (a fixed
 //      rule, not tuned to an input).
 //
@@ -19,6 +21,7 @@
 #include <vector>
 
 #include "calibration/central_calibration.h"
+#include "calibration/corner_refinement.h"
 #include "calibration/rig.h"
 
 namespace omnilrf::pipelines {
@@ -33,6 +36,10 @@ struct CameraCalibrationInput {
   // (CheckerboardOptions::sector_based_fallback). Off: on mei-gsoc2015 it finds the board in the
   // six images the classic one misses, but its corners there reproject worse.
   bool sector_based_fallback = false;
+  // Refine every view's corners on its own image (a view of the table without an image of its
+  // name is an error). Off by default: a corner table is the user's word on where the corners are.
+  bool refine_corners = false;
+  calibration::CornerRefinementOptions refinement;
   std::string model;  // empty: every model, the least RMS chosen
   // fixed_parameters: each model fixes those it has; a name no model fitted has is an error.
   calibration::CentralCalibrationOptions options;
@@ -41,9 +48,13 @@ struct CameraCalibrationInput {
 struct CameraCalibrationRun {
   std::vector<std::string> images;  // paths, in name order
   cv::Size image_size;
-  std::optional<calibration::RigCentre> rim;          // the images whose rim was found
-  std::vector<calibration::RejectedView> no_rim;      // images whose rim was not (why)
-  std::vector<calibration::UnifiedView> views;        // the corners given to the models
+  std::optional<calibration::RigCentre> rim;      // the images whose rim was found
+  std::vector<calibration::RejectedView> no_rim;  // images whose rim was not (why)
+  std::vector<calibration::UnifiedView> views;    // the corners given to the models
+  // With refine_corners: corners left at their seed and the mean shift of the others (px),
+  // over every view.
+  int refinement_kept_seeds = 0;
+  double refinement_mean_shift_px = 0.0;
   std::vector<calibration::CentralCalibration> fits;  // per model tried, in CentralModelNames order
   size_t best = 0;                                    // index into fits
 

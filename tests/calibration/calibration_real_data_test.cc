@@ -1,7 +1,7 @@
 // The fitters on the shared real data (../shared/data/README.md): the outer-rim centre of the
 // ten OCamCalib VMR images and of the Mei rig, and the intrinsics of the LCCT checkerboards
-// beside the Bouguet toolbox's result; `calibrate rig` on VMR. Skips when the data folder is
-// absent.
+// beside the Bouguet toolbox's result; `calibrate rig` on VMR, on the reference corners and on
+// those refined on the images. Skips when the data folder is absent.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -10,9 +10,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "calibration/corner_refinement.h"
 #include "calibration/intrinsics.h"
 #include "calibration/rig.h"
 #include "calibration/rim_detector.h"
@@ -108,6 +113,80 @@ TEST(RealVmrCalibrateRig, EveryModelFitsEveryViewAndTheBestBeatsScaramuzzaAndMat
   ASSERT_TRUE(rig.camera && rig.centre);
   EXPECT_EQ(rig.camera->parameters.size(), 10u);
   EXPECT_THAT(run.out, ::testing::HasSubstr("scaramuzza: RMS 0.35"));
+}
+
+}  // namespace
+}  // namespace omnilrf::calibration
+
+namespace omnilrf::calibration {
+namespace {
+
+// The saddle-point refinement (corner_refinement.h) on VMR's reference corners: each image's
+// corners move by tenths of a pixel, none is left at its seed.
+TEST(RealVmrImages, RefinementMovesEveryReferenceCornerByTenthsOfAPixel) {
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/ocamcalib-vmr");
+  const auto vmr = omnilrf::testing::RealDataDir() / "omni/ocamcalib-vmr";
+  std::vector<cv::Point2f> seeds;
+  std::ifstream csv(vmr / "VMRImage_corners.csv");
+  std::string line;
+  std::getline(csv, line);  // header: view,image,corner,u_matlab1,v_matlab1,u0_opencv,v0_opencv,...
+  while (std::getline(csv, line)) {
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
+    if (fields.size() > 6 && fields[1] == "VMRImage0.jpg") {
+      seeds.emplace_back(std::stof(fields[5]), std::stof(fields[6]));
+    }
+  }
+  ASSERT_EQ(seeds.size(), 42u);
+  const RefinedCorners refined =
+      RefineCorners(camera::LoadColorImage((vmr / "VMRImage0.jpg").string()), seeds);
+  EXPECT_EQ(refined.kept_seeds, 0);
+  EXPECT_GT(refined.mean_shift_px, 0.02);
+  EXPECT_LT(refined.mean_shift_px, 0.5);
+}
+
+// `calibrate rig --refine-corners` on VMR: the corners refined on the images lower the RMS of the
+// whole set below both references (cv::omnidir 0.333 px, OCamCalib 0.355 px on the reference
+// corners) and of nearly every view, with every view used; the centre stays within its σ-scale
+// of the reference-corner result.
+TEST(RealVmrCalibrateRig, RefinedCornersLowerTheRmsOfTheSetAndOfItsViewsBelowTheReferences) {
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/ocamcalib-vmr");
+  const auto dir = omnilrf::testing::ScratchDir("real_vmr_calibrate_rig_refined");
+  const auto vmr = omnilrf::testing::RealDataDir() / "omni/ocamcalib-vmr";
+  nlohmann::json cameras[2];
+  for (const bool refine : {false, true}) {
+    const auto json = dir / (refine ? "refined.json" : "reference.json");
+    const auto run = omnilrf::testing::RunOmnilrf(
+        "calibrate rig --images '" + vmr.string() + "' --corners '" +
+            (vmr / "VMRImage_corners.csv").string() + "' --board 6x7 --model unified --out '" +
+            (dir / "rig.json").string() + "' --json '" + json.string() + "'" +
+            (refine ? " --refine-corners" : ""),
+        dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    if (refine) {
+      EXPECT_THAT(run.out, ::testing::HasSubstr("corners refined on the images"));
+    }
+    cameras[refine] = nlohmann::json::parse(omnilrf::testing::Slurp(json));
+  }
+  const nlohmann::json& reference = cameras[0];
+  const nlohmann::json& refined = cameras[1];
+  EXPECT_EQ(refined["views_used"].get<int>(), 10);
+  EXPECT_LE(refined["rms_px"].get<double>(), 0.33);
+  EXPECT_LT(refined["rms_px"].get<double>(), reference["rms_px"].get<double>() - 0.02);
+  int lower = 0;
+  for (size_t v = 0; v < 10; ++v) {
+    ASSERT_EQ(refined["views"][v]["view"], reference["views"][v]["view"]);
+    lower +=
+        refined["views"][v]["rms_px"].get<double>() < reference["views"][v]["rms_px"].get<double>()
+            ? 1
+            : 0;
+  }
+  EXPECT_GE(lower, 8);
+  for (size_t k = 0; k < 2; ++k) {
+    EXPECT_NEAR(refined["principal_point_px"][k].get<double>(),
+                reference["principal_point_px"][k].get<double>(), 1.0);
+  }
 }
 
 }  // namespace
