@@ -28,11 +28,12 @@
 // distance divides it by ~2, the slant by a further ~1.3).
 //
 // Two sessions: 14 views (VMR's 10, mei-gsoc2015's 12 usable, a little more) and 40 views, which
-// shows what the bound of 0.5 px in 95 % of trials takes.
+// shows what the bound of 0.5 px in 95 % of trials takes (--quick: 3 trials of the first).
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -125,8 +126,10 @@ io::ResultTable RunRigSim(const RunContext& context) {
   per_trial.columns = {
       "session",       "trial",         "model",         "views used",    "RMS (px)",
       "cx error (px)", "cy error (px)", "cx sigma (px)", "cy sigma (px)", "centre within 3 sigma"};
+  // --quick: the short session only (the long one takes minutes).
+  const size_t sessions = context.quick ? 1 : std::size(kSessions);
   size_t done = 0;
-  for (const Session& session : kSessions) {
+  for (const Session& session : std::span(kSessions, sessions)) {
     std::vector<Summary> summary(names.size());
     for (int k = 0; k < trials; ++k) {
       const std::uint64_t seed =
@@ -161,8 +164,7 @@ io::ResultTable RunRigSim(const RunContext& context) {
                           static_cast<double>(fit.views.size()), fit.rms_px, error.x(), error.y(),
                           sigma.x(), sigma.y(), std::string(ok ? "yes" : "no")});
       }
-      context.progress(static_cast<double>(++done) /
-                       static_cast<double>(trials * std::size(kSessions)));
+      context.progress(static_cast<double>(++done) / static_cast<double>(trials * sessions));
     }
     for (size_t m = 0; m < names.size(); ++m) {
       const Summary& s = summary[m];
@@ -201,6 +203,7 @@ io::ResultTable RunRigSim(const RunContext& context) {
               {"elevation_deg", {kMinElevationDegrees, kMaxElevationDegrees}},
               {"tilt_deg", {kMinTiltDegrees, kMaxTiltDegrees}},
               {"truth_centre_px", {truth.centre_px.x(), truth.centre_px.y()}}};
+  r.config["quick"] = context.quick;
   return r;
 }
 
