@@ -1,7 +1,10 @@
 #include "calibration/board_pose.h"
 
-#include <Eigen/SVD>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <cmath>
+
+#include "models/core/dense.h"
 
 namespace omnilrf::calibration {
 
@@ -35,8 +38,7 @@ std::optional<BoardPose> BoardPoseFromRays(std::span<const Eigen::Vector3d> rays
     a.block<1, 3>(row + 2, 3) = r[0] * p.transpose();
     a.block<1, 3>(row + 2, 0) = -r[1] * p.transpose();
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
-  const Eigen::VectorXd h = svd.matrixV().col(8);
+  const Eigen::VectorXd h = core::SingularValueDecomposition(a, /*full=*/true).v.col(8);
   Eigen::Matrix3d homography;
   homography << h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7], h[8];
   homography = homography * normalise;  // back to the board's own units
@@ -51,9 +53,9 @@ std::optional<BoardPose> BoardPoseFromRays(std::span<const Eigen::Vector3d> rays
   r.col(0) = homography.col(0);
   r.col(1) = homography.col(1);
   r.col(2) = r.col(0).cross(r.col(1));
-  const Eigen::JacobiSVD<Eigen::Matrix3d> orthonormal(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const core::Svd orthonormal = core::SingularValueDecomposition(r, /*full=*/true, /*with_u=*/true);
   BoardPose pose;
-  pose.rotation = orthonormal.matrixU() * orthonormal.matrixV().transpose();
+  pose.rotation = orthonormal.u * orthonormal.v.transpose();
   if (pose.rotation.determinant() < 0.0) return std::nullopt;
   pose.translation = homography.col(2);
   if (!pose.translation.allFinite() || !pose.rotation.allFinite()) return std::nullopt;

@@ -1,6 +1,6 @@
 #include "calibration/camera_formats.h"
 
-#include <Eigen/QR>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,6 +8,7 @@
 #include <opencv2/core/persistence.hpp>
 #include <sstream>
 
+#include "models/core/dense.h"
 #include "models/core/error.h"
 
 namespace omnilrf::calibration {
@@ -74,7 +75,7 @@ std::vector<double> FitInversePolynomial(const CentralCalibration& camera) {
       double power = 1.0;
       for (int i = 0; i <= degree; ++i, power *= theta[k]) vandermonde(k, i) = power;
     }
-    const Eigen::VectorXd coefficients = vandermonde.colPivHouseholderQr().solve(rho);
+    const Eigen::VectorXd coefficients = core::LeastSquares(vandermonde, rho);
     const double error = (vandermonde * coefficients - rho).cwiseAbs().maxCoeff();
     best.assign(coefficients.data(), coefficients.data() + coefficients.size());
     if (error < 0.005) break;

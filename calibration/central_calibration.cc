@@ -3,13 +3,14 @@
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
-#include <Eigen/SVD>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "calibration/board_pose.h"
+#include "models/core/dense.h"
 #include "models/core/error.h"
 
 namespace omnilrf::calibration {
@@ -263,11 +264,11 @@ std::vector<double> ParameterSigma(ceres::Problem* problem, std::vector<double>*
     if (!(sum > 0.0)) return sigma;
     for (Eigen::Index r = 0; r < j.rows(); ++r) j(r, c) /= norms[static_cast<size_t>(c)];
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeThinV);
-  const Eigen::VectorXd& s = svd.singularValues();
+  const core::Svd svd = core::SingularValueDecomposition(j, /*full=*/false);
+  const Eigen::VectorXd& s = svd.values;
   const Eigen::Index last = s.size() - 1;
   if (last < 0 || !(s[last] > 1e-10 * s[0])) return sigma;  // sorted, largest first
-  const Eigen::MatrixXd& v = svd.matrixV();
+  const Eigen::MatrixXd& v = svd.v;
   for (Eigen::Index i = 0; i < n; ++i) {
     double scaled = 0.0;
     for (Eigen::Index k = 0; k <= last; ++k) scaled += v(i, k) * v(i, k) / (s[k] * s[k]);

@@ -1,11 +1,12 @@
 #include "calibration/circle_fit.h"
 
-#include <Eigen/Dense>
-#include <Eigen/SVD>
+#include <Eigen/Core>
+#include <Eigen/LU>
 #include <array>
 #include <cmath>
 #include <limits>
 
+#include "models/core/dense.h"
 #include "models/core/error.h"
 
 namespace omnilrf::calibration {
@@ -75,7 +76,7 @@ Circle KasaFit(std::span<const Vector2d> p) {
     a.row(i) << p[i].x(), p[i].y(), 1.0;
     b(i) = -p[i].squaredNorm();
   }
-  const Vector3d s = a.colPivHouseholderQr().solve(b);
+  const Vector3d s = core::LeastSquares(a, b);
   return FromAlgebraic(Vector4d(1.0, s(0), s(1), s(2)));
 }
 
@@ -89,7 +90,7 @@ double SmallestRoot(const Matrix4d& m, const Matrix4d& n) {
     for (int j = 0; j < 5; ++j) v(k, j) = std::pow(eta, j);
     d(k) = (m - eta * n).determinant();
   }
-  const Eigen::Matrix<double, 5, 1> c = v.fullPivLu().solve(d);
+  const Eigen::Matrix<double, 5, 1> c = core::SolveFullPivot(v, d);
   auto poly = [&](double x, double* derivative) {
     double value = 0.0, slope = 0.0;
     for (int j = 4; j >= 0; --j) {
@@ -151,8 +152,7 @@ Circle ConstrainedFit(std::span<const Vector2d> p, CircleFitMethod method) {
       break;
   }
   const double eta = SmallestRoot(m, n);
-  Eigen::JacobiSVD<Matrix4d> svd(m - eta * n, Eigen::ComputeFullV);
-  return FromAlgebraic(svd.matrixV().col(3));
+  return FromAlgebraic(core::SingularValueDecomposition(m - eta * n, /*full=*/true).v.col(3));
 }
 
 // Residuals and the Jacobian of r_i = |p_i − c| − R with respect to (cx, cy, R).
@@ -183,9 +183,8 @@ void FillStatistics(std::span<const Vector2d> p, CircleFitResult* result) {
   if (p.size() > 3) {
     const double sigma_sq = r.squaredNorm() / static_cast<double>(p.size() - 3);
     const Matrix3d jtj = j.transpose() * j;
-    Eigen::FullPivLU<Matrix3d> lu(jtj);
-    if (lu.isInvertible()) {
-      const Matrix3d cov = sigma_sq * lu.inverse();
+    if (const auto inverse = core::InverseFullPivot(jtj)) {
+      const Matrix3d cov = sigma_sq * *inverse;
       result->centre_stddev_px =
           Vector2d(std::sqrt(std::max(0.0, cov(0, 0))), std::sqrt(std::max(0.0, cov(1, 1))));
       result->radius_stddev_px = std::sqrt(std::max(0.0, cov(2, 2)));
@@ -213,7 +212,7 @@ Circle GeometricFit(std::span<const Vector2d> p, const Circle& start,
     for (int attempt = 0; attempt < 30; ++attempt) {
       Matrix3d a = jtj;
       a.diagonal() += lambda * jtj.diagonal().cwiseMax(1e-12);
-      step = -a.ldlt().solve(g);
+      step = -core::SolveSymmetric(a, g);
       const Vector3d candidate = x + step;
       Eigen::VectorXd rc;
       Eigen::MatrixXd jc;
@@ -285,8 +284,7 @@ CircleFitResult FitCircle(std::span<const Vector2d> points, const CircleFitOptio
   {
     Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
     for (const auto& p : q) scatter += p * p.transpose();
-    const Eigen::Vector2d eigen =
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvalues();
+    const Eigen::Vector2d eigen = core::EigenSymmetric(scatter).values;
     if (!(eigen(0) > 1e-14 * eigen(1))) {
       throw core::InvalidInput("FitCircle: points are collinear (no finite circle)");
     }

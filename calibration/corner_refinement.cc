@@ -1,6 +1,5 @@
 #include "calibration/corner_refinement.h"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -8,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "calibration/horizon_radius.h"
+#include "models/core/dense.h"
 #include "models/core/error.h"
 
 namespace omnilrf::calibration {
@@ -36,7 +36,7 @@ bool FitSaddle(const cv::Mat& blurred, int half, const CornerRefinementOptions& 
         rhs += w * row * static_cast<double>(patch.at<float>(y + half, x + half));
       }
     }
-    const Eigen::Matrix<double, 6, 1> q = normal.ldlt().solve(rhs);
+    const Eigen::Matrix<double, 6, 1> q = core::SolveSymmetric(normal, rhs);
     const double a = q[0], b = q[1], c = q[2], d = q[3], e = q[4];
     // ∇z = 0: [2a b; b 2c] (x, y) = −(d, e); a saddle needs det = 4ac − b² < 0.
     const double det = 4.0 * a * c - b * b;

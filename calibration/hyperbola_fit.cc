@@ -1,11 +1,12 @@
 #include "calibration/hyperbola_fit.h"
 
-#include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
 #include <string>
 
+#include "models/core/dense.h"
 #include "models/core/error.h"
 
 namespace omnilrf::calibration {
@@ -36,16 +37,16 @@ std::optional<Vector6d> ConstrainedHyperbola(const Eigen::Matrix<double, 6, 6>& 
   const Eigen::Matrix3d s1 = s.topLeftCorner<3, 3>();
   const Eigen::Matrix3d s2 = s.topRightCorner<3, 3>();
   const Eigen::Matrix3d s3 = s.bottomRightCorner<3, 3>();
-  const Eigen::Matrix3d t = -s3.ldlt().solve(s2.transpose());
+  const Eigen::Matrix3d t = -core::SolveSymmetric(s3, s2.transpose());
   const Eigen::Matrix3d reduced = s1 + s2 * t;
   Eigen::Matrix3d k;  // pᵀ K p = B² − 4AC
   k << 0, 0, -2, 0, 1, 0, -2, 0, 0;
-  Eigen::EigenSolver<Eigen::Matrix3d> solver(k.inverse() * reduced);
+  const core::GeneralEigen solver = core::EigenGeneral(k.inverse() * reduced);
   std::optional<Vector6d> best;
   double best_cost = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 3; ++i) {
-    if (std::abs(solver.eigenvalues()(i).imag()) > 1e-9) continue;
-    const Eigen::Vector3d p1 = solver.eigenvectors().col(i).real();
+    if (std::abs(solver.values(i).imag()) > 1e-9) continue;
+    const Eigen::Vector3d p1 = solver.vectors.col(i).real();
     const double constraint = p1.dot(k * p1);
     if (!(constraint > 0.0)) continue;
     Vector6d p;
@@ -93,8 +94,7 @@ HyperbolaFit FitHyperbola(std::span<const Eigen::Vector2d> points,
 
   Eigen::MatrixXd design(q.size(), 6);
   for (size_t i = 0; i < q.size(); ++i) design.row(i) = Monomials(q[i]).transpose();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(design, Eigen::ComputeThinV);
-  Vector6d p = svd.matrixV().col(5);
+  Vector6d p = core::SingularValueDecomposition(design, /*full=*/false).v.col(5);
   HyperbolaFit fit;
   if (!(Discriminant(p) > 0.0)) {
     const auto constrained = ConstrainedHyperbola(design.transpose() * design);
@@ -120,9 +120,8 @@ HyperbolaFit FitHyperbola(std::span<const Eigen::Vector2d> points,
     const Eigen::Matrix<double, 6, 6> projector =
         Eigen::Matrix<double, 6, 6>::Identity() - p * p.transpose();
     const Eigen::MatrixXd j = jacobian * projector;
-    const Vector6d delta = -(j.transpose() * j + 1e-12 * Eigen::Matrix<double, 6, 6>::Identity())
-                                .ldlt()
-                                .solve(j.transpose() * r);
+    const Vector6d delta = -core::SolveSymmetric(
+        j.transpose() * j + 1e-12 * Eigen::Matrix<double, 6, 6>::Identity(), j.transpose() * r);
     Vector6d next = p + projector * delta;
     next /= next.norm();
     const Eigen::VectorXd next_r = residuals(next);
@@ -164,8 +163,8 @@ HyperbolaFit HyperbolaFromConic(const std::array<double, 6>& conic) {
   }
   const Eigen::Vector2d centre = -0.5 * m.inverse() * Eigen::Vector2d(d, e);
   const double f0 = f + 0.5 * (d * centre.x() + e * centre.y());
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(m);
-  const Eigen::Vector2d lambda = eig.eigenvalues();
+  const core::SymmetricEigen eig = core::EigenSymmetric(m);
+  const Eigen::Vector2d lambda = eig.values;
   if (f0 == 0.0) throw core::InvalidInput("HyperbolaFromConic: a degenerate pair of lines");
   HyperbolaFit fit;
   const int transverse = lambda(0) * -f0 > 0.0 ? 0 : 1;
@@ -173,7 +172,7 @@ HyperbolaFit HyperbolaFromConic(const std::array<double, 6>& conic) {
   fit.transverse_semi_axis = std::sqrt(-f0 / lambda(transverse));
   fit.conjugate_semi_axis = std::sqrt(f0 / lambda(conjugate));
   fit.focal_distance = std::hypot(fit.transverse_semi_axis, fit.conjugate_semi_axis);
-  fit.transverse_axis = eig.eigenvectors().col(transverse);
+  fit.transverse_axis = eig.vectors.col(transverse);
   fit.centre = centre;
   for (int k = 0; k < 6; ++k) fit.conic[k] = p(k);
   return fit;

@@ -1,11 +1,12 @@
 #include "calibration/polynomial_fit.h"
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <set>
 #include <string>
 
+#include "models/core/dense.h"
 #include "models/core/error.h"
 
 namespace omnilrf::calibration {
@@ -56,7 +57,7 @@ PolynomialFit FitPolynomial(std::span<const double> x, std::span<const double> y
     }
     b(i) = y[i];
   }
-  const Eigen::VectorXd c = a.colPivHouseholderQr().solve(b);
+  const Eigen::VectorXd c = core::LeastSquares(a, b);
   PolynomialFit fit;
   fit.coefficients.assign(c.data(), c.data() + c.size());
   const Eigen::VectorXd r = b - a * c;
@@ -64,9 +65,10 @@ PolynomialFit FitPolynomial(std::span<const double> x, std::span<const double> y
   fit.residual_rms = std::sqrt(r.squaredNorm() / static_cast<double>(n));
   fit.max_abs_residual = r.cwiseAbs().maxCoeff();
   fit.coefficient_stddev.assign(terms, 0.0);
-  if (n > terms) {
+  const auto inverse = n > terms ? core::InverseFullPivot(a.transpose() * a) : std::nullopt;
+  if (inverse) {
     const double sigma_sq = r.squaredNorm() / static_cast<double>(n - terms);
-    const Eigen::MatrixXd cov = sigma_sq * (a.transpose() * a).fullPivLu().inverse();
+    const Eigen::MatrixXd cov = sigma_sq * *inverse;
     for (int k = 0; k < terms; ++k) fit.coefficient_stddev[k] = std::sqrt(std::max(0.0, cov(k, k)));
   }
   return fit;

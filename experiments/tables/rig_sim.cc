@@ -28,7 +28,8 @@
 // distance divides it by ~2, the slant by a further ~1.3).
 //
 // Two sessions: 14 views (VMR's 10, mei-gsoc2015's 12 usable, a little more) and 40 views, which
-// shows what the bound of 0.5 px in 95 % of trials takes (--quick: 3 trials of the first).
+// shows what the bound of 0.5 px in 95 % of trials takes (only with --full: it takes minutes;
+// --quick: 3 trials of the first).
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -126,8 +127,8 @@ io::ResultTable RunRigSim(const RunContext& context) {
   per_trial.columns = {
       "session",       "trial",         "model",         "views used",    "RMS (px)",
       "cx error (px)", "cy error (px)", "cx sigma (px)", "cy sigma (px)", "centre within 3 sigma"};
-  // --quick: the short session only (the long one takes minutes).
-  const size_t sessions = context.quick ? 1 : std::size(kSessions);
+  // The long session only with --full (it takes minutes, beyond the main job's budget).
+  const size_t sessions = context.full ? std::size(kSessions) : 1;
   size_t done = 0;
   for (const Session& session : std::span(kSessions, sessions)) {
     std::vector<Summary> summary(names.size());
@@ -204,6 +205,7 @@ io::ResultTable RunRigSim(const RunContext& context) {
               {"tilt_deg", {kMinTiltDegrees, kMaxTiltDegrees}},
               {"truth_centre_px", {truth.centre_px.x(), truth.centre_px.y()}}};
   r.config["quick"] = context.quick;
+  r.config["full"] = context.full;
   return r;
 }
 
