@@ -64,13 +64,15 @@ function(omnilrf_add_library name)
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
-# omnilrf_add_test(<name> [SOURCES ...] DEPS ... [LABELS ...] [COST seconds])
+# omnilrf_add_test(<name> [SOURCES ...] DEPS ... [LABELS ...] [COST seconds] [TIMEOUT seconds])
 # One GoogleTest executable per folder; every test case gets the given CTest labels.
 # Without SOURCES, every *_test.cc of the folder is compiled. COST (CTest's property: a parallel
 # run starts the costliest tests first until it has measured them) for an executable whose test
-# cases are the run's long pole, so they do not start last on a fresh clone.
+# cases are the run's long pole, so they do not start last on a fresh clone. TIMEOUT (CTest's
+# property, which the presets' default timeout does not override) for test cases whose time a
+# loaded machine can stretch past that default.
 function(omnilrf_add_test name)
-  cmake_parse_arguments(ARG "" "COST" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST;TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   if(NOT ARG_SOURCES)
     file(GLOB ARG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
   endif()
@@ -93,9 +95,13 @@ function(omnilrf_add_test name)
   if(NOT ARG_COST)
     set(ARG_COST 0)
   endif()
+  set(timeout)
+  if(ARG_TIMEOUT)
+    set(timeout TIMEOUT ${ARG_TIMEOUT})
+  endif()
   gtest_discover_tests(${name}
       PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "OMNILRF_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp"
-      COST ${ARG_COST}
+      COST ${ARG_COST} ${timeout}
       DISCOVERY_TIMEOUT 60)
 endfunction()
 
