@@ -79,12 +79,17 @@ std::string KnownValues(LocalizerMode);
 
 struct IncrementalLocalizerOptions {
   LocalizerMode mode = LocalizerMode::kScanToMap;
-  // 0.2 m / 5°: close enough that consecutive keyframes overlap almost completely, far enough
-  // that their noise is independent.
-  double keyframe_distance_meters = 0.2;
+  // 1 m / 5°. Each keyframe freezes the error of the match that made it, so the map's drift is
+  // a random walk with one step per keyframe, and the `local_map_keyframes` nearest keyframes
+  // span that many keyframe distances of path. At 0.2 m the 15-keyframe map covered 3 m of a
+  // corridor and FR079's heading drifted 20° over the log (relation error 0.62 m); from 0.75 m
+  // up to 2 m the three benchmark logs stay within 0.044-0.070 m (intel's scans are 0.55 m
+  // apart, so every scan is a keyframe at any of these).
+  double keyframe_distance_meters = 1.0;
   double keyframe_angle_degrees = 5.0;
   // Map mode: keyframes in the reference, the nearest to the prediction. 15 (≈ 8 m of intel's
-  // travel): on the intel relations 12, 15 and 20 give the same error, 7 fails at turns.
+  // travel, 15 m of a corridor): on the intel relations 12, 15 and 20 give the same error, 7
+  // fails at turns.
   int local_map_keyframes = 15;
   // Map mode: the reference (its merged points, distance field and overlap kd-tree) is rebuilt
   // when this many of the keyframes nearest to the prediction are not in it (1 = whenever the

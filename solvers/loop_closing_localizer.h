@@ -72,8 +72,9 @@ struct LoopClosureOptions {
   // A keyframe edge's match is against a map the previous keyframes built, so consecutive edges'
   // errors are correlated and their own information overstates them; a floor of a few
   // centimetres and most of a degree (the front end's typical relative error over a keyframe
-  // step) lets the closures bend the chain where it drifted.
-  double edge_sigma_meters = 0.03;
+  // step, 1 m with the front end's default keyframes) lets the closures bend the chain where it
+  // drifted. 5 cm: 4 to 7 cm give the same relation errors on the three benchmark logs.
+  double edge_sigma_meters = 0.05;
   double edge_sigma_degrees = 0.75;
   double closure_sigma_meters = 0.03;
   double closure_sigma_degrees = 0.5;

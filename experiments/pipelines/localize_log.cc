@@ -98,6 +98,19 @@ LocalizationRun LocalizeLog(const io::CarmenLog& log, const std::string& solver,
       progress);
 }
 
+io::CarmenLog WithSlippingOdometry(const io::CarmenLog& log,
+                                   const world::OdometryErrorOptions& errors, std::uint64_t seed) {
+  io::CarmenLog slipping = log;
+  if (log.scans.empty()) return slipping;
+  world::WheelOdometry wheels(world::DifferentialDriveGeometry::Pioneer3Dx(), errors,
+                              log.scans.front().odometry_pose, seed);
+  for (size_t k = 1; k < log.scans.size(); ++k) {
+    slipping.scans[k].odometry_pose =
+        wheels.Step(log.scans[k - 1].odometry_pose, log.scans[k].odometry_pose);
+  }
+  return slipping;
+}
+
 solvers::LoopClosureOptions ParseLoopClosureOptions(const std::string& text) {
   return core::ParseOptions(text, solvers::LoopClosureOptions{}, "loop closure");
 }

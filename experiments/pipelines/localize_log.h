@@ -3,6 +3,7 @@
 // a simulated scenario, and turn a trajectory plus its scans into an occupancy-grid image.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <opencv2/core.hpp>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "experiments/io/trajectory.h"
 #include "experiments/metrics/relations.h"
 #include "models/maps/occupancy_grid.h"
+#include "models/world/robot.h"
 #include "models/world/scenario.h"
 #include "solvers/incremental_localizer.h"
 #include "solvers/loop_closing_localizer.h"
@@ -56,6 +58,14 @@ LocalizationRun LocalizeLog(
     const solvers::IncrementalLocalizerOptions& options,
     const std::optional<solvers::LoopClosureOptions>& loop_closure,
     const std::function<void(double)>& progress = [](double) {});
+
+// `log` with odometry that slips: each scan's odometry pose re-integrated by world::WheelOdometry
+// (Pioneer 3-DX geometry, `errors`, seeded) from the log's own odometry increments taken as the
+// true motion, so the log's odometry errors and these add up. Scans, times and reported poses
+// stay; ODOM records are left as they were (only the scans' odometry_pose is what the localiser
+// reads). Deterministic in `seed`.
+io::CarmenLog WithSlippingOdometry(const io::CarmenLog& log,
+                                   const world::OdometryErrorOptions& errors, std::uint64_t seed);
 
 // Loop-closure options from "key=value,..." (LoopClosureOptions::Visit keys).
 solvers::LoopClosureOptions ParseLoopClosureOptions(const std::string& text);

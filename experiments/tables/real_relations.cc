@@ -26,6 +26,7 @@
 #include "experiments/tables/real_data.h"
 #include "experiments/tables/registry_entries.h"
 #include "models/core/option_schema.h"
+#include "models/core/rng.h"
 #include "solvers/loop_closing_localizer.h"
 #include "solvers/registry.h"
 
@@ -63,6 +64,9 @@ struct Run {
   std::string solver;
   std::string settings;  // localiser options ("" = defaults)
   bool loop_closure = false;
+  // The log's odometry made to slip (pipelines::WithSlippingOdometry, world::OdometryErrorOptions::
+  // SlipperyFloor): the same defaults on odometry nobody tuned them on.
+  bool slipping = false;
 };
 
 std::vector<Run> RunsFor(const RunContext& context) {
@@ -79,6 +83,8 @@ std::vector<Run> RunsFor(const RunContext& context) {
     runs.push_back({"ceres", ""});
     runs.push_back({"ceres", "", true});
   }
+  runs.push_back({"ceres", "", false, true});
+  runs.push_back({"ceres", "", true, true});
   return runs;
 }
 
@@ -86,7 +92,8 @@ std::string MethodName(const Run& run) {
   const std::vector<std::string> peers = solvers::PeerSolverNames();
   const bool peer = std::find(peers.begin(), peers.end(), run.solver) != peers.end();
   return (peer ? "" : "omnilrf ") + run.solver +
-         (run.loop_closure ? " + loop closure" : " (incremental)");
+         (run.loop_closure ? " + loop closure" : " (incremental)") +
+         (run.slipping ? ", slipping odometry" : "");
 }
 
 // A trajectory's relation errors under both interpolations (metrics/relations.h).
@@ -203,6 +210,7 @@ io::ResultTable RunRealRelations(const RunContext& context) {
   const size_t total_runs = present.size() * (RunsFor(context).size() + 1);
   size_t done = 0;
   std::string gap_note;
+  std::vector<std::uint64_t> seeds;
   nlohmann::json runs_config = nlohmann::json::array();
   for (const RelationLog* log : present) {
     const std::filesystem::path data(context.data_dir);
@@ -230,9 +238,27 @@ io::ResultTable RunRealRelations(const RunContext& context) {
     context.progress(static_cast<double>(++done) / static_cast<double>(total_runs));
 
     bool mapped = false;
+    const std::uint64_t slip_seed =
+        core::DeriveSeed(context.seed, "real-relations/slip/" + log->name);
+    seeds.push_back(slip_seed);
+    std::optional<io::CarmenLog> slipping;
     for (const Run& run : RunsFor(context)) {
+      if (run.slipping && !slipping) {
+        slipping = pipelines::WithSlippingOdometry(
+            carmen, world::OdometryErrorOptions::SlipperyFloor(), slip_seed);
+        std::vector<io::TrajectoryPose> slipped;
+        for (const io::CarmenLaserRecord& r : slipping->scans) {
+          slipped.push_back({r.scan.time, r.odometry_pose});
+        }
+        result.table.AddRow(ErrorRow(log->name, "slipping odometry", "",
+                                     ErrorsOf(carmen, slipped, relations, log->offset_seconds),
+                                     relations.size(), none, none));
+      }
+      // Scored against the recorded log either way: its odometry only carries T(t) from the
+      // scans to the relation times, the same for every row.
       const pipelines::LocalizationRun localized = pipelines::LocalizeLog(
-          carmen, run.solver, "", pipelines::ParseLocalizerOptions(run.settings),
+          run.slipping ? *slipping : carmen, run.solver, "",
+          pipelines::ParseLocalizerOptions(run.settings),
           run.loop_closure ? std::optional(solvers::LoopClosureOptions{}) : std::nullopt);
       const double seconds = localized.wall_time_seconds;
       result.table.AddRow(
@@ -264,6 +290,7 @@ io::ResultTable RunRealRelations(const RunContext& context) {
       context.progress(static_cast<double>(++done) / static_cast<double>(total_runs));
     }
   }
+  result.seeds = seeds;
   result.thesis = PublishedTable();
   result.thesis_source =
       "published, not the thesis: Kümmerle et al. 2009 (Auton. Robots 27(4)) and Hess et al. 2016 "
@@ -310,6 +337,13 @@ io::ResultTable RunRealRelations(const RunContext& context) {
           "it out between the two poses the trajectory has around t, the closer estimate of the "
           "error at a scan at t. The difference, alike for the corrected poses and omnilrf's, is "
           "the part of the error the gap costs, not the trajectory.",
+      "'slipping odometry' rows: the log's odometry re-integrated as the wheel odometry of a "
+      "Pioneer "
+      "3-DX on a slippery floor (models/world/robot.h SlipperyFloor: wheel base 3 % short, turn "
+      "skid, three times the simulated floor's random slip; seeded per log) driven by the log's "
+      "own odometry increments, so its errors add to the recorded ones — odometry nobody tuned "
+      "the defaults on. The localiser keeps its defaults; every row is scored against the "
+      "recorded log (its odometry only carries T(t) from the scans to the relation times).",
       "Time per scan and the real-time factor (log duration / wall time of the localiser, one "
       "thread) are timings, not reproducible numbers.",
       "Default set: ceres on each log with the localiser's defaults, without and with loop "

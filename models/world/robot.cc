@@ -48,6 +48,14 @@ OdometryErrorOptions OdometryErrorOptions::Pioneer3DxMingDa4F() {
           .heading_slip_sigma_per_sqrt_radian = 0.01};
 }
 
+OdometryErrorOptions OdometryErrorOptions::SlipperyFloor() {
+  OdometryErrorOptions errors = Pioneer3DxMingDa4F();
+  errors.wheel_base_scale = 0.97;
+  errors.wheel_slip_sigma_per_sqrt_meter = 0.01;
+  errors.heading_slip_sigma_per_sqrt_radian = 0.03;
+  return errors;
+}
+
 void OdometryErrorOptions::Validate() const {
   RequirePositive("OdometryErrorOptions::left_wheel_radius_scale", left_wheel_radius_scale);
   RequirePositive("OdometryErrorOptions::right_wheel_radius_scale", right_wheel_radius_scale);

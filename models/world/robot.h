@@ -66,6 +66,10 @@ struct OdometryErrorOptions {
   // Tables 5.7/5.8 land near 0.0788 m (circle) and 0.3814 m (square); see the .cc for the
   // measured values.
   static OdometryErrorOptions Pioneer3DxMingDa4F();
+  // The same robot on a slippery floor nobody tuned on: the effective wheel base 3 % short and
+  // three times the random slip (the check that one set of localiser defaults holds on odometry
+  // that slips, in simulation and on the real logs' odometry, pipelines::WithSlippingOdometry).
+  static OdometryErrorOptions SlipperyFloor();
   // Throws core::InvalidOptions naming the field, e.g.
   // "OdometryErrorOptions::wheel_base_scale = 0; must be > 0".
   void Validate() const;

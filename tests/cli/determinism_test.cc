@@ -72,11 +72,13 @@ void Reproduce(const std::string& args, const fs::path& out, const fs::path& scr
 // What `reproduce --quick` must write for every experiment (the results format of DESIGN.md):
 // checked on the first run of the determinism test, so the suite runs the quick reproduction
 // three times (twice with one seed, once with another), not four.
-void ExpectEveryExperimentInTheResultsFormat(const fs::path& out) {
+void ExpectEveryExperimentInTheResultsFormat(const fs::path& out,
+                                             const std::set<std::string>& left_out = {}) {
   using ::testing::HasSubstr;
   using ::testing::StartsWith;
   const std::string report = Slurp(out / "REPORT.md");
   for (const auto& e : omnilrf::experiments::tables::Registry()) {
+    if (left_out.count(e.id)) continue;
     SCOPED_TRACE(e.id);
     const fs::path json_path = out / (e.id + ".json");
     ASSERT_TRUE(fs::exists(json_path));
@@ -111,20 +113,31 @@ void ExpectEveryExperimentInTheResultsFormat(const fs::path& out) {
 }
 
 // Under AddressSanitizer the point is every experiment's code once, not its repetition: the
-// sanitizer run (.ci/run) does one pass, the plain build checks the bytes.
+// sanitizer run (.ci/run) does one pass, the plain build checks the bytes. The pass leaves out the
+// experiments that run the robot pipeline over whole simulated cases (the pedestrian tables and
+// filter-people: half of the pass's time under the sanitizer, 520 of 995 s); their code runs under
+// the sanitizer in the RobotPipeline and pedestrian-case tests.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kUnderSanitizer = true;
 #else
 constexpr bool kUnderSanitizer = false;
 #endif
+const std::set<std::string> kRobotScaleExperiments = {"table-5.11", "table-5.12", "filter-people"};
 
 TEST(Determinism, EveryExperimentInTheResultsFormatAndTwiceWithTheSameSeedTheSameBytes) {
   const fs::path dir = ScratchDir("determinism_same_seed");
-  Reproduce("--quick --seed 7", dir / "a", dir);
-  ExpectEveryExperimentInTheResultsFormat(dir / "a");
   if (kUnderSanitizer) {
+    std::string ids;
+    for (const auto& e : omnilrf::experiments::tables::Registry()) {
+      if (kRobotScaleExperiments.count(e.id)) continue;
+      ids += (ids.empty() ? "" : ",") + e.id;
+    }
+    Reproduce("--quick --seed 7 --only " + ids, dir / "a", dir);
+    ExpectEveryExperimentInTheResultsFormat(dir / "a", kRobotScaleExperiments);
     GTEST_SKIP() << "one pass under the sanitizer; the byte comparison runs in the plain build";
   }
+  Reproduce("--quick --seed 7", dir / "a", dir);
+  ExpectEveryExperimentInTheResultsFormat(dir / "a");
   Reproduce("--quick --seed 7", dir / "b", dir);
   Reproduce("--quick --seed 8", dir / "c", dir);
   const auto a = Snapshot(dir / "a"), b = Snapshot(dir / "b"), c = Snapshot(dir / "c");

@@ -3,34 +3,87 @@
 // matching 0.220 m). Needs ../shared/data; a few seconds.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
 
 #include "experiments/io/carmen_log.h"
 #include "experiments/io/relations.h"
 #include "experiments/metrics/relations.h"
 #include "experiments/pipelines/localize_log.h"
+#include "models/core/angles.h"
+#include "models/world/robot.h"
 #include "tests/support/test_support.h"
 
 namespace omnilrf {
 namespace {
+
+// The relation errors of `poses` (one per scan of `log`) on intel's relations.
+experiments::metrics::RelationErrors IntelErrors(const experiments::io::CarmenLog& log,
+                                                 const std::vector<core::Pose2>& poses) {
+  std::vector<experiments::metrics::TimedPose> trajectory;
+  for (size_t k = 0; k < poses.size(); ++k)
+    trajectory.push_back({log.scans[k].scan.time, poses[k]});
+  const experiments::metrics::RelationPoseLookup lookup(trajectory, log.odometry_track);
+  const auto relations = experiments::io::ReadRelations(
+      (testing::RealDataDir() / "relations" / "intel.relations").string());
+  return experiments::metrics::EvaluateRelations(
+      lookup, relations,
+      {.time_offset_seconds = *experiments::metrics::KnownLogTimeOffsetSeconds(log.path)});
+}
+
+std::vector<core::Pose2> Poses(const pipelines::LocalizationRun& run) {
+  std::vector<core::Pose2> poses;
+  for (const auto& p : run.trajectory) poses.push_back(p.pose);
+  return poses;
+}
 
 TEST(IncrementalLocalizerOnIntel, DefaultCeresBeatsPublishedScanMatchingOnTheRelations) {
   OMNILRF_SKIP_WITHOUT_REAL_DATA("carmen");
   OMNILRF_SKIP_WITHOUT_REAL_DATA("relations");
   const auto log_path = testing::RealDataDir() / "carmen" / "intel-corrected.log.gz";
   const experiments::io::CarmenLog log = experiments::io::ReadCarmenLog(log_path.string());
-  const auto run = pipelines::LocalizeLog(log, "ceres", "", {});
-  std::vector<experiments::metrics::TimedPose> trajectory;
-  for (const auto& p : run.trajectory) trajectory.push_back({p.time_seconds, p.pose});
-  const experiments::metrics::RelationPoseLookup lookup(trajectory, log.odometry_track);
-  const auto relations = experiments::io::ReadRelations(
-      (testing::RealDataDir() / "relations" / "intel.relations").string());
-  const auto errors = experiments::metrics::EvaluateRelations(
-      lookup, relations,
-      {.time_offset_seconds = *experiments::metrics::KnownLogTimeOffsetSeconds(log_path.string())});
+  const auto errors = IntelErrors(log, Poses(pipelines::LocalizeLog(log, "ceres", "", {})));
   std::cout << "intel, ceres: " << errors.BriefReport() << "\n";
   EXPECT_EQ(errors.count, 2984u);
   EXPECT_LE(errors.translation_mean_meters, 0.15);
+}
+
+// The mean per-scan error of `odometry`'s increments against the log's corrected poses, in
+// degrees of heading.
+double MeanStepHeadingErrorDegrees(const experiments::io::CarmenLog& log,
+                                   const std::vector<core::Pose2>& odometry) {
+  double sum = 0.0;
+  for (size_t k = 1; k < log.scans.size(); ++k) {
+    const double step = core::Pose2::Between(odometry[k - 1], odometry[k]).theta();
+    const double truth =
+        core::Pose2::Between(log.scans[k - 1].reported_pose, log.scans[k].reported_pose).theta();
+    sum += std::abs(core::AngleDifference(step, truth));
+  }
+  return core::RadiansToDegrees(sum / static_cast<double>(log.scans.size() - 1));
+}
+
+// The same defaults on intel's odometry made to slip (a short wheel base, turn skid, random
+// slip): odometry whose steps err more than the recorded ones, the localiser within the issue's
+// incremental bound (0.08 m) all the same.
+TEST(IncrementalLocalizerOnIntel, DefaultsHoldWhenTheOdometrySlips) {
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("carmen");
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("relations");
+  const auto log_path = testing::RealDataDir() / "carmen" / "intel-corrected.log.gz";
+  const experiments::io::CarmenLog log = experiments::io::ReadCarmenLog(log_path.string());
+  const experiments::io::CarmenLog slipping =
+      pipelines::WithSlippingOdometry(log, world::OdometryErrorOptions::SlipperyFloor(), 1);
+  std::vector<core::Pose2> recorded, slipped;
+  for (size_t k = 0; k < log.scans.size(); ++k) {
+    recorded.push_back(log.scans[k].odometry_pose);
+    slipped.push_back(slipping.scans[k].odometry_pose);
+  }
+  const double recorded_step = MeanStepHeadingErrorDegrees(log, recorded);
+  const double slipped_step = MeanStepHeadingErrorDegrees(log, slipped);
+  const auto errors = IntelErrors(log, Poses(pipelines::LocalizeLog(slipping, "ceres", "", {})));
+  std::cout << "intel odometry steps err " << recorded_step << " deg, slipping " << slipped_step
+            << " deg; ceres on the slipping odometry " << errors.BriefReport() << "\n";
+  EXPECT_GT(slipped_step, 1.2 * recorded_step);
+  EXPECT_LE(errors.translation_mean_meters, 0.08);
 }
 
 }  // namespace

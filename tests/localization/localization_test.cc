@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "experiments/io/trajectory.h"
 #include "experiments/pipelines/localize_log.h"
 #include "models/core/error.h"
+#include "models/world/robot.h"
 #include "models/world/scenario.h"
 #include "models/world/scene_io.h"
 #include "solvers/incremental_localizer.h"
@@ -165,10 +167,7 @@ TEST(IncrementalLocalizer, DefaultsHoldOnAnUntunedFloorWithSlippingOdometry) {
   const world::Scene scene = world::LoadScene("ming-da-2f");
   world::ScenarioOptions options;
   options.path = world::ScenarioPathKind::kSquare;
-  options.odometry = world::OdometryErrorOptions::Pioneer3DxMingDa4F();
-  options.odometry.wheel_base_scale = 0.97;
-  options.odometry.wheel_slip_sigma_per_sqrt_meter = 0.01;
-  options.odometry.heading_slip_sigma_per_sqrt_radian = 0.03;
+  options.odometry = world::OdometryErrorOptions::SlipperyFloor();
   double odometry_error = 0.0, judged_error = 0.0, unjudged_error = 0.0;
   solvers::IncrementalLocalizerOptions unjudged;
   unjudged.judge_sigmas = 0.0;
@@ -188,6 +187,46 @@ TEST(IncrementalLocalizer, DefaultsHoldOnAnUntunedFloorWithSlippingOdometry) {
               unjudged_error / 2);
   EXPECT_LT(judged_error, 0.5 * odometry_error);
   EXPECT_LE(judged_error, unjudged_error + 0.01);
+}
+
+TEST(WithSlippingOdometry, ReintegratesTheScansOdometryAndKeepsEverythingElse) {
+  experiments::io::CarmenLog log;
+  log.path = "synthetic.log";
+  for (int k = 0; k < 40; ++k) {
+    experiments::io::CarmenLaserRecord record;
+    record.scan.time = 0.25 * k;
+    // An arc of 2 m radius, then straight on along the heading.
+    const double angle = std::min(k, 20) * 0.0785;
+    record.odometry_pose =
+        k <= 20
+            ? core::Pose2(2.0 * std::sin(angle), 2.0 - 2.0 * std::cos(angle), angle)
+            : core::Pose2(2.0 * std::sin(angle) + 0.1 * (k - 20) * std::cos(angle),
+                          2.0 - 2.0 * std::cos(angle) + 0.1 * (k - 20) * std::sin(angle), angle);
+    record.reported_pose = record.odometry_pose;
+    log.scans.push_back(record);
+  }
+  // Without errors the wheel odometry integrates the same arcs.
+  const auto exact = pipelines::WithSlippingOdometry(log, world::OdometryErrorOptions::None(), 1);
+  for (size_t k = 0; k < log.scans.size(); ++k) {
+    EXPECT_NEAR(exact.scans[k].odometry_pose.TranslationDistance(log.scans[k].odometry_pose), 0.0,
+                1e-9);
+    EXPECT_NEAR(exact.scans[k].odometry_pose.RotationDistance(log.scans[k].odometry_pose), 0.0,
+                1e-9);
+  }
+  const auto a =
+      pipelines::WithSlippingOdometry(log, world::OdometryErrorOptions::SlipperyFloor(), 1);
+  const auto b =
+      pipelines::WithSlippingOdometry(log, world::OdometryErrorOptions::SlipperyFloor(), 1);
+  const auto c =
+      pipelines::WithSlippingOdometry(log, world::OdometryErrorOptions::SlipperyFloor(), 2);
+  EXPECT_TRUE(a.scans.front().odometry_pose.IsApprox(log.scans.front().odometry_pose));
+  EXPECT_GT(a.scans.back().odometry_pose.TranslationDistance(log.scans.back().odometry_pose), 0.01);
+  EXPECT_TRUE(a.scans.back().odometry_pose.IsApprox(b.scans.back().odometry_pose));
+  EXPECT_FALSE(a.scans.back().odometry_pose.IsApprox(c.scans.back().odometry_pose));
+  for (size_t k = 0; k < log.scans.size(); ++k) {
+    EXPECT_EQ(a.scans[k].scan.time, log.scans[k].scan.time);
+    EXPECT_TRUE(a.scans[k].reported_pose.IsApprox(log.scans[k].reported_pose));
+  }
 }
 
 TEST(IncrementalLocalizerOptions, RejectsAnUnknownRetrySolverAndAnInvertedWindow) {
