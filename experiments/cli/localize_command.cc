@@ -1,5 +1,6 @@
 // `omnilrf localize`: incremental scan matching (optionally with loop closure) over a CARMEN log
 // → trajectory file (and the pose graph as g2o).
+#include <cstdint>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "experiments/pipelines/localize_log.h"
 #include "models/core/error.h"
 #include "models/core/option_schema.h"
+#include "models/world/robot.h"
 #include "solvers/incremental_localizer.h"
 
 namespace omnilrf::experiments::cli {
@@ -32,6 +34,7 @@ void AddLocalizeCommand(CLI::App& app) {
     std::string loop_closure_options;
     std::string graph;
     std::string scans;
+    std::uint64_t slipping_odometry = 0;
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = app.add_subcommand(
@@ -61,6 +64,12 @@ void AddLocalizeCommand(CLI::App& app) {
                       "write the front end's record of every scan as CSV here (its estimate, "
                       "matched, keyframe, degenerate, doubtful, retried, overlap, "
                       "mahalanobis_sigma, cost_m2): where and why a match was doubted");
+  command->add_option(
+      "--slipping-odometry", args->slipping_odometry,
+      "seed N > 0: localise on the log's odometry made to slip (re-integrated as a "
+      "Pioneer 3-DX's wheel odometry on a slippery floor: wheel base 3 % short, turn "
+      "skid, random slip drawn from N), to check settings on odometry they were not "
+      "tuned on (0 = the log's odometry)");
   command->footer(
       "Localiser options (key=default unit (rule): what it does):\n" +
       core::FormatOptionDocs(core::DocumentOptions(solvers::IncrementalLocalizerOptions{})) +
@@ -86,7 +95,11 @@ void AddLocalizeCommand(CLI::App& app) {
     }
     io::CarmenReadOptions read_options;
     if (args->max_range_meters > 0) read_options.max_range_meters = args->max_range_meters;
-    const io::CarmenLog log = io::ReadLaserLog(args->log, read_options, args->scan_topic);
+    io::CarmenLog log = io::ReadLaserLog(args->log, read_options, args->scan_topic);
+    if (args->slipping_odometry > 0) {
+      log = pipelines::WithSlippingOdometry(log, world::OdometryErrorOptions::SlipperyFloor(),
+                                            args->slipping_odometry);
+    }
     solvers::IncrementalLocalizerOptions defaults;
     defaults.mode = solvers::LocalizerModeFromString(args->mode);
     const solvers::IncrementalLocalizerOptions options =
