@@ -83,8 +83,10 @@ std::vector<Run> RunsFor(const RunContext& context) {
     runs.push_back({"ceres", ""});
     runs.push_back({"ceres", "", true});
   }
-  runs.push_back({"ceres", "", false, true});
-  runs.push_back({"ceres", "", true, true});
+  if (!context.quick) {  // a smoke test needs no second odometry
+    runs.push_back({"ceres", "", false, true});
+    runs.push_back({"ceres", "", true, true});
+  }
   return runs;
 }
 
@@ -240,7 +242,7 @@ io::ResultTable RunRealRelations(const RunContext& context) {
     bool mapped = false;
     const std::uint64_t slip_seed =
         core::DeriveSeed(context.seed, "real-relations/slip/" + log->name);
-    seeds.push_back(slip_seed);
+    if (!context.quick) seeds.push_back(slip_seed);  // only the slipping rows use it
     std::optional<io::CarmenLog> slipping;
     for (const Run& run : RunsFor(context)) {
       if (run.slipping && !slipping) {
@@ -347,7 +349,8 @@ io::ResultTable RunRealRelations(const RunContext& context) {
       "Time per scan and the real-time factor (log duration / wall time of the localiser, one "
       "thread) are timings, not reproducible numbers.",
       "Default set: ceres on each log with the localiser's defaults, without and with loop "
-      "closure, the same for every log (--quick leaves fr079 out). `omnilrf reproduce --full` "
+      "closure, on the recorded and on the slipping odometry, the same for every log (--quick "
+      "leaves fr079 and the slipping odometry out). `omnilrf reproduce --full` "
       "runs every solver family on every log with and without loop closure, and ceres without "
       "the match judge (the config's unjudged_settings)."};
   if (!missing.empty()) {
