@@ -344,8 +344,12 @@ io::ResultTable RunRealRelations(const RunContext& context) {
       "3-DX on a slippery floor (models/world/robot.h SlipperyFloor: wheel base 3 % short, turn "
       "skid, three times the simulated floor's random slip; seeded per log) driven by the log's "
       "own odometry increments, so its errors add to the recorded ones — odometry nobody tuned "
-      "the defaults on. The localiser keeps its defaults; every row is scored against the "
-      "recorded log (its odometry only carries T(t) from the scans to the relation times).",
+      "the defaults on. Added is not always worse: where the recorded odometry under-reports "
+      "its turns, the model's over-reported turning partly cancels that, which is why fr079's "
+      "slipping odometry row scores better than its raw odometry; what changes for the "
+      "localiser is the odometry's noise, and with it the judge's gate. The localiser keeps its "
+      "defaults; every row is scored against the recorded log (its odometry only carries T(t) "
+      "from the scans to the relation times).",
       "Time per scan and the real-time factor (log duration / wall time of the localiser, one "
       "thread) are timings, not reproducible numbers.",
       "Default set: ceres on each log with the localiser's defaults, without and with loop "
