@@ -100,8 +100,11 @@ RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
   const maps::OccupancyGrid& dynamic = map.dynamic_map();
   const double occupied = options.map.grid.occupied_threshold;
   cv::Mat trail = cv::Mat::zeros(dynamic.height(), dynamic.width(), CV_8UC1);
-  // Every cell a walker's body covered at some frame (for the static map's walker share).
+  // Every cell a walker's body covered at some frame (for the static map's walker share), and
+  // every cell the scene's structure returned a beam from at the true pose: a wall a walker
+  // brushed past is the wall's cell, not the walker's.
   cv::Mat walked = cv::Mat::zeros(dynamic.height(), dynamic.width(), CV_8UC1);
+  cv::Mat structure = cv::Mat::zeros(dynamic.height(), dynamic.width(), CV_8UC1);
 
   const int frames = options.max_frames > 0 ? std::min(options.max_frames, c.frames) : c.frames;
   const int sheet_every = std::max(1, frames / 8);
@@ -186,6 +189,13 @@ RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
         continue;
       }
       int i = 0, j = 0;
+      const V hit = truth.TransformPoint(frame.scan.Point(b));
+      if (std::none_of(
+              frame.walkers.begin(), frame.walkers.end(),
+              [&](const WalkerTruth& w) { return w.present && BodyDistance(hit, w) <= 0.1; }) &&
+          dynamic.WorldToCell(hit, &i, &j)) {
+        structure.at<std::uint8_t>(j, i) = 255;
+      }
       if (!dynamic.WorldToCell(estimate.TransformPoint(frame.scan.Point(b)), &i, &j)) continue;
       const double pd = dynamic.Probability(i, j);
       trail.at<std::uint8_t>(j, i) =
@@ -222,12 +232,19 @@ RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
     run.frames.push_back(rf);
     options.progress(static_cast<double>(k + 1) / frames);
   }
+  // The structure's cells grown by the map's own blur (the estimate's error and the grid's
+  // rasterisation: 0.1 m either side).
+  const int grow = std::max(1, static_cast<int>(std::lround(0.1 / dynamic.resolution_meters())));
+  cv::dilate(structure, structure,
+             cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * grow + 1, 2 * grow + 1)));
   const maps::OccupancyGrid& static_map = map.static_map();
   for (int j = 0; j < static_map.height(); ++j) {
     for (int i = 0; i < static_map.width(); ++i) {
       if (static_map.State(i, j) != maps::CellState::kOccupied) continue;
       ++run.static_occupied_cells;
-      if (walked.at<std::uint8_t>(j, i)) ++run.static_walker_cells;
+      if (walked.at<std::uint8_t>(j, i) && !structure.at<std::uint8_t>(j, i)) {
+        ++run.static_walker_cells;
+      }
     }
   }
   run.people = std::move(pipeline.result());

@@ -107,7 +107,9 @@ struct RobotRun {
   world::ErrorSummary localisation;  // Eq. 5.5 over the frames
   DynamicMapScore dynamic_map;
   std::int64_t static_occupied_cells = 0;
-  std::int64_t static_walker_cells = 0;  // occupied cells within 0.1 m of a walker's body
+  // Occupied cells a walker's body (+ 0.1 m) covered and no beam of the scene's structure hit
+  // (at the true pose, grown by 0.1 m): the cells the walkers put into the static map.
+  std::int64_t static_walker_cells = 0;
   double walker_cell_share() const;
   std::optional<maps::DynamicMap> map;
   cv::Mat dynamic_trail;  // per cell the largest p(D) seen over the run (8-bit, map geometry)

@@ -49,7 +49,9 @@ io::ResultTable RunFilterPeople(const RunContext& context) {
       "matching and never become static (§4.3.4); without it the plain Wolf & Sukhatme model "
       "and every beam in matching.",
       "Walker cells: the static map's occupied cells (p >= 0.8) within 0.1 m of a walker's body "
-      "at some frame, over all its occupied cells. Dynamic map: precision = this frame's "
+      "at some frame and away (0.1 m) from every cell a beam of the scene's structure hit at "
+      "the true pose — a wall a walker brushed past is the wall's — over all its occupied "
+      "cells. Dynamic map: precision = this frame's "
       "dynamic end cells within 0.2 m of a walker's body; recall = walkers in view (<= 8 m, >= 3 "
       "beams) with a dynamic end cell within 0.3 m, over all frames."};
   r.config = {
