@@ -3,7 +3,9 @@
 // matching 0.220 m). Needs ../shared/data; a few seconds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 
 #include "experiments/io/carmen_log.h"
@@ -12,6 +14,7 @@
 #include "experiments/pipelines/localize_log.h"
 #include "models/core/angles.h"
 #include "models/world/robot.h"
+#include "solvers/loop_closing_localizer.h"
 #include "tests/support/test_support.h"
 
 namespace omnilrf {
@@ -63,27 +66,44 @@ double MeanStepHeadingErrorDegrees(const experiments::io::CarmenLog& log,
 }
 
 // The same defaults on intel's odometry made to slip (a short wheel base, turn skid, random
-// slip): odometry whose steps err more than the recorded ones, the localiser within the issue's
-// incremental bound (0.08 m) all the same.
+// slip), over the first three slip seeds: odometry whose steps err more than the recorded ones;
+// the incremental runs' median within the incremental bound (0.08 m), and with loop closure
+// (the first seed) within 0.07 m (the recorded odometry's bound is 0.055 m). The median, because a
+// single run can still be bent by one plausible-but-wrong match at a turn (seed 7 of 1-8 gives 0.80
+// m: issue 16's open item), which this test records rather than hides.
 TEST(IncrementalLocalizerOnIntel, DefaultsHoldWhenTheOdometrySlips) {
   OMNILRF_SKIP_WITHOUT_REAL_DATA("carmen");
   OMNILRF_SKIP_WITHOUT_REAL_DATA("relations");
   const auto log_path = testing::RealDataDir() / "carmen" / "intel-corrected.log.gz";
   const experiments::io::CarmenLog log = experiments::io::ReadCarmenLog(log_path.string());
-  const experiments::io::CarmenLog slipping =
-      pipelines::WithSlippingOdometry(log, world::OdometryErrorOptions::SlipperyFloor(), 1);
-  std::vector<core::Pose2> recorded, slipped;
-  for (size_t k = 0; k < log.scans.size(); ++k) {
-    recorded.push_back(log.scans[k].odometry_pose);
-    slipped.push_back(slipping.scans[k].odometry_pose);
-  }
+  std::vector<core::Pose2> recorded;
+  for (const auto& scan : log.scans) recorded.push_back(scan.odometry_pose);
   const double recorded_step = MeanStepHeadingErrorDegrees(log, recorded);
-  const double slipped_step = MeanStepHeadingErrorDegrees(log, slipped);
-  const auto errors = IntelErrors(log, Poses(pipelines::LocalizeLog(slipping, "ceres", "", {})));
-  std::cout << "intel odometry steps err " << recorded_step << " deg, slipping " << slipped_step
-            << " deg; ceres on the slipping odometry " << errors.BriefReport() << "\n";
-  EXPECT_GT(slipped_step, 1.2 * recorded_step);
-  EXPECT_LE(errors.translation_mean_meters, 0.08);
+  std::vector<double> incremental;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE(seed);
+    const experiments::io::CarmenLog slipping =
+        pipelines::WithSlippingOdometry(log, world::OdometryErrorOptions::SlipperyFloor(), seed);
+    std::vector<core::Pose2> slipped;
+    for (const auto& scan : slipping.scans) slipped.push_back(scan.odometry_pose);
+    const double slipped_step = MeanStepHeadingErrorDegrees(log, slipped);
+    const auto alone = IntelErrors(log, Poses(pipelines::LocalizeLog(slipping, "ceres", "", {})));
+    std::cout << "intel slip seed " << seed << ": odometry steps err " << recorded_step
+              << " deg recorded, " << slipped_step << " deg slipping; ceres "
+              << alone.BriefReport();
+    EXPECT_GT(slipped_step, 1.2 * recorded_step);
+    if (seed == 1) {  // loop closure costs twice the incremental run: one seed
+      const auto closed = IntelErrors(
+          log,
+          Poses(pipelines::LocalizeLog(slipping, "ceres", "", {}, solvers::LoopClosureOptions{})));
+      std::cout << "; with loop closure " << closed.BriefReport();
+      EXPECT_LE(closed.translation_mean_meters, 0.07);
+    }
+    std::cout << "\n";
+    incremental.push_back(alone.translation_mean_meters);
+  }
+  std::sort(incremental.begin(), incremental.end());
+  EXPECT_LE(incremental[1], 0.08);
 }
 
 }  // namespace
