@@ -189,14 +189,15 @@ RobotRun RunRobot(const PedestrianCase& c, const people::ConfirmationRig& rig,
         continue;
       }
       int i = 0, j = 0;
-      const V hit = truth.TransformPoint(frame.scan.Point(b));
+      const V point = frame.scan.Point(b);
+      const V hit = truth.TransformPoint(point);
       if (std::none_of(
               frame.walkers.begin(), frame.walkers.end(),
               [&](const WalkerTruth& w) { return w.present && BodyDistance(hit, w) <= 0.1; }) &&
           dynamic.WorldToCell(hit, &i, &j)) {
         structure.at<std::uint8_t>(j, i) = 255;
       }
-      if (!dynamic.WorldToCell(estimate.TransformPoint(frame.scan.Point(b)), &i, &j)) continue;
+      if (!dynamic.WorldToCell(estimate.TransformPoint(point), &i, &j)) continue;
       const double pd = dynamic.Probability(i, j);
       trail.at<std::uint8_t>(j, i) =
           std::max(trail.at<std::uint8_t>(j, i), static_cast<std::uint8_t>(std::lround(255 * pd)));

@@ -340,8 +340,8 @@ io::ResultTable RunRealRelations(const RunContext& context) {
           "error at a scan at t. The difference, alike for the corrected poses and omnilrf's, is "
           "the part of the error the gap costs, not the trajectory.",
       "'slipping odometry' rows: the log's odometry re-integrated as the wheel odometry of a "
-      "Pioneer "
-      "3-DX on a slippery floor (models/world/robot.h SlipperyFloor: wheel base 3 % short, turn "
+      "Pioneer 3-DX on a slippery floor (models/world/robot.h SlipperyFloor: wheel base 3 % short, "
+      "turn "
       "skid, three times the simulated floor's random slip; seeded per log) driven by the log's "
       "own odometry increments, so its errors add to the recorded ones — odometry nobody tuned "
       "the defaults on. Added is not always worse: where the recorded odometry under-reports "

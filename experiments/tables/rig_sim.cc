@@ -29,8 +29,7 @@
 //
 // Two sessions: 14 views (VMR's 10, mei-gsoc2015's 12 usable, a little more) and 40 views, which
 // shows what the bound of 0.5 px in 95 % of trials takes (only with --full: it takes
-// minutes;
-// --quick: 3 trials of the first).
+// minutes; --quick: 3 trials of the first).
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>

@@ -127,11 +127,14 @@ const std::set<std::string> kRobotScaleExperiments = {"table-5.11", "table-5.12"
 TEST(Determinism, EveryExperimentInTheResultsFormatAndTwiceWithTheSameSeedTheSameBytes) {
   const fs::path dir = ScratchDir("determinism_same_seed");
   if (kUnderSanitizer) {
-    std::string ids;
+    std::string ids, left_out;
     for (const auto& e : omnilrf::experiments::tables::Registry()) {
-      if (kRobotScaleExperiments.count(e.id)) continue;
-      ids += (ids.empty() ? "" : ",") + e.id;
+      std::string& list = kRobotScaleExperiments.count(e.id) ? left_out : ids;
+      list += (list.empty() ? "" : ",") + e.id;
     }
+    // A renamed experiment would silently leave the list: every left-out id is registered.
+    ASSERT_EQ(omnilrf::experiments::tables::SelectExperiments(left_out).size(),
+              kRobotScaleExperiments.size());
     Reproduce("--quick --seed 7 --only " + ids, dir / "a", dir);
     ExpectEveryExperimentInTheResultsFormat(dir / "a", kRobotScaleExperiments);
     GTEST_SKIP() << "one pass under the sanitizer; the byte comparison runs in the plain build";
