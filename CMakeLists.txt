@@ -19,6 +19,10 @@ option(OMNILRF_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # nlohmann-json, OpenCV, GoogleTest) in dozens of small files: compiled as unity batches their
 # from-scratch build takes a fraction of the CPU (CI's presets turn it on; see cmake/omnilrf_helpers.cmake).
 option(OMNILRF_UNITY_BUILD "Compile the experiments, CLI and test folders as unity batches (CI)" OFF)
+# Off: the libraries (models, solvers, calibration, experiments/io, metrics, figures, pipelines)
+# and their own tests only — no experiment tables, CLI program, sweeps, Python module or benches,
+# and none of the tests that drive the program. The sanitizer preset builds this way (.ci/run).
+option(OMNILRF_BUILD_PROGRAM "Build the experiments, the omnilrf program and the tests that run it" ON)
 option(OMNILRF_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; see the fuzz preset)" OFF)
 
 include(GNUInstallDirs)
@@ -38,7 +42,7 @@ include(cmake/omnilrf_peers.cmake)
 add_subdirectory(solvers)
 add_subdirectory(calibration)
 add_subdirectory(experiments)
-if(OMNILRF_BUILD_BENCH)
+if(OMNILRF_BUILD_BENCH AND OMNILRF_BUILD_PROGRAM)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()

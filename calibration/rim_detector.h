@@ -47,8 +47,13 @@ struct RimDetectorOptions {
   // Edge candidates kept per ray (strongest first, plus the outermost); the rim is rarely the
   // strongest edge on every ray, but it is among the first few.
   int candidates_per_ray = 4;
-  // A candidate needs at least this |dI/dr| (gray levels per px, 8-bit scale).
-  double min_gradient = 4.0;
+  // A candidate needs at least this |dI/dr| (gray levels per px, 8-bit scale). After the
+  // smoothing a step of h gray levels peaks at h / (σ √(2π)), so 2 keeps steps of 7.5 levels: a
+  // low-light image's rim against a dark housing is that faint where the mirror shows the ceiling
+  // (rig-sim-renders: at 4 a dark corridor's rim was found on two short arcs, centre errors up to
+  // 1.4 px; at 2 on the whole circle); the bright rims of VMR and Mei's rig find the same circle
+  // (their centres' image-to-image spread drops, real-omni-centre).
+  double min_gradient = 2.0;
   // Margin from the image border where profiles stop (px): the border itself is not an edge.
   double border_margin_px = 4.0;
   // Coarse centre; the image centre when unset.

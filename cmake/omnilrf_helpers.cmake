@@ -88,9 +88,15 @@ function(omnilrf_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   omnilrf_target_warnings(${name})
   omnilrf_unity(${name})
+  # Without the program (OMNILRF_BUILD_PROGRAM off) OMNILRF_BINARY is empty and the tests that
+  # run it skip (tests/support/test_support.h, OMNILRF_REQUIRE_PROGRAM).
+  set(binary "")
+  if(OMNILRF_BUILD_PROGRAM)
+    set(binary "$<TARGET_FILE:omnilrf>")
+  endif()
   target_compile_definitions(${name} PRIVATE
       OMNILRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      OMNILRF_BINARY="$<TARGET_FILE:omnilrf>")
+      OMNILRF_BINARY="${binary}")
   include(GoogleTest)
   if(NOT ARG_COST)
     set(ARG_COST 0)

@@ -36,9 +36,11 @@
 #include "experiments/io/pairs_csv.h"
 #include "experiments/io/result_table.h"
 #include "experiments/io/ros_bag.h"
+#include "experiments/pipelines/rig_calibration.h"
 #include "models/camera/image_io.h"
 #include "models/camera/image_ops.h"
 #include "models/core/error.h"
+#include "models/sensors/lrf_spec.h"
 
 namespace omnilrf::experiments::cli {
 namespace {
@@ -328,29 +330,52 @@ void AddDistancePixelCommand(CLI::App& calibrate) {
 
 }  // namespace
 
-std::vector<calibration::AnglePair> AnglePairsFromScanAndImage(const std::string& scan_path,
-                                                               const std::string& image_path,
-                                                               const Eigen::Vector2d& centre,
-                                                               double min_radius_px,
-                                                               double max_radius_px) {
-  const io::CarmenLog log = io::ReadLaserLog(scan_path);
-  if (log.scans.empty()) throw core::DataError(scan_path, 0, "no laser scan in the log");
-  const cv::Mat image = camera::LoadColorImage(image_path);
-  const camera::PanoramaOptions panorama{
-      .centre_px = centre, .min_radius_px = min_radius_px, .max_radius_px = max_radius_px};
-  calibration::AngleFeatures features;
-  features.lrf_degrees = calibration::ScanCornerDegrees(log.scans.front().scan);
-  for (const auto& line : camera::DetectVerticalLines(camera::UnwrapPanorama(image, panorama),
-                                                      panorama, {.min_length_fraction = 0.08})
-                              .lines) {
-    features.camera_degrees.push_back(line.azimuth_degrees);
+std::string LrfOptionHelp() {
+  std::string names;
+  for (const std::string& name : sensors::LrfSpec::KnownNames()) {
+    names += (names.empty() ? "" : ", ") + name;
   }
-  std::cout << features.lrf_degrees.size() << " LRF corners, " << features.camera_degrees.size()
-            << " vertical lines\n";
+  return "the LRF that took the scans (" + names +
+         "): each break point moved back by half its beam divergence, where a first-echo LRF "
+         "reads the near surface (default: none, the midpoint of the jump's beams)";
+}
+
+calibration::AngleMatch AnglePairsFromScansAndImages(std::span<const std::string> scan_paths,
+                                                     std::span<const std::string> image_paths,
+                                                     const Eigen::Vector2d& centre,
+                                                     double min_radius_px, double max_radius_px,
+                                                     const std::string& lrf) {
+  if (scan_paths.size() != image_paths.size()) {
+    throw core::InvalidInput(std::to_string(scan_paths.size()) + " scans but " +
+                             std::to_string(image_paths.size()) +
+                             " images: give one image per scan, in the same order");
+  }
+  const calibration::ScanCornerOptions corners =
+      lrf.empty() ? calibration::ScanCornerOptions{}
+                  : pipelines::CornerOptionsFor(sensors::LrfSpec::ByName(lrf));
+  const pipelines::RigCalibrationOptions chain;
+  const camera::PanoramaOptions panorama{.centre_px = centre,
+                                         .min_radius_px = min_radius_px,
+                                         .max_radius_px = max_radius_px,
+                                         .width_px = chain.panorama_width_px};
+  std::vector<calibration::AngleFeatures> features;
+  for (size_t k = 0; k < scan_paths.size(); ++k) {
+    const io::CarmenLog log = io::ReadLaserLog(scan_paths[k]);
+    if (log.scans.empty()) throw core::DataError(scan_paths[k], 0, "no laser scan in the log");
+    features.push_back(pipelines::FindRotationFeatures(camera::LoadColorImage(image_paths[k]),
+                                                       log.scans.front().scan, panorama, corners)
+                           .features);
+    std::cout << image_paths[k] << ": " << features.back().lrf_degrees.size() << " LRF corners, "
+              << features.back().camera_degrees.size() << " vertical lines\n";
+  }
   try {
-    return calibration::MatchAngles(std::span(&features, 1)).pairs;
+    return calibration::MatchAngles(features, chain.angle_match);
   } catch (const core::InvalidInput& e) {
-    throw core::DataError(image_path, 0, e.what());
+    const std::string poses = scan_paths.size() > 1
+                                  ? " (pooled over " + std::to_string(scan_paths.size()) + " poses)"
+                                  : std::string();
+    throw core::DataError(image_paths.empty() ? std::string("--scan") : image_paths.front(), 0,
+                          e.what() + poses);
   }
 }
 
@@ -359,8 +384,9 @@ namespace {
 void AddRotationCommand(CLI::App& calibrate) {
   struct Args {
     std::string pairs;
-    std::string scan;
-    std::string image;
+    std::vector<std::string> scans;
+    std::vector<std::string> images;
+    std::string lrf;
     std::vector<double> centre;
     double min_radius_px = 65.0;
     double max_radius_px = 375.0;
@@ -375,10 +401,14 @@ void AddRotationCommand(CLI::App& calibrate) {
   CLI::Option* pairs_option =
       command->add_option("--pairs", args->pairs, "CSV: lrf_degrees,camera_degrees per line");
   CLI::Option* scan_option = command->add_option(
-      "--scan", args->scan,
+      "--scan", args->scans,
       "CARMEN log whose first scan is matched with --image (LRF break and angular points vs the "
-      "image's vertical lines, paired automatically)");
-  command->add_option("--image", args->image, "omnidirectional image taken with --scan");
+      "image's vertical lines, paired automatically); repeat with --image for more rig poses, "
+      "pooled");
+  command->add_option("--image", args->images,
+                      "omnidirectional image taken with --scan (one per --scan, in order)");
+  command->add_option("--lrf", args->lrf, LrfOptionHelp())
+      ->check(CLI::IsMember(sensors::LrfSpec::KnownNames()));
   command
       ->add_option("--centre", args->centre,
                    "projection centre U V (px; default: the rig file's \"centre\")")
@@ -395,10 +425,11 @@ void AddRotationCommand(CLI::App& calibrate) {
     std::vector<calibration::AnglePair> pairs;
     if (!args->pairs.empty()) {
       for (const auto& [a, b] : io::ReadPairsCsv(args->pairs)) pairs.push_back({a, b});
-    } else if (!args->scan.empty() && !args->image.empty()) {
+    } else if (!args->scans.empty() && !args->images.empty()) {
       const Eigen::Vector2d centre = CentreFrom(args->centre, rig, "calibrate rotation: --scan");
-      pairs = AnglePairsFromScanAndImage(args->scan, args->image, centre, args->min_radius_px,
-                                         args->max_radius_px);
+      pairs = AnglePairsFromScansAndImages(args->scans, args->images, centre, args->min_radius_px,
+                                           args->max_radius_px, args->lrf)
+                  .pairs;
     } else {
       throw core::InvalidInput("calibrate rotation: give --pairs CSV, or --scan LOG and --image F");
     }

@@ -22,6 +22,7 @@
 #include "experiments/pipelines/camera_calibration.h"
 #include "models/camera/image_io.h"
 #include "models/core/error.h"
+#include "models/sensors/lrf_spec.h"
 
 namespace omnilrf::experiments::cli {
 namespace {
@@ -100,8 +101,9 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
     std::string out;
     std::string json;
     std::string report;
-    std::string scan;
-    std::string scan_image;
+    std::vector<std::string> scans;
+    std::vector<std::string> scan_images;
+    std::string lrf;
     double min_radius_px = 65.0;
     double max_radius_px = 375.0;
   };
@@ -145,12 +147,15 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
                       "write overlays: each view's given (green) and reprojected (red) corners, "
                       "the rim (PNG)");
   command->add_option(
-      "--scan", args->scan,
+      "--scan", args->scans,
       "CARMEN log whose first scan was taken with --scan-image: adds the LRF ↔ "
-      "camera rotation offset (as calibrate rotation --scan, about the rim centre)");
-  command->add_option("--scan-image", args->scan_image,
-                      "the omnidirectional image taken with --scan (default: the first of "
-                      "--images)");
+      "camera rotation offset (as calibrate rotation --scan, about the rim centre); repeat "
+      "with --scan-image for more rig poses, pooled");
+  command->add_option("--scan-image", args->scan_images,
+                      "the omnidirectional image taken with --scan, one per --scan in order "
+                      "(default, for one --scan: the first of --images)");
+  command->add_option("--lrf", args->lrf, "--scan: " + LrfOptionHelp())
+      ->check(CLI::IsMember(sensors::LrfSpec::KnownNames()));
   command->add_option("--min-radius", args->min_radius_px, "--scan: panorama inner radius (px)")
       ->capture_default_str();
   command->add_option("--max-radius", args->max_radius_px, "--scan: panorama outer radius (px)")
@@ -173,15 +178,17 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
     PrintCalibration(run);
     if (run.rim) rig.centre = run.rim;
     rig.camera = run.Best();
-    if (!args->scan.empty()) {
+    if (!args->scans.empty()) {
       if (!rig.centre) {
         throw core::DataError(args->input.images_dir, 0,
                               "--scan needs the projection centre, and no image shows the rim");
       }
-      const std::string image = args->scan_image.empty() ? run.images.front() : args->scan_image;
+      std::vector<std::string> images = args->scan_images;
+      if (images.empty() && args->scans.size() == 1) images.push_back(run.images.front());
       const calibration::RotationOffset r =
-          calibration::FitRotationOffset(AnglePairsFromScanAndImage(
-              args->scan, image, rig.centre->centre_px, args->min_radius_px, args->max_radius_px));
+          AnglePairsFromScansAndImages(args->scans, images, rig.centre->centre_px,
+                                       args->min_radius_px, args->max_radius_px, args->lrf)
+              .offset;
       std::cout << "rotation offset " << FormatFixed(r.offset_degrees, 3) << " ± "
                 << FormatFixed(r.standard_error_degrees, 3) << " deg over "
                 << r.differences_degrees.size() << " pairs\n";

@@ -5,11 +5,13 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "calibration/angle_matching.h"
+#include "models/core/pose2.h"
 
 namespace omnilrf::experiments::cli {
 
@@ -21,6 +23,15 @@ std::string DefaultDataDir();
 // Adds `--scan-topic TOPIC` (for a ROS1 .bag input: the sensor_msgs/LaserScan topic to read;
 // default: the bag's only one).
 void AddScanTopicOption(CLI::App* command, std::string* scan_topic);
+
+// `--x`, `--y` (m) and `--theta-deg` (deg) on `command`: a pose in a scene's frame, the scene's
+// sensor pose unless one of them is given (then the others default to 0).
+struct PoseOptions {
+  double x_meters = 0.0, y_meters = 0.0, theta_degrees = 0.0;
+  void Add(CLI::App* command, const std::string& what);
+  core::Pose2 Or(const core::Pose2& sensor_pose) const;
+  CLI::App* command = nullptr;
+};
 
 // Number checks for options, whose failure says the rule ("--resolution: must be > 0, got -1");
 // CLI11's own PositiveNumber prints its whole range up to the largest double instead.
@@ -53,14 +64,22 @@ void AddCalibrateCommand(CLI::App& app);
 // AddCalibrateCommand.
 void AddCalibrateRigCommand(CLI::App& calibrate);
 void AddCalibrateFormatCommands(CLI::App& calibrate);
-// The LRF corners of the first scan of a CARMEN log (`scan_path`) paired with the vertical lines
-// of the panorama of `image_path` about `centre` between the radii (px): the pairs of
-// `calibrate rotation --scan`. Prints the feature counts; throws core::DataError naming the file.
-std::vector<calibration::AnglePair> AnglePairsFromScanAndImage(const std::string& scan_path,
-                                                               const std::string& image_path,
-                                                               const Eigen::Vector2d& centre,
-                                                               double min_radius_px,
-                                                               double max_radius_px);
+// The rotation step of `calibrate rotation --scan` and `calibrate rig --scan`: per rig pose k, the
+// LRF corners of the first scan of the CARMEN log scan_paths[k] against the vertical lines of the
+// panorama of image_paths[k] about `centre` between the radii (px), found as the rig chain finds
+// them (pipelines::FindRotationFeatures, its panorama width and pairing tolerances), pooled over
+// the poses and paired automatically. `lrf` names the LRF that took the scans ("" = none: break
+// points at the plain midpoint of their jump; a first-echo LRF's are moved back by half its beam
+// divergence, pipelines::Lms100CornerOptions). Prints the feature counts; throws core::DataError
+// naming the file (no scan, too few pairs) and core::InvalidInput for unequal counts or an
+// unknown LRF.
+// The help of the rotation step's --lrf option (the names sensors::LrfSpec knows).
+std::string LrfOptionHelp();
+calibration::AngleMatch AnglePairsFromScansAndImages(std::span<const std::string> scan_paths,
+                                                     std::span<const std::string> image_paths,
+                                                     const Eigen::Vector2d& centre,
+                                                     double min_radius_px, double max_radius_px,
+                                                     const std::string& lrf);
 void AddSweepCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddTrackCommand(CLI::App& app);

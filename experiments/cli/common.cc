@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "experiments/cli/command.h"
+#include "models/core/angles.h"
 #include "models/core/error.h"
 
 namespace omnilrf::experiments::cli {
@@ -69,6 +70,20 @@ CLI::Validator NumberRule(bool (*holds)(double), const std::string& rule) {
 }
 
 }  // namespace
+
+void PoseOptions::Add(CLI::App* app, const std::string& what) {
+  command = app;
+  app->add_option("--x", x_meters, what + " x (m; default: the scene's sensor pose)");
+  app->add_option("--y", y_meters, what + " y (m)");
+  app->add_option("--theta-deg", theta_degrees, what + " heading (deg)");
+}
+
+core::Pose2 PoseOptions::Or(const core::Pose2& sensor_pose) const {
+  if (command->count("--x") || command->count("--y") || command->count("--theta-deg")) {
+    return core::Pose2(x_meters, y_meters, core::DegreesToRadians(theta_degrees));
+  }
+  return sensor_pose;
+}
 
 CLI::Validator Positive() {
   return NumberRule([](double v) { return v > 0.0; }, "> 0");

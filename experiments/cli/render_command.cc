@@ -22,8 +22,7 @@ void AddRenderCommand(CLI::App& app) {
     std::string scene = "corridor-4f";
     std::string out;
     std::string truth;
-    double x = 0.0, y = 0.0, theta_degrees = 0.0;
-    bool at_sensor_pose = true;
+    PoseOptions pose;
     double time_seconds = 0.0;
     int walkers = 3;
     double board_radius_meters = 1.1;
@@ -42,9 +41,7 @@ void AddRenderCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--out", args->out, "output PNG")->required();
   command->add_option("--truth", args->truth, "truth JSON (default: OUT with .json)");
-  command->add_option("--x", args->x, "rig x (m; default: the scene's sensor pose)");
-  command->add_option("--y", args->y, "rig y (m)");
-  command->add_option("--theta-deg", args->theta_degrees, "rig heading (deg)");
+  args->pose.Add(command, "rig");
   command->add_option("--time", args->time_seconds, "walkers' instant (s)")->capture_default_str();
   command->add_option("--walkers", args->walkers, "seeded walkers around the rig")
       ->capture_default_str()
@@ -67,10 +64,7 @@ void AddRenderCommand(CLI::App& app) {
                       "`calibrate mirror --px-per-mm 25`)");
   command->callback([args, command] {
     world::Scene scene = world::LoadScene(args->scene);
-    core::Pose2 pose = scene.sensor_pose();
-    if (command->count("--x") || command->count("--y") || command->count("--theta-deg")) {
-      pose = core::Pose2(args->x, args->y, core::DegreesToRadians(args->theta_degrees));
-    }
+    const core::Pose2 pose = args->pose.Or(scene.sensor_pose());
     const Eigen::Vector2d position(pose.x(), pose.y());
     const std::vector<world::Walker> walkers =
         camera::PlaceWalkers(scene, position, args->walkers, args->seed);

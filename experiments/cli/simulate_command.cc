@@ -22,6 +22,7 @@ void AddSimulateCommand(CLI::App& app) {
     std::string sensor;
     int scans = 100;
     std::uint64_t seed = 1;
+    PoseOptions pose;
     bool list = false;
   };
   auto args = std::make_shared<Args>();
@@ -38,6 +39,7 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
   command->add_option("--seed", args->seed, "seed of the noise")->capture_default_str();
+  args->pose.Add(command, "sensor");
   command->add_flag("--list", args->list, "list the built-in scenes and exit");
   command->callback([args] {
     if (args->list) {
@@ -53,17 +55,18 @@ void AddSimulateCommand(CLI::App& app) {
     Progress progress(ShowProgress());
     std::vector<io::CarmenScanToWrite> records;
     nlohmann::json poses = nlohmann::json::array();
+    const core::Pose2 pose = args->pose.Or(scene.sensor_pose());
     for (int i = 0; i < args->scans; ++i) {
       const double time = i * simulator.spec().scan_time_seconds;
-      records.push_back({.scan = simulator.Simulate(scene, scene.sensor_pose(),
-                                                    scene.sensor_height_meters(), time, rng),
-                         .robot_pose = scene.sensor_pose(),
-                         .laser_pose = scene.sensor_pose(),
-                         .odometry_pose = scene.sensor_pose()});
+      records.push_back(
+          {.scan = simulator.Simulate(scene, pose, scene.sensor_height_meters(), time, rng),
+           .robot_pose = pose,
+           .laser_pose = pose,
+           .odometry_pose = pose});
       poses.push_back({{"time_seconds", time},
-                       {"x_meters", scene.sensor_pose().x()},
-                       {"y_meters", scene.sensor_pose().y()},
-                       {"theta_radians", scene.sensor_pose().theta()}});
+                       {"x_meters", pose.x()},
+                       {"y_meters", pose.y()},
+                       {"theta_radians", pose.theta()}});
       progress.Set("simulate " + scene.name(), static_cast<double>(i + 1) / args->scans);
     }
     progress.Finish();

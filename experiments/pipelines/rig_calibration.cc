@@ -121,9 +121,25 @@ std::vector<core::Pose2> RigCalibrationOptions::DefaultRotationViews() {
           pose(-0.3, 0.4, -65.0)};
 }
 
+calibration::ScanCornerOptions CornerOptionsFor(const sensors::LrfSpec& spec) {
+  return {.near_edge_widening_degrees = 0.5 * core::RadiansToDegrees(spec.beam_divergence_radians)};
+}
+
 calibration::ScanCornerOptions Lms100CornerOptions() {
-  const double divergence = sensors::LrfSpec::ByName("lms100").beam_divergence_radians;
-  return {.near_edge_widening_degrees = 0.5 * core::RadiansToDegrees(divergence)};
+  return CornerOptionsFor(sensors::LrfSpec::ByName("lms100"));
+}
+
+RotationFeatures FindRotationFeatures(const cv::Mat& image, const sensors::LaserScan& scan,
+                                      const camera::PanoramaOptions& panorama,
+                                      const calibration::ScanCornerOptions& corners) {
+  RotationFeatures found{.panorama = camera::UnwrapPanorama(image, panorama)};
+  found.lines =
+      camera::DetectVerticalLines(found.panorama, panorama, {.min_length_fraction = 0.08});
+  found.features.lrf_degrees = calibration::ScanCornerDegrees(scan, corners);
+  for (const auto& line : found.lines.lines) {
+    found.features.camera_degrees.push_back(line.azimuth_degrees);
+  }
+  return found;
 }
 
 std::vector<RotationView> RenderRotationViews(
@@ -142,15 +158,12 @@ std::vector<RotationView> RenderRotationViews(
           AnnulusMask(camera, panorama.centre_px, panorama.min_radius_px, panorama.max_radius_px);
     }
     view.image = camera::RenderOmniImage(scene, {}, camera, view.rig, render);
-    view.panorama = camera::UnwrapPanorama(view.image, panorama);
-    view.lines =
-        camera::DetectVerticalLines(view.panorama, panorama, {.min_length_fraction = 0.08});
     core::Rng lrf_rng(core::DeriveSeed(seed, "lrf", k));
     view.scan = lrf.Simulate(scene, view.rig.pose, lrf_height_meters, 0.0, lrf_rng);
-    view.features.lrf_degrees = calibration::ScanCornerDegrees(view.scan, corners);
-    for (const auto& line : view.lines.lines) {
-      view.features.camera_degrees.push_back(line.azimuth_degrees);
-    }
+    RotationFeatures found = FindRotationFeatures(view.image, view.scan, panorama, corners);
+    view.panorama = std::move(found.panorama);
+    view.lines = std::move(found.lines);
+    view.features = std::move(found.features);
     views.push_back(std::move(view));
   }
   return views;

@@ -40,6 +40,7 @@
 #include "models/core/pose2.h"
 #include "models/people/image_confirmation.h"
 #include "models/sensors/laser_scan.h"
+#include "models/sensors/lrf_spec.h"
 #include "models/world/scene.h"
 
 namespace omnilrf::pipelines {
@@ -139,6 +140,20 @@ struct RotationView {
   calibration::AngleFeatures features;  // LRF corners and line azimuths (degrees)
 };
 
+// The rotation step of one rig pose from what a user has, an omnidirectional image and the LRF
+// scan taken with it: the panorama unwrapped with `panorama` (about the calibrated centre), its
+// vertical lines, and the feature azimuths — the scan's corners (found with `corners`) and the
+// lines'. `omnilrf calibrate rig --scan` and `calibrate rotation --scan` run it on the user's
+// files, RenderRotationViews on renders.
+struct RotationFeatures {
+  cv::Mat panorama;
+  camera::VerticalLineResult lines;
+  calibration::AngleFeatures features;
+};
+RotationFeatures FindRotationFeatures(const cv::Mat& image, const sensors::LaserScan& scan,
+                                      const camera::PanoramaOptions& panorama,
+                                      const calibration::ScanCornerOptions& corners);
+
 // The rotation step's views at `rig.pose` · each of `offsets`, unwrapped with `panorama` (whose
 // centre is the calibrated one), LMS-100 corners found with `corners`. Seeds derive from `seed`
 // and the view index.
@@ -148,9 +163,10 @@ std::vector<RotationView> RenderRotationViews(
     double lrf_height_meters, std::uint64_t seed, const calibration::ScanCornerOptions& corners,
     bool mask_renders = true);
 
-// The LMS-100's corner options of the chain: break points moved by half the spec's beam
-// divergence (a datasheet value; measured on renders of corridor-5f, the plain midpoint lies
-// that far out towards the far side of each jump).
+// The corner options for scans of `spec`'s LRF: break points moved by half the spec's beam
+// divergence (a datasheet value; measured on renders of corridor-5f with the LMS-100, the plain
+// midpoint lies that far out towards the far side of each jump). Lms100CornerOptions: the chain's.
+calibration::ScanCornerOptions CornerOptionsFor(const sensors::LrfSpec& spec);
 calibration::ScanCornerOptions Lms100CornerOptions();
 
 struct RigCalibrationOnRenders {

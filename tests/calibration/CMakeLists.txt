@@ -4,4 +4,6 @@ omnilrf_add_test(calibration_test SOURCES circle_fit_test.cc fitters_test.cc int
     DEPS omnilrf::calibration omnilrf::camera omnilrf::io LABELS unit)
 omnilrf_add_test(calibration_real_data_test SOURCES calibration_real_data_test.cc
     DEPS omnilrf::calibration omnilrf::camera nlohmann_json::nlohmann_json LABELS real-data)
-add_dependencies(calibration_real_data_test omnilrf)
+if(TARGET omnilrf)
+  add_dependencies(calibration_real_data_test omnilrf)
+endif()

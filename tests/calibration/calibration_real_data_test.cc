@@ -89,6 +89,7 @@ namespace {
 // keys of --json, the models' RMS beside the data README's figures (cv::omnidir with its skew
 // free 0.333 px, OCamCalib 0.355 px), and the rig file's "camera" readable.
 TEST(RealVmrCalibrateRig, EveryModelFitsEveryViewAndTheBestBeatsScaramuzzaAndMatchesCvOmnidir) {
+  OMNILRF_REQUIRE_PROGRAM();
   OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/ocamcalib-vmr");
   const auto dir = omnilrf::testing::ScratchDir("real_vmr_calibrate_rig");
   const auto vmr = omnilrf::testing::RealDataDir() / "omni/ocamcalib-vmr";
@@ -151,6 +152,7 @@ TEST(RealVmrImages, RefinementMovesEveryReferenceCornerByTenthsOfAPixel) {
 // corners) and of nearly every view, with every view used; the centre stays within its σ-scale
 // of the reference-corner result.
 TEST(RealVmrCalibrateRig, RefinedCornersLowerTheRmsOfTheSetAndOfItsViewsBelowTheReferences) {
+  OMNILRF_REQUIRE_PROGRAM();
   OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/ocamcalib-vmr");
   const auto dir = omnilrf::testing::ScratchDir("real_vmr_calibrate_rig_refined");
   const auto vmr = omnilrf::testing::RealDataDir() / "omni/ocamcalib-vmr";

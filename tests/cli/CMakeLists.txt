@@ -1,7 +1,7 @@
-# The determinism tests reproduce every experiment (three times in a plain build, once under the
-# sanitizers): the longest tests of the run, in their own executable so they start first. Three
-# quick reproductions take minutes on two free cores and can take three times as long on a loaded
-# machine: their own timeout of 25 minutes instead of the presets' 10.
+# The determinism tests reproduce every experiment three times: the longest tests of the run, in
+# their own executable so they start first. Three quick reproductions take minutes on two free
+# cores and can take three times as long on a loaded machine: their own timeout of 25 minutes
+# instead of the presets' 10.
 file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 list(REMOVE_ITEM cli_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.cc)
 omnilrf_add_test(cli_test SOURCES ${cli_test_sources} DEPS omnilrf::tables nlohmann_json::nlohmann_json)

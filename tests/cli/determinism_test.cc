@@ -72,13 +72,11 @@ void Reproduce(const std::string& args, const fs::path& out, const fs::path& scr
 // What `reproduce --quick` must write for every experiment (the results format of DESIGN.md):
 // checked on the first run of the determinism test, so the suite runs the quick reproduction
 // three times (twice with one seed, once with another), not four.
-void ExpectEveryExperimentInTheResultsFormat(const fs::path& out,
-                                             const std::set<std::string>& left_out = {}) {
+void ExpectEveryExperimentInTheResultsFormat(const fs::path& out) {
   using ::testing::HasSubstr;
   using ::testing::StartsWith;
   const std::string report = Slurp(out / "REPORT.md");
   for (const auto& e : omnilrf::experiments::tables::Registry()) {
-    if (left_out.count(e.id)) continue;
     SCOPED_TRACE(e.id);
     const fs::path json_path = out / (e.id + ".json");
     ASSERT_TRUE(fs::exists(json_path));
@@ -112,33 +110,8 @@ void ExpectEveryExperimentInTheResultsFormat(const fs::path& out,
   EXPECT_NEAR(total, 100.0, 1e-9);
 }
 
-// Under AddressSanitizer the point is every experiment's code once, not its repetition: the
-// sanitizer run (.ci/run) does one pass, the plain build checks the bytes. The pass leaves out the
-// experiments that run the robot pipeline over whole simulated cases (the pedestrian tables and
-// filter-people: half of the pass's time under the sanitizer, 520 of 995 s); their code runs under
-// the sanitizer in the RobotPipeline and pedestrian-case tests.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kUnderSanitizer = true;
-#else
-constexpr bool kUnderSanitizer = false;
-#endif
-const std::set<std::string> kRobotScaleExperiments = {"table-5.11", "table-5.12", "filter-people"};
-
 TEST(Determinism, EveryExperimentInTheResultsFormatAndTwiceWithTheSameSeedTheSameBytes) {
   const fs::path dir = ScratchDir("determinism_same_seed");
-  if (kUnderSanitizer) {
-    std::string ids, left_out;
-    for (const auto& e : omnilrf::experiments::tables::Registry()) {
-      std::string& list = kRobotScaleExperiments.count(e.id) ? left_out : ids;
-      list += (list.empty() ? "" : ",") + e.id;
-    }
-    // A renamed experiment would silently leave the list: every left-out id is registered.
-    ASSERT_EQ(omnilrf::experiments::tables::SelectExperiments(left_out).size(),
-              kRobotScaleExperiments.size());
-    Reproduce("--quick --seed 7 --only " + ids, dir / "a", dir);
-    ExpectEveryExperimentInTheResultsFormat(dir / "a", kRobotScaleExperiments);
-    GTEST_SKIP() << "one pass under the sanitizer; the byte comparison runs in the plain build";
-  }
   Reproduce("--quick --seed 7", dir / "a", dir);
   ExpectEveryExperimentInTheResultsFormat(dir / "a");
   Reproduce("--quick --seed 7", dir / "b", dir);

@@ -81,6 +81,60 @@ TEST(RenderCli, RotationOffsetFromASimulatedScanAndARender) {
   EXPECT_GE(r["pairs"].get<int>(), 5);
 }
 
+// Several rig poses pooled, as a user calibrates: per pose a simulated LMS-100 scan and a render
+// at the same pose (simulate / render --x --y --theta-deg), matched with the LMS-100's break-point
+// correction (--lrf). Unequal scan and image counts are one line, exit 2.
+TEST(RenderCli, RotationOffsetPooledOverRigPosesWithTheLrfNamed) {
+  const fs::path dir = omnilrf::testing::ScratchDir("render_cli_rotation_poses");
+  ASSERT_EQ(RunOmnilrf("simulate --scene corridor-5f --sensor lms100 --scans 1 --out '" +
+                           (dir / "at").string() + "'",
+                       dir)
+                .exit_code,
+            0);
+  const auto at = nlohmann::json::parse(Slurp(dir / "at" / "truth.json"))["poses"][0];
+  const double x = at["x_meters"], y = at["y_meters"], theta = at["theta_radians"];
+  // Rig poses relative to the sensor pose: (dx, dy) in m, dθ in degrees.
+  const double offsets[3][3] = {{0.0, 0.0, 0.0}, {0.4, 0.3, 25.0}, {-0.4, -0.3, -30.0}};
+  std::string files;
+  for (int k = 0; k < 3; ++k) {
+    const double px = x + std::cos(theta) * offsets[k][0] - std::sin(theta) * offsets[k][1];
+    const double py = y + std::sin(theta) * offsets[k][0] + std::cos(theta) * offsets[k][1];
+    const double heading = theta * 180.0 / M_PI + offsets[k][2];
+    const std::string pose = " --x " + std::to_string(px) + " --y " + std::to_string(py) +
+                             " --theta-deg " + std::to_string(heading);
+    const fs::path sim = dir / ("sim" + std::to_string(k));
+    const std::string image = (dir / ("pose" + std::to_string(k) + ".png")).string();
+    ASSERT_EQ(RunOmnilrf("simulate --scene corridor-5f --sensor lms100 --scans 1 --out '" +
+                             sim.string() + "'" + pose,
+                         dir)
+                  .exit_code,
+              0);
+    ASSERT_EQ(RunOmnilrf("render --scene corridor-5f --walkers 0 --board-radius 0 --out '" + image +
+                             "'" + pose,
+                         dir)
+                  .exit_code,
+              0);
+    files += " --scan '" + (sim / "scans.log").string() + "' --image '" + image + "'";
+  }
+  const CliRun rotation =
+      RunOmnilrf("calibrate rotation" + files + " --lrf lms100 --centre 530 394 --json '" +
+                     (dir / "rotation.json").string() + "'",
+                 dir);
+  ASSERT_EQ(rotation.exit_code, 0) << rotation.err;
+  const auto r = nlohmann::json::parse(Slurp(dir / "rotation.json"));
+  EXPECT_NEAR(r["offset_degrees"].get<double>(), 4.75, 0.2);
+  EXPECT_GE(r["pairs"].get<int>(), 10);
+  const CliRun unequal = RunOmnilrf(
+      "calibrate rotation --scan '" + (dir / "sim0" / "scans.log").string() + "' --scan '" +
+          (dir / "sim1" / "scans.log").string() + "' --image '" + (dir / "pose0.png").string() +
+          "' --centre 530 394 --json '" + (dir / "unequal.json").string() + "'",
+      dir);
+  EXPECT_EQ(unequal.exit_code, 2);
+  EXPECT_THAT(unequal.err, HasSubstr("2 scans but 1 images"));
+  EXPECT_EQ(std::count(unequal.err.begin(), unequal.err.end(), '\n'), 1);
+  EXPECT_FALSE(fs::exists(dir / "unequal.json"));
+}
+
 // A BGR image dark inside `radius` about (400, 350), bright outside.
 std::string WriteBandImage(const fs::path& dir, double radius) {
   cv::Mat image(700, 800, CV_8UC3);

@@ -287,6 +287,7 @@ TEST(PedestrianBadInput, WrongImageSizeIsAClearError) {
 }
 
 TEST(PedestrianBadInput, UnknownScenarioListsTheKnownOnes) {
+  OMNILRF_REQUIRE_PROGRAM();
   try {
     PedestrianCaseByName("case-3");
     FAIL() << "no error";

@@ -13,6 +13,7 @@ namespace {
 using ::testing::HasSubstr;
 
 TEST(RealPeople, TrackCommandScoresTheLabelledRecording) {
+  OMNILRF_REQUIRE_PROGRAM();
   OMNILRF_SKIP_WITHOUT_REAL_DATA("people");
   const auto folder = testing::RealDataDir() / "people" / "general_tracking_moving_1";
   const auto dir = testing::ScratchDir("people_track");
@@ -39,6 +40,7 @@ TEST(RealPeople, TrackCommandScoresTheLabelledRecording) {
 // The recording's original ROS bag gives what its text conversion gives (the check):
 // the same frames and MOTA; `inspect` lists its topics and what omnilrf uses.
 TEST(RealPeople, TheBagScoresAsItsTextConversion) {
+  OMNILRF_REQUIRE_PROGRAM();
   OMNILRF_SKIP_WITHOUT_REAL_DATA("people");
   const auto folder = testing::RealDataDir() / "people" / "general_tracking_moving_1";
   const auto dir = testing::ScratchDir("people_track_bag");

@@ -151,6 +151,7 @@ TEST(DynamicMap, AWallsNoisyEndPointsDoNotFlickerAsDynamic) {
 }
 
 TEST(RunCommand, BadInputsGiveOneLineAndWriteNothing) {
+  OMNILRF_REQUIRE_PROGRAM();
   const auto scratch = testing::ScratchDir("robot-run-bad");
   const std::string out = (scratch / "out").string();
   for (const std::string& args :

@@ -55,6 +55,15 @@ struct CliRun {
   std::string err;
 };
 
+// Skips the current test when the build has no `omnilrf` program (OMNILRF_BUILD_PROGRAM off, as
+// in the sanitizer preset): the first statement of every test that runs it.
+#define OMNILRF_REQUIRE_PROGRAM()                                                  \
+  do {                                                                             \
+    if (std::string(OMNILRF_BINARY).empty()) {                                     \
+      GTEST_SKIP() << "built without the omnilrf program (OMNILRF_BUILD_PROGRAM)"; \
+    }                                                                              \
+  } while (false)
+
 // Runs `omnilrf <args>` (shell words) with stdin closed, capturing stdout and stderr in `scratch`.
 inline CliRun RunOmnilrf(const std::string& args, const std::filesystem::path& scratch) {
   const std::filesystem::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";

@@ -35,5 +35,33 @@ TEST(SimulatedBounds, QuarticFittedToRenderedPairsIsWithinAPixel) {
                                       "table-5.5-sim-fig-5.19.png"));
 }
 
+// Issue 20's bounds on the image steps of calibrate rig (rig-sim-renders), on the quick run's
+// three seeded rigs: every step finds its value, the rim centre within 0.5 px and the rotation
+// offset within 0.2 deg and its 3 sigma on each.
+TEST(SimulatedBounds, RimCentreAndRotationOffsetOnSeededRendersAreWithinTheIssuesBounds) {
+  const auto selected = SelectExperiments("rig-sim-renders");
+  ASSERT_EQ(selected.size(), 1u);
+  RunContext context;
+  context.quick = true;
+  context.out_dir = testing::ScratchDir("rig-sim-renders").string();
+  const io::ResultTable result = selected[0]->run(context);
+  ASSERT_EQ(result.table.rows.size(), 1u);
+  const auto text = [](const io::Table& table, size_t row, const std::string& column) {
+    for (size_t c = 0; c < table.columns.size(); ++c) {
+      if (table.columns[c] == column) return std::get<std::string>(table.rows.at(row).at(c));
+    }
+    ADD_FAILURE() << "no column " << column;
+    return std::string();
+  };
+  EXPECT_EQ(Column(result.table, 0, "trials"), 3.0);
+  EXPECT_EQ(Column(result.table, 0, "trials with a step failing"), 0.0);
+  EXPECT_EQ(text(result.table, 0, "rim centre within 0.5 px"), "3 of 3");
+  EXPECT_EQ(text(result.table, 0, "rotation offset within 0.2 deg"), "3 of 3");
+  ASSERT_TRUE(result.trials.has_value());
+  for (size_t row = 0; row < result.trials->rows.size(); ++row) {
+    EXPECT_EQ(text(*result.trials, row, "rotation offset within 3 sigma"), "yes") << row;
+  }
+}
+
 }  // namespace
 }  // namespace omnilrf::experiments::tables
