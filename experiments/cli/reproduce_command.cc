@@ -1,6 +1,9 @@
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <thread>
 
 #include "experiments/cli/command.h"
 #include "experiments/cli/progress.h"
@@ -16,6 +19,9 @@ void AddReproduceCommand(CLI::App& app) {
     bool quick = false;
     bool full = false;
     std::uint64_t seed = 1;
+    // Experiments at once: the machine's hardware threads, at most 8 (each holds its own scenes,
+    // logs and renders).
+    int jobs = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
     bool list = false;
   };
   auto args = std::make_shared<Args>();
@@ -30,6 +36,12 @@ void AddReproduceCommand(CLI::App& app) {
                     "also the heavier variants (real-relations: every solver on every log; "
                     "real-basin-*: the peer adapters PCL, MRPT, Open3D beside omnilrf's solvers)");
   command->add_option("--seed", args->seed, "base seed of every trial")->capture_default_str();
+  command
+      ->add_option("--jobs", args->jobs,
+                   "experiments run at once (default: the hardware threads, at most 8); the "
+                   "files are the same for any count, only the timings differ")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   command->add_flag("--list", args->list, "list the experiment ids and titles, run nothing");
   AddDataDirOption(command, &args->data_dir);
   command->callback([args] {
@@ -40,7 +52,19 @@ void AddReproduceCommand(CLI::App& app) {
     // Validate the selection before anything is created on disk.
     const auto selected = tables::SelectExperiments(args->only);
     auto progress = std::make_shared<Progress>(ShowProgress());
-    auto label = std::make_shared<std::string>();
+    // The running experiments' progress (index → fraction) and how many have finished.
+    auto running = std::make_shared<std::map<size_t, double>>();
+    auto finished = std::make_shared<size_t>(0);
+    auto show = [progress, running, finished](size_t n,
+                                              const std::vector<const tables::Experiment*>& ids) {
+      std::string label = "[" + std::to_string(*finished) + "/" + std::to_string(n) + " done]";
+      double total = static_cast<double>(*finished);
+      for (const auto& [i, f] : *running) {
+        label += " " + ids[i]->id;
+        total += f;
+      }
+      progress->Set(label, total / static_cast<double>(n));
+    };
     tables::ReproduceOptions options;
     options.out_dir = args->out;
     options.data_dir = args->data_dir;
@@ -48,11 +72,19 @@ void AddReproduceCommand(CLI::App& app) {
     options.full = args->full;
     options.seed = args->seed;
     options.command_line = CommandLine();
-    options.on_start = [progress, label](size_t i, size_t n, const tables::Experiment& e) {
-      *label = "[" + std::to_string(i + 1) + "/" + std::to_string(n) + "] " + e.id;
-      progress->Set(*label, 0.0);
+    options.jobs = args->jobs;
+    options.on_start = [=](size_t i, size_t n, const tables::Experiment&) {
+      (*running)[i] = 0.0;
+      show(n, selected);
     };
-    options.on_progress = [progress, label](double f) { progress->Set(*label, f); };
+    options.on_progress = [=](size_t i, double f) {
+      if (f >= 1.0 && running->erase(i) > 0) {
+        ++*finished;
+      } else if (f < 1.0) {
+        (*running)[i] = f;
+      }
+      show(selected.size(), selected);
+    };
     const auto results = tables::Reproduce(selected, options);
     progress->Finish();
     for (const auto& r : results) {

@@ -28,6 +28,9 @@ struct Experiment {
   std::string id;
   std::string title;
   std::function<io::ResultTable(const RunContext&)> run;
+  // Roughly how long the default run takes relative to the others (s on a 2-core machine;
+  // scheduling only: a parallel reproduction starts the costliest first, as CTest's COST does).
+  double cost_seconds = 0.0;
 };
 
 // Every registered experiment, in report order.
@@ -44,10 +47,15 @@ struct ReproduceOptions {
   bool full = false;
   std::uint64_t seed = 1;
   std::string command_line;  // recorded in manifest.json
-  // Called before each experiment starts (index, count, experiment) and with its progress.
+  // Experiments run at once, each on its own thread (every experiment is a pure function of its
+  // RunContext, so the files are the same bytes for any count; only the timing fields differ).
+  int jobs = 1;
+  // Called before each experiment starts (its index in the selection, the count, experiment) and
+  // with its progress, 1 once it has finished; with jobs > 1 from the worker threads, one call at
+  // a time.
   std::function<void(size_t index, size_t count, const Experiment&)> on_start =
       [](size_t, size_t, const Experiment&) {};
-  std::function<void(double fraction)> on_progress = [](double) {};
+  std::function<void(size_t index, double fraction)> on_progress = [](size_t, double) {};
 };
 
 // Runs the experiments and writes DIR/<id>.json, DIR/<id>.csv, figures, DIR/REPORT.md and

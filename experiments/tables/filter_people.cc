@@ -64,7 +64,7 @@ io::ResultTable RunFilterPeople(const RunContext& context) {
 Experiment FilterPeople() {
   return {"filter-people",
           "Pedestrians left out of matching and mapping (§4.3.4), crowded corridor, per solver",
-          RunFilterPeople};
+          RunFilterPeople, /*cost_seconds=*/120};
 }
 
 }  // namespace omnilrf::experiments::tables

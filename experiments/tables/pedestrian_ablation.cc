@@ -70,7 +70,7 @@ Experiment PedestrianAblation() {
   return {
       "pedestrian-ablation",
       "Pedestrian pipeline ablation: laser only, + head test, + colour tracker, + Kalman fusion",
-      RunAblation};
+      RunAblation, /*cost_seconds=*/70};
 }
 
 }  // namespace omnilrf::experiments::tables

@@ -12,7 +12,8 @@ Experiment RealBasinAces() {
                                         .stride = 2,
                                         .full_pairs = 220};
   return {log.id, "Convergence basin of the scan matchers on the aces log (stride 2)",
-          [](const RunContext& context) { return real_basin::RunBasinExperiment(log, context); }};
+          [](const RunContext& context) { return real_basin::RunBasinExperiment(log, context); },
+          /*cost_seconds=*/35};
 }
 
 }  // namespace omnilrf::experiments::tables

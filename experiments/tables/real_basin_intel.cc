@@ -12,7 +12,8 @@ Experiment RealBasinIntel() {
                                         .stride = 3,
                                         .full_pairs = 303};
   return {log.id, "Convergence basin of the scan matchers on the intel log (stride 3)",
-          [](const RunContext& context) { return real_basin::RunBasinExperiment(log, context); }};
+          [](const RunContext& context) { return real_basin::RunBasinExperiment(log, context); },
+          /*cost_seconds=*/35};
 }
 
 }  // namespace omnilrf::experiments::tables

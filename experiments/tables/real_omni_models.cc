@@ -136,7 +136,7 @@ Experiment RealOmniModels() {
   return {"real-omni-models",
           "Central camera models (Scaramuzza, unified, EUCM, double sphere) by bundle adjustment "
           "on real catadioptric corners, beside cv::omnidir",
-          RunRealOmniModels};
+          RunRealOmniModels, /*cost_seconds=*/30};
 }
 
 }  // namespace omnilrf::experiments::tables

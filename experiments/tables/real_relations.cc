@@ -372,7 +372,7 @@ Experiment RealRelations() {
       "real-relations",
       "Localisation with and without loop closure on intel, aces and fr079: Kümmerle et al. 2009 "
       "relation errors",
-      RunRealRelations};
+      RunRealRelations, /*cost_seconds=*/190};
 }
 
 }  // namespace omnilrf::experiments::tables

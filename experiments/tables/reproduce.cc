@@ -5,12 +5,17 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <opencv2/core/version.hpp>
 #include <set>
+#include <thread>
 
 #include "experiments/io/atomic_file.h"
 #include "experiments/tables/experiment.h"
@@ -101,6 +106,7 @@ nlohmann::json Manifest(const std::vector<io::ResultTable>& results,
       {"command_line", options.command_line},
       {"quick", options.quick},
       {"full", options.full},
+      {"jobs", options.jobs},
       {"seeds", {options.seed}},
       {"data_dir", options.data_dir},
       {"experiments", experiments},
@@ -162,6 +168,71 @@ void Publish(const fs::path& staging, const fs::path& target) {
   fs::remove_all(old, ec);
 }
 
+// Runs `experiments` on options.jobs threads, the costliest first, writing each one's files into
+// `staging`; returns the results in selection order. The first exception (in selection order)
+// is rethrown after every thread has stopped; no experiment starts after one has failed.
+std::vector<io::ResultTable> RunExperiments(const std::vector<const Experiment*>& experiments,
+                                            const ReproduceOptions& options,
+                                            const std::string& staging) {
+  const size_t n = experiments.size();
+  if (n == 0) return {};
+  std::vector<size_t> order(n);
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return experiments[a]->cost_seconds > experiments[b]->cost_seconds;
+  });
+  std::vector<io::ResultTable> results(n);
+  std::vector<std::exception_ptr> errors(n);
+  std::mutex callbacks;  // on_start / on_progress one at a time
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  const auto work = [&] {
+    for (size_t k = next++; k < n && !failed; k = next++) {
+      const size_t i = order[k];
+      const Experiment& e = *experiments[i];
+      try {
+        {
+          const std::lock_guard<std::mutex> lock(callbacks);
+          options.on_start(i, n, e);
+        }
+        RunContext context{.out_dir = staging,
+                           .data_dir = options.data_dir,
+                           .quick = options.quick,
+                           .full = options.full,
+                           .seed = options.seed,
+                           .progress = [&, i](double fraction) {
+                             const std::lock_guard<std::mutex> lock(callbacks);
+                             options.on_progress(i, fraction);
+                           }};
+        core::Stopwatch watch;
+        io::ResultTable result = e.run(context);
+        result.id = e.id;
+        if (result.title.empty()) result.title = e.title;
+        result.wall_time_seconds = watch.ElapsedSeconds();
+        io::WriteResultFiles(result, staging);
+        results[i] = std::move(result);
+        const std::lock_guard<std::mutex> lock(callbacks);
+        options.on_progress(i, 1.0);
+      } catch (...) {
+        errors[i] = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  const size_t threads = std::clamp<size_t>(static_cast<size_t>(std::max(options.jobs, 1)), 1, n);
+  if (threads <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (size_t t = 0; t < threads; ++t) pool.emplace_back(work);
+    for (std::thread& t : pool) t.join();
+  }
+  for (const std::exception_ptr& error : errors) {
+    if (error) std::rethrow_exception(error);
+  }
+  return results;
+}
+
 }  // namespace
 
 std::vector<io::ResultTable> Reproduce(const std::vector<const Experiment*>& experiments,
@@ -181,23 +252,7 @@ std::vector<io::ResultTable> Reproduce(const std::vector<const Experiment*>& exp
   std::vector<io::ResultTable> results;
   try {
     SeedStaging(target, staging);
-    for (size_t i = 0; i < experiments.size(); ++i) {
-      const Experiment& e = *experiments[i];
-      options.on_start(i, experiments.size(), e);
-      RunContext context{.out_dir = staging.string(),
-                         .data_dir = options.data_dir,
-                         .quick = options.quick,
-                         .full = options.full,
-                         .seed = options.seed,
-                         .progress = options.on_progress};
-      core::Stopwatch watch;
-      io::ResultTable result = e.run(context);
-      result.id = e.id;
-      if (result.title.empty()) result.title = e.title;
-      result.wall_time_seconds = watch.ElapsedSeconds();
-      io::WriteResultFiles(result, staging.string());
-      results.push_back(std::move(result));
-    }
+    results = RunExperiments(experiments, options, staging.string());
     // The report covers every experiment whose results are in the folder, in registry order:
     // those of this run and those an earlier run left there.
     std::vector<io::ResultTable> report;

@@ -216,7 +216,7 @@ Experiment RigSim() {
           "The camera fit of calibrate rig on a simulated hyperbolic rig with known centre, in a "
           "session like a real one: principal point error, sigma and 3-sigma coverage over seeded "
           "trials",
-          RunRigSim};
+          RunRigSim, /*cost_seconds=*/20};
 }
 
 }  // namespace omnilrf::experiments::tables

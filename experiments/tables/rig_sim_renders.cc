@@ -225,7 +225,7 @@ Experiment RigSimRenders() {
   return {"rig-sim-renders",
           "The rim centre and the LRF to camera rotation offset of calibrate rig on renders of "
           "seeded rigs with known truth: error, sigma and 3-sigma coverage",
-          RunRigSimRenders};
+          RunRigSimRenders, /*cost_seconds=*/40};
 }
 
 }  // namespace omnilrf::experiments::tables

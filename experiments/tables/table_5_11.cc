@@ -33,7 +33,7 @@ io::ResultTable RunTable511(const RunContext& context) {
 Experiment Table511() {
   return {"table-5.11",
           "Pedestrian detection ACC with a newcomer near the target (Case I, simulated)",
-          RunTable511};
+          RunTable511, /*cost_seconds=*/30};
 }
 
 }  // namespace omnilrf::experiments::tables

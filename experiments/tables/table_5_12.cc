@@ -20,7 +20,7 @@ io::ResultTable RunTable512(const RunContext& context) {
 Experiment Table512() {
   return {"table-5.12",
           "Pedestrian detection ACC with pillar occlusion (Cases II-1, II-2, simulated)",
-          RunTable512};
+          RunTable512, /*cost_seconds=*/70};
 }
 
 }  // namespace omnilrf::experiments::tables
