@@ -61,9 +61,10 @@ constexpr Session kSessions[] = {{"14 views", 14}, {"40 views", 40}};
 
 double Radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
-// View `index` of `views`, as the file comment describes.
+// View `index` of `views`, as the file comment describes, with its corners noisy and, in
+// `clean`, exactly where the mirror puts them.
 calibration::UnifiedView SimulatedView(const camera::HyperbolicCamera& truth, core::Rng& rng,
-                                       int index, int views) {
+                                       int index, int views, calibration::UnifiedView* clean) {
   for (;;) {
     const double azimuth = 2 * std::numbers::pi *
                            (index + rng.Uniform(-kAzimuthJitter, kAzimuthJitter)) /
@@ -83,6 +84,7 @@ calibration::UnifiedView SimulatedView(const camera::HyperbolicCamera& truth, co
     Eigen::Matrix3d r;
     r << x_axis, normal.cross(x_axis), normal;
     calibration::UnifiedView view{.name = "view" + std::to_string(index)};
+    *clean = view;
     bool inside = true;
     for (int i = 0; i < 6 && inside; ++i) {
       for (int j = 0; j < 9 && inside; ++j) {
@@ -91,6 +93,9 @@ calibration::UnifiedView SimulatedView(const camera::HyperbolicCamera& truth, co
         inside = pixel && truth.SeesWorld(*pixel);
         if (!inside) break;
         view.object.emplace_back(static_cast<float>(board.x()), static_cast<float>(board.y()), 0.f);
+        clean->object.push_back(view.object.back());
+        clean->image_px.emplace_back(static_cast<float>(pixel->x()),
+                                     static_cast<float>(pixel->y()));
         view.image_px.emplace_back(static_cast<float>(pixel->x() + rng.Normal(0, kCornerNoisePx)),
                                    static_cast<float>(pixel->y() + rng.Normal(0, kCornerNoisePx)));
       }
@@ -101,7 +106,7 @@ calibration::UnifiedView SimulatedView(const camera::HyperbolicCamera& truth, co
 
 // One session and model over the trials.
 struct Summary {
-  int trials = 0, within_3_sigma = 0, within_bound = 0, with_sigma = 0;
+  int trials = 0, within_3_sigma = 0, within_bound = 0, with_sigma = 0, all_within_3_sigma = 0;
   double sum_sq_error_x = 0, sum_sq_error_y = 0, sum_sigma_x = 0, sum_sigma_y = 0, sum_rms = 0;
   double max_error = 0;
 };
@@ -122,11 +127,20 @@ io::ResultTable RunRigSim(const RunContext& context) {
                      "trials without sigma",
                      "largest centre error (px)",
                      "centre within 0.5 px",
-                     "centre within 3 sigma"};
+                     "centre within 3 sigma",
+                     "every parameter within 3 sigma"};
   io::Table per_trial;
-  per_trial.columns = {
-      "session",       "trial",         "model",         "views used",    "RMS (px)",
-      "cx error (px)", "cy error (px)", "cx sigma (px)", "cy sigma (px)", "centre within 3 sigma"};
+  per_trial.columns = {"session",
+                       "trial",
+                       "model",
+                       "views used",
+                       "RMS (px)",
+                       "cx error (px)",
+                       "cy error (px)",
+                       "cx sigma (px)",
+                       "cy sigma (px)",
+                       "centre within 3 sigma",
+                       "parameters beyond 3 sigma"};
   // The long session only with --full (it takes minutes, beyond the main job's budget).
   const size_t sessions = context.full ? std::size(kSessions) : 1;
   size_t done = 0;
@@ -137,13 +151,26 @@ io::ResultTable RunRigSim(const RunContext& context) {
           core::DeriveSeed(context.seed, std::string("rig-sim/") + session.name, k);
       core::Rng rng(seed);
       r.seeds.push_back(seed);
-      std::vector<calibration::UnifiedView> views;
+      std::vector<calibration::UnifiedView> views, clean_views(static_cast<size_t>(session.views));
       for (int v = 0; v < session.views; ++v) {
-        views.push_back(SimulatedView(truth, rng, v, session.views));
+        views.push_back(SimulatedView(truth, rng, v, session.views, &clean_views[v]));
       }
       for (size_t m = 0; m < names.size(); ++m) {
-        const calibration::CentralCalibration fit = calibration::CalibrateCentralModel(
-            *calibration::MakeCentralModel(names[m]), views, {truth.width_px, truth.height_px});
+        const auto model = calibration::MakeCentralModel(names[m]);
+        const calibration::CentralCalibration fit =
+            calibration::CalibrateCentralModel(*model, views, {truth.width_px, truth.height_px});
+        // The model's own truth: its fit to the same views' noise-free corners (exact for the
+        // unified model and those containing it, the best quartic for Scaramuzza's).
+        const calibration::CentralCalibration reference = calibration::CalibrateCentralModel(
+            *model, clean_views, {truth.width_px, truth.height_px});
+        std::string beyond;
+        for (size_t i = 0; i < fit.parameters.size(); ++i) {
+          const double sigma = fit.parameter_sigma[i];
+          if (sigma == 0.0) continue;  // held fixed
+          if (!(std::abs(fit.parameters[i] - reference.parameters[i]) <= 3 * sigma)) {
+            beyond += (beyond.empty() ? "" : " ") + fit.parameter_names[i];
+          }
+        }
         const Eigen::Vector2d error = fit.PrincipalPointPx() - truth.centre_px;
         const Eigen::Vector2d sigma = fit.PrincipalPointSigmaPx();
         const bool ok =
@@ -152,6 +179,7 @@ io::ResultTable RunRigSim(const RunContext& context) {
         ++s.trials;
         s.within_3_sigma += ok ? 1 : 0;
         s.within_bound += error.norm() <= kCentreBoundPx ? 1 : 0;
+        s.all_within_3_sigma += beyond.empty() ? 1 : 0;
         s.sum_sq_error_x += error.x() * error.x();
         s.sum_sq_error_y += error.y() * error.y();
         if (std::isfinite(sigma.x()) && std::isfinite(sigma.y())) {
@@ -163,7 +191,8 @@ io::ResultTable RunRigSim(const RunContext& context) {
         s.max_error = std::max(s.max_error, error.norm());
         per_trial.AddRow({std::string(session.name), static_cast<double>(k), names[m],
                           static_cast<double>(fit.views.size()), fit.rms_px, error.x(), error.y(),
-                          sigma.x(), sigma.y(), std::string(ok ? "yes" : "no")});
+                          sigma.x(), sigma.y(), std::string(ok ? "yes" : "no"),
+                          beyond.empty() ? std::string("none") : beyond});
       }
       context.progress(static_cast<double>(++done) / static_cast<double>(trials * sessions));
     }
@@ -174,11 +203,11 @@ io::ResultTable RunRigSim(const RunContext& context) {
         return std::to_string(count) + " of " + std::to_string(s.trials);
       };
       const double with_sigma = s.with_sigma;
-      r.table.AddRow({std::string(session.name), names[m], n, s.sum_rms / n,
-                      std::sqrt(s.sum_sq_error_x / n), std::sqrt(s.sum_sq_error_y / n),
-                      s.sum_sigma_x / with_sigma, s.sum_sigma_y / with_sigma,
-                      static_cast<double>(s.trials - s.with_sigma), s.max_error,
-                      fraction(s.within_bound), fraction(s.within_3_sigma)});
+      r.table.AddRow(
+          {std::string(session.name), names[m], n, s.sum_rms / n, std::sqrt(s.sum_sq_error_x / n),
+           std::sqrt(s.sum_sq_error_y / n), s.sum_sigma_x / with_sigma, s.sum_sigma_y / with_sigma,
+           static_cast<double>(s.trials - s.with_sigma), s.max_error, fraction(s.within_bound),
+           fraction(s.within_3_sigma), fraction(s.all_within_3_sigma)});
     }
   }
   r.trials = std::move(per_trial);
@@ -188,6 +217,12 @@ io::ResultTable RunRigSim(const RunContext& context) {
       "sigma makes the two alike), the largest error, the trials whose centre is within 0.5 px "
       "(Euclidean) and those within 3 sigma on both axes (a trial without a sigma, where the "
       "covariance is singular, counts as outside); each trial in the trials table.",
+      "Every parameter within 3 sigma: each fitted parameter (fx, fy, xi, distortion, ...) within "
+      "3 of its reported sigmas of the same model fitted to the same views' noise-free corners "
+      "(the model's own truth: exact for the unified model and those containing it, the closest "
+      "quartic for Scaramuzza's); the trials table names the parameters beyond. With about ten "
+      "parameters a trial passes only if all do, so an honest sigma passes in about 97 % of "
+      "trials, not 99.7 %.",
       "The session (see rig_sim.cc): a 9x6 board of 40 mm squares 250-550 mm from the viewpoint, "
       "elevations -50 to +5 deg, azimuths spread round the rig, tilted 15-45 deg; 0.25 px of "
       "corner noise per axis, which leaves the reprojection RMS of real detectors' corners "
