@@ -55,15 +55,15 @@ void AddReproduceCommand(CLI::App& app) {
     // The running experiments' progress (index → fraction) and how many have finished.
     auto running = std::make_shared<std::map<size_t, double>>();
     auto finished = std::make_shared<size_t>(0);
-    auto show = [progress, running, finished](size_t n,
-                                              const std::vector<const tables::Experiment*>& ids) {
-      std::string label = "[" + std::to_string(*finished) + "/" + std::to_string(n) + " done]";
+    auto show = [progress, running, finished, selected] {
+      std::string label =
+          "[" + std::to_string(*finished) + "/" + std::to_string(selected.size()) + " done]";
       double total = static_cast<double>(*finished);
       for (const auto& [i, f] : *running) {
-        label += " " + ids[i]->id;
+        label += " " + selected[i]->id;
         total += f;
       }
-      progress->Set(label, total / static_cast<double>(n));
+      progress->Set(label, total / static_cast<double>(selected.size()));
     };
     tables::ReproduceOptions options;
     options.out_dir = args->out;
@@ -73,17 +73,17 @@ void AddReproduceCommand(CLI::App& app) {
     options.seed = args->seed;
     options.command_line = CommandLine();
     options.jobs = args->jobs;
-    options.on_start = [=](size_t i, size_t n, const tables::Experiment&) {
+    options.on_start = [running, show](size_t i, size_t, const tables::Experiment&) {
       (*running)[i] = 0.0;
-      show(n, selected);
+      show();
     };
-    options.on_progress = [=](size_t i, double f) {
+    options.on_progress = [running, finished, show](size_t i, double f) {
       if (f >= 1.0 && running->erase(i) > 0) {
         ++*finished;
       } else if (f < 1.0) {
         (*running)[i] = f;
       }
-      show(selected.size(), selected);
+      show();
     };
     const auto results = tables::Reproduce(selected, options);
     progress->Finish();

@@ -18,6 +18,14 @@ double Column(const io::Table& table, size_t row, const std::string& column) {
   return 0.0;
 }
 
+std::string Text(const io::Table& table, size_t row, const std::string& column) {
+  for (size_t c = 0; c < table.columns.size(); ++c) {
+    if (table.columns[c] == column) return std::get<std::string>(table.rows.at(row).at(c));
+  }
+  ADD_FAILURE() << "no column " << column;
+  return std::string();
+}
+
 TEST(SimulatedBounds, QuarticFittedToRenderedPairsIsWithinAPixel) {
   const auto selected = SelectExperiments("table-5.5-sim");
   ASSERT_EQ(selected.size(), 1u);
@@ -46,20 +54,13 @@ TEST(SimulatedBounds, RimCentreAndRotationOffsetOnSeededRendersAreWithinTheIssue
   context.out_dir = testing::ScratchDir("rig-sim-renders").string();
   const io::ResultTable result = selected[0]->run(context);
   ASSERT_EQ(result.table.rows.size(), 1u);
-  const auto text = [](const io::Table& table, size_t row, const std::string& column) {
-    for (size_t c = 0; c < table.columns.size(); ++c) {
-      if (table.columns[c] == column) return std::get<std::string>(table.rows.at(row).at(c));
-    }
-    ADD_FAILURE() << "no column " << column;
-    return std::string();
-  };
   EXPECT_EQ(Column(result.table, 0, "trials"), 3.0);
   EXPECT_EQ(Column(result.table, 0, "trials with a step failing"), 0.0);
-  EXPECT_EQ(text(result.table, 0, "rim centre within 0.5 px"), "3 of 3");
-  EXPECT_EQ(text(result.table, 0, "rotation offset within 0.2 deg"), "3 of 3");
+  EXPECT_EQ(Text(result.table, 0, "rim centre within 0.5 px"), "3 of 3");
+  EXPECT_EQ(Text(result.table, 0, "rotation offset within 0.2 deg"), "3 of 3");
   ASSERT_TRUE(result.trials.has_value());
   for (size_t row = 0; row < result.trials->rows.size(); ++row) {
-    EXPECT_EQ(text(*result.trials, row, "rotation offset within 3 sigma"), "yes") << row;
+    EXPECT_EQ(Text(*result.trials, row, "rotation offset within 3 sigma"), "yes") << row;
   }
 }
 
