@@ -1,6 +1,6 @@
 // `omnilrf calibrate rig`: the camera of a new rig in one command (issue 20) — the mirror rim's
 // centre, a central camera model fitted by bundle adjustment to checkerboard corners (found in the
-// images or read from a table, optionally refined on the images: --refine-corners,
+// images or read from a table, refined on the images unless --no-refine-corners,
 // calibration/corner_refinement.h), each parameter ± 1σ, every view used or its rejection named;
 // the chain is experiments/pipelines/camera_calibration.h. The rig file (--out) gets "centre" and
 // "camera" (calibration/rig.h), merged into the one there, written atomically after the whole
@@ -126,9 +126,10 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
                     "where the classic checkerboard detector finds no board, try OpenCV's "
                     "sector-based one (findChessboardCornersSB)");
   command->add_flag(
-      "--refine-corners", args->input.refine_corners,
-      "refine every view's corners (the table's or the detector's) on its image: "
-      "a saddle-point fit in a small window about each (calibration/corner_refinement.h)");
+      "--refine-corners,!--no-refine-corners", args->input.refine_corners,
+      "refine every view's corners (the table's or the detector's) on its image: a saddle-point "
+      "fit in a small window about each (calibration/corner_refinement.h; the default); "
+      "--no-refine-corners takes them as they are");
   command->add_option("--model", args->input.model,
                       "scaramuzza, unified, eucm or double-sphere (default: fit every model, "
                       "keep the least RMS)");
@@ -194,9 +195,18 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
                 << r.differences_degrees.size() << " pairs\n";
       rig.rotation = calibration::RotationFromFit(r);
     }
-    const nlohmann::json camera = calibration::ToJson(*rig.camera);
     if (!args->report.empty()) WriteReport(args->report, run);
-    if (!args->json.empty()) io::WriteFileAtomically(args->json, camera.dump(2) + "\n");
+    if (!args->json.empty()) {
+      nlohmann::json camera = calibration::ToJson(*rig.camera);
+      // Where the corners the fit saw came from (the rig file's "camera" has the fit alone).
+      camera["corners"] = {{"source", args->input.corners_csv.empty() ? "detected" : "table"},
+                           {"refined_on_images", args->input.refine_corners}};
+      if (args->input.refine_corners) {
+        camera["corners"]["mean_shift_px"] = run.refinement_mean_shift_px;
+        camera["corners"]["kept_at_seed"] = run.refinement_kept_seeds;
+      }
+      io::WriteFileAtomically(args->json, camera.dump(2) + "\n");
+    }
     io::WriteFileAtomically(args->out, calibration::ToJson(rig).dump(2) + "\n");
   });
 }

@@ -125,9 +125,10 @@ CameraCalibrationRun CalibrateCameraFromImages(const CameraCalibrationInput& inp
   if (input.refine_corners) {
     for (const calibration::UnifiedView& v : run.views) {
       if (std::find(refined_names.begin(), refined_names.end(), v.name) == refined_names.end()) {
-        throw core::DataError(input.corners_csv, 0,
-                              "view '" + v.name + "' has no image of that name in " +
-                                  input.images_dir + " to refine its corners on");
+        throw core::DataError(
+            input.corners_csv, 0,
+            "view '" + v.name + "' has no image of that name in " + input.images_dir +
+                " to refine its corners on (--no-refine-corners takes the table as it is)");
       }
     }
     run.refinement_mean_shift_px = shift_count > 0 ? shift_sum / shift_count : 0.0;

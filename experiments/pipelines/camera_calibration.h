@@ -37,8 +37,11 @@ struct CameraCalibrationInput {
   // six images the classic one misses, but its corners there reproject worse.
   bool sector_based_fallback = false;
   // Refine every view's corners on its own image (a view of the table without an image of its
-  // name is an error). Off by default: a corner table is the user's word on where the corners are.
-  bool refine_corners = false;
+  // name is an error). On by default: on both real sets (real-omni-models) the saddle-point fit
+  // lowers the RMS of every model and of cv::omnidir on the same corners alike — the corners get
+  // better, not the fit — VMR's reference table included (0.333 → 0.290 px, unified). Off: the
+  // table's corners are taken as they are.
+  bool refine_corners = true;
   calibration::CornerRefinementOptions refinement;
   std::string model;  // empty: every model, the least RMS chosen
   // fixed_parameters: each model fixes those it has; a name no model fitted has is an error.

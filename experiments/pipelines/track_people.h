@@ -30,7 +30,12 @@ using metrics::MotObject;
 
 struct PeopleTrackingOptions {
   people::LaserPeopleOptions detection = people::LegHeightOptions();
-  people::PeopleTrackerOptions tracker = {.confirm_hits = 4, .confirm_motion_meters = 0.0};
+  // Reported per scan: the confirmed tracks this scan saw (report_misses 0). A track coasting
+  // through a miss lives on (it is predicted and re-associated), but what the scan does not show
+  // is not reported as seen — the leg_tracker benchmark labels exactly the people a scan shows
+  // (three points within 0.13 m), and a follower that needs the prediction reads tracks().
+  people::PeopleTrackerOptions tracker = {
+      .confirm_hits = 4, .confirm_motion_meters = 0.0, .report_misses = 0};
   bool ego_motion = true;  // false: track in the laser frame (a standing robot)
   // Wheel odometry of the robot base (optional): with it, the ego-motion is odometry(t) ·
   // laser_mount, refined by scan matching when refine_ego_motion is set; without it, scan

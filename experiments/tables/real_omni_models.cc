@@ -2,7 +2,7 @@
 // adjustment of `omnilrf calibrate rig` (experiments/pipelines/camera_calibration.h) on the real
 // catadioptric sets of ../shared/data/omni — VMR with its reference corners, mei-gsoc2015 with the
 // corners found in its images, then both with those corners refined on the images
-// (`calibrate rig --refine-corners`, calibration/corner_refinement.h) — beside cv::omnidir
+// (what `calibrate rig` does by default, calibration/corner_refinement.h) — beside cv::omnidir
 // (calibration/unified_model.h) on the same corners in the same run: RMS, each view's RMS, the
 // principal point ± 1σ and its distance to the mirror rim's centre. No seed: the rim fit's RANSAC
 // and everything after it are seeded by their own defaults. --quick runs VMR only.
@@ -60,7 +60,7 @@ io::ResultTable RunRealOmniModels(const RunContext& context) {
     const fs::path images = fs::path(context.data_dir) / s.images;
     if (!fs::exists(images) || (context.quick && done > 0)) continue;  // --quick: VMR only
     // The corners as given (the table's or the detector's), then refined on the images
-    // (`calibrate rig --refine-corners`, its defaults); every fit of a row pair sees the same
+    // (`calibrate rig`'s default, and its defaults); every fit of a row pair sees the same
     // corners.
     for (const bool refine : {false, true}) {
       pipelines::CameraCalibrationInput input{.images_dir = images.string(),
@@ -110,11 +110,12 @@ io::ResultTable RunRealOmniModels(const RunContext& context) {
       "without a board are rejected views, named in the rig file). cv::omnidir runs on exactly "
       "the same corners, with its skew fixed and free; the unified model here has Mei's skew "
       "free, as the data README's cv::omnidir figure has it.",
-      "'refined': the same corners refined on their images by `calibrate rig --refine-corners` "
+      "'refined': the same corners refined on their images as `calibrate rig` does by default "
       "(a saddle-point fit, Lucchese & Mitra 2002, in a window of at most 4 px about each corner "
       "after a 1 px Gaussian blur; the same defaults for both sets), and every model and "
       "cv::omnidir fitted again to them. The reference corners' own localisation noise is part "
-      "of the 'reference' RMS; what the refinement removes is that part.",
+      "of the 'reference' RMS; what the refinement removes is that part ('reference' / 'detected' "
+      "rows: `calibrate rig --no-refine-corners`).",
       "Scaramuzza's polynomial, EUCM and the double sphere have no tangential term: on "
       "mei-gsoc2015, whose mirror is decentred (the unified fit's p1 is large), they cannot follow "
       "the image and their RMS is several times the unified model's.",

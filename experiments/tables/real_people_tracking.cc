@@ -54,6 +54,9 @@ io::ResultTable RunRealPeopleTracking(const RunContext& context) {
   o.tracker.confirm_motion_meters = 0.4;
   rows.push_back({"default + motion test (confirm after 0.4 m)", o});
   o.tracker.confirm_motion_meters = 0.0;
+  o.tracker.report_misses = 1;
+  rows.push_back({"default + coasting tracks reported one missed scan", o});
+  o.tracker.report_misses = pipelines::PeopleTrackingOptions{}.tracker.report_misses;
   o.odometry = nullptr;
   rows.push_back({"default, ego-motion by scan matching only", o});
 
@@ -93,6 +96,10 @@ io::ResultTable RunRealPeopleTracking(const RunContext& context) {
       "confirmed people out of the map (thesis section 4.3.4, turned on the cue itself) and "
       "exempting leg pairs keeps them; the free-space test and leg-only clusters keep furniture "
       "and wall pieces out.",
+      "A track is reported in the scans that saw it (a coasting track lives on, predicted, but is "
+      "not reported): the benchmark labels exactly the people a scan shows, so a prediction "
+      "through a miss either duplicates a person the scan did not show or sits beside one it "
+      "did (the coasting row).",
       "No thesis table: the thesis measures detection on its own recordings (Tables 5.11-5.14)."};
   r.config = {{"folder", kFolder},
               {"match_radius_m", 0.75},

@@ -85,9 +85,10 @@ TEST(RealLcctCheckerboards, IntrinsicsAreInsideTheBouguetToolboxUncertainty) {
 namespace omnilrf::calibration {
 namespace {
 
-// `omnilrf calibrate rig` on VMR's reference corners: every view used or its rejection named, the
-// keys of --json, the models' RMS beside the data README's figures (cv::omnidir with its skew
-// free 0.333 px, OCamCalib 0.355 px), and the rig file's "camera" readable.
+// `omnilrf calibrate rig --no-refine-corners` on VMR's reference corners as they are: every view
+// used or its rejection named, the keys of --json, the models' RMS beside the data README's figures
+// (cv::omnidir with its skew free 0.333 px, OCamCalib 0.355 px), and the rig file's "camera"
+// readable.
 TEST(RealVmrCalibrateRig, EveryModelFitsEveryViewAndTheBestBeatsScaramuzzaAndMatchesCvOmnidir) {
   OMNILRF_REQUIRE_PROGRAM();
   OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/ocamcalib-vmr");
@@ -95,8 +96,9 @@ TEST(RealVmrCalibrateRig, EveryModelFitsEveryViewAndTheBestBeatsScaramuzzaAndMat
   const auto vmr = omnilrf::testing::RealDataDir() / "omni/ocamcalib-vmr";
   const auto run = omnilrf::testing::RunOmnilrf(
       "calibrate rig --images '" + vmr.string() + "' --corners '" +
-          (vmr / "VMRImage_corners.csv").string() + "' --board 6x7 --square-mm 30 --out '" +
-          (dir / "rig.json").string() + "' --json '" + (dir / "camera.json").string() + "'",
+          (vmr / "VMRImage_corners.csv").string() +
+          "' --no-refine-corners --board 6x7 --square-mm 30 --out '" + (dir / "rig.json").string() +
+          "' --json '" + (dir / "camera.json").string() + "'",
       dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto camera = nlohmann::json::parse(omnilrf::testing::Slurp(dir / "camera.json"));
@@ -147,7 +149,8 @@ TEST(RealVmrImages, RefinementMovesEveryReferenceCornerByTenthsOfAPixel) {
   EXPECT_LT(refined.mean_shift_px, 0.5);
 }
 
-// `calibrate rig --refine-corners` on VMR: the corners refined on the images lower the RMS of the
+// `calibrate rig` on VMR (corners refined by default; --no-refine-corners takes the table's as they
+// are): the corners refined on the images lower the RMS of the
 // whole set below both references (cv::omnidir 0.333 px, OCamCalib 0.355 px on the reference
 // corners) and of nearly every view, with every view used; the centre stays within its σ-scale
 // of the reference-corner result.
@@ -163,13 +166,15 @@ TEST(RealVmrCalibrateRig, RefinedCornersLowerTheRmsOfTheSetAndOfItsViewsBelowThe
         "calibrate rig --images '" + vmr.string() + "' --corners '" +
             (vmr / "VMRImage_corners.csv").string() + "' --board 6x7 --model unified --out '" +
             (dir / "rig.json").string() + "' --json '" + json.string() + "'" +
-            (refine ? " --refine-corners" : ""),
+            (refine ? "" : " --no-refine-corners"),
         dir);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     if (refine) {
       EXPECT_THAT(run.out, ::testing::HasSubstr("corners refined on the images"));
     }
     cameras[refine] = nlohmann::json::parse(omnilrf::testing::Slurp(json));
+    EXPECT_EQ(cameras[refine]["corners"]["source"], "table");
+    EXPECT_EQ(cameras[refine]["corners"]["refined_on_images"].get<bool>(), refine);
   }
   const nlohmann::json& reference = cameras[0];
   const nlohmann::json& refined = cameras[1];
