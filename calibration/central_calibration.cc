@@ -128,6 +128,23 @@ double Median(std::vector<double> values) {
   return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
 }
 
+// Each view posed from its corners' rays under `params`; those that cannot be are moved to
+// `rejected`.
+void PoseAtStart(const CentralModel& model, const std::vector<double>& params,
+                 std::vector<ViewData>* views, std::vector<RejectedView>* rejected) {
+  std::vector<ViewData> kept;
+  for (ViewData& view : *views) {
+    if (std::isfinite(StartView(model, params, &view))) {
+      kept.push_back(std::move(view));
+    } else {
+      rejected->push_back({view.name,
+                           "no board pose from its corners' rays at the start (a corner outside "
+                           "the start model's field of view, or a degenerate board)"});
+    }
+  }
+  *views = std::move(kept);
+}
+
 // The sweep of horizon radii: the parameters whose views' median start RMS is least, the views
 // posed there, and those that could not be (moved to `rejected`).
 std::vector<double> Start(const CentralModel& model, const Eigen::Vector2d& centre,
@@ -156,17 +173,7 @@ std::vector<double> Start(const CentralModel& model, const Eigen::Vector2d& cent
                               " of the short side poses half the views");
   }
   const std::vector<double> params = model.ParabolicParameters(centre, *radius_px);
-  std::vector<ViewData> kept;
-  for (ViewData& view : *views) {
-    if (std::isfinite(StartView(model, params, &view))) {
-      kept.push_back(std::move(view));
-    } else {
-      rejected->push_back({view.name,
-                           "no board pose from its corners' rays at the start (a corner outside "
-                           "the start model's field of view, or a degenerate board)"});
-    }
-  }
-  *views = std::move(kept);
+  PoseAtStart(model, params, views, rejected);
   return params;
 }
 
@@ -181,7 +188,9 @@ ceres::Solver::Summary Adjust(const CentralModel& model, const CentralCalibratio
                                 view.pose.data());
     }
   }
-  if (!fixed.empty()) {
+  if (fixed.size() == params->size()) {
+    problem->SetParameterBlockConstant(params->data());
+  } else if (!fixed.empty()) {
     problem->SetManifold(params->data(),
                          new ceres::SubsetManifold(static_cast<int>(params->size()), fixed));
   }
@@ -355,9 +364,18 @@ CentralCalibration CalibrateCentralModel(const CentralModel& model,
   if (static_cast<int>(views.size()) < options.min_views) throw too_few();
   const Eigen::Vector2d centre = options.initial_centre_px.value_or(
       Eigen::Vector2d(0.5 * (image_size.width - 1), 0.5 * (image_size.height - 1)));
-  std::vector<double> params =
-      Start(model, centre, std::min(image_size.width, image_size.height), options, &views,
-            &out.rejected, &out.initial_horizon_radius_px);
+  std::vector<double> params;
+  if (options.initial_parameters) {
+    params = *options.initial_parameters;
+    if (params.size() != model.NumParameters()) {
+      throw core::InvalidOptions(what + ": the start has " + std::to_string(params.size()) +
+                                 " parameters, the model " + std::to_string(model.NumParameters()));
+    }
+    PoseAtStart(model, params, &views, &out.rejected);
+  } else {
+    params = Start(model, centre, std::min(image_size.width, image_size.height), options, &views,
+                   &out.rejected, &out.initial_horizon_radius_px);
+  }
   // Adjust, drop the views the rule rejects, adjust again (the problem must hold the final views:
   // the covariance is computed on it).
   std::unique_ptr<ceres::Problem> problem;
@@ -397,8 +415,10 @@ CentralCalibration CalibrateCentralModel(const CentralModel& model,
   out.mean_error_px = sum_abs / static_cast<double>(corners);
   const double dof = 2.0 * static_cast<double>(corners) -
                      static_cast<double>(params.size() - fixed.size() + 6 * views.size());
-  out.parameter_sigma =
-      ParameterSigma(problem.get(), &params, fixed, &views, dof > 0 ? sum_sq / dof : kInfinity);
+  out.parameter_sigma = fixed.size() == params.size()
+                            ? std::vector<double>(params.size(), 0.0)
+                            : ParameterSigma(problem.get(), &params, fixed, &views,
+                                             dof > 0 ? sum_sq / dof : kInfinity);
   out.parameters = std::move(params);
   return out;
 }

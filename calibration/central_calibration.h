@@ -50,6 +50,10 @@ struct CentralCalibrationOptions {
   // Parameters held at their start (by name, e.g. "skew" for Kalibr's omni-radtan, which has
   // none); their σ is 0. Not a key=value option.
   std::vector<std::string> fixed_parameters;
+  // The start instead of the sweep (one value per model parameter, e.g. an earlier calibration):
+  // each view posed from its corners' rays under it. With every parameter fixed, the adjustment
+  // fits the board poses alone — that camera checked on other views. Not a key=value option.
+  std::optional<std::vector<double>> initial_parameters;
 
   template <typename Visitor>
   void Visit(Visitor& v) {

@@ -584,6 +584,7 @@ void AddCalibrateCommand(CLI::App& app) {
   AddRotationCommand(*calibrate);
   AddHorizonCommand(*calibrate);
   AddCalibrateRigCommand(*calibrate);
+  AddCalibrateCheckCommand(*calibrate);
   AddCalibrateFormatCommands(*calibrate);
 }
 

@@ -211,6 +211,77 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
   });
 }
 
+void AddCalibrateCheckCommand(CLI::App& calibrate) {
+  struct Args {
+    pipelines::CameraCalibrationInput input;
+    std::string rig;
+    std::string board;
+    std::string json;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* command = calibrate.add_subcommand(
+      "check",
+      "A rig file's camera on other checkerboard images: its parameters held fixed, only each "
+      "board's pose fitted; the RMS beside the one the rig's own calibration reached");
+  command->add_option("--rig", args->rig, "rig file with a \"camera\" (from calibrate rig)")
+      ->required();
+  command->add_option("--images", args->input.images_dir, "folder of checkerboard images")
+      ->required();
+  command->add_option("--board", args->board, "inner corners COLSxROWS")->required();
+  command->add_option("--square-mm", args->input.square_mm, "square side (mm) of a detected board")
+      ->capture_default_str()
+      ->check(Positive());
+  command->add_option("--corners", args->input.corners_csv,
+                      "corner table instead of detection (the format calibrate rig reads)");
+  command->add_flag("--refine-corners,!--no-refine-corners", args->input.refine_corners,
+                    "refine the corners on the images, as calibrate rig does (the default)");
+  command->add_option("--json", args->json,
+                      "write {\"model\", \"rig_rms_px\", \"rms_px\", \"views_used\", "
+                      "\"views_rejected\", \"views\", ...} here");
+  command->callback([args] {
+    const auto [columns, rows] =
+        ParseTimes(args->board, "calibrate check: --board", "COLSxROWS inner corners, e.g. 9x6");
+    args->input.board_columns = columns;
+    args->input.board_rows = rows;
+    const calibration::Rig rig = calibration::ParseRig(args->rig, io::ReadFile(args->rig));
+    if (!rig.camera) {
+      throw core::DataError(args->rig, 0, "no \"camera\" member (run omnilrf calibrate rig)");
+    }
+    args->input.model = rig.camera->model;
+    args->input.options.initial_parameters = rig.camera->parameters;
+    args->input.options.fixed_parameters = rig.camera->parameter_names;
+    args->input.options.min_views = 1;
+    const pipelines::CameraCalibrationRun run = pipelines::CalibrateCameraFromImages(args->input);
+    if (run.image_size != rig.camera->image_size) {
+      throw core::DataError(args->input.images_dir, 0,
+                            "images of " + std::to_string(run.image_size.width) + "x" +
+                                std::to_string(run.image_size.height) + " px, the camera of " +
+                                args->rig + " was calibrated on " +
+                                std::to_string(rig.camera->image_size.width) + "x" +
+                                std::to_string(rig.camera->image_size.height) + " px");
+    }
+    const calibration::CentralCalibration& check = run.Best();
+    std::cout << args->rig << ": " << check.model << " camera on " << check.views.size()
+              << " views of " << args->input.images_dir << ": RMS " << FormatFixed(check.rms_px, 4)
+              << " px (its own calibration: " << FormatFixed(rig.camera->rms_px, 4) << " px over "
+              << rig.camera->views.size() << " views)\n";
+    for (const calibration::CalibratedView& v : check.views) {
+      std::cout << "  view " << v.name << ": " << v.corners << " corners, RMS "
+                << FormatFixed(v.rms_px, 4) << " px\n";
+    }
+    for (const calibration::RejectedView& r : check.rejected) {
+      std::cout << "  rejected " << r.view << ": " << r.why << "\n";
+    }
+    if (!args->json.empty()) {
+      nlohmann::json out = calibration::ToJson(check);
+      out["rig_rms_px"] = rig.camera->rms_px;
+      out.erase("parameter_sigma");  // held fixed: no σ of their own here
+      out.erase("principal_point_sigma_px");
+      io::WriteFileAtomically(args->json, out.dump(2) + "\n");
+    }
+  });
+}
+
 void AddCalibrateFormatCommands(CLI::App& calibrate) {
   struct Args {
     std::string rig;

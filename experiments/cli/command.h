@@ -60,9 +60,10 @@ void AddMapCommand(CLI::App& app);
 void AddMatchCommand(CLI::App& app);
 void AddSolversCommand(CLI::App& app);
 void AddCalibrateCommand(CLI::App& app);
-// `calibrate rig`, `calibrate export` and `calibrate import`, added to `calibrate` by
-// AddCalibrateCommand.
+// `calibrate rig`, `calibrate check`, `calibrate export` and `calibrate import`, added to
+// `calibrate` by AddCalibrateCommand.
 void AddCalibrateRigCommand(CLI::App& calibrate);
+void AddCalibrateCheckCommand(CLI::App& calibrate);
 void AddCalibrateFormatCommands(CLI::App& calibrate);
 // The rotation step of `calibrate rotation --scan` and `calibrate rig --scan`: per rig pose k, the
 // LRF corners of the first scan of the CARMEN log scan_paths[k] against the vertical lines of the

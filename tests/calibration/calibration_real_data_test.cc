@@ -196,5 +196,35 @@ TEST(RealVmrCalibrateRig, RefinedCornersLowerTheRmsOfTheSetAndOfItsViewsBelowThe
   }
 }
 
+// `calibrate check`: VMR's camera on VMR's own views gives back its RMS; on Mei's images (another
+// camera, another size) it is one line and exit 2.
+TEST(RealVmrCalibrateRig, CheckGivesTheCameraItsOwnRmsOnItsViewsAndRefusesAnotherImageSize) {
+  OMNILRF_REQUIRE_PROGRAM();
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/ocamcalib-vmr");
+  const auto dir = omnilrf::testing::ScratchDir("real_vmr_calibrate_check");
+  const auto vmr = omnilrf::testing::RealDataDir() / "omni/ocamcalib-vmr";
+  const std::string corners = " --corners '" + (vmr / "VMRImage_corners.csv").string() + "'";
+  const std::string rig = (dir / "rig.json").string();
+  auto run = omnilrf::testing::RunOmnilrf("calibrate rig --images '" + vmr.string() + "'" +
+                                              corners + " --board 6x7 --out '" + rig + "'",
+                                          dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  run = omnilrf::testing::RunOmnilrf("calibrate check --rig '" + rig + "' --images '" +
+                                         vmr.string() + "'" + corners + " --board 6x7 --json '" +
+                                         (dir / "check.json").string() + "'",
+                                     dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto check = nlohmann::json::parse(omnilrf::testing::Slurp(dir / "check.json"));
+  EXPECT_EQ(check["views_used"].get<int>(), 10);
+  EXPECT_NEAR(check["rms_px"].get<double>(), check["rig_rms_px"].get<double>(), 1e-3);
+  const auto mei = omnilrf::testing::RealDataDir() / "omni/mei-gsoc2015/omnidir_images";
+  if (!std::filesystem::exists(mei)) return;
+  run = omnilrf::testing::RunOmnilrf(
+      "calibrate check --rig '" + rig + "' --images '" + mei.string() + "' --board 9x6", dir);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.err, ::testing::HasSubstr("was calibrated on 1024x768 px"));
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1);
+}
+
 }  // namespace
 }  // namespace omnilrf::calibration

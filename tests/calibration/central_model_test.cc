@@ -149,6 +149,35 @@ TEST(CentralCalibration, AFixedParameterStaysAtItsStartWithZeroSigma) {
                core::InvalidOptions);
 }
 
+// A camera held fixed on other views (`calibrate check`, real-omni-consistency): started at the
+// calibration of the first six views with every parameter fixed, only the last six boards' poses
+// are fitted; the RMS there is what the noise leaves, and a wrong camera shows. A start of the
+// wrong length is refused.
+TEST(CentralCalibration, AStartHeldFixedFitsOnlyTheBoardPosesOfOtherViews) {
+  const auto model = MakeCentralModel("unified");
+  const std::vector<double> p = TypicalParameters("unified");
+  const std::vector<UnifiedView> views = SyntheticViews(*model, p);
+  const std::vector<UnifiedView> first(views.begin(), views.begin() + 6),
+      last(views.begin() + 6, views.end());
+  const CentralCalibration fit = CalibrateCentralModel(*model, first, {1024, 768});
+  CentralCalibrationOptions options;
+  options.initial_parameters = fit.parameters;
+  options.fixed_parameters = fit.parameter_names;
+  const CentralCalibration check = CalibrateCentralModel(*model, last, {1024, 768}, options);
+  EXPECT_EQ(check.parameters, fit.parameters);
+  EXPECT_EQ(check.views.size(), 6u);
+  EXPECT_LT(check.rms_px, 0.3);
+  EXPECT_EQ(check.parameter_sigma, std::vector<double>(p.size(), 0.0));
+  std::vector<double> wrong = fit.parameters;
+  // A focal length 5 % off (a centre a few pixels off is not: each board's pose turns it away).
+  wrong[0] *= 1.05;
+  wrong[1] *= 1.05;
+  options.initial_parameters = wrong;
+  EXPECT_GT(CalibrateCentralModel(*model, last, {1024, 768}, options).rms_px, 2 * check.rms_px);
+  options.initial_parameters = std::vector<double>(3, 1.0);
+  EXPECT_THROW(CalibrateCentralModel(*model, last, {1024, 768}, options), core::InvalidOptions);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryModel, CentralModelTest, ::testing::ValuesIn(CentralModelNames()),
                          [](const auto& test_info) {
                            std::string name = test_info.param;
