@@ -226,5 +226,41 @@ TEST(RealVmrCalibrateRig, CheckGivesTheCameraItsOwnRmsOnItsViewsAndRefusesAnothe
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1);
 }
 
+// real-omni-consistency on VMR (--quick): the unified model fitted to either half of the views
+// is the same camera — every parameter within 3 combined σ — and each half's camera, held fixed,
+// reprojects the other half's views within 0.1 px of that half's own fit.
+TEST(RealVmrCalibrateRig, TheUnifiedCameraOfEitherHalfOfTheViewsIsTheSameCamera) {
+  OMNILRF_REQUIRE_PROGRAM();
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/ocamcalib-vmr");
+  const auto dir = omnilrf::testing::ScratchDir("real_omni_consistency");
+  const auto run = omnilrf::testing::RunOmnilrf(
+      "reproduce --quick --only real-omni-consistency --data-dir '" +
+          omnilrf::testing::RealDataDir().string() + "' --out '" + (dir / "out").string() + "'",
+      dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto result =
+      nlohmann::json::parse(omnilrf::testing::Slurp(dir / "out" / "real-omni-consistency.json"));
+  const auto& columns = result["columns"];
+  const auto column = [&](const std::string& name) {
+    for (size_t c = 0; c < columns.size(); ++c) {
+      if (columns[c] == name) return c;
+    }
+    ADD_FAILURE() << "no column " << name;
+    return size_t{0};
+  };
+  bool seen = false;
+  for (const auto& row : result["rows"]) {
+    if (row[column("model")] != "unified") continue;
+    seen = true;
+    EXPECT_EQ(row[column("parameters within 3 combined sigma")], "10 of 10");
+    EXPECT_LT(row[column("principal point difference / combined sigma")].get<double>(), 3.0);
+    EXPECT_LT(row[column("A's camera on B's views RMS (px)")].get<double>(),
+              row[column("RMS B (px)")].get<double>() + 0.1);
+    EXPECT_LT(row[column("B's camera on A's views RMS (px)")].get<double>(),
+              row[column("RMS A (px)")].get<double>() + 0.1);
+  }
+  EXPECT_TRUE(seen);
+}
+
 }  // namespace
 }  // namespace omnilrf::calibration
