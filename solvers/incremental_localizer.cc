@@ -322,17 +322,20 @@ void IncrementalLocalizer::AddKeyframe(const core::Pose2& pose,
   ++stats_.keyframes;
 }
 
-bool IncrementalLocalizer::Retry(std::span<const Eigen::Vector2d> source, const core::Pose2& guess,
-                                 size_t index, MatchResult* match, LocalizedPose* result) {
-  if (!retry_matcher_) return false;
+SearchWindow IncrementalLocalizer::RetryWindow() const {
   const double k = options_.retry_window_sigmas;
-  const SearchWindow window{
+  return {
       .xy_meters = std::clamp(k * std::sqrt(accumulated_variance_.x()),
                               options_.retry_window_min_meters, options_.retry_window_max_meters),
       .theta_degrees =
           std::clamp(core::RadiansToDegrees(k * std::sqrt(accumulated_variance_.y())),
                      options_.retry_window_min_degrees, options_.retry_window_max_degrees)};
-  retry_matcher_->set_search_window(window);
+}
+
+bool IncrementalLocalizer::Retry(std::span<const Eigen::Vector2d> source, const core::Pose2& guess,
+                                 size_t index, MatchResult* match, LocalizedPose* result) {
+  if (!retry_matcher_) return false;
+  retry_matcher_->set_search_window(RetryWindow());
   retry_matcher_->set_seed(core::DeriveSeed(options_.seed, "localizer/retry", index));
   MatchResult retry = retry_matcher_->Match(*reference_.prepared, source, guess);
   const double retry_overlap = Overlap(retry.pose, source);
@@ -424,6 +427,20 @@ const LocalizedPose& IncrementalLocalizer::AddScan(const sensors::LaserScan& sca
         throw core::InvalidInput("IncrementalLocalizer: fewer than two reference points");
       }
       MatchResult match = matcher_->Match(*reference_.prepared, source, guess);
+      const SearchWindow window = RetryWindow();
+      if (retry_matcher_ && options_.presearch_window_degrees > 0.0 &&
+          window.theta_degrees > options_.presearch_window_degrees) {
+        retry_matcher_->set_search_window(window);
+        retry_matcher_->set_seed(core::DeriveSeed(options_.seed, "localizer/presearch", index));
+        const core::Pose2 start = retry_matcher_->Match(*reference_.prepared, source, guess).pose;
+        ++stats_.presearches;
+        MatchResult other = matcher_->Match(*reference_.prepared, source, start);
+        if (other.cost < options_.presearch_cost_fraction * match.cost) {
+          match = std::move(other);
+          result.presearched = true;
+          ++stats_.presearched;
+        }
+      }
       // The judge: an implausible correction or too little overlap → retry globally.
       result.mahalanobis = std::sqrt(std::max(0.0, Innovation(match.pose, guess, match)));
       result.overlap = Overlap(match.pose, source);

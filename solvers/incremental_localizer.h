@@ -45,7 +45,10 @@
 //    window of retry_window_sigmas σ of the accumulated odometry uncertainty around the
 //    prediction (Olson 2009's correlative search, sized as Cartographer's real-time correlative
 //    matcher is, by what odometry cannot rule out); the retry is kept when its overlap passes,
-//    otherwise the prediction is (and the uncertainty keeps growing until a match is accepted).
+//    otherwise the prediction is (and the uncertainty keeps growing until a match is accepted);
+//  - before judging, when that window's heading half-width exceeds presearch_window_deg (a start
+//    the odometry cannot place inside a local matcher's basin), the retry solver searches the
+//    window and the local matcher runs from its answer too; the clearly cheaper match is judged.
 //
 // Poses are of the sensor; with the LRF at the robot centre (the simulator, the benchmark logs)
 // they are the robot's. Deterministic for deterministic solvers; stochastic solvers are
@@ -168,6 +171,21 @@ struct IncrementalLocalizerOptions {
   // (median 0.94); a match slid 0.7 m along fr079's corridor keeps 0.37.
   double min_overlap = 0.5;
   double inlier_distance_meters = 0.1;
+  // Presearch: when the retry window's heading half-width (retry_window_sigmas σ of the
+  // odometry's heading uncertainty) exceeds this, the odometry cannot rule out a start outside a
+  // local matcher's basin — about 10° (real-basin-intel: the local field matcher converges from
+  // 0.3 m / 10° in 95 % of intel's pairs, from 1 m / 30° in 59 %) — so the retry solver searches
+  // that window first and the local matcher is also run from its answer; the second match
+  // replaces the first only when it costs less than presearch_cost_fraction of it (an order of
+  // magnitude: along a corridor, or among clutter, two starts give matches within a few times
+  // each other's cost, and there the one from the odometry stands — at 0.5 a few such swaps on
+  // intel's recorded odometry cost 2 mm of relation error). Measured on intel with slipping
+  // odometry, seed 7: a turn predicted 15° off converged to a match with half its points
+  // unmatched (cost 47× the log's median) that bent the rest of the map (0.80 m relation error;
+  // 0.065 m with the presearch; every other seed of 0-10 on intel and 0-6 on aces, and fr079,
+  // the same or better). 0 = off.
+  double presearch_window_degrees = 10.0;
+  double presearch_cost_fraction = 0.1;
   // The global matcher retrying a doubtful match ("" = none: a doubtful match falls back to the
   // prediction). Created from the registry with its defaults.
   std::string retry_solver = "correlative";
@@ -236,6 +254,12 @@ struct IncrementalLocalizerOptions {
       core::InRange(0.0, 1.0));
     v("inlier_distance_m", inlier_distance_meters, "m", "judge: an inlier is this near the map",
       core::GreaterThan(0.0));
+    v("presearch_window_deg", presearch_window_degrees, "deg",
+      "presearch: the retry solver searches first above this heading window (0 = off)",
+      core::AtLeast(0.0));
+    v("presearch_cost_fraction", presearch_cost_fraction, "",
+      "presearch: its match replaces the odometry's below this fraction of its cost",
+      core::InRange(0.0, 1.0));
     v("retry_solver", retry_solver, "", "global matcher retrying a doubtful match (\"\" = none)");
     v("retry_window_sigmas", retry_window_sigmas, "sigma",
       "retry window: odometry sigmas since the last accepted match", core::GreaterThan(0.0));
@@ -262,6 +286,7 @@ struct LocalizedPose {
   double cost = 0.0;         // the match's shared-objective cost (m²), 0 when not matched
   bool doubtful = false;     // the first match failed the judge (see the class comment)
   bool retried = false;      // ... and the retry solver's match was kept
+  bool presearched = false;  // the match came from the presearch's start (see the options)
   double overlap = 0.0;      // the kept (or last tried) match's inlier fraction
   double mahalanobis = 0.0;  // the first match's correction, in odometry σ (innovation test)
   // The kept match's information of the pose's (x, y, θ) in the world frame (m⁻², m⁻¹rad⁻¹,
@@ -279,6 +304,8 @@ struct LocalizerStats {
   int reference_builds = 0;  // references (fields) built
   int doubtful = 0;          // matches the judge doubted (retried when a retry solver is set)
   int retried = 0;           // doubtful matches replaced by the retry solver's
+  int presearches = 0;       // presearches run (presearch_window_deg)
+  int presearched = 0;       // ... whose match replaced the one from the odometry's start
   // The learned odometry noise at the end (σ over 1 m travelled, σ over 1° turned).
   double odometry_noise_m_per_sqrt_m = 0.0;
   double odometry_noise_deg_per_sqrt_deg = 0.0;
@@ -335,6 +362,9 @@ class IncrementalLocalizer {
   // when the reference has fewer than two points.
   bool UpdateReference(const core::Pose2& prediction);
   void AddKeyframe(const core::Pose2& pose, std::vector<Eigen::Vector2d> points);
+  // The retry solver's window: retry_window_sigmas σ of the odometry's uncertainty since the last
+  // accepted match, within the options' bounds.
+  SearchWindow RetryWindow() const;
   // A doubtful match retried by the retry solver over the odometry's uncertainty window; true
   // (and `match`, `result` updated) when the retry's overlap passes.
   bool Retry(std::span<const Eigen::Vector2d> source, const core::Pose2& guess, size_t index,

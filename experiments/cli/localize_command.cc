@@ -60,10 +60,11 @@ void AddLocalizeCommand(CLI::App& app) {
   command->add_option("--graph", args->graph,
                       "with --loop-closure: write the optimised pose graph as g2o (VERTEX_SE2 / "
                       "EDGE_SE2)");
-  command->add_option("--scans", args->scans,
-                      "write the front end's record of every scan as CSV here (its estimate, "
-                      "matched, keyframe, degenerate, doubtful, retried, overlap, "
-                      "mahalanobis_sigma, cost_m2): where and why a match was doubted");
+  command->add_option(
+      "--scans", args->scans,
+      "write the front end's record of every scan as CSV here (its estimate, "
+      "matched, keyframe, degenerate, doubtful, retried, overlap, "
+      "mahalanobis_sigma, cost_m2, presearched): where and why a match was doubted");
   command->add_option(
       "--slipping-odometry", args->slipping_odometry,
       "seed N > 0: localise on the log's odometry made to slip (re-integrated as a "
@@ -115,8 +116,9 @@ void AddLocalizeCommand(CLI::App& app) {
     std::cout << args->out << ": " << run.trajectory.size() << " poses (" << run.stats.matched
               << " matched, " << run.stats.fallbacks << " odometry fallbacks, "
               << run.stats.degenerate << " degenerate, " << run.stats.doubtful << " doubtful, "
-              << run.stats.retried << " retried, " << run.stats.keyframes << " keyframes; odometry "
-              << run.stats.odometry_noise_m_per_sqrt_m << " m/sqrt(m), "
+              << run.stats.retried << " retried, " << run.stats.presearched << " of "
+              << run.stats.presearches << " presearches kept, " << run.stats.keyframes
+              << " keyframes; odometry " << run.stats.odometry_noise_m_per_sqrt_m << " m/sqrt(m), "
               << run.stats.odometry_noise_deg_per_sqrt_deg << " deg/sqrt(deg)) in "
               << run.wall_time_seconds << " s\n";
     if (run.loop_closure) {

@@ -118,7 +118,7 @@ solvers::LoopClosureOptions ParseLoopClosureOptions(const std::string& text) {
 std::string ScanRecordsCsv(const LocalizationRun& run) {
   std::string csv =
       "time_s,x_m,y_m,theta_rad,matched,keyframe,degenerate,doubtful,retried,overlap,"
-      "mahalanobis_sigma,cost_m2\n";
+      "mahalanobis_sigma,cost_m2,presearched\n";
   const auto flag = [](bool b) { return b ? std::string("1,") : std::string("0,"); };
   for (size_t k = 0; k < run.scans.size(); ++k) {
     const solvers::LocalizedPose& p = run.scans[k];
@@ -127,7 +127,8 @@ std::string ScanRecordsCsv(const LocalizationRun& run) {
            io::ShortestNumber(p.pose.y()) + "," + io::ShortestNumber(p.pose.theta()) + "," +
            flag(p.matched) + flag(p.keyframe) + flag(p.degenerate) + flag(p.doubtful) +
            flag(p.retried) + io::ShortestNumber(p.overlap) + "," +
-           io::ShortestNumber(p.mahalanobis) + "," + io::ShortestNumber(p.cost) + "\n";
+           io::ShortestNumber(p.mahalanobis) + "," + io::ShortestNumber(p.cost) + "," +
+           (p.presearched ? "1" : "0") + "\n";
   }
   return csv;
 }

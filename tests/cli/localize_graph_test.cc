@@ -79,7 +79,7 @@ TEST(LocalizeScans, WritesOneRecordPerTrajectoryPoseWithTheSameEstimate) {
   ASSERT_EQ(scans.size(), poses.size() + 1);
   EXPECT_EQ(scans[0],
             "time_s,x_m,y_m,theta_rad,matched,keyframe,degenerate,doubtful,retried,overlap,"
-            "mahalanobis_sigma,cost_m2");
+            "mahalanobis_sigma,cost_m2,presearched");
   for (size_t k = 0; k < poses.size(); ++k) {
     std::istringstream pose(poses[k]), record(scans[k + 1]);
     double t = 0, x = 0, y = 0, theta = 0, rt = 0, rx = 0, ry = 0, rtheta = 0;

@@ -69,8 +69,8 @@ double MeanStepHeadingErrorDegrees(const experiments::io::CarmenLog& log,
 // slip), over the first three slip seeds: odometry whose steps err more than the recorded ones;
 // the incremental runs' median within the incremental bound (0.08 m), and with loop closure
 // (the first seed) within 0.07 m (the recorded odometry's bound is 0.055 m). The median, because a
-// single run can still be bent by one plausible-but-wrong match at a turn (seed 7 of 1-8 gives 0.80
-// m: issue 16's open item), which this test records rather than hides.
+// single run can still be bent by one plausible-but-wrong match (aces' seeds 3 and 6 give 0.19 m
+// and 0.17 m: a slow slide along its corridors and one failed match; issue 16's open item).
 TEST(IncrementalLocalizerOnIntel, DefaultsHoldWhenTheOdometrySlips) {
   OMNILRF_SKIP_WITHOUT_REAL_DATA("carmen");
   OMNILRF_SKIP_WITHOUT_REAL_DATA("relations");
@@ -104,6 +104,28 @@ TEST(IncrementalLocalizerOnIntel, DefaultsHoldWhenTheOdometrySlips) {
   }
   std::sort(incremental.begin(), incremental.end());
   EXPECT_LE(incremental[1], 0.08);
+}
+
+// Seed 7 of the slipping odometry on intel: a turn predicted about 15° off, from which the local
+// matcher converges to a match leaving half its points unmatched that bends the rest of the map.
+// The presearch (IncrementalLocalizerOptions::presearch_window_degrees) finds the turn: within the
+// incremental bound with it, far outside without.
+TEST(IncrementalLocalizerOnIntel, PresearchKeepsATurnPredictedFifteenDegreesOffFromBendingTheMap) {
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("carmen");
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("relations");
+  const auto log_path = testing::RealDataDir() / "carmen" / "intel-corrected.log.gz";
+  const experiments::io::CarmenLog slipping =
+      pipelines::WithSlippingOdometry(experiments::io::ReadCarmenLog(log_path.string()),
+                                      world::OdometryErrorOptions::SlipperyFloor(), 7);
+  const experiments::io::CarmenLog log = experiments::io::ReadCarmenLog(log_path.string());
+  const pipelines::LocalizationRun with = pipelines::LocalizeLog(slipping, "ceres", "", {});
+  EXPECT_GE(with.stats.presearched, 1);
+  EXPECT_LE(IntelErrors(log, Poses(with)).translation_mean_meters, 0.08);
+  solvers::IncrementalLocalizerOptions off;
+  off.presearch_window_degrees = 0.0;
+  const pipelines::LocalizationRun without = pipelines::LocalizeLog(slipping, "ceres", "", off);
+  EXPECT_EQ(without.stats.presearches, 0);
+  EXPECT_GT(IntelErrors(log, Poses(without)).translation_mean_meters, 0.3);
 }
 
 }  // namespace
