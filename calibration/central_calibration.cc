@@ -316,6 +316,14 @@ void CentralCalibrationOptions::Validate() const {
                       "sweep_max_fraction", sweep_max_fraction, "> sweep_min_fraction");
 }
 
+CentralCalibrationOptions HeldFixedOptions(const CentralCalibration& camera) {
+  CentralCalibrationOptions options;
+  options.initial_parameters = camera.parameters;
+  options.fixed_parameters = camera.parameter_names;
+  options.min_views = 1;
+  return options;
+}
+
 Eigen::Vector2d CentralCalibration::PrincipalPointPx() const {
   const auto ids = MakeCentralModel(model)->PrincipalPointIndices();
   return {parameters.at(ids[0]), parameters.at(ids[1])};

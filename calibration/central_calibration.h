@@ -105,6 +105,10 @@ struct CentralCalibration {
   Eigen::Vector2d PrincipalPointSigmaPx() const;
 };
 
+// The options that check `camera` on other views: started at its parameters, every one of them
+// fixed, so only the board poses are fitted; one view suffices.
+CentralCalibrationOptions HeldFixedOptions(const CentralCalibration& camera);
+
 // Throws core::InvalidOptions for broken options, core::InvalidInput for an unknown-size image or
 // a view with unequal point counts, and core::DataError("<model> model", 0, ...) when fewer than
 // min_views views remain (the message names each rejected view and why).

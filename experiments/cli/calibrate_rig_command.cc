@@ -58,6 +58,36 @@ void PrintCalibration(const pipelines::CameraCalibrationRun& run) {
   }
 }
 
+// The checkerboard images and their corners, as `calibrate rig` and `calibrate check` take them.
+void AddCheckerboardOptions(CLI::App* command, pipelines::CameraCalibrationInput* input,
+                            std::string* board) {
+  command->add_option("--images", input->images_dir, "folder of checkerboard images")->required();
+  command->add_option("--board", *board, "inner corners COLSxROWS")->required();
+  command->add_option("--square-mm", input->square_mm, "square side (mm) of a detected board")
+      ->capture_default_str()
+      ->check(Positive());
+  command->add_option("--corners", input->corners_csv,
+                      "corner table instead of detection (CSV with a header: image, u0_opencv, "
+                      "v0_opencv, X_*, Y_*, Z*; the format of ../shared/data/omni)");
+  command->add_flag("--sector-based", input->sector_based_fallback,
+                    "where the classic checkerboard detector finds no board, try OpenCV's "
+                    "sector-based one (findChessboardCornersSB)");
+  command->add_flag(
+      "--refine-corners,!--no-refine-corners", input->refine_corners,
+      "refine every view's corners (the table's or the detector's) on its image: a saddle-point "
+      "fit in a small window about each (calibration/corner_refinement.h; the default); "
+      "--no-refine-corners takes them as they are");
+}
+
+// --board COLSxROWS into `input`.
+void SetBoard(const std::string& board, const std::string& command,
+              pipelines::CameraCalibrationInput* input) {
+  const auto [columns, rows] =
+      ParseTimes(board, command + ": --board", "COLSxROWS inner corners, e.g. 9x6");
+  input->board_columns = columns;
+  input->board_rows = rows;
+}
+
 // Per view: the image with the corners given (green) and reprojected (red); the rim overlay.
 void WriteReport(const std::string& dir, const pipelines::CameraCalibrationRun& run) {
   namespace fs = std::filesystem;
@@ -113,23 +143,7 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
       "The camera of a new rig in one command: the mirror rim's centre and a central camera model "
       "(scaramuzza, unified, eucm, double-sphere) fitted by bundle adjustment to checkerboard "
       "corners, each parameter ± 1σ, every view used or its rejection named");
-  command->add_option("--images", args->input.images_dir, "folder of checkerboard images")
-      ->required();
-  command->add_option("--board", args->board, "inner corners COLSxROWS")->required();
-  command->add_option("--square-mm", args->input.square_mm, "square side (mm) of a detected board")
-      ->capture_default_str()
-      ->check(Positive());
-  command->add_option("--corners", args->input.corners_csv,
-                      "corner table instead of detection (CSV with a header: image, u0_opencv, "
-                      "v0_opencv, X_*, Y_*, Z*; the format of ../shared/data/omni)");
-  command->add_flag("--sector-based", args->input.sector_based_fallback,
-                    "where the classic checkerboard detector finds no board, try OpenCV's "
-                    "sector-based one (findChessboardCornersSB)");
-  command->add_flag(
-      "--refine-corners,!--no-refine-corners", args->input.refine_corners,
-      "refine every view's corners (the table's or the detector's) on its image: a saddle-point "
-      "fit in a small window about each (calibration/corner_refinement.h; the default); "
-      "--no-refine-corners takes them as they are");
+  AddCheckerboardOptions(command, &args->input, &args->board);
   command->add_option("--model", args->input.model,
                       "scaramuzza, unified, eucm or double-sphere (default: fit every model, "
                       "keep the least RMS)");
@@ -162,10 +176,7 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
   command->add_option("--max-radius", args->max_radius_px, "--scan: panorama outer radius (px)")
       ->capture_default_str();
   command->callback([args] {
-    const auto [columns, rows] =
-        ParseTimes(args->board, "calibrate rig: --board", "COLSxROWS inner corners, e.g. 9x6");
-    args->input.board_columns = columns;
-    args->input.board_rows = rows;
+    SetBoard(args->board, "calibrate rig", &args->input);
     calibration::Rig rig;
     if (std::filesystem::exists(args->out)) {
       rig = calibration::ParseRig(args->out, io::ReadFile(args->out));
@@ -225,32 +236,18 @@ void AddCalibrateCheckCommand(CLI::App& calibrate) {
       "board's pose fitted; the RMS beside the one the rig's own calibration reached");
   command->add_option("--rig", args->rig, "rig file with a \"camera\" (from calibrate rig)")
       ->required();
-  command->add_option("--images", args->input.images_dir, "folder of checkerboard images")
-      ->required();
-  command->add_option("--board", args->board, "inner corners COLSxROWS")->required();
-  command->add_option("--square-mm", args->input.square_mm, "square side (mm) of a detected board")
-      ->capture_default_str()
-      ->check(Positive());
-  command->add_option("--corners", args->input.corners_csv,
-                      "corner table instead of detection (the format calibrate rig reads)");
-  command->add_flag("--refine-corners,!--no-refine-corners", args->input.refine_corners,
-                    "refine the corners on the images, as calibrate rig does (the default)");
+  AddCheckerboardOptions(command, &args->input, &args->board);
   command->add_option("--json", args->json,
                       "write {\"model\", \"rig_rms_px\", \"rms_px\", \"views_used\", "
                       "\"views_rejected\", \"views\", ...} here");
   command->callback([args] {
-    const auto [columns, rows] =
-        ParseTimes(args->board, "calibrate check: --board", "COLSxROWS inner corners, e.g. 9x6");
-    args->input.board_columns = columns;
-    args->input.board_rows = rows;
+    SetBoard(args->board, "calibrate check", &args->input);
     const calibration::Rig rig = calibration::ParseRig(args->rig, io::ReadFile(args->rig));
     if (!rig.camera) {
       throw core::DataError(args->rig, 0, "no \"camera\" member (run omnilrf calibrate rig)");
     }
     args->input.model = rig.camera->model;
-    args->input.options.initial_parameters = rig.camera->parameters;
-    args->input.options.fixed_parameters = rig.camera->parameter_names;
-    args->input.options.min_views = 1;
+    args->input.options = calibration::HeldFixedOptions(*rig.camera);
     const pipelines::CameraCalibrationRun run = pipelines::CalibrateCameraFromImages(args->input);
     if (run.image_size != rig.camera->image_size) {
       throw core::DataError(args->input.images_dir, 0,

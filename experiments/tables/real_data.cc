@@ -23,4 +23,11 @@ io::ResultTable RealDataNotFound(const RunContext& context, const std::string& r
   return r;
 }
 
+const std::vector<CheckerboardSet>& CatadioptricCheckerboardSets() {
+  static const std::vector<CheckerboardSet> sets = {
+      {"ocamcalib-vmr", "omni/ocamcalib-vmr", "omni/ocamcalib-vmr/VMRImage_corners.csv", 6, 7},
+      {"mei-gsoc2015", "omni/mei-gsoc2015/omnidir_images", "", 9, 6}};
+  return sets;
+}
+
 }  // namespace omnilrf::experiments::tables

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "experiments/tables/experiment.h"
 
@@ -13,5 +14,15 @@ bool RealDataPresent(const RunContext& context, const std::string& relative);
 
 // A result with status "data not found" naming the missing path.
 io::ResultTable RealDataNotFound(const RunContext& context, const std::string& relative);
+
+// The real catadioptric checkerboard sets of ../shared/data/omni that the camera-model experiments
+// calibrate (VMR with its reference corners, mei-gsoc2015 with corners found in the images).
+struct CheckerboardSet {
+  const char* name;
+  const char* images;   // folder under data_dir
+  const char* corners;  // corner table under data_dir ("" = found in the images)
+  int columns, rows;    // inner corners
+};
+const std::vector<CheckerboardSet>& CatadioptricCheckerboardSets();
 
 }  // namespace omnilrf::experiments::tables

@@ -22,29 +22,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct ConsistencySet {
-  const char* name;
-  const char* images;   // folder under data_dir
-  const char* corners;  // corner table under data_dir ("" = found in the images)
-  int columns, rows;
-};
-
 // The model of `fit`, its parameters held fixed, on `views`: only the board poses are fitted.
 calibration::CentralCalibration CheckedOn(const calibration::CentralModel& model,
                                           const calibration::CentralCalibration& fit,
                                           const std::vector<calibration::UnifiedView>& views,
                                           const cv::Size& image_size) {
-  calibration::CentralCalibrationOptions options;
-  options.initial_parameters = fit.parameters;
-  options.fixed_parameters = fit.parameter_names;
-  options.min_views = 1;
-  return calibration::CalibrateCentralModel(model, views, image_size, options);
+  return calibration::CalibrateCentralModel(model, views, image_size,
+                                            calibration::HeldFixedOptions(fit));
 }
 
 io::ResultTable RunRealOmniConsistency(const RunContext& context) {
-  const std::vector<ConsistencySet> sets = {
-      {"ocamcalib-vmr", "omni/ocamcalib-vmr", "omni/ocamcalib-vmr/VMRImage_corners.csv", 6, 7},
-      {"mei-gsoc2015", "omni/mei-gsoc2015/omnidir_images", "", 9, 6}};
+  const std::vector<CheckerboardSet>& sets = CatadioptricCheckerboardSets();
   if (!RealDataPresent(context, sets[0].images)) return RealDataNotFound(context, sets[0].images);
   io::ResultTable r;
   r.table.columns = {"set",
@@ -66,7 +54,7 @@ io::ResultTable RunRealOmniConsistency(const RunContext& context) {
                      "parameter of the largest"};
   std::vector<std::string> notes;
   size_t done = 0;
-  for (const ConsistencySet& s : sets) {
+  for (const CheckerboardSet& s : sets) {
     const fs::path images = fs::path(context.data_dir) / s.images;
     if (!fs::exists(images) || (context.quick && done > 0)) continue;  // --quick: VMR only
     pipelines::CameraCalibrationInput input{

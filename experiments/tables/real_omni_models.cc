@@ -20,13 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct ModelSet {
-  const char* name;
-  const char* images;   // folder under data_dir
-  const char* corners;  // corner table under data_dir ("" = found in the images)
-  int columns, rows;
-};
-
 std::string PerViewRms(const calibration::CentralCalibration& fit) {
   std::string out;
   for (const calibration::CalibratedView& v : fit.views) {
@@ -36,9 +29,7 @@ std::string PerViewRms(const calibration::CentralCalibration& fit) {
 }
 
 io::ResultTable RunRealOmniModels(const RunContext& context) {
-  const std::vector<ModelSet> sets = {
-      {"ocamcalib-vmr", "omni/ocamcalib-vmr", "omni/ocamcalib-vmr/VMRImage_corners.csv", 6, 7},
-      {"mei-gsoc2015", "omni/mei-gsoc2015/omnidir_images", "", 9, 6}};
+  const std::vector<CheckerboardSet>& sets = CatadioptricCheckerboardSets();
   if (!RealDataPresent(context, sets[0].images)) return RealDataNotFound(context, sets[0].images);
   io::ResultTable r;
   r.table.columns = {"set",
@@ -56,7 +47,7 @@ io::ResultTable RunRealOmniModels(const RunContext& context) {
                      "distance to rim centre (px)"};
   size_t done = 0;
   std::vector<std::string> refinement_notes;
-  for (const ModelSet& s : sets) {
+  for (const CheckerboardSet& s : sets) {
     const fs::path images = fs::path(context.data_dir) / s.images;
     if (!fs::exists(images) || (context.quick && done > 0)) continue;  // --quick: VMR only
     // The corners as given (the table's or the detector's), then refined on the images
