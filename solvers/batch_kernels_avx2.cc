@@ -29,15 +29,25 @@ OMNILRF_AVX2 void Avx2NodeWords(__m256i c, __m256i r, const KernelInput& in, __m
   *g1 = _mm256_setr_epi64x(word(2), word(3), word(6), word(7));  // points 2 3 6 7
 }
 
+// KernelInput's loop invariants as vectors, read once per tile rather than once per step.
+struct Avx2Grid {
+  __m256 u_max, v_max, stride;
+};
+OMNILRF_AVX2 Avx2Grid Avx2GridOf(const KernelInput& in) {
+  return {_mm256_set1_ps(in.u_max), _mm256_set1_ps(in.v_max),
+          _mm256_set1_ps(static_cast<float>(in.stride))};
+}
+
 // Distance in quanta of the points (x, y) at one pose.
 template <bool kNearest>
-OMNILRF_AVX2 __m256 Avx2Distance(__m256 x, __m256 y, const Avx2Pose& p, const KernelInput& in) {
+OMNILRF_AVX2 __m256 Avx2Distance(__m256 x, __m256 y, const Avx2Pose& p, const Avx2Grid& grid,
+                                 const KernelInput& in) {
   const __m256 zero = _mm256_setzero_ps();
   const __m256 u = _mm256_fmadd_ps(p.a, x, _mm256_fnmadd_ps(p.b, y, p.tu));
   const __m256 v = _mm256_fmadd_ps(p.b, x, _mm256_fmadd_ps(p.a, y, p.tv));
   // max(u, 0) returns 0 for NaN, as the portable comparison does.
-  const __m256 uc = _mm256_min_ps(_mm256_max_ps(u, zero), _mm256_set1_ps(in.u_max));
-  const __m256 vc = _mm256_min_ps(_mm256_max_ps(v, zero), _mm256_set1_ps(in.v_max));
+  const __m256 uc = _mm256_min_ps(_mm256_max_ps(u, zero), grid.u_max);
+  const __m256 vc = _mm256_min_ps(_mm256_max_ps(v, zero), grid.v_max);
   const __m256i iu = _mm256_cvttps_epi32(uc);
   const __m256i iv = _mm256_cvttps_epi32(vc);
   const __m256 fiu = _mm256_cvtepi32_ps(iu), fiv = _mm256_cvtepi32_ps(iv);
@@ -45,32 +55,39 @@ OMNILRF_AVX2 __m256 Avx2Distance(__m256 x, __m256 y, const Avx2Pose& p, const Ke
   __m256i g0, g1;
   if (in.cells) {
     // Eight scalar loads: on AMD Zen 2 they beat two vpgatherdq (measured, bench_solvers).
-    alignas(32) std::int32_t index[8];
+    // Unsigned, so an index needs no sign extension before it addresses (the cells are >= 0).
+    alignas(32) std::uint32_t index[8];
     // Row × stride + column in single precision: exact, as the packed grid has < 2^24 words.
     _mm256_store_si256(reinterpret_cast<__m256i*>(index),
-                       _mm256_cvttps_epi32(_mm256_fmadd_ps(
-                           fiv, _mm256_set1_ps(static_cast<float>(in.stride)), fiu)));
+                       _mm256_cvttps_epi32(_mm256_fmadd_ps(fiv, grid.stride, fiu)));
     const auto* cells = reinterpret_cast<const long long*>(in.cells);
     g0 = _mm256_setr_epi64x(cells[index[0]], cells[index[1]], cells[index[4]], cells[index[5]]);
     g1 = _mm256_setr_epi64x(cells[index[2]], cells[index[3]], cells[index[6]], cells[index[7]]);
   } else {
     Avx2NodeWords(iu, iv, in, &g0, &g1);
   }
-  // 32-bit halves: low = (i, j) | (i+1, j) << 16, high = (i, j+1) | (i+1, j+1) << 16.
-  const __m256i low16 = _mm256_set1_epi32(0xFFFF);
-  const __m256 lo0 = _mm256_cvtepi32_ps(_mm256_and_si256(g0, low16));
-  const __m256 lo1 = _mm256_cvtepi32_ps(_mm256_and_si256(g1, low16));
-  const __m256 q00 = _mm256_shuffle_ps(lo0, lo1, _MM_SHUFFLE(2, 0, 2, 0));
+  // 32-bit halves: low = (i, j) | (i+1, j) << 16, high = (i, j+1) | (i+1, j+1) << 16, the
+  // points in order after one shuffle each.
+  const __m256i low = _mm256_castps_si256(
+      _mm256_shuffle_ps(_mm256_castsi256_ps(g0), _mm256_castsi256_ps(g1), _MM_SHUFFLE(2, 0, 2, 0)));
+  // Each 16-bit node as the float 2^23 + q, exactly: its word under the exponent word 0x4B00
+  // (a blend or an or, no conversion); differences of two such values are exact.
+  const __m256i bias = _mm256_set1_epi32(0x4B000000);
+  const __m256 b00 = _mm256_castsi256_ps(_mm256_blend_epi16(low, bias, 0xAA));
+  const __m256 bias_f = _mm256_castsi256_ps(bias);
+  const __m256 q00 = _mm256_sub_ps(b00, bias_f);
   if constexpr (kNearest) return q00;
-  const __m256 hi0 = _mm256_cvtepi32_ps(_mm256_srli_epi32(g0, 16));
-  const __m256 hi1 = _mm256_cvtepi32_ps(_mm256_srli_epi32(g1, 16));
-  const __m256 q01 = _mm256_shuffle_ps(lo0, lo1, _MM_SHUFFLE(3, 1, 3, 1));
-  const __m256 q10 = _mm256_shuffle_ps(hi0, hi1, _MM_SHUFFLE(2, 0, 2, 0));
-  const __m256 q11 = _mm256_shuffle_ps(hi0, hi1, _MM_SHUFFLE(3, 1, 3, 1));
+  const __m256i high = _mm256_castps_si256(
+      _mm256_shuffle_ps(_mm256_castsi256_ps(g0), _mm256_castsi256_ps(g1), _MM_SHUFFLE(3, 1, 3, 1)));
+  const __m256 b10 = _mm256_castsi256_ps(_mm256_or_si256(_mm256_srli_epi32(low, 16), bias));
+  const __m256 b01 = _mm256_castsi256_ps(_mm256_blend_epi16(high, bias, 0xAA));
+  const __m256 b11 = _mm256_castsi256_ps(_mm256_or_si256(_mm256_srli_epi32(high, 16), bias));
+  const __m256 q01 = _mm256_sub_ps(b01, bias_f);
   const __m256 fu = _mm256_sub_ps(uc, fiu);
   const __m256 fv = _mm256_sub_ps(vc, fiv);
-  const __m256 d0 = _mm256_fmadd_ps(fu, _mm256_sub_ps(q10, q00), q00);
-  const __m256 d1 = _mm256_fmadd_ps(fu, _mm256_sub_ps(q11, q01), q01);
+  // b10 − b00 = q10 − q00 and b11 − b01 = q11 − q01, exactly.
+  const __m256 d0 = _mm256_fmadd_ps(fu, _mm256_sub_ps(b10, b00), q00);
+  const __m256 d1 = _mm256_fmadd_ps(fu, _mm256_sub_ps(b11, b01), q01);
   return _mm256_fmadd_ps(fv, _mm256_sub_ps(d1, d0), d0);
 }
 
@@ -80,8 +97,24 @@ OMNILRF_AVX2 float Avx2Sum(__m256 lanes) {
   return _mm_cvtss_f32(_mm_add_ss(pair, _mm_shuffle_ps(pair, pair, 1)));
 }
 
-// A tile of poses over all points; with kBounded (one pose) it stops once the pose's partial sum
-// reaches `bound`: every term is >= 0 and rounding is monotone, so the full sum would too.
+// Points [i, end) of a tile of poses added to their sums.
+template <bool kNearest, int kPoses>
+OMNILRF_AVX2 void Avx2Steps(const KernelInput& in, const Avx2Grid& grid, const Avx2Pose* p,
+                            size_t i, size_t end, __m256* sum) {
+  for (; i < end; i += 8) {
+    const __m256 x = _mm256_loadu_ps(in.px + i);
+    const __m256 y = _mm256_loadu_ps(in.py + i);
+    const __m256 w = _mm256_loadu_ps(in.pw + i);
+    for (int t = 0; t < kPoses; ++t) {
+      const __m256 d = Avx2Distance<kNearest>(x, y, p[t], grid, in);
+      sum[t] = _mm256_fmadd_ps(_mm256_mul_ps(w, d), d, sum[t]);
+    }
+  }
+}
+
+// A tile of poses over all points. With kBounded (one pose) it stops once the pose's partial sum
+// reaches `bound`, checked after every kBoundCheckPoints points while points remain: every term
+// is >= 0 and rounding is monotone, so the full sum would reach it too.
 template <bool kNearest, int kPoses, bool kBounded = false>
 OMNILRF_AVX2 void Avx2Tile(const KernelInput& in, const PoseTerms* poses, float* sums,
                            float bound = 0.0f) {
@@ -93,18 +126,19 @@ OMNILRF_AVX2 void Avx2Tile(const KernelInput& in, const PoseTerms* poses, float*
             _mm256_set1_ps(poses[t].tv)};
     sum[t] = _mm256_setzero_ps();
   }
-  for (size_t i = 0; i < in.n; i += 8) {
-    if constexpr (kBounded) {
-      if (i % kBoundCheckPoints == 0 && i > 0 && Avx2Sum(sum[0]) >= bound) break;
-    }
-    const __m256 x = _mm256_loadu_ps(in.px + i);
-    const __m256 y = _mm256_loadu_ps(in.py + i);
-    const __m256 w = _mm256_loadu_ps(in.pw + i);
-    for (int t = 0; t < kPoses; ++t) {
-      const __m256 d = Avx2Distance<kNearest>(x, y, p[t], in);
-      sum[t] = _mm256_fmadd_ps(_mm256_mul_ps(w, d), d, sum[t]);
+  const Avx2Grid grid = Avx2GridOf(in);
+  size_t i = 0;
+  if constexpr (kBounded) {
+    for (; i + kBoundCheckPoints < in.n; i += kBoundCheckPoints) {
+      Avx2Steps<kNearest, 1>(in, grid, p, i, i + kBoundCheckPoints, sum);
+      const float partial = Avx2Sum(sum[0]);
+      if (partial >= bound) {
+        sums[0] = partial;
+        return;
+      }
     }
   }
+  Avx2Steps<kNearest, kPoses>(in, grid, p, i, in.n, sum);
   for (int t = 0; t < kPoses; ++t) sums[t] = Avx2Sum(sum[t]);
 }
 
