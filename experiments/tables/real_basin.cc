@@ -20,18 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The default solvers: the best global + local combinations and the best local ones, short
-// enough that `omnilrf reproduce` stays quick (every registered solver: `omnilrf match basin`).
-struct SolverSpec {
-  std::string name;
-  std::string options;  // key=value,... ("" = the registry's defaults)
-};
-const std::vector<SolverSpec>& DefaultSolvers() {
-  static const std::vector<SolverSpec> solvers = {
-      {"correlative", ""}, {"pso+field-lm", ""}, {"field-lm", ""}, {"icp-line", ""}};
-  return solvers;
-}
-
 constexpr int kQuickPairs = 20;
 
 // Green (1) to red (0) through yellow, in BGR.
@@ -95,12 +83,37 @@ cv::Mat RenderHeatMaps(const std::vector<metrics::BasinSolverResult>& results,
   return image;
 }
 
+}  // namespace
+
+const std::vector<SolverSpec>& DefaultSolvers() {
+  static const std::vector<SolverSpec> solvers = {
+      {"correlative", ""}, {"bnb", ""}, {"pso+field-lm", ""}, {"field-lm", ""}, {"icp-line", ""}};
+  return solvers;
+}
+
+std::vector<metrics::BasinSolverResult> RunSolvers(const std::vector<SolverSpec>& specs,
+                                                   const std::vector<metrics::BasinPair>& pairs,
+                                                   const metrics::BasinProtocol& protocol,
+                                                   const std::function<void(double)>& progress) {
+  std::vector<metrics::BasinSolverResult> results;
+  for (size_t k = 0; k < specs.size(); ++k) {
+    std::unique_ptr<solvers::ScanMatcher> matcher =
+        solvers::CreateScanMatcher(specs[k].name, specs[k].options);
+    results.push_back(metrics::RunBasin(*matcher, pairs, protocol, [&](size_t done, size_t total) {
+      progress((static_cast<double>(k) + static_cast<double>(done) / static_cast<double>(total)) /
+               static_cast<double>(specs.size()));
+    }));
+    if (!specs[k].options.empty()) {
+      results.back().name = specs[k].name + "[" + specs[k].options + "]";
+    }
+  }
+  return results;
+}
+
 double RateAt(const metrics::BasinSolverResult& result, double t_m, double r_deg) {
   const metrics::BasinCell* c = result.Cell(t_m, r_deg);
   return c ? c->success_rate : std::nan("");
 }
-
-}  // namespace
 
 io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& context) {
   const fs::path path = fs::path(context.data_dir) / log.file;
@@ -129,18 +142,7 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
       }
     }
   }
-  for (size_t k = 0; k < specs.size(); ++k) {
-    std::unique_ptr<solvers::ScanMatcher> matcher =
-        solvers::CreateScanMatcher(specs[k].name, specs[k].options);
-    results.push_back(metrics::RunBasin(*matcher, pairs, protocol, [&](size_t done, size_t total) {
-      context.progress(
-          (static_cast<double>(k) + static_cast<double>(done) / static_cast<double>(total)) /
-          static_cast<double>(specs.size()));
-    }));
-    if (!specs[k].options.empty()) {
-      results.back().name = specs[k].name + "[" + specs[k].options + "]";
-    }
-  }
+  results = RunSolvers(specs, pairs, protocol, context.progress);
 
   io::ResultTable r;
   r.table.columns = {"solver",
@@ -149,7 +151,8 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
                      "success at (0.3 m, 10 deg)",
                      "median time per pair (ms)",
                      "pairs",
-                     "matches that threw"};
+                     "matches that threw",
+                     "success started at the truth (0 m, 0 deg): the ceiling"};
   r.timing_columns = {"median time per pair (ms)"};
   io::Table trials;
   trials.columns = {"solver",
@@ -163,7 +166,8 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
   for (size_t k = 0; k < results.size(); ++k) {
     const metrics::BasinSolverResult& s = results[k];
     r.table.AddRow({s.name, s.grid_average, RateAt(s, 1.0, 30.0), RateAt(s, 0.3, 10.0),
-                    s.median_ms_per_pair, std::int64_t{s.pairs}, std::int64_t{s.errors}});
+                    s.median_ms_per_pair, std::int64_t{s.pairs}, std::int64_t{s.errors},
+                    RateAt(s, 0.0, 0.0)});
     for (const metrics::BasinCell& c : s.cells) {
       trials.AddRow({s.name, c.t_m, c.r_deg, std::int64_t{c.trials}, c.success_rate, c.mean_error_m,
                      c.mean_error_deg});
@@ -202,9 +206,9 @@ io::ResultTable RunBasinExperiment(const BasinLog& log, const RunContext& contex
       "at 1.7 ms (0.36 ms from a true start); small_gicp GICP 0.66. MRPT, PCL and Open3D are "
       "measured here by their adapters (--full rows mrpt:*, pcl:*, open3d:*, each library's "
       "defaults; MRPT with corresponding_points_decimation=1,max_iterations=100 is the "
-      "configuration issue 3 quoted). Started at the truth only about "
-      "0.96 (intel) and 0.94 (aces) of the pairs stay within the success bound (ambiguous pairs, "
-      "truth good to 1-3 cm), which is the ceiling of every cell."};
+      "configuration issue 3 quoted). Started at the truth not every pair stays within the "
+      "success bound (ambiguous pairs, truth good to 1-3 cm): the last column, the ceiling of "
+      "every cell."};
   if (context.quick) {
     r.notes.push_back("Quick run: only the first " + std::to_string(kQuickPairs) +
                       " pairs — not the reported figures.");
