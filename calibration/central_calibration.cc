@@ -334,11 +334,12 @@ Eigen::Vector2d CentralCalibration::PrincipalPointSigmaPx() const {
   return {parameter_sigma.at(ids[0]), parameter_sigma.at(ids[1])};
 }
 
-CentralCalibration CalibrateCentralModel(const CentralModel& model,
-                                         const std::vector<UnifiedView>& input,
-                                         const cv::Size& image_size,
-                                         const CentralCalibrationOptions& options) {
-  options.Validate();
+namespace {
+
+// The calibration with every term the options leave free (CalibrateCentralModel's adjustment).
+CentralCalibration CalibrateOnce(const CentralModel& model, const std::vector<UnifiedView>& input,
+                                 const cv::Size& image_size,
+                                 const CentralCalibrationOptions& options) {
   if (image_size.area() <= 0) throw core::InvalidInput("CalibrateCentralModel: empty image size");
   const std::string what = std::string(model.Name()) + " model";
   CentralCalibration out{.model = std::string(model.Name()), .image_size = image_size};
@@ -429,6 +430,103 @@ CentralCalibration CalibrateCentralModel(const CentralModel& model,
                                              dof > 0 ? sum_sq / dof : kInfinity);
   out.parameters = std::move(params);
   return out;
+}
+
+// The upper-tail quantile of the chi-square distribution with `dof` degrees of freedom: exact for
+// 1 (the square of the normal quantile, by bisection on erfc) and 2 (−2 ln p), Wilson–Hilferty's
+// cube-root approximation above.
+double ChiSquareQuantile(double p, int dof) {
+  if (dof == 2) return -2.0 * std::log(p);
+  // z with P(Z > z) = p' for the standard normal.
+  const auto normal_upper = [](double tail) {
+    double lo = 0.0, hi = 40.0;
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (0.5 * std::erfc(mid / std::sqrt(2.0)) > tail ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  if (dof == 1) {
+    const double z = normal_upper(0.5 * p);
+    return z * z;
+  }
+  const double k = dof, z = normal_upper(p);
+  const double c = 1.0 - 2.0 / (9.0 * k) + z * std::sqrt(2.0 / (9.0 * k));
+  return k * c * c * c;
+}
+
+double SumSquares(const CentralCalibration& c) {
+  double total = 0.0;
+  for (const CalibratedView& v : c.views) total += v.rms_px * v.rms_px * v.corners;
+  return total;
+}
+
+size_t Corners(const CentralCalibration& c) {
+  size_t n = 0;
+  for (const CalibratedView& v : c.views) n += static_cast<size_t>(v.corners);
+  return n;
+}
+
+}  // namespace
+
+CentralCalibration CalibrateCentralModel(const CentralModel& model,
+                                         const std::vector<UnifiedView>& input,
+                                         const cv::Size& image_size,
+                                         const CentralCalibrationOptions& options) {
+  options.Validate();
+  CentralCalibration current = CalibrateOnce(model, input, image_size, options);
+  if (options.term_significance <= 0.0) return current;
+  const auto names = model.ParameterNames();
+  const auto index = [&](std::string_view name) {
+    return static_cast<size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  CentralCalibrationOptions held = options;
+  for (const CentralModel::TermGroup& group : model.OptionalTerms()) {
+    // A group the caller fixed stays as the caller set it.
+    bool free = true;
+    for (std::string_view p : group.parameters) {
+      free &= std::find(options.fixed_parameters.begin(), options.fixed_parameters.end(), p) ==
+              options.fixed_parameters.end();
+    }
+    if (!free) continue;
+    CentralCalibrationOptions trial = held;
+    std::vector<double> start = current.parameters;
+    for (std::string_view p : group.parameters) {
+      start[index(p)] = 0.0;
+      trial.fixed_parameters.emplace_back(p);
+    }
+    trial.initial_parameters = start;
+    CentralCalibration reduced;
+    try {
+      reduced = CalibrateOnce(model, input, image_size, trial);
+    } catch (const core::DataError&) {
+      continue;  // too few views left without the terms: keep them
+    }
+    // Comparable only on the same views.
+    if (reduced.views.size() != current.views.size()) continue;
+    const size_t corners = Corners(current);
+    size_t unknowns = 6 * current.views.size();
+    for (double s : current.parameter_sigma) unknowns += s > 0.0 ? 1 : 0;
+    if (2 * corners <= unknowns) continue;
+    const double variance = SumSquares(current) / static_cast<double>(2 * corners - unknowns);
+    if (!(variance > 0.0)) continue;
+    const double statistic = (SumSquares(reduced) - SumSquares(current)) / variance;
+    const int dof = static_cast<int>(group.parameters.size());
+    const double threshold = ChiSquareQuantile(options.term_significance, dof);
+    if (statistic > threshold) continue;  // the corners need these terms
+    HeldTerms h{.group = std::string(group.name), .statistic = statistic, .threshold = threshold};
+    for (std::string_view p : group.parameters) h.parameters.emplace_back(p);
+    std::vector<HeldTerms> so_far = std::move(current.held_terms);
+    so_far.push_back(std::move(h));
+    const double radius = current.initial_horizon_radius_px;
+    const int iterations = current.iterations;
+    current = std::move(reduced);
+    current.held_terms = std::move(so_far);
+    current.initial_horizon_radius_px = radius;
+    current.iterations += iterations;
+    held = trial;
+  }
+  return current;
 }
 
 }  // namespace omnilrf::calibration

@@ -12,6 +12,12 @@
 // reason, and the adjustment rerun; a view dropped before (too few corners, no pose) is named too.
 // Nothing is dropped silently: every input view is in `views` or in `rejected`.
 //
+// Optional terms (CentralModel::OptionalTerms): after the full fit, each group is refitted held
+// at 0 from the fit's parameters; the group stays at 0 (named in `held_terms`, σ 0) when the rise
+// of the squared error is not significant (a likelihood-ratio test): terms the corners cannot
+// tell from the model's geometry would otherwise wander along a valley with them, and their
+// linearised σ with it.
+//
 // Uncertainty: the covariance of the parameters from Ceres (J^T J)^-1 at the optimum, scaled by
 // the residual variance Σ r² / (2 N − unknowns); `parameter_sigma` is its diagonal's square root.
 //
@@ -54,6 +60,12 @@ struct CentralCalibrationOptions {
   // each view posed from its corners' rays under it. With every parameter fixed, the adjustment
   // fits the board poses alone — that camera checked on other views. Not a key=value option.
   std::optional<std::vector<double>> initial_parameters;
+  // A group of the model's optional terms (CentralModel::OptionalTerms, e.g. the unified model's
+  // radial distortion) is kept only if holding it at 0 raises the squared reprojection error by
+  // more than the chi-square quantile of this upper-tail probability (its parameters as degrees
+  // of freedom, the residual variance of the full fit as scale): a likelihood-ratio test, group
+  // by group in the model's order. 0 keeps every term.
+  double term_significance = 0.01;
 
   template <typename Visitor>
   void Visit(Visitor& v) {
@@ -69,6 +81,9 @@ struct CentralCalibrationOptions {
     v("reject_min_rms_px", reject_min_rms_px, "px", "never drop a view below this RMS",
       core::AtLeast(0.0));
     v("min_views", min_views, "", "views needed", core::AtLeast(1));
+    v("term_significance", term_significance, "",
+      "optional terms kept only if significant at this level (0 = keep all)",
+      core::InRange(0.0, 0.5));
   }
   void Validate() const;
 };
@@ -87,6 +102,15 @@ struct RejectedView {
   std::string why;
 };
 
+// An optional term group the corners did not need, held at 0 (CentralCalibrationOptions::
+// term_significance): the rise of Σ r² it costs over the residual variance, against the threshold.
+struct HeldTerms {
+  std::string group;
+  std::vector<std::string> parameters;
+  double statistic = 0.0;  // (Σ r² held − Σ r² free) / residual variance
+  double threshold = 0.0;  // the chi-square quantile with parameters.size() degrees of freedom
+};
+
 struct CentralCalibration {
   std::string model;
   std::vector<std::string> parameter_names;
@@ -97,6 +121,7 @@ struct CentralCalibration {
   double mean_error_px = 0.0;         // mean |r| (what cv::omnidir::calibrate returns as its "RMS")
   std::vector<CalibratedView> views;  // used, in input order
   std::vector<RejectedView> rejected;
+  std::vector<HeldTerms> held_terms;       // the optional terms held at 0, in the model's order
   double initial_horizon_radius_px = 0.0;  // the start the sweep chose
   int iterations = 0;
   std::string termination;  // Ceres' brief report of the last adjustment

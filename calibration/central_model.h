@@ -55,6 +55,15 @@ class CentralModel {
   // `horizon_radius_px`: the starting point of a calibration, which then sweeps the radius.
   virtual std::vector<double> ParabolicParameters(const Eigen::Vector2d& centre_px,
                                                   double horizon_radius_px) const = 0;
+
+  // Groups of terms the model adds to its geometry (e.g. the unified model's radial distortion
+  // k1, k2), each switched off by holding its parameters at 0: a calibration keeps a group only
+  // where the corners need it (CentralCalibrationOptions::term_significance).
+  struct TermGroup {
+    std::string_view name;
+    std::vector<std::string_view> parameters;
+  };
+  virtual std::vector<TermGroup> OptionalTerms() const { return {}; }
 };
 
 // Every model name, in the order above.

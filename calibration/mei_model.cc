@@ -74,6 +74,15 @@ class MeiModel : public AutodiffCentralModel<MeiModel, 10> {
     return true;
   }
 
+  // Radial distortion trades with ξ and the focal lengths along a valley the corners of a
+  // central mirror hardly constrain (a hyperbolic mirror is this model exactly with k1 = k2 = 0,
+  // and with k1 ≈ 0.017 nearly as well): held at 0 unless the corners need it.
+  std::vector<TermGroup> OptionalTerms() const override {
+    return {{"radial distortion", {"k1", "k2"}},
+            {"tangential distortion", {"p1", "p2"}},
+            {"skew", {"skew"}}};
+  }
+
   std::vector<double> ParabolicParameters(const Eigen::Vector2d& centre_px,
                                           double horizon_radius_px) const override {
     // ξ = 1: a ray at 90° to the axis lands at fx · 1 / (0 + 1) from the centre.

@@ -49,6 +49,13 @@ void PrintCalibration(const pipelines::CameraCalibrationRun& run) {
     std::cout << "  " << best.parameter_names[i] << " = " << best.parameters[i] << " ± "
               << best.parameter_sigma[i] << "\n";
   }
+  for (const calibration::HeldTerms& h : best.held_terms) {
+    std::string names;
+    for (const std::string& p : h.parameters) names += (names.empty() ? "" : ", ") + p;
+    std::cout << "  " << h.group << " (" << names << ") held at 0: not needed by the corners (rise "
+              << FormatFixed(h.statistic, 2) << " < " << FormatFixed(h.threshold, 2)
+              << ", --term-significance)\n";
+  }
   for (const calibration::CalibratedView& v : best.views) {
     std::cout << "  view " << v.name << ": " << v.corners << " corners, RMS "
               << FormatFixed(v.rms_px, 4) << " px\n";
@@ -152,6 +159,13 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
                    "parameters held at their start, by name (e.g. skew: 0, which Kalibr's "
                    "omni-radtan needs)")
       ->delimiter(',');
+  command
+      ->add_option("--term-significance", args->input.options.term_significance,
+                   "a model's optional terms (the unified model's radial and tangential "
+                   "distortion, its skew) kept only if they lower the squared reprojection error "
+                   "significantly at this level (a likelihood-ratio test; 0 keeps every term)")
+      ->default_val(args->input.options.term_significance)
+      ->check(CLI::Range(0.0, 0.5));
   command->add_option("--out", args->out, "the rig file (\"centre\" and \"camera\" merged in)")
       ->required();
   command->add_option("--json", args->json,
@@ -215,6 +229,14 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
       if (args->input.refine_corners) {
         camera["corners"]["mean_shift_px"] = run.refinement_mean_shift_px;
         camera["corners"]["kept_at_seed"] = run.refinement_kept_seeds;
+      }
+      // The model's optional terms the corners did not need (held at 0; σ 0 in parameter_sigma).
+      camera["held_terms"] = nlohmann::json::array();
+      for (const calibration::HeldTerms& h : run.Best().held_terms) {
+        camera["held_terms"].push_back({{"group", h.group},
+                                        {"parameters", h.parameters},
+                                        {"statistic", h.statistic},
+                                        {"threshold", h.threshold}});
       }
       io::WriteFileAtomically(args->json, camera.dump(2) + "\n");
     }

@@ -87,7 +87,9 @@ io::ResultTable RunRealOmniConsistency(const RunContext& context) {
       std::string largest_name;
       for (size_t i = 0; i < a.parameters.size(); ++i) {
         const double combined = std::hypot(a.parameter_sigma[i], b.parameter_sigma[i]);
-        const double z = std::abs(a.parameters[i] - b.parameters[i]) / combined;
+        const double difference = std::abs(a.parameters[i] - b.parameters[i]);
+        // Held at the same value by both (an optional term neither half needs): the same.
+        const double z = combined == 0.0 && difference == 0.0 ? 0.0 : difference / combined;
         if (z <= 3.0) ++within;
         if (!(z <= largest)) {  // NaN (an unobservable σ) counts as the largest
           largest = z;

@@ -220,7 +220,10 @@ io::ResultTable RunRigSim(const RunContext& context) {
       "Every parameter within 3 sigma: each fitted parameter (fx, fy, xi, distortion, ...) within "
       "3 of its reported sigmas of the same model fitted to the same views' noise-free corners "
       "(the model's own truth: exact for the unified model and those containing it, the closest "
-      "quartic for Scaramuzza's); the trials table names the parameters beyond. With about ten "
+      "quartic for Scaramuzza's), both fits holding at 0 the optional terms their corners do not "
+      "need (the unified model's distortion and skew, CentralCalibrationOptions::"
+      "term_significance; held terms have no sigma and are not scored); the trials table names "
+      "the parameters beyond. With about ten "
       "parameters a trial passes only if all do, so an honest sigma passes in about 97 % of "
       "trials, not 99.7 %.",
       "The session (see rig_sim.cc): a 9x6 board of 40 mm squares 250-550 mm from the viewpoint, "

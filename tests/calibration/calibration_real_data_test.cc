@@ -88,7 +88,9 @@ namespace {
 // `omnilrf calibrate rig --no-refine-corners` on VMR's reference corners as they are: every view
 // used or its rejection named, the keys of --json, the models' RMS beside the data README's figures
 // (cv::omnidir with its skew free 0.333 px, OCamCalib 0.355 px), and the rig file's "camera"
-// readable.
+// readable. With every term kept (--term-significance 0: cv::omnidir's parameters and the skew),
+// as cv::omnidir fits them; by default the radial terms are held at 0 (the corners do not need
+// them) for a rise of the RMS the test calls insignificant.
 TEST(RealVmrCalibrateRig, EveryModelFitsEveryViewAndTheBestBeatsScaramuzzaAndMatchesCvOmnidir) {
   OMNILRF_REQUIRE_PROGRAM();
   OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/ocamcalib-vmr");
@@ -97,10 +99,24 @@ TEST(RealVmrCalibrateRig, EveryModelFitsEveryViewAndTheBestBeatsScaramuzzaAndMat
   const auto run = omnilrf::testing::RunOmnilrf(
       "calibrate rig --images '" + vmr.string() + "' --corners '" +
           (vmr / "VMRImage_corners.csv").string() +
-          "' --no-refine-corners --board 6x7 --square-mm 30 --out '" + (dir / "rig.json").string() +
-          "' --json '" + (dir / "camera.json").string() + "'",
+          "' --no-refine-corners --term-significance 0 --board 6x7 --square-mm 30 --out '" +
+          (dir / "rig.json").string() + "' --json '" + (dir / "camera.json").string() + "'",
       dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto held =
+      omnilrf::testing::RunOmnilrf("calibrate rig --images '" + vmr.string() + "' --corners '" +
+                                       (vmr / "VMRImage_corners.csv").string() +
+                                       "' --no-refine-corners --board 6x7 --square-mm 30 --out '" +
+                                       (dir / "rig-held.json").string() + "' --json '" +
+                                       (dir / "camera-held.json").string() + "'",
+                                   dir);
+  ASSERT_EQ(held.exit_code, 0) << held.err;
+  const auto camera_held = nlohmann::json::parse(omnilrf::testing::Slurp(dir / "camera-held.json"));
+  ASSERT_EQ(camera_held["held_terms"].size(), 1u);
+  EXPECT_EQ(camera_held["held_terms"][0]["group"], "radial distortion");
+  EXPECT_LT(camera_held["held_terms"][0]["statistic"].get<double>(),
+            camera_held["held_terms"][0]["threshold"].get<double>());
+  EXPECT_LT(camera_held["rms_px"].get<double>(), 0.336);
   const auto camera = nlohmann::json::parse(omnilrf::testing::Slurp(dir / "camera.json"));
   for (const char* key : {"model", "rms_px", "views_used", "views_rejected", "principal_point_px",
                           "principal_point_sigma_px", "parameters", "parameter_sigma"}) {

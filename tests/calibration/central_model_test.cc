@@ -178,6 +178,39 @@ TEST(CentralCalibration, AStartHeldFixedFitsOnlyTheBoardPosesOfOtherViews) {
   EXPECT_THROW(CalibrateCentralModel(*model, last, {1024, 768}, options), core::InvalidOptions);
 }
 
+// The unified model's optional terms (radial, tangential distortion, skew): a camera without them
+// gets them held at 0, each by a likelihood-ratio statistic below its threshold, and its focal
+// lengths and ξ — which radial terms would otherwise trade with along a valley — within 4σ of the
+// truth; a camera with them keeps them; term_significance 0 keeps every term.
+TEST(CentralCalibration, OptionalTermsTheCornersDoNotNeedAreHeldAtZero) {
+  const auto model = MakeCentralModel("unified");
+  std::vector<double> plain = TypicalParameters("unified");
+  for (size_t i = 5; i < plain.size(); ++i) plain[i] = 0.0;
+  const CentralCalibration c =
+      CalibrateCentralModel(*model, SyntheticViews(*model, plain), {1024, 768});
+  ASSERT_EQ(c.held_terms.size(), 3u);
+  EXPECT_EQ(c.held_terms[0].group, "radial distortion");
+  EXPECT_EQ(c.held_terms[0].parameters, (std::vector<std::string>{"k1", "k2"}));
+  for (const HeldTerms& h : c.held_terms) EXPECT_LT(h.statistic, h.threshold) << h.group;
+  for (size_t i = 5; i < plain.size(); ++i) {
+    EXPECT_EQ(c.parameters[i], 0.0) << c.parameter_names[i];
+    EXPECT_EQ(c.parameter_sigma[i], 0.0) << c.parameter_names[i];
+  }
+  for (size_t i : {0u, 1u, 4u}) {
+    EXPECT_GT(c.parameter_sigma[i], 0.0) << c.parameter_names[i];
+    EXPECT_NEAR(c.parameters[i], plain[i], 4 * c.parameter_sigma[i]) << c.parameter_names[i];
+  }
+  const std::vector<double> distorted = TypicalParameters("unified");
+  EXPECT_TRUE(CalibrateCentralModel(*model, SyntheticViews(*model, distorted), {1024, 768})
+                  .held_terms.empty());
+  CentralCalibrationOptions keep_all;
+  keep_all.term_significance = 0.0;
+  const CentralCalibration all =
+      CalibrateCentralModel(*model, SyntheticViews(*model, plain), {1024, 768}, keep_all);
+  EXPECT_TRUE(all.held_terms.empty());
+  EXPECT_GT(all.parameter_sigma[5], 0.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryModel, CentralModelTest, ::testing::ValuesIn(CentralModelNames()),
                          [](const auto& test_info) {
                            std::string name = test_info.param;
