@@ -9,6 +9,8 @@
 #include "models/camera/image_io.h"
 #include "models/core/error.h"
 
+#include <opencv2/core/persistence.hpp>
+
 namespace omnilrf::pipelines {
 namespace {
 
@@ -167,6 +169,65 @@ CameraCalibrationRun CalibrateCameraFromImages(const CameraCalibrationInput& inp
     if (run.fits.back().rms_px < run.fits[run.best].rms_px) run.best = run.fits.size() - 1;
   }
   return run;
+}
+
+std::vector<calibration::UnifiedView> ReadOmnidirCorners(const std::string& path,
+                                                         cv::Size* image_size) {
+  const auto fail = [&](const std::string& problem) { return core::DataError(path, 0, problem); };
+  if (!fs::is_regular_file(path)) throw fail("no such file");
+  cv::FileStorage file;
+  try {
+    file.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    throw fail(std::string("not an OpenCV FileStorage file (") + e.err + ")");
+  }
+  if (!file.isOpened()) throw fail("not an OpenCV FileStorage file");
+  std::vector<cv::Mat> object, image;
+  std::vector<double> size;
+  try {
+    file["objectPoints"] >> object;
+    file["imagePoints"] >> image;
+    const cv::FileNode node = file["imageSize"];
+    if (node.isSeq()) {
+      for (const cv::FileNode& value : node) size.push_back(static_cast<double>(value));
+    } else if (node.isMap()) {  // a 1 × 2 matrix
+      cv::Mat m;
+      node >> m;
+      m.convertTo(m, CV_64F);
+      for (size_t k = 0; k < m.total(); ++k) size.push_back(m.at<double>(static_cast<int>(k)));
+    }
+  } catch (const cv::Exception& e) {
+    throw fail(std::string("unreadable objectPoints / imagePoints / imageSize (") + e.err + ")");
+  }
+  if (object.empty()) throw fail("no \"objectPoints\" (one matrix of board points per view)");
+  if (image.size() != object.size()) {
+    throw fail(std::to_string(object.size()) + " views of objectPoints but " +
+               std::to_string(image.size()) + " of imagePoints");
+  }
+  if (size.size() != 2) throw fail("no \"imageSize\" (width, height)");
+  *image_size = cv::Size(static_cast<int>(size[0]), static_cast<int>(size[1]));
+  if (image_size->area() <= 0) throw fail("a non-positive imageSize");
+  std::vector<calibration::UnifiedView> views;
+  for (size_t k = 0; k < object.size(); ++k) {
+    cv::Mat o, i;
+    object[k]
+        .reshape(3, static_cast<int>(object[k].total() * object[k].channels() / 3))
+        .convertTo(o, CV_32FC3);
+    image[k]
+        .reshape(2, static_cast<int>(image[k].total() * image[k].channels() / 2))
+        .convertTo(i, CV_32FC2);
+    if (o.rows != i.rows) {
+      throw fail("view " + std::to_string(k) + ": " + std::to_string(o.rows) +
+                 " board points but " + std::to_string(i.rows) + " pixels");
+    }
+    calibration::UnifiedView v{.name = "view" + std::to_string(k)};
+    for (int r = 0; r < o.rows; ++r) {
+      v.object.push_back(o.at<cv::Point3f>(r));
+      v.image_px.push_back(i.at<cv::Point2f>(r));
+    }
+    views.push_back(std::move(v));
+  }
+  return views;
 }
 
 }  // namespace omnilrf::pipelines

@@ -73,4 +73,11 @@ CameraCalibrationRun CalibrateCameraFromImages(const CameraCalibrationInput& inp
 // ...) when it is not a folder or holds none.
 std::vector<std::string> ImageFiles(const std::string& dir);
 
+// Corners in the file OpenCV's omnidir tutorial keeps them in (cv::FileStorage XML or YAML with
+// `objectPoints` and `imagePoints`, one matrix of board points / pixels per view, and
+// `imageSize`): the views, named "view0", "view1", ..., and the image size. Throws
+// core::DataError(path, 0, ...) naming what is missing or inconsistent.
+std::vector<calibration::UnifiedView> ReadOmnidirCorners(const std::string& path,
+                                                         cv::Size* image_size);
+
 }  // namespace omnilrf::pipelines

@@ -7,10 +7,15 @@
 //  - each half's camera, held fixed, is checked on the other half's views (only the board poses
 //    fitted: `CentralCalibrationOptions::initial_parameters` with every parameter fixed), beside
 //    the RMS that half's own fit reaches — a calibration that holds on images it has not seen.
+// Across sets: mei-gsoc2015's camera (the views `calibrate rig` keeps) against the same camera's
+// corners in another public set (OpenCV's omnidir tutorial data, omni/opencv-ccalib), the same
+// comparisons with A = mei-gsoc2015 and B = the other set.
 // --quick runs VMR only.
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "experiments/pipelines/camera_calibration.h"
@@ -21,6 +26,11 @@ namespace omnilrf::experiments::tables {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The set compared with another public set of the same camera's corners (kOtherSetCorners: 15
+// views × 54 corners, 1280 × 960, ../shared/data/README.md).
+constexpr const char* kCrossSet = "mei-gsoc2015";
+constexpr const char* kOtherSetCorners = "omni/opencv-ccalib/omni_calib_data.xml";
 
 // The model of `fit`, its parameters held fixed, on `views`: only the board poses are fitted.
 calibration::CentralCalibration CheckedOn(const calibration::CentralModel& model,
@@ -53,6 +63,46 @@ io::ResultTable RunRealOmniConsistency(const RunContext& context) {
                      "largest difference / combined sigma",
                      "parameter of the largest"};
   std::vector<std::string> notes;
+  // One row: fits `a` and `b` of `model` on `views_a` and `views_b`.
+  const auto compare =
+      [&](const std::string& set, const calibration::CentralModel& model,
+          const calibration::CentralCalibration& a, const calibration::CentralCalibration& b,
+          const std::vector<calibration::UnifiedView>& views_a,
+          const std::vector<calibration::UnifiedView>& views_b, const cv::Size& image_size) {
+        const calibration::CentralCalibration a_on_b = CheckedOn(model, a, views_b, image_size);
+        const calibration::CentralCalibration b_on_a = CheckedOn(model, b, views_a, image_size);
+        int within = 0;
+        double largest = 0.0;
+        std::string largest_name;
+        for (size_t i = 0; i < a.parameters.size(); ++i) {
+          const double combined = std::hypot(a.parameter_sigma[i], b.parameter_sigma[i]);
+          const double difference = std::abs(a.parameters[i] - b.parameters[i]);
+          // Held at the same value by both (an optional term neither half needs): the same.
+          const double z = combined == 0.0 && difference == 0.0 ? 0.0 : difference / combined;
+          if (z <= 3.0) ++within;
+          if (!(z <= largest)) {  // NaN (an unobservable σ) counts as the largest
+            largest = z;
+            largest_name = a.parameter_names[i];
+          }
+        }
+        const Eigen::Vector2d pa = a.PrincipalPointPx(), pb = b.PrincipalPointPx();
+        const Eigen::Vector2d sa = a.PrincipalPointSigmaPx(), sb = b.PrincipalPointSigmaPx();
+        const double pp_z = std::max(std::abs(pa.x() - pb.x()) / std::hypot(sa.x(), sb.x()),
+                                     std::abs(pa.y() - pb.y()) / std::hypot(sa.y(), sb.y()));
+        r.table.AddRow({set, a.model, static_cast<double>(a.views.size()),
+                        static_cast<double>(b.views.size()), a.rms_px, b.rms_px, a_on_b.rms_px,
+                        b_on_a.rms_px, pa.x(), pa.y(), pb.x(), pb.y(), (pa - pb).norm(), pp_z,
+                        std::to_string(within) + " of " + std::to_string(a.parameters.size()),
+                        largest, largest_name});
+        if (a_on_b.views.size() != views_b.size() || b_on_a.views.size() != views_a.size()) {
+          notes.push_back(set + " " + a.model +
+                          ": a half's camera could not pose every view of the other half (" +
+                          std::to_string(a_on_b.rejected.size() + b_on_a.rejected.size()) +
+                          " rejected); its RMS is over the views it posed.");
+        }
+      };
+  std::optional<pipelines::CameraCalibrationRun> cross_run;  // kCrossSet's, for the cross-set rows
+  std::vector<calibration::UnifiedView> cross_views;
   size_t done = 0;
   for (const CheckerboardSet& s : sets) {
     const fs::path images = fs::path(context.data_dir) / s.images;
@@ -78,41 +128,39 @@ io::ResultTable RunRealOmniConsistency(const RunContext& context) {
           calibration::CalibrateCentralModel(*model, halves[0], run.image_size, options);
       const calibration::CentralCalibration b =
           calibration::CalibrateCentralModel(*model, halves[1], run.image_size, options);
-      const calibration::CentralCalibration a_on_b =
-          CheckedOn(*model, a, halves[1], run.image_size);
-      const calibration::CentralCalibration b_on_a =
-          CheckedOn(*model, b, halves[0], run.image_size);
-      int within = 0;
-      double largest = 0.0;
-      std::string largest_name;
-      for (size_t i = 0; i < a.parameters.size(); ++i) {
-        const double combined = std::hypot(a.parameter_sigma[i], b.parameter_sigma[i]);
-        const double difference = std::abs(a.parameters[i] - b.parameters[i]);
-        // Held at the same value by both (an optional term neither half needs): the same.
-        const double z = combined == 0.0 && difference == 0.0 ? 0.0 : difference / combined;
-        if (z <= 3.0) ++within;
-        if (!(z <= largest)) {  // NaN (an unobservable σ) counts as the largest
-          largest = z;
-          largest_name = a.parameter_names[i];
+      compare(s.name, *model, a, b, halves[0], halves[1], run.image_size);
+    }
+    if (std::string_view(s.name) == kCrossSet) {
+      cross_run = run;
+      for (const calibration::UnifiedView& v : run.views) {
+        for (const calibration::CalibratedView& kept : run.Best().views) {
+          if (kept.name == v.name) cross_views.push_back(v);
         }
-      }
-      const Eigen::Vector2d pa = a.PrincipalPointPx(), pb = b.PrincipalPointPx();
-      const Eigen::Vector2d sa = a.PrincipalPointSigmaPx(), sb = b.PrincipalPointSigmaPx();
-      const double pp_z = std::max(std::abs(pa.x() - pb.x()) / std::hypot(sa.x(), sb.x()),
-                                   std::abs(pa.y() - pb.y()) / std::hypot(sa.y(), sb.y()));
-      r.table.AddRow({std::string(s.name), whole.model, static_cast<double>(a.views.size()),
-                      static_cast<double>(b.views.size()), a.rms_px, b.rms_px, a_on_b.rms_px,
-                      b_on_a.rms_px, pa.x(), pa.y(), pb.x(), pb.y(), (pa - pb).norm(), pp_z,
-                      std::to_string(within) + " of " + std::to_string(a.parameters.size()),
-                      largest, largest_name});
-      if (a_on_b.views.size() != halves[1].size() || b_on_a.views.size() != halves[0].size()) {
-        notes.push_back(std::string(s.name) + " " + whole.model +
-                        ": a half's camera could not pose every view of the other half (" +
-                        std::to_string(a_on_b.rejected.size() + b_on_a.rejected.size()) +
-                        " rejected); its RMS is over the views it posed.");
       }
     }
     context.progress(static_cast<double>(++done) / static_cast<double>(sets.size()));
+  }
+  // Across sets: the same camera's corners in another public set (OpenCV's omnidir tutorial
+  // data), fitted on its own and each camera checked on the other set's views.
+  const fs::path other = fs::path(context.data_dir) / kOtherSetCorners;
+  if (cross_run && fs::exists(other)) {
+    cv::Size other_size;
+    const std::vector<calibration::UnifiedView> other_views =
+        pipelines::ReadOmnidirCorners(other.string(), &other_size);
+    if (other_size != cross_run->image_size) {
+      notes.push_back(std::string(kOtherSetCorners) + ": another image size than " + kCrossSet +
+                      "'s; not compared.");
+    } else {
+      calibration::CentralCalibrationOptions options;
+      if (cross_run->rim) options.initial_centre_px = cross_run->rim->centre_px;
+      for (const calibration::CentralCalibration& whole : cross_run->fits) {
+        const auto model = calibration::MakeCentralModel(whole.model);
+        const calibration::CentralCalibration b =
+            calibration::CalibrateCentralModel(*model, other_views, other_size, options);
+        compare(std::string(kCrossSet) + " vs opencv-ccalib", *model, whole, b, cross_views,
+                other_views, other_size);
+      }
+    }
   }
   r.notes = {
       "Each set's views that `calibrate rig` keeps (its defaults: corners from the table or the "
@@ -126,7 +174,14 @@ io::ResultTable RunRealOmniConsistency(const RunContext& context) {
       "only the board poses fitted (CentralCalibrationOptions::initial_parameters, every "
       "parameter fixed; `omnilrf calibrate check` does this for a rig file and any image set). "
       "Beside the RMS that half reaches with its own fit: a camera that holds on images it has "
-      "not seen reprojects them nearly as well."};
+      "not seen reprojects them nearly as well.",
+      "'mei-gsoc2015 vs opencv-ccalib': A is the camera `calibrate rig` fits to mei-gsoc2015's "
+      "images (all the views it keeps), B the same model fitted to the corners of OpenCV's omnidir "
+      "tutorial (omni/opencv-ccalib/omni_calib_data.xml: 15 views of the same camera, read by "
+      "pipelines::ReadOmnidirCorners; no images, so started from mei-gsoc2015's rim centre, "
+      "corners as the file has them) — the same camera in images nobody here calibrated on. Its "
+      "halves of 6 views each are the weakest sessions of the table: there the decentred mirror's "
+      "tangential terms and the centre trade, and the linearised sigma is optimistic."};
   r.notes.insert(r.notes.end(), notes.begin(), notes.end());
   r.config = {{"split", "alternate views in name order"}, {"quick", context.quick}};
   return r;

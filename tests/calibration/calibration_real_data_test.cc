@@ -278,5 +278,47 @@ TEST(RealVmrCalibrateRig, TheUnifiedCameraOfEitherHalfOfTheViewsIsTheSameCamera)
   EXPECT_TRUE(seen);
 }
 
+// The camera of mei-gsoc2015's images against the same camera's corners in another public set
+// (OpenCV's omnidir tutorial data, 15 views nobody here calibrated on): the unified fits agree
+// within 3 combined σ in every parameter, centre included, and each camera reprojects the other
+// set's views about as well as that set's own fit.
+TEST(RealMeiCalibrateRig, TheUnifiedCameraOfAnotherPublicSetOfTheSameCameraIsTheSameCamera) {
+  OMNILRF_REQUIRE_PROGRAM();
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/mei-gsoc2015");
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/opencv-ccalib");
+  const auto dir = omnilrf::testing::ScratchDir("real_omni_consistency_cross");
+  const auto run = omnilrf::testing::RunOmnilrf(
+      "reproduce --only real-omni-consistency --data-dir '" +
+          omnilrf::testing::RealDataDir().string() + "' --out '" + (dir / "out").string() + "'",
+      dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto result =
+      nlohmann::json::parse(omnilrf::testing::Slurp(dir / "out" / "real-omni-consistency.json"));
+  const auto& columns = result["columns"];
+  const auto column = [&](const std::string& name) {
+    for (size_t c = 0; c < columns.size(); ++c) {
+      if (columns[c] == name) return c;
+    }
+    ADD_FAILURE() << "no column " << name;
+    return size_t{0};
+  };
+  bool seen = false;
+  for (const auto& row : result["rows"]) {
+    if (row[column("set")] != "mei-gsoc2015 vs opencv-ccalib" ||
+        row[column("model")] != "unified") {
+      continue;
+    }
+    seen = true;
+    EXPECT_EQ(row[column("views B")].get<double>(), 15.0);
+    EXPECT_EQ(row[column("parameters within 3 combined sigma")], "10 of 10");
+    EXPECT_LT(row[column("principal point difference / combined sigma")].get<double>(), 3.0);
+    EXPECT_LT(row[column("A's camera on B's views RMS (px)")].get<double>(),
+              row[column("RMS B (px)")].get<double>() * 1.1);
+    EXPECT_LT(row[column("B's camera on A's views RMS (px)")].get<double>(),
+              row[column("RMS A (px)")].get<double>() * 1.1);
+  }
+  EXPECT_TRUE(seen);
+}
+
 }  // namespace
 }  // namespace omnilrf::calibration

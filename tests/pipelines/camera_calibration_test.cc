@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 
@@ -40,6 +41,57 @@ TEST(CalibrateCameraFromImages, RefiningCornersOfAViewWithoutAnImageNamesTheView
   }
   input.refinement.half_window_px = 0;
   EXPECT_THROW(pipelines::CalibrateCameraFromImages(input), core::InvalidOptions);
+}
+
+// OpenCV's omnidir corner files (objectPoints, imagePoints, imageSize): read back as written, and
+// a file without its pixels or of another kind is one error naming the file.
+TEST(ReadOmnidirCorners, ReadsTheViewsAndImageSizeAndNamesWhatIsMissing) {
+  const auto dir = omnilrf::testing::ScratchDir("omnidir_corners");
+  const std::string good = (dir / "corners.yml").string();
+  std::vector<cv::Mat> object, image;
+  for (int k = 0; k < 2; ++k) {
+    cv::Mat o(4, 1, CV_64FC3), i(4, 1, CV_32FC2);
+    for (int r = 0; r < 4; ++r) {
+      o.at<cv::Vec3d>(r) = cv::Vec3d(0.2 * r, 0.1 * k, 0.0);
+      i.at<cv::Vec2f>(r) =
+          cv::Vec2f(100.0f + static_cast<float>(r), 200.0f + static_cast<float>(k));
+    }
+    object.push_back(o);
+    image.push_back(i);
+  }
+  {
+    cv::FileStorage out(good, cv::FileStorage::WRITE);
+    out << "objectPoints" << object << "imagePoints" << image << "imageSize"
+        << std::vector<int>{1280, 960};
+  }
+  cv::Size size;
+  const auto views = pipelines::ReadOmnidirCorners(good, &size);
+  EXPECT_EQ(size, cv::Size(1280, 960));
+  ASSERT_EQ(views.size(), 2u);
+  EXPECT_EQ(views[1].name, "view1");
+  ASSERT_EQ(views[1].object.size(), 4u);
+  EXPECT_FLOAT_EQ(views[1].object[3].x, 0.6f);
+  EXPECT_FLOAT_EQ(views[1].object[3].y, 0.1f);
+  EXPECT_FLOAT_EQ(views[1].image_px[2].x, 102.0f);
+  EXPECT_FLOAT_EQ(views[1].image_px[2].y, 201.0f);
+
+  const std::string no_pixels = (dir / "no_pixels.yml").string();
+  {
+    cv::FileStorage out(no_pixels, cv::FileStorage::WRITE);
+    out << "objectPoints" << object << "imageSize" << std::vector<int>{1280, 960};
+  }
+  try {
+    pipelines::ReadOmnidirCorners(no_pixels, &size);
+    ADD_FAILURE() << "no error";
+  } catch (const core::DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_pixels.yml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("imagePoints"), std::string::npos) << e.what();
+  }
+  const std::string text = (dir / "text.yml").string();
+  std::ofstream(text) << "not a storage file\n";
+  EXPECT_THROW(pipelines::ReadOmnidirCorners(text, &size), core::DataError);
+  EXPECT_THROW(pipelines::ReadOmnidirCorners((dir / "absent.yml").string(), &size),
+               core::DataError);
 }
 
 }  // namespace
