@@ -128,6 +128,29 @@ struct Rig {
 RigCentreImage CentreImageFromFit(std::string image, const CircleFitResult& fit);
 RigMirror MirrorFromFit(const MirrorFit& fit, double px_per_mm, std::string image);
 RigDistancePixel DistancePixelFromFit(const PolynomialFit& fit);
+
+// The distance → pixel curve a calibrated central camera implies for an LRF whose scan plane lies
+// `lrf_below_viewpoint_m` from the camera's single viewpoint along the direction its principal
+// point sees (a rig whose image centre sees the floor, as the thesis' camera looking up into its
+// mirror: the LRF's height below the viewpoint). At each of `samples` distances spread over
+// [min_m, max_m] the mean image radius about the principal point of that circle of the scan
+// plane (36 azimuths), and the polynomial of `degree` fitted to them (`pairs` = samples; the
+// residuals are the polynomial's misfit and the camera's anisotropy). Throws core::InvalidInput
+// for a broken range or a distance the camera does not image.
+RigDistancePixel DistancePixelFromCamera(const CentralCalibration& camera,
+                                         double lrf_below_viewpoint_m, double min_m, double max_m,
+                                         int degree = 4, int samples = 50);
+
+// The shape of the hyperbolic mirror a unified camera's ξ implies (Barreto & Araujo 2001: ξ =
+// d / √(d² + 4p²), d the distance of the foci, 4p the latus rectum): for Z²/b² − R²/a² = 1 (b
+// along the axis, calibration/mirror_fit.h's convention) a / b and c / b, c = √(a² + b²). The
+// scale needs a length (calibrate mirror fits a, b from a side view). nullopt outside 0 < ξ < 1
+// (a parabola or a plane, no hyperbola).
+struct MirrorShape {
+  double a_over_b = 0.0;
+  double c_over_b = 0.0;
+};
+std::optional<MirrorShape> HyperbolicMirrorShapeFromXi(double xi);
 RigRotation RotationFromFit(const RotationOffset& offset);
 RigHorizon HorizonFromMeasurement(const HorizonRadius& horizon, std::string image,
                                   const Eigen::Vector2d& centre_px);

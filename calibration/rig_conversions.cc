@@ -1,5 +1,6 @@
 // The rig file's members from the calibration steps' results (rig.h): one conversion each.
 #include <cmath>
+#include <numbers>
 
 #include "calibration/rig.h"
 #include "models/core/error.h"
@@ -59,6 +60,51 @@ RigDistancePixel DistancePixelFromFit(const PolynomialFit& fit) {
                           .residual_rms_px = fit.residual_rms,
                           .max_abs_residual_px = fit.max_abs_residual,
                           .pairs = static_cast<int>(fit.residuals.size())};
+}
+
+RigDistancePixel DistancePixelFromCamera(const CentralCalibration& camera,
+                                         double lrf_below_viewpoint_m, double min_m, double max_m,
+                                         int degree, int samples) {
+  if (!(min_m > 0.0 && max_m > min_m && std::isfinite(max_m)) || samples < degree + 1 ||
+      !std::isfinite(lrf_below_viewpoint_m)) {
+    throw core::InvalidInput(
+        "DistancePixelFromCamera: need 0 < min_m < max_m, a finite LRF "
+        "height and at least degree + 1 samples");
+  }
+  const auto model = MakeCentralModel(camera.model);
+  const Eigen::Vector2d centre = camera.PrincipalPointPx();
+  std::vector<double> distances, radii;
+  constexpr int kAzimuths = 36;
+  for (int k = 0; k < samples; ++k) {
+    const double d = min_m + (max_m - min_m) * k / (samples - 1);
+    double sum = 0.0;
+    for (int j = 0; j < kAzimuths; ++j) {
+      const double phi = 2.0 * std::numbers::pi * j / kAzimuths;
+      // The model's +z is the direction the principal point sees.
+      Eigen::Vector2d pixel;
+      if (!model->Project(
+              camera.parameters,
+              Eigen::Vector3d(d * std::cos(phi), d * std::sin(phi), lrf_below_viewpoint_m),
+              &pixel)) {
+        throw core::InvalidInput("DistancePixelFromCamera: the " + camera.model +
+                                 " camera does not image the scan plane at " + std::to_string(d) +
+                                 " m");
+      }
+      sum += (pixel - centre).norm();
+    }
+    distances.push_back(d);
+    radii.push_back(sum / kAzimuths);
+  }
+  return DistancePixelFromFit(FitPolynomial(distances, radii, {.degree = degree}));
+}
+
+std::optional<MirrorShape> HyperbolicMirrorShapeFromXi(double xi) {
+  if (!(xi > 0.0 && xi < 1.0)) return std::nullopt;
+  // With t = a²/b²: c² = b²(1 + t), 4p² = a⁴/b² = b² t², so ξ² = (1 + t) / (1 + t + t²/4), i.e.
+  // (ξ²/4) t² + (ξ² − 1) t + (ξ² − 1) = 0, whose positive root is t.
+  const double q = 1.0 - xi * xi;
+  const double t = (q + std::sqrt(q * q + xi * xi * q)) / (0.5 * xi * xi);
+  return MirrorShape{.a_over_b = std::sqrt(t), .c_over_b = std::sqrt(1.0 + t)};
 }
 
 RigRotation RotationFromFit(const RotationOffset& offset) {

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 
 #include "calibration/camera_formats.h"
@@ -143,6 +144,8 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
     std::string lrf;
     double min_radius_px = 65.0;
     double max_radius_px = 375.0;
+    std::optional<double> lrf_below_viewpoint_m;
+    std::vector<double> distance_range_m = {2.0, 11.0};
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = calibrate.add_subcommand(
@@ -189,6 +192,18 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
       ->capture_default_str();
   command->add_option("--max-radius", args->max_radius_px, "--scan: panorama outer radius (px)")
       ->capture_default_str();
+  command->add_option("--lrf-below-viewpoint-m", args->lrf_below_viewpoint_m,
+                      "adds the rig file's \"distance_pixel\" from the chosen camera: the LRF's "
+                      "scan plane this far (m) from the camera's viewpoint along the direction its "
+                      "image centre sees (for a camera looking up into its mirror: the LRF's "
+                      "height below the viewpoint), the quartic of image radius against LRF "
+                      "distance over --distance-range-m");
+  command
+      ->add_option("--distance-range-m", args->distance_range_m,
+                   "--lrf-below-viewpoint-m: the LRF distances MIN,MAX (m) the quartic covers")
+      ->delimiter(',')
+      ->expected(2)
+      ->capture_default_str();
   command->callback([args] {
     SetBoard(args->board, "calibrate rig", &args->input);
     calibration::Rig rig;
@@ -204,6 +219,26 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
     PrintCalibration(run);
     if (run.rim) rig.centre = run.rim;
     rig.camera = run.Best();
+    std::optional<calibration::MirrorShape> mirror;
+    if (rig.camera->model == "unified") {
+      mirror = calibration::HyperbolicMirrorShapeFromXi(rig.camera->parameters.at(4));
+      if (mirror) {
+        std::cout << "mirror (from xi, a hyperbola Z^2/b^2 - R^2/a^2 = 1): a/b "
+                  << FormatFixed(mirror->a_over_b, 4) << ", c/b "
+                  << FormatFixed(mirror->c_over_b, 4)
+                  << " (the scale needs a length: calibrate mirror)\n";
+      }
+    }
+    if (args->lrf_below_viewpoint_m) {
+      rig.distance_pixel = calibration::DistancePixelFromCamera(
+          *rig.camera, *args->lrf_below_viewpoint_m, args->distance_range_m[0],
+          args->distance_range_m[1]);
+      std::cout << "distance_pixel from the camera (LRF " << *args->lrf_below_viewpoint_m
+                << " m from the viewpoint, " << args->distance_range_m[0] << "-"
+                << args->distance_range_m[1] << " m): quartic misfit RMS "
+                << FormatFixed(rig.distance_pixel->residual_rms_px, 3) << " px, max "
+                << FormatFixed(rig.distance_pixel->max_abs_residual_px, 3) << " px\n";
+    }
     if (!args->scans.empty()) {
       if (!rig.centre) {
         throw core::DataError(args->input.images_dir, 0,
@@ -229,6 +264,9 @@ void AddCalibrateRigCommand(CLI::App& calibrate) {
       if (args->input.refine_corners) {
         camera["corners"]["mean_shift_px"] = run.refinement_mean_shift_px;
         camera["corners"]["kept_at_seed"] = run.refinement_kept_seeds;
+      }
+      if (mirror) {
+        camera["mirror_shape"] = {{"a_over_b", mirror->a_over_b}, {"c_over_b", mirror->c_over_b}};
       }
       // The model's optional terms the corners did not need (held at 0; σ 0 in parameter_sigma).
       camera["held_terms"] = nlohmann::json::array();

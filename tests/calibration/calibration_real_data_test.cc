@@ -106,7 +106,8 @@ TEST(RealVmrCalibrateRig, EveryModelFitsEveryViewAndTheBestBeatsScaramuzzaAndMat
   const auto held =
       omnilrf::testing::RunOmnilrf("calibrate rig --images '" + vmr.string() + "' --corners '" +
                                        (vmr / "VMRImage_corners.csv").string() +
-                                       "' --no-refine-corners --board 6x7 --square-mm 30 --out '" +
+                                       "' --no-refine-corners --board 6x7 --square-mm 30 "
+                                       "--lrf-below-viewpoint-m 0.9 --out '" +
                                        (dir / "rig-held.json").string() + "' --json '" +
                                        (dir / "camera-held.json").string() + "'",
                                    dir);
@@ -117,6 +118,12 @@ TEST(RealVmrCalibrateRig, EveryModelFitsEveryViewAndTheBestBeatsScaramuzzaAndMat
   EXPECT_LT(camera_held["held_terms"][0]["statistic"].get<double>(),
             camera_held["held_terms"][0]["threshold"].get<double>());
   EXPECT_LT(camera_held["rms_px"].get<double>(), 0.336);
+  // The mirror's shape from xi, and the distance -> pixel quartic the camera implies.
+  EXPECT_GT(camera_held["mirror_shape"]["a_over_b"].get<double>(), 0.0);
+  const Rig held_rig = ParseRig("rig-held.json", omnilrf::testing::Slurp(dir / "rig-held.json"));
+  ASSERT_TRUE(held_rig.distance_pixel.has_value());
+  EXPECT_EQ(held_rig.distance_pixel->degree, 4);
+  EXPECT_LT(held_rig.distance_pixel->max_abs_residual_px, 1.5);
   const auto camera = nlohmann::json::parse(omnilrf::testing::Slurp(dir / "camera.json"));
   for (const char* key : {"model", "rms_px", "views_used", "views_rejected", "principal_point_px",
                           "principal_point_sigma_px", "parameters", "parameter_sigma"}) {

@@ -7,6 +7,8 @@
 
 #include "calibration/central_calibration.h"
 #include "calibration/central_model.h"
+#include "calibration/rig.h"
+#include "models/camera/hyperbolic_camera.h"
 #include "models/core/error.h"
 
 namespace omnilrf::calibration {
@@ -209,6 +211,49 @@ TEST(CentralCalibration, OptionalTermsTheCornersDoNotNeedAreHeldAtZero) {
       CalibrateCentralModel(*model, SyntheticViews(*model, plain), {1024, 768}, keep_all);
   EXPECT_TRUE(all.held_terms.empty());
   EXPECT_GT(all.parameter_sigma[5], 0.0);
+}
+
+// A hyperbolic-mirror camera (models/camera/hyperbolic_camera.h, the thesis' mirror) as the unified
+// model it is exactly (ξ = c / √(c² + a⁴/(4b²)), the horizon at fx / ξ = f a² / (2bc), no
+// distortion): the mirror's shape ratios come back from ξ, and the distance → pixel curve the
+// camera implies for an LRF 0.9 m below the viewpoint is the mirror's own radius of each scan-plane
+// distance to a tenth of a pixel.
+TEST(CentralCameraGeometry, AUnifiedCameraGivesItsMirrorsShapeAndTheDistanceToPixelCurve) {
+  const camera::HyperbolicCamera truth;
+  const double a = truth.a_mm, b = truth.b_mm, c = truth.c_mm();
+  const double xi = c / std::sqrt(c * c + a * a * a * a / (4 * b * b));
+  const double fx = xi * truth.HorizonRadiusPx();
+  CentralCalibration camera{.model = "unified"};
+  camera.parameters = {fx, fx, truth.centre_px.x(), truth.centre_px.y(), xi, 0, 0, 0, 0, 0};
+  const auto shape = HyperbolicMirrorShapeFromXi(xi);
+  ASSERT_TRUE(shape.has_value());
+  EXPECT_NEAR(shape->a_over_b, a / b, 1e-9);
+  EXPECT_NEAR(shape->c_over_b, c / b, 1e-9);
+  EXPECT_FALSE(HyperbolicMirrorShapeFromXi(1.0).has_value());  // a parabola
+
+  const double below_m = 0.9;
+  const auto model = MakeCentralModel("unified");
+  // The geometry itself: the model's +z is what the principal point sees (down to the floor).
+  for (double d : {1.0, 2.0, 3.5, 5.0, 8.0, 11.0}) {
+    Eigen::Vector2d pixel;
+    ASSERT_TRUE(model->Project(camera.parameters, Eigen::Vector3d(d, 0.0, below_m), &pixel));
+    const auto radius = truth.RadiusAtElevationPx(std::atan2(-below_m, d));
+    ASSERT_TRUE(radius.has_value()) << d;
+    EXPECT_NEAR(pixel.x() - truth.centre_px.x(), *radius, 1e-6) << d << " m";
+  }
+  // The quartic over the thesis' range of Table 5.5 (2-11 m): as close as its reported misfit.
+  const RigDistancePixel curve = DistancePixelFromCamera(camera, below_m, 2.0, 11.0);
+  EXPECT_EQ(curve.degree, 4);
+  EXPECT_EQ(curve.pairs, 50);
+  EXPECT_LT(curve.max_abs_residual_px,
+            1.5);  // a quartic over 2-11 m: about a pixel (table-5.5-sim)
+  for (double d : {2.0, 3.5, 5.0, 8.0, 11.0}) {
+    const auto radius = truth.RadiusAtElevationPx(std::atan2(-below_m, d));
+    EXPECT_NEAR(EvaluatePolynomial(curve.coefficients, d), *radius,
+                curve.max_abs_residual_px + 1e-6)
+        << d << " m";
+  }
+  EXPECT_THROW(DistancePixelFromCamera(camera, below_m, 2.0, 1.0), core::InvalidInput);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryModel, CentralModelTest, ::testing::ValuesIn(CentralModelNames()),
