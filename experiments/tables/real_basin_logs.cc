@@ -131,7 +131,7 @@ io::ResultTable RunOnEveryLog(const RunContext& context) {
                     .x = log_numbers,
                     .y = ceilings,
                     .style = figures::PlotSeries::Style::kLine});
-  const std::string figure = "real-basin-logs.png";
+  const std::string figure = "real-basin-logs-grid-average.png";
   figures::PlotSpec plot{.title = "Basin on every CARMEN log: grid average per solver",
                          .x_label = "log (number in the table's order)",
                          .y_label = "grid average (success rate)",

@@ -81,7 +81,7 @@ TEST(RealBasinLogs, EveryLogOfTheFolderAtTheStrideItsScanCountGives) {
     }
     EXPECT_TRUE(found) << log;
   }
-  EXPECT_TRUE(fs::exists(fs::path(context.out_dir) / "real-basin-logs.png"));
+  EXPECT_TRUE(fs::exists(fs::path(context.out_dir) / "real-basin-logs-grid-average.png"));
 }
 
 TEST(RealBasinLogs, AFolderWithoutLogsIsDataNotFound) {
