@@ -249,16 +249,17 @@ TEST(RealVmrCalibrateRig, CheckGivesTheCameraItsOwnRmsOnItsViewsAndRefusesAnothe
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1);
 }
 
-// real-omni-consistency on VMR (--quick): the unified model fitted to either half of the views
-// is the same camera — every parameter within 3 combined σ — and each half's camera, held fixed,
-// reprojects the other half's views within 0.1 px of that half's own fit.
-TEST(RealVmrCalibrateRig, TheUnifiedCameraOfEitherHalfOfTheViewsIsTheSameCamera) {
-  OMNILRF_REQUIRE_PROGRAM();
-  OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/ocamcalib-vmr");
-  const auto dir = omnilrf::testing::ScratchDir("real_omni_consistency");
+// `reproduce [--quick] --only real-omni-consistency` in `scratch`: the unified rows of the set
+// `set` (each row's cells by column name), after checking that each row's fits agree — every
+// parameter within 3 combined σ, the centres too — and that each camera, held fixed, reprojects
+// the other views within `tolerance_px` of their own fit's RMS.
+void ExpectConsistentUnifiedRows(bool quick, const std::string& scratch, const std::string& set,
+                                 double tolerance_px) {
+  const auto dir = omnilrf::testing::ScratchDir(scratch);
   const auto run = omnilrf::testing::RunOmnilrf(
-      "reproduce --quick --only real-omni-consistency --data-dir '" +
-          omnilrf::testing::RealDataDir().string() + "' --out '" + (dir / "out").string() + "'",
+      std::string("reproduce ") + (quick ? "--quick " : "") +
+          "--only real-omni-consistency --data-dir '" + omnilrf::testing::RealDataDir().string() +
+          "' --out '" + (dir / "out").string() + "'",
       dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto result =
@@ -273,58 +274,37 @@ TEST(RealVmrCalibrateRig, TheUnifiedCameraOfEitherHalfOfTheViewsIsTheSameCamera)
   };
   bool seen = false;
   for (const auto& row : result["rows"]) {
-    if (row[column("model")] != "unified") continue;
+    if (row[column("set")] != set || row[column("model")] != "unified") continue;
     seen = true;
     EXPECT_EQ(row[column("parameters within 3 combined sigma")], "10 of 10");
     EXPECT_LT(row[column("principal point difference / combined sigma")].get<double>(), 3.0);
     EXPECT_LT(row[column("A's camera on B's views RMS (px)")].get<double>(),
-              row[column("RMS B (px)")].get<double>() + 0.1);
+              row[column("RMS B (px)")].get<double>() + tolerance_px);
     EXPECT_LT(row[column("B's camera on A's views RMS (px)")].get<double>(),
-              row[column("RMS A (px)")].get<double>() + 0.1);
+              row[column("RMS A (px)")].get<double>() + tolerance_px);
   }
-  EXPECT_TRUE(seen);
+  EXPECT_TRUE(seen) << set;
+}
+
+// real-omni-consistency on VMR (--quick): the unified model fitted to either half of the views
+// is the same camera, and each half's camera reprojects the other half's views within 0.1 px of
+// that half's own fit.
+TEST(RealVmrCalibrateRig, TheUnifiedCameraOfEitherHalfOfTheViewsIsTheSameCamera) {
+  OMNILRF_REQUIRE_PROGRAM();
+  OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/ocamcalib-vmr");
+  ExpectConsistentUnifiedRows(/*quick=*/true, "real_omni_consistency", "ocamcalib-vmr", 0.1);
 }
 
 // The camera of mei-gsoc2015's images against the same camera's corners in another public set
-// (OpenCV's omnidir tutorial data, 15 views nobody here calibrated on): the unified fits agree
-// within 3 combined σ in every parameter, centre included, and each camera reprojects the other
-// set's views about as well as that set's own fit.
+// (OpenCV's omnidir tutorial data, 15 views nobody here calibrated on; its corners reproject to
+// about 0.8 px): the same camera, each reprojecting the other set's views within 0.1 px of that
+// set's own fit.
 TEST(RealMeiCalibrateRig, TheUnifiedCameraOfAnotherPublicSetOfTheSameCameraIsTheSameCamera) {
   OMNILRF_REQUIRE_PROGRAM();
   OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/mei-gsoc2015");
   OMNILRF_SKIP_WITHOUT_REAL_DATA("omni/opencv-ccalib");
-  const auto dir = omnilrf::testing::ScratchDir("real_omni_consistency_cross");
-  const auto run = omnilrf::testing::RunOmnilrf(
-      "reproduce --only real-omni-consistency --data-dir '" +
-          omnilrf::testing::RealDataDir().string() + "' --out '" + (dir / "out").string() + "'",
-      dir);
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  const auto result =
-      nlohmann::json::parse(omnilrf::testing::Slurp(dir / "out" / "real-omni-consistency.json"));
-  const auto& columns = result["columns"];
-  const auto column = [&](const std::string& name) {
-    for (size_t c = 0; c < columns.size(); ++c) {
-      if (columns[c] == name) return c;
-    }
-    ADD_FAILURE() << "no column " << name;
-    return size_t{0};
-  };
-  bool seen = false;
-  for (const auto& row : result["rows"]) {
-    if (row[column("set")] != "mei-gsoc2015 vs opencv-ccalib" ||
-        row[column("model")] != "unified") {
-      continue;
-    }
-    seen = true;
-    EXPECT_EQ(row[column("views B")].get<double>(), 15.0);
-    EXPECT_EQ(row[column("parameters within 3 combined sigma")], "10 of 10");
-    EXPECT_LT(row[column("principal point difference / combined sigma")].get<double>(), 3.0);
-    EXPECT_LT(row[column("A's camera on B's views RMS (px)")].get<double>(),
-              row[column("RMS B (px)")].get<double>() * 1.1);
-    EXPECT_LT(row[column("B's camera on A's views RMS (px)")].get<double>(),
-              row[column("RMS A (px)")].get<double>() * 1.1);
-  }
-  EXPECT_TRUE(seen);
+  ExpectConsistentUnifiedRows(/*quick=*/false, "real_omni_consistency_cross",
+                              "mei-gsoc2015 vs opencv-ccalib", 0.1);
 }
 
 }  // namespace
