@@ -53,6 +53,11 @@ class DoubleSphereModel : public AutodiffCentralModel<DoubleSphereModel, 6> {
     return std::isfinite(ray->x());
   }
 
+  // ξ = 0 puts the two spheres in one: the unified model without distortion (ξ_unified = α /
+  // (1 − α)), exact for a hyperbolic mirror; ξ then trades with α and the focal lengths along a
+  // valley such corners hardly constrain, so it is held at 0 unless they need it.
+  std::vector<TermGroup> OptionalTerms() const override { return {{"second sphere", {"xi"}}}; }
+
   std::vector<double> ParabolicParameters(const Eigen::Vector2d& centre_px,
                                           double horizon_radius_px) const override {
     return {horizon_radius_px / 2, horizon_radius_px / 2, centre_px.x(), centre_px.y(), 0.0, 0.5};

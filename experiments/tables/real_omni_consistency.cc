@@ -41,6 +41,18 @@ calibration::CentralCalibration CheckedOn(const calibration::CentralModel& model
                                             calibration::HeldFixedOptions(fit));
 }
 
+// `options` fitting the terms `whole` (the set's own calibration) kept and holding those it held
+// at 0: both fits of a comparison are the same model, not each its own choice of terms.
+calibration::CentralCalibrationOptions SameTerms(calibration::CentralCalibrationOptions options,
+                                                 const calibration::CentralCalibration& whole) {
+  options.term_significance = 0.0;
+  for (const calibration::HeldTerms& h : whole.held_terms) {
+    options.fixed_parameters.insert(options.fixed_parameters.end(), h.parameters.begin(),
+                                    h.parameters.end());
+  }
+  return options;
+}
+
 io::ResultTable RunRealOmniConsistency(const RunContext& context) {
   const std::vector<CheckerboardSet>& sets = CatadioptricCheckerboardSets();
   if (!RealDataPresent(context, sets[0].images)) return RealDataNotFound(context, sets[0].images);
@@ -124,10 +136,11 @@ io::ResultTable RunRealOmniConsistency(const RunContext& context) {
     if (run.rim) options.initial_centre_px = run.rim->centre_px;
     for (const calibration::CentralCalibration& whole : run.fits) {
       const auto model = calibration::MakeCentralModel(whole.model);
+      const calibration::CentralCalibrationOptions same = SameTerms(options, whole);
       const calibration::CentralCalibration a =
-          calibration::CalibrateCentralModel(*model, halves[0], run.image_size, options);
+          calibration::CalibrateCentralModel(*model, halves[0], run.image_size, same);
       const calibration::CentralCalibration b =
-          calibration::CalibrateCentralModel(*model, halves[1], run.image_size, options);
+          calibration::CalibrateCentralModel(*model, halves[1], run.image_size, same);
       compare(s.name, *model, a, b, halves[0], halves[1], run.image_size);
     }
     if (std::string_view(s.name) == kCrossSet) {
@@ -155,8 +168,8 @@ io::ResultTable RunRealOmniConsistency(const RunContext& context) {
       if (cross_run->rim) options.initial_centre_px = cross_run->rim->centre_px;
       for (const calibration::CentralCalibration& whole : cross_run->fits) {
         const auto model = calibration::MakeCentralModel(whole.model);
-        const calibration::CentralCalibration b =
-            calibration::CalibrateCentralModel(*model, other_views, other_size, options);
+        const calibration::CentralCalibration b = calibration::CalibrateCentralModel(
+            *model, other_views, other_size, SameTerms(options, whole));
         compare(std::string(kCrossSet) + " vs opencv-ccalib", *model, whole, b, cross_views,
                 other_views, other_size);
       }
@@ -166,7 +179,8 @@ io::ResultTable RunRealOmniConsistency(const RunContext& context) {
       "Each set's views that `calibrate rig` keeps (its defaults: corners from the table or the "
       "detector, refined on the images) split alternately in name order into halves A and B; "
       "every model fitted to each half alone as `calibrate rig` fits it (started from the rim "
-      "centre of all the set's images).",
+      "centre of all the set's images), with the optional terms the whole set's fit kept (those it "
+      "held at 0 held in both halves), so that both halves are the same model.",
       "Consistency of the intrinsics: each parameter's difference between the two fits over the "
       "combined sigma sqrt(sigma_A^2 + sigma_B^2) — an honest sigma puts about 99.7 % of them "
       "within 3; 'principal point difference / combined sigma' is the larger of u's and v's.",
