@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "calibration/camera_formats.h"
 #include "calibration/rig.h"

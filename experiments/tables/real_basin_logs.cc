@@ -30,11 +30,7 @@ constexpr double kGridAverageGap = 0.01;  // … and grid-average gap to correla
 
 bool IsCarmenLog(const fs::path& path) {
   const std::string name = path.filename().string();
-  const auto ends_with = [&](const std::string& tail) {
-    return name.size() > tail.size() &&
-           name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
-  };
-  return ends_with(".log") || ends_with(".log.gz");
+  return name.ends_with(".log") || name.ends_with(".log.gz");
 }
 
 // The logs of data_dir/carmen, by name.
